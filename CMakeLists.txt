@@ -1,0 +1,119 @@
+cmake_minimum_required(VERSION 3.22)
+project(hypark VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# ---- dependencies: each names the Debian package that provides it ----------
+macro(hypark_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR "hypark: ${what} not found. Install the Debian package: sudo apt-get install ${package}")
+  endif()
+endmacro()
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+hypark_require(Eigen3_FOUND "Eigen3" libeigen3-dev)
+find_package(fcl QUIET)
+hypark_require(fcl_FOUND "FCL (Flexible Collision Library)" libfcl-dev)
+find_package(Protobuf QUIET)
+hypark_require(Protobuf_FOUND "Protobuf" "libprotobuf-dev protobuf-compiler")
+if(NOT Protobuf_PROTOC_EXECUTABLE)
+  message(FATAL_ERROR "hypark: protoc not found. Install the Debian package: sudo apt-get install protobuf-compiler")
+endif()
+find_package(GTest QUIET)
+hypark_require(GTest_FOUND "GoogleTest" libgtest-dev)
+find_package(CLI11 QUIET CONFIG)
+hypark_require(CLI11_FOUND "CLI11" libcli11-dev)
+find_package(pugixml QUIET)
+hypark_require(pugixml_FOUND "pugixml" libpugixml-dev)
+# Debian's sumo package ships libsumo without a CMake config.
+find_path(LIBSUMO_INCLUDE_DIR libsumo/libsumo.h)
+find_library(LIBSUMO_LIBRARY sumocpp)
+if(NOT LIBSUMO_INCLUDE_DIR OR NOT LIBSUMO_LIBRARY)
+  message(FATAL_ERROR "hypark: libsumo (libsumo/libsumo.h, libsumocpp.so) not found. Install the Debian package: sudo apt-get install sumo")
+endif()
+add_library(libsumo::libsumo UNKNOWN IMPORTED)
+set_target_properties(libsumo::libsumo PROPERTIES IMPORTED_LOCATION "${LIBSUMO_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${LIBSUMO_INCLUDE_DIR}")
+
+# ---- layers: core <- collision <- plan <- io, sumo, render <- app ----------
+function(hypark_layer name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  if(srcs)
+    add_library(hypark_${name} STATIC ${srcs})
+    target_include_directories(hypark_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+    target_link_libraries(hypark_${name} PUBLIC ${ARGN})
+  else()  # a layer still being written: headers only
+    add_library(hypark_${name} INTERFACE)
+    target_include_directories(hypark_${name} INTERFACE ${CMAKE_SOURCE_DIR}/src)
+    target_link_libraries(hypark_${name} INTERFACE ${ARGN})
+  endif()
+endfunction()
+
+hypark_layer(core Eigen3::Eigen)
+hypark_layer(collision hypark_core fcl)
+hypark_layer(plan hypark_collision Threads::Threads)
+
+set(PROTO_OUT ${CMAKE_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${PROTO_OUT}/proto)
+add_custom_command(
+  OUTPUT ${PROTO_OUT}/proto/hypark.pb.cc ${PROTO_OUT}/proto/hypark.pb.h
+  COMMAND ${Protobuf_PROTOC_EXECUTABLE} --proto_path=${CMAKE_SOURCE_DIR} --cpp_out=${PROTO_OUT}
+          ${CMAKE_SOURCE_DIR}/proto/hypark.proto
+  DEPENDS ${CMAKE_SOURCE_DIR}/proto/hypark.proto
+  COMMENT "protoc proto/hypark.proto")
+add_library(hypark_proto STATIC ${PROTO_OUT}/proto/hypark.pb.cc)
+target_include_directories(hypark_proto PUBLIC ${PROTO_OUT})
+target_link_libraries(hypark_proto PUBLIC protobuf::libprotobuf)
+# Generated code is not ours to warn about.
+target_compile_options(hypark_proto PRIVATE -w)
+
+hypark_layer(io hypark_plan hypark_proto)
+hypark_layer(render hypark_plan)
+hypark_layer(sumo hypark_plan libsumo::libsumo)
+
+file(GLOB APP_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+list(FILTER APP_SRCS EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(hypark_app STATIC ${APP_SRCS})
+target_link_libraries(hypark_app PUBLIC hypark_io hypark_render hypark_sumo CLI11::CLI11 pugixml::pugixml)
+target_compile_definitions(hypark_app PUBLIC HYPARK_VERSION="${PROJECT_VERSION}")
+add_executable(hypark ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
+target_link_libraries(hypark PRIVATE hypark_app)
+
+# ---- benchmarks and tools ----------------------------------------------------
+file(GLOB TOOL_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.cpp)
+foreach(src ${TOOL_SRCS})
+  get_filename_component(tool ${src} NAME_WE)
+  add_executable(${tool} ${src})
+  target_link_libraries(${tool} PRIVATE hypark_app)
+endforeach()
+
+# ---- tests ---------------------------------------------------------------------
+enable_testing()
+set(HYPARK_TPCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/benchmarks/tpcap" CACHE PATH
+    "Folder of the public TPCAP cases (the HYPARK_TPCAP_DIR environment variable overrides it)")
+include(GoogleTest)
+file(GLOB SUPPORT_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
+add_library(hypark_test_support STATIC ${SUPPORT_SRCS})
+target_include_directories(hypark_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hypark_test_support PUBLIC hypark_app GTest::gtest)
+target_compile_definitions(hypark_test_support PUBLIC
+  HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}"
+  HYPARK_BINARY="$<TARGET_FILE:hypark>"
+  HYPARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+foreach(layer core collision plan io render app sumo)
+  file(GLOB tsrcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${layer}/*_test.cpp)
+  if(tsrcs)
+    add_executable(test_${layer} ${tsrcs})
+    target_link_libraries(test_${layer} PRIVATE hypark_test_support GTest::gtest_main)
+    add_dependencies(test_${layer} hypark)
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()

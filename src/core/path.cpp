@@ -1,0 +1,53 @@
+#include "core/path.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hypark {
+
+Path::Path(std::vector<Segment> segments) {
+  for (const Segment& s : segments) append(s);
+}
+
+void Path::append(const Segment& s) {
+  if (!(s.length_m >= 0.0)) throw std::invalid_argument("Path::append: segment length must be >= 0");
+  if (s.length_m == 0.0) return;
+  segments_.push_back(s);
+}
+
+void Path::append(const Path& other) {
+  for (const Segment& s : other.segments_) append(s);
+}
+
+Pose2 Path::start() const { return segments_.empty() ? Pose2{} : segments_.front().start; }
+Pose2 Path::end() const { return segments_.empty() ? Pose2{} : segments_.back().end(); }
+
+double Path::length() const {
+  double sum = 0.0;
+  for (const Segment& s : segments_) sum += s.length_m;
+  return sum;
+}
+
+std::vector<PathSample> Path::sample(double spacing_m) const {
+  if (!(spacing_m > 0.0)) throw std::invalid_argument("Path::sample: spacing must be > 0");
+  std::vector<PathSample> out;
+  double s0 = 0.0;
+  for (const Segment& seg : segments_) {
+    const int n = std::max(1, static_cast<int>(std::ceil(seg.length_m / spacing_m)));
+    for (int i = 0; i <= n; ++i) {
+      const double s = seg.length_m * i / n;
+      out.push_back({seg.poseAt(s), seg.gear, seg.curvature, s0 + s});
+    }
+    s0 += seg.length_m;
+  }
+  return out;
+}
+
+Path reversed(const Path& p) {
+  std::vector<Segment> segs;
+  segs.reserve(p.size());
+  for (auto it = p.segments().rbegin(); it != p.segments().rend(); ++it) segs.push_back(reversed(*it));
+  return Path(std::move(segs));
+}
+
+}  // namespace hypark

@@ -1,0 +1,37 @@
+#include "core/path_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hypark {
+
+int countCusps(const Path& p) {
+  int n = 0;
+  const auto& segs = p.segments();
+  for (std::size_t i = 1; i < segs.size(); ++i) n += segs[i].gear != segs[i - 1].gear ? 1 : 0;
+  return n;
+}
+
+double curvatureJumps(const Path& p) {
+  double sum = 0.0;
+  const auto& segs = p.segments();
+  for (std::size_t i = 1; i < segs.size(); ++i) sum += std::abs(segs[i].curvature - segs[i - 1].curvature);
+  return sum;
+}
+
+PathMetrics computeMetrics(const Path& p, const ClearanceFn& clearance, double clearance_spacing_m) {
+  PathMetrics m;
+  for (const Segment& s : p.segments()) {
+    m.length_m += s.length_m;
+    if (s.gear == Gear::Reverse) m.reverse_length_m += s.length_m;
+    m.max_abs_curvature = std::max(m.max_abs_curvature, std::abs(s.curvature));
+  }
+  m.cusps = countCusps(p);
+  m.smoothness = curvatureJumps(p);
+  if (clearance && !p.empty())
+    for (const PathSample& smp : p.sample(clearance_spacing_m))
+      m.min_clearance_m = std::min(m.min_clearance_m, clearance(smp.pose));
+  return m;
+}
+
+}  // namespace hypark

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <functional>
+#include <limits>
+
+#include "core/path.h"
+
+namespace hypark {
+
+/// Quality figures of a path.
+///
+/// Smoothness is the total curvature discontinuity, sum over segment joints of
+/// |κ_next − κ_prev| (1/m): every such jump is a point where the driver must
+/// turn the wheel at standstill or the car deviates, so a line–arc–line with
+/// gentle arcs scores low and a zig-zag of full-lock arcs high. A cusp joint
+/// counts too (the wheel is turned while stopped, which also wears tyres).
+struct PathMetrics {
+  double length_m{0.0};
+  int cusps{0};
+  double reverse_length_m{0.0};
+  double max_abs_curvature{0.0};
+  double smoothness{0.0};
+  double min_clearance_m{std::numeric_limits<double>::infinity()};
+};
+
+/// Clearance of the car at a pose: distance from its footprint to the nearest obstacle.
+using ClearanceFn = std::function<double(const Pose2&)>;
+
+int countCusps(const Path& p);
+double curvatureJumps(const Path& p);
+
+/// Metrics of `p`; clearance is sampled every `clearance_spacing_m` when a
+/// clearance function is given, otherwise left at +inf.
+PathMetrics computeMetrics(const Path& p, const ClearanceFn& clearance = {}, double clearance_spacing_m = 0.05);
+
+}  // namespace hypark

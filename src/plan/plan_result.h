@@ -1,0 +1,58 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/path.h"
+#include "core/path_metrics.h"
+
+namespace hypark {
+
+/// How a planning query ended. Planning outcomes are values, not exceptions.
+enum class PlanStatus {
+  Solved,
+  StartInCollision,
+  GoalInCollision,
+  NoPath,           ///< the roadmap holds no collision-free connection
+  BudgetExhausted,  ///< the time budget ran out before a path was found
+};
+
+std::string toString(PlanStatus s);
+
+/// Sizes of the roadmaps a C-PRM query used (for logs and benchmarks).
+struct RoadmapStats {
+  int control_nodes{0};
+  int control_edges{0};
+  int nodes{0};  ///< approximate-roadmap states
+  int edges{0};  ///< directed line–arc–line edges (both gears)
+  int lazy_iterations{0};
+  int edges_checked{0};
+  int edges_rejected{0};
+};
+
+/// Wall time of one planning phase.
+struct PhaseTiming {
+  std::string phase;
+  double ms{0.0};
+};
+
+/// The result of a planning query: status, path and everything measured.
+struct PlanResult {
+  PlanStatus status{PlanStatus::NoPath};
+  std::string reason;
+  Path path;
+  PathMetrics metrics;
+  double cost{0.0};
+  double plan_ms{0.0};
+  std::vector<PhaseTiming> timings;
+  RoadmapStats roadmap;
+  /// Hybridization inputs (empty for plain C-PRM).
+  std::vector<Path> input_paths;
+  std::vector<PathMetrics> input_metrics;
+  std::vector<double> input_costs;
+
+  bool solved() const { return status == PlanStatus::Solved; }
+};
+
+}  // namespace hypark

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <cstdint>
+
+#include "plan/cost_model.h"
+
+namespace hypark {
+
+/// Parameters of one C-PRM query (Song & Amato 2001). In-class values are the
+/// defaults; readers of config files and flags only override.
+struct CprmConfig {
+  std::uint64_t seed{1};
+  double time_budget_ms{2000.0};
+  /// Control-roadmap positions sampled per 100 m² of free area (see ControlRoadmap).
+  double control_nodes_per_100m2{28.0};
+  int max_control_nodes{1200};
+  /// Control edges join positions closer than this; line–arc–line needs long
+  /// edges (R = min(r1, r2)/tan(|Δ|/2) ≥ R_min), so this is several turning radii.
+  double connect_radius_m{9.0};
+  int max_neighbours{18};
+  /// Start and goal connect to roadmap states within this distance.
+  double start_goal_radius_m{12.0};
+  int start_goal_candidates{40};
+  /// Footprint grown by this on every side during collision checks; the
+  /// sampling step along segments is bounded by it (see CollisionWorld).
+  double collision_margin_m{0.02};
+  /// Depth of the escape search for tight slots (alternating full-lock moves).
+  int escape_depth{12};
+  CostWeights weights;
+};
+
+/// Parameters of hybridization over k C-PRM runs (Raveh, Enosh & Halperin 2011).
+struct HybridConfig {
+  int k{6};
+  int threads{2};
+  CprmConfig cprm;
+};
+
+}  // namespace hypark
