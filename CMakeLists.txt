@@ -88,17 +88,19 @@ add_executable(hypark ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
 target_link_libraries(hypark PRIVATE hypark_app)
 
 # ---- benchmarks and tools ----------------------------------------------------
+set(HYPARK_TPCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/benchmarks/tpcap" CACHE PATH
+    "Folder of the public TPCAP cases (the HYPARK_TPCAP_DIR environment variable overrides it)")
+# ----------------------------------------------------
 file(GLOB TOOL_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.cpp)
 foreach(src ${TOOL_SRCS})
   get_filename_component(tool ${src} NAME_WE)
   add_executable(${tool} ${src})
   target_link_libraries(${tool} PRIVATE hypark_app)
+  target_compile_definitions(${tool} PRIVATE HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}")
 endforeach()
 
 # ---- tests ---------------------------------------------------------------------
 enable_testing()
-set(HYPARK_TPCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/benchmarks/tpcap" CACHE PATH
-    "Folder of the public TPCAP cases (the HYPARK_TPCAP_DIR environment variable overrides it)")
 include(GoogleTest)
 file(GLOB SUPPORT_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
 add_library(hypark_test_support STATIC ${SUPPORT_SRCS})

@@ -1,0 +1,240 @@
+#include "collision/collision_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+#include <limits>
+#include <stdexcept>
+
+#include "collision/convex_decomposition.h"
+#include "core/path.h"
+
+namespace hypark {
+
+namespace {
+
+using Geometry = std::shared_ptr<fcl::CollisionGeometry<double>>;
+
+// Obstacles are extruded far beyond the car's height so that every 3-D
+// overlap of the query shapes (all centred on z = 0) is a 2-D overlap.
+constexpr double kPrismHalfHeight = 10.0;
+constexpr double kQueryHeight = 2.0;
+
+Geometry prism(const std::vector<Point2>& convex_ccw) {
+  const int n = static_cast<int>(convex_ccw.size());
+  auto verts = std::make_shared<std::vector<fcl::Vector3d>>();
+  for (const Point2& p : convex_ccw) verts->emplace_back(p.x, p.y, -kPrismHalfHeight);
+  for (const Point2& p : convex_ccw) verts->emplace_back(p.x, p.y, kPrismHalfHeight);
+  auto faces = std::make_shared<std::vector<int>>();
+  // bottom (clockwise seen from above, so its normal points down), top, sides
+  faces->push_back(n);
+  for (int i = n - 1; i >= 0; --i) faces->push_back(i);
+  faces->push_back(n);
+  for (int i = 0; i < n; ++i) faces->push_back(n + i);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    faces->insert(faces->end(), {4, i, j, n + j, n + i});
+  }
+  return std::make_shared<fcl::Convex<double>>(verts, n + 2, faces);
+}
+
+fcl::Transform3d planar(double x, double y, double theta) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.translation() = fcl::Vector3d(x, y, 0.0);
+  t.linear() = Eigen::AngleAxisd(theta, fcl::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+struct AnyCollision {
+  fcl::CollisionRequestd request{1, false, 1, false, true, fcl::GST_INDEP};
+  bool hit{false};
+};
+
+bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+  auto* d = static_cast<AnyCollision*>(data);
+  fcl::CollisionResultd result;
+  fcl::collide(a, b, d->request, result);
+  d->hit = result.isCollision();
+  return d->hit;  // true stops the broad phase
+}
+
+struct NearestDistance {
+  fcl::DistanceRequestd request{false, false, 1e-6, 1e-6, 1e-6, fcl::GST_INDEP};
+  double min_distance{std::numeric_limits<double>::infinity()};
+};
+
+bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
+  auto* d = static_cast<NearestDistance*>(data);
+  fcl::DistanceResultd result;
+  fcl::distance(a, b, d->request, result);
+  d->min_distance = std::min(d->min_distance, std::max(0.0, result.min_distance));
+  dist = d->min_distance;
+  return dist <= 0.0;
+}
+
+std::vector<Point2> ccw(std::vector<Point2> pts) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Point2& p = pts[i];
+    const Point2& q = pts[(i + 1) % pts.size()];
+    a += p.x * q.y - q.x * p.y;
+  }
+  if (a < 0) std::reverse(pts.begin(), pts.end());
+  return pts;
+}
+
+}  // namespace
+
+struct CollisionWorld::Fcl {
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  Geometry grown_box;
+  Geometry exact_box;
+};
+
+CollisionWorld::CollisionWorld(const WorldSpec& world, const CarModel& car, const CollisionConfig& config)
+    : car_(car), config_(config), bounds_(world.bounds), fcl_(std::make_unique<Fcl>()) {
+  car_.validate();
+  if (!(config_.margin_m > 0.0)) throw std::invalid_argument("collision margin must be > 0");
+  std::vector<fcl::CollisionObjectd*> raw;
+  auto add = [&](const Geometry& g, const fcl::Transform3d& tf) {
+    fcl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(g, tf));
+    raw.push_back(fcl_->objects.back().get());
+  };
+  for (const Obstacle& ob : world.obstacles) {
+    switch (ob.kind) {
+      case ObstacleKind::Polygon:
+      case ObstacleKind::Car:
+        for (const auto& piece : convexPieces(ob.points)) add(prism(ccw(piece)), fcl::Transform3d::Identity());
+        break;
+      case ObstacleKind::Wall: {
+        // Each stretch is a box; a cylinder at every inner vertex fills the
+        // wedge the boxes leave open on the outside of a bend.
+        const double w = ob.width_m;
+        for (std::size_t i = 0; i + 1 < ob.points.size(); ++i) {
+          const Point2& a = ob.points[i];
+          const Point2& b = ob.points[i + 1];
+          const double len = std::hypot(b.x - a.x, b.y - a.y);
+          if (len == 0.0) continue;
+          add(std::make_shared<fcl::Boxd>(len, w, 2 * kPrismHalfHeight),
+              planar(0.5 * (a.x + b.x), 0.5 * (a.y + b.y), std::atan2(b.y - a.y, b.x - a.x)));
+        }
+        for (std::size_t i = 1; i + 1 < ob.points.size(); ++i)
+          add(std::make_shared<fcl::Cylinderd>(0.5 * w, 2 * kPrismHalfHeight),
+              planar(ob.points[i].x, ob.points[i].y, 0.0));
+        break;
+      }
+    }
+  }
+  for (auto& o : fcl_->objects) o->computeAABB();
+  fcl_->manager.registerObjects(raw);
+  fcl_->manager.setup();
+  const double grow = 2.0 * config_.margin_m;
+  fcl_->grown_box = std::make_shared<fcl::Boxd>(car_.length_m() + grow, car_.width_m + grow, kQueryHeight);
+  fcl_->exact_box = std::make_shared<fcl::Boxd>(car_.length_m(), car_.width_m, kQueryHeight);
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+std::size_t CollisionWorld::pieceCount() const { return fcl_->objects.size(); }
+
+bool CollisionWorld::footprintInBounds(const Pose2& pose, double grow_m) const {
+  // The footprint is convex and the bounds a box: inside iff every corner is.
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  const double back = -car_.rear_overhang_m - grow_m;
+  const double front = car_.wheelbase_m + car_.front_overhang_m + grow_m;
+  const double half = 0.5 * car_.width_m + grow_m;
+  for (const double lx : {back, front})
+    for (const double ly : {-half, half})
+      if (!bounds_.contains({pose.x + c * lx - s * ly, pose.y + s * lx + c * ly})) return false;
+  return true;
+}
+
+bool CollisionWorld::boxCollides(const Pose2& pose, bool grown) const {
+  const double off = car_.centerOffset_m();
+  fcl::CollisionObjectd query(grown ? fcl_->grown_box : fcl_->exact_box,
+                              planar(pose.x + off * std::cos(pose.theta), pose.y + off * std::sin(pose.theta),
+                                     pose.theta));
+  AnyCollision data;
+  fcl_->manager.collide(&query, &data, collideCallback);
+  return data.hit;
+}
+
+bool CollisionWorld::collides(const Pose2& pose) const {
+  return !footprintInBounds(pose, config_.margin_m) || boxCollides(pose, true);
+}
+
+bool CollisionWorld::collidesExact(const Pose2& pose) const {
+  return !footprintInBounds(pose, 0.0) || boxCollides(pose, false);
+}
+
+double CollisionWorld::sampleStep_m(double curvature) const {
+  return 2.0 * config_.margin_m / (1.0 + std::abs(curvature) * car_.maxCornerRadius_m());
+}
+
+bool CollisionWorld::collides(const Segment& s) const {
+  const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / sampleStep_m(s.curvature))));
+  // Check the ends first, then bisect the interval order: a collision is
+  // usually found after a few checks instead of a sweep from one end.
+  if (collides(s.start) || collides(s.end())) return true;
+  for (int step = 1 << static_cast<int>(std::ceil(std::log2(n))); step >= 1; step >>= 1)
+    for (int i = step; i < n; i += 2 * step)
+      if (collides(s.poseAt(s.length_m * i / n))) return true;
+  return false;
+}
+
+bool CollisionWorld::collides(const Path& p) const {
+  for (const Segment& s : p.segments())
+    if (collides(s)) return true;
+  return false;
+}
+
+bool CollisionWorld::discCollides(const Point2& c, double r) const {
+  if (c.x - r < bounds_.min_x || c.x + r > bounds_.max_x || c.y - r < bounds_.min_y || c.y + r > bounds_.max_y)
+    return true;
+  fcl::CollisionObjectd query(std::make_shared<fcl::Cylinderd>(r, kQueryHeight), planar(c.x, c.y, 0.0));
+  AnyCollision data;
+  fcl_->manager.collide(&query, &data, collideCallback);
+  return data.hit;
+}
+
+bool CollisionWorld::discSweepCollides(const Point2& a, const Point2& b, double r) const {
+  if (discCollides(a, r) || discCollides(b, r)) return true;
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  if (len == 0.0) return false;
+  // A capsule lying in the plane: FCL's capsule axis is z, turn it onto the
+  // segment direction. Its section at z = 0 is exactly the swept disc.
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() = fcl::Vector3d(0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.0);
+  tf.linear() = (Eigen::AngleAxisd(std::atan2(b.y - a.y, b.x - a.x), fcl::Vector3d::UnitZ()) *
+                 Eigen::AngleAxisd(0.5 * std::numbers::pi, fcl::Vector3d::UnitY()))
+                    .toRotationMatrix();
+  fcl::CollisionObjectd query(std::make_shared<fcl::Capsuled>(r, len), tf);
+  AnyCollision data;
+  fcl_->manager.collide(&query, &data, collideCallback);
+  return data.hit;
+}
+
+double CollisionWorld::clearance(const Pose2& pose) const {
+  const double off = car_.centerOffset_m();
+  fcl::CollisionObjectd query(
+      fcl_->exact_box, planar(pose.x + off * std::cos(pose.theta), pose.y + off * std::sin(pose.theta), pose.theta));
+  if (fcl_->objects.empty()) return std::numeric_limits<double>::infinity();
+  AnyCollision hit;
+  fcl_->manager.collide(&query, &hit, collideCallback);
+  if (hit.hit) return 0.0;
+  NearestDistance data;
+  fcl_->manager.distance(&query, &data, distanceCallback);
+  return data.min_distance;
+}
+
+}  // namespace hypark

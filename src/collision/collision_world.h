@@ -1,0 +1,83 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "collision/obstacle.h"
+#include "core/car_model.h"
+#include "core/segment.h"
+
+namespace hypark {
+
+class Path;
+
+/// Parameters of the collision world.
+struct CollisionConfig {
+  /// The checked footprint is the car's rectangle grown by this on every side.
+  /// Segments are sampled so densely that the grown rectangles cover the
+  /// whole swept area (see CollisionWorld::sampleStep_m), so the margin is
+  /// both a safety distance and the guarantee that nothing slips between samples.
+  double margin_m{0.02};
+};
+
+/// The static obstacles of one planning problem, in FCL (Pan, Chitta &
+/// Manocha 2012): every obstacle is split into convex pieces, extruded to a
+/// prism and put into a dynamic AABB-tree broad phase; the car is a box
+/// shared by all queries. Obstacles are stored relative to `origin` (pass the
+/// same local frame the planner works in), the bounds are checked exactly.
+///
+/// All queries are const and thread-safe: each builds its own query object.
+class CollisionWorld {
+ public:
+  CollisionWorld(const WorldSpec& world, const CarModel& car, const CollisionConfig& config = {});
+  ~CollisionWorld();
+  CollisionWorld(CollisionWorld&&) noexcept;
+  CollisionWorld& operator=(CollisionWorld&&) noexcept;
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  const CarModel& car() const { return car_; }
+  const Bounds& bounds() const { return bounds_; }
+  double margin_m() const { return config_.margin_m; }
+  std::size_t pieceCount() const;
+
+  /// The grown footprint at `pose` overlaps an obstacle or leaves the bounds.
+  bool collides(const Pose2& pose) const;
+  /// Like collides() but with the exact (not grown) footprint.
+  bool collidesExact(const Pose2& pose) const;
+
+  /// Largest step along a segment of curvature κ between two footprint checks.
+  /// A body point at distance ρ from the rear axle moves at most
+  /// ds·(1 + |κ|·ρ) when the axle drives ds. With ρ_max the farthest corner
+  /// and step ds = 2·margin / (1 + |κ|·ρ_max), each point of the car stays
+  /// within `margin` of its position at the nearer of two samples, so the union
+  /// of the grown footprints at the samples covers the swept area and no
+  /// obstacle corner, however thin, can pass between samples.
+  double sampleStep_m(double curvature) const;
+
+  /// Any pose along the segment collides (checked at sampleStep_m spacing, both ends included).
+  bool collides(const Segment& s) const;
+  bool collides(const Path& p) const;
+
+  /// A disc of radius r at c overlaps an obstacle or leaves the bounds (the
+  /// reduced body of C-PRM's control roadmap).
+  bool discCollides(const Point2& c, double r) const;
+  /// The disc swept along the straight segment a → b collides.
+  bool discSweepCollides(const Point2& a, const Point2& b, double r) const;
+
+  /// Distance from the exact footprint at `pose` to the nearest obstacle
+  /// (0 when overlapping). The bounds do not count as obstacles here.
+  double clearance(const Pose2& pose) const;
+
+ private:
+  struct Fcl;
+  CarModel car_;
+  CollisionConfig config_;
+  Bounds bounds_;
+  std::unique_ptr<Fcl> fcl_;
+
+  bool footprintInBounds(const Pose2& pose, double grow_m) const;
+  bool boxCollides(const Pose2& pose, bool grown) const;
+};
+
+}  // namespace hypark

@@ -1,0 +1,72 @@
+#include "core/polygon.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hypark {
+
+namespace {
+
+double cross(const Point2& o, const Point2& a, const Point2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+bool onSegment(const Point2& p, const Point2& a, const Point2& b) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+}  // namespace
+
+double signedArea(const std::vector<Point2>& poly) {
+  double a = 0.0;
+  for (std::size_t i = 0, n = poly.size(); i < n; ++i) {
+    const Point2& p = poly[i];
+    const Point2& q = poly[(i + 1) % n];
+    a += p.x * q.y - q.x * p.y;
+  }
+  return 0.5 * a;
+}
+
+bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const double d1 = cross(c, d, a);
+  const double d2 = cross(c, d, b);
+  const double d3 = cross(a, b, c);
+  const double d4 = cross(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  if (d1 == 0 && onSegment(a, c, d)) return true;
+  if (d2 == 0 && onSegment(b, c, d)) return true;
+  if (d3 == 0 && onSegment(c, a, b)) return true;
+  if (d4 == 0 && onSegment(d, a, b)) return true;
+  return false;
+}
+
+bool isSimplePolygon(const std::vector<Point2>& poly) {
+  const std::size_t n = poly.size();
+  if (n < 3) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (poly[i] == poly[(i + 1) % n]) return false;  // repeated vertex: a zero-length edge
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+      if (adjacent) continue;
+      if (segmentsIntersect(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n])) return false;
+    }
+  }
+  return true;
+}
+
+bool isConvexPolygon(const std::vector<Point2>& poly) {
+  const std::size_t n = poly.size();
+  if (n < 3) return false;
+  int sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c = cross(poly[i], poly[(i + 1) % n], poly[(i + 2) % n]);
+    if (c == 0.0) continue;
+    const int s = c > 0 ? 1 : -1;
+    if (sign == 0) sign = s;
+    if (s != sign) return false;
+  }
+  return sign != 0;
+}
+
+}  // namespace hypark

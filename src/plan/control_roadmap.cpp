@@ -1,0 +1,54 @@
+#include "plan/control_roadmap.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hypark {
+
+ControlRoadmap ControlRoadmap::build(const CollisionWorld& world, const CprmConfig& config, Rng& rng) {
+  ControlRoadmap rm;
+  const Bounds& b = world.bounds();
+  const double radius = 0.5 * world.car().width_m;
+  const double area = std::max(0.0, b.width()) * std::max(0.0, b.height());
+  const int samples =
+      std::clamp(static_cast<int>(std::lround(config.control_nodes_per_100m2 * area / 100.0)), 2,
+                 std::max(2, config.max_control_nodes));
+  for (int i = 0; i < samples; ++i) {
+    const Point2 p{rng.uniform(b.min_x, b.max_x), rng.uniform(b.min_y, b.max_y)};
+    if (!world.discCollides(p, radius)) rm.nodes_.push_back(p);
+  }
+  const int n = static_cast<int>(rm.nodes_.size());
+  rm.incident_.assign(static_cast<std::size_t>(n), {});
+  const double r2max = config.connect_radius_m * config.connect_radius_m;
+  std::vector<std::pair<double, int>> near;
+  for (int i = 0; i < n; ++i) {
+    near.clear();
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double dx = rm.nodes_[j].x - rm.nodes_[i].x, dy = rm.nodes_[j].y - rm.nodes_[i].y;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 <= r2max) near.emplace_back(d2, j);
+    }
+    std::sort(near.begin(), near.end());
+    if (static_cast<int>(near.size()) > config.max_neighbours) near.resize(static_cast<std::size_t>(config.max_neighbours));
+    for (const auto& [d2, j] : near) {
+      // Each undirected edge once: the pair is tried from its lower index, and
+      // from the higher one only when the lower did not list it as a neighbour.
+      if (j < i) {
+        const auto& inc = rm.incident_[static_cast<std::size_t>(i)];
+        const bool have = std::any_of(inc.begin(), inc.end(), [&](int e) {
+          return rm.edges_[static_cast<std::size_t>(e)].u == j;
+        });
+        if (have) continue;
+      }
+      if (world.discSweepCollides(rm.nodes_[i], rm.nodes_[j], radius)) continue;
+      const int e = static_cast<int>(rm.edges_.size());
+      rm.edges_.push_back({std::min(i, j), std::max(i, j)});
+      rm.incident_[static_cast<std::size_t>(i)].push_back(e);
+      rm.incident_[static_cast<std::size_t>(j)].push_back(e);
+    }
+  }
+  return rm;
+}
+
+}  // namespace hypark

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "plan/planner_config.h"
+#include "plan/random.h"
+
+namespace hypark {
+
+/// C-PRM's control roadmap (Song & Amato 2001): a PRM of positions that the
+/// reduced body, a disc of the car's half-width, can occupy, joined by straight
+/// edges the disc can sweep. It ignores the nonholonomic constraint; the
+/// approximate roadmap turns it into drivable motions.
+class ControlRoadmap {
+ public:
+  struct Edge {
+    int u{0};
+    int v{0};
+  };
+
+  /// Samples positions uniformly in the bounds (count from the density in
+  /// `config`), keeps the free ones, and joins each to its nearest free
+  /// neighbours within `connect_radius_m`.
+  static ControlRoadmap build(const CollisionWorld& world, const CprmConfig& config, Rng& rng);
+
+  const std::vector<Point2>& nodes() const { return nodes_; }
+  const std::vector<Edge>& edges() const { return edges_; }
+  /// Edges incident to node `n` (indices into edges()).
+  const std::vector<int>& incident(int n) const { return incident_[static_cast<std::size_t>(n)]; }
+
+ private:
+  std::vector<Point2> nodes_;
+  std::vector<Edge> edges_;
+  std::vector<std::vector<int>> incident_;
+};
+
+}  // namespace hypark

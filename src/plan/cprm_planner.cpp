@@ -1,0 +1,216 @@
+#include "plan/cprm_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "plan/cost_model.h"
+#include "plan/escape_maneuver.h"
+#include "plan/line_arc_line.h"
+#include "plan/motion_graph.h"
+#include "plan/reeds_shepp.h"
+
+namespace hypark {
+
+namespace {
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// The graph of one query plus the motions its non-roadmap edges stand for.
+class QueryGraph {
+ public:
+  QueryGraph(const ApproximateRoadmap& rm, const CostWeights& w) : rm_(rm), w_(w) {
+    for (const Pose2& s : rm.states()) graph_.addVertex(s);
+    for (int e = 0; e < static_cast<int>(rm.edges().size()); ++e) {
+      const auto& ed = rm.edges()[static_cast<std::size_t>(e)];
+      // Length and reverse terms are a lower bound of the exact cost: the
+      // curvature jumps and clearance are added when the edge is checked.
+      const double lb = ed.length_m * (w.length_per_m + (ed.gear == Gear::Reverse ? w.reverse_per_m : 0.0));
+      graph_.addEdge({.from = ed.from, .to = ed.to, .entry = ed.gear, .exit = ed.gear, .cost = lb, .tag = e});
+    }
+  }
+
+  MotionGraph& graph() { return graph_; }
+  int addVertex(const Pose2& p) { return graph_.addVertex(p); }
+
+  /// Adds a motion already known to be collision-free or to be checked lazily.
+  void addMotion(int from, int to, Path path, bool known_valid) {
+    const auto& segs = path.segments();
+    if (segs.empty()) return;
+    MotionGraph::Edge e{.from = from, .to = to, .entry = segs.front().gear, .exit = segs.back().gear,
+                        .cost = pathCost(path, w_),
+                        .status = known_valid ? MotionGraph::EdgeStatus::Valid : MotionGraph::EdgeStatus::Unknown,
+                        .tag = -1 - static_cast<int>(extra_.size())};
+    extra_.push_back(std::move(path));
+    graph_.addEdge(e);
+  }
+
+  Path motion(int e) const {
+    const int tag = graph_.edge(e).tag;
+    return tag >= 0 ? rm_.edgePath(tag) : extra_[static_cast<std::size_t>(-1 - tag)];
+  }
+
+ private:
+  const ApproximateRoadmap& rm_;
+  const CostWeights& w_;
+  MotionGraph graph_;
+  std::vector<Path> extra_;
+};
+
+// The local planner for start and goal connections: line–arc–line in each
+// gear where feasible, else the shortest Reeds–Shepp curve.
+std::vector<Path> localMotions(const Pose2& a, const Pose2& b, double rmin) {
+  std::vector<Path> out;
+  for (const Gear g : {Gear::Forward, Gear::Reverse})
+    if (auto p = lineArcLine(a, b, g, rmin)) out.push_back(std::move(*p));
+  if (out.empty()) {
+    Path rs = reedsSheppShortest(a, b, rmin);
+    if (!rs.empty()) out.push_back(std::move(rs));
+  }
+  return out;
+}
+
+}  // namespace
+
+CprmPlanner::CprmPlanner(const CollisionWorld& world, const CprmConfig& config) : world_(world), config_(config) {
+  const auto t0 = Clock::now();
+  Rng rng(config.seed);
+  control_ = ControlRoadmap::build(world, config, rng);
+  approx_ = ApproximateRoadmap::build(control_, world);
+  build_ms_ = msSince(t0);
+}
+
+CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::time_point deadline) const {
+  CprmOutcome out;
+  out.stats.control_nodes = static_cast<int>(control_.nodes().size());
+  out.stats.control_edges = static_cast<int>(control_.edges().size());
+  out.stats.nodes = static_cast<int>(approx_.states().size());
+  out.stats.edges = static_cast<int>(approx_.edges().size());
+  out.timings.push_back({"roadmap", build_ms_});
+  const CostWeights& w = config_.weights;
+  const double rmin = world_.car().minTurningRadius_m();
+  ClearanceFn clearance;
+  if (w.clearance_per_m > 0) clearance = [this](const Pose2& p) { return world_.clearance(p); };
+
+  auto t_connect = Clock::now();
+  QueryGraph qg(approx_, w);
+  const int s = qg.addVertex(start);
+  const int g = qg.addVertex(goal);
+
+  // Roadmap states near a pose, nearest first.
+  auto nearStates = [&](const Pose2& p, int limit) {
+    std::vector<std::pair<double, int>> near;
+    const double r2 = config_.start_goal_radius_m * config_.start_goal_radius_m;
+    const auto& st = approx_.states();
+    for (int i = 0; i < static_cast<int>(st.size()); ++i) {
+      const double dx = st[static_cast<std::size_t>(i)].x - p.x, dy = st[static_cast<std::size_t>(i)].y - p.y;
+      if (dx * dx + dy * dy <= r2) near.emplace_back(dx * dx + dy * dy, i);
+    }
+    std::sort(near.begin(), near.end());
+    if (static_cast<int>(near.size()) > limit) near.resize(static_cast<std::size_t>(limit));
+    return near;
+  };
+  auto connectFrom = [&](int v, int limit) {
+    for (const auto& [d2, i] : nearStates(qg.graph().vertex(v), limit))
+      for (Path& m : localMotions(qg.graph().vertex(v), approx_.states()[static_cast<std::size_t>(i)], rmin))
+        qg.addMotion(v, i, std::move(m), false);
+  };
+  auto connectTo = [&](int v, int limit) {
+    for (const auto& [d2, i] : nearStates(qg.graph().vertex(v), limit))
+      for (Path& m : localMotions(approx_.states()[static_cast<std::size_t>(i)], qg.graph().vertex(v), rmin))
+        qg.addMotion(i, v, std::move(m), false);
+  };
+  connectFrom(s, config_.start_goal_candidates);
+  connectTo(g, config_.start_goal_candidates);
+  for (Path& m : localMotions(start, goal, rmin)) qg.addMotion(s, g, std::move(m), false);
+  double connect_ms = msSince(t_connect);
+
+  // Adds the escape maneuvers of the start (driven as found) and of the goal
+  // (driven backwards into the goal), each pose along them connected to the roadmap.
+  auto addEscapes = [&]() {
+    const int limit = std::max(4, config_.start_goal_candidates / 4);
+    for (const Path& esc : escapeManeuvers(world_, start, config_.escape_depth)) {
+      int prev = s;
+      for (const Segment& seg : esc.segments()) {
+        const int v = qg.addVertex(seg.end());
+        qg.addMotion(prev, v, Path({seg}), true);
+        connectFrom(v, limit);
+        for (Path& m : localMotions(seg.end(), goal, rmin)) qg.addMotion(v, g, std::move(m), false);
+        prev = v;
+      }
+    }
+    for (const Path& esc : escapeManeuvers(world_, goal, config_.escape_depth)) {
+      int next = g;
+      for (const Segment& seg : esc.segments()) {
+        const int v = qg.addVertex(seg.end());
+        qg.addMotion(v, next, Path({reversed(seg)}), true);
+        connectTo(v, limit);
+        for (Path& m : localMotions(start, seg.end(), rmin)) qg.addMotion(s, v, std::move(m), false);
+        next = v;
+      }
+    }
+  };
+
+  auto t_search = Clock::now();
+  double check_ms = 0.0;
+  bool escapes_added = false;
+  while (true) {
+    if (Clock::now() > deadline) {
+      out.status = PlanStatus::BudgetExhausted;
+      out.reason = "time budget of " + std::to_string(config_.time_budget_ms) + " ms exhausted after " +
+                   std::to_string(out.stats.lazy_iterations) + " lazy iterations";
+      break;
+    }
+    ++out.stats.lazy_iterations;
+    auto route = qg.graph().shortestRoute(s, g, w.cusp, w.length_per_m);
+    if (!route) {
+      if (!escapes_added) {
+        escapes_added = true;
+        const auto t_esc = Clock::now();
+        addEscapes();
+        connect_ms += msSince(t_esc);
+        continue;
+      }
+      out.status = PlanStatus::NoPath;
+      out.reason = "no collision-free route in the roadmap (" + std::to_string(out.stats.edges_rejected) +
+                   " edges rejected by the full-footprint check)";
+      break;
+    }
+    // Check the route's unchecked edges from both ends inwards: the
+    // connections at start and goal are the likeliest to collide.
+    const auto t_check = Clock::now();
+    bool changed = false;
+    bool rejected = false;
+    const auto& es = route->edges;
+    for (std::size_t i = 0, lo = 0, hi = es.size(); i < es.size() && !rejected; ++i) {
+      const int e = (i % 2 == 0) ? es[lo++] : es[--hi];
+      if (qg.graph().edge(e).status != MotionGraph::EdgeStatus::Unknown) continue;
+      ++out.stats.edges_checked;
+      const Path m = qg.motion(e);
+      if (world_.collides(m)) {
+        qg.graph().markInvalid(e);
+        ++out.stats.edges_rejected;
+        rejected = changed = true;
+      } else {
+        const double exact = pathCost(m, w, clearance);
+        changed = changed || exact > qg.graph().edge(e).cost + 1e-12;
+        qg.graph().markValid(e, exact);
+      }
+    }
+    check_ms += msSince(t_check);
+    if (changed) continue;
+    // Every edge is valid and costed exactly: this is the cheapest route.
+    for (const int e : es) out.path.append(qg.motion(e));
+    out.cost = pathCost(out.path, w, clearance);
+    out.status = PlanStatus::Solved;
+    break;
+  }
+  const double search_ms = msSince(t_search) - check_ms;
+  out.timings.push_back({"connect", connect_ms});
+  out.timings.push_back({"search", search_ms});
+  out.timings.push_back({"check", check_ms});
+  return out;
+}
+
+}  // namespace hypark

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "plan/approximate_roadmap.h"
+#include "plan/control_roadmap.h"
+#include "plan/plan_result.h"
+#include "plan/planner_config.h"
+
+namespace hypark {
+
+using Clock = std::chrono::steady_clock;
+
+/// What one C-PRM query found (in the collision world's frame).
+struct CprmOutcome {
+  PlanStatus status{PlanStatus::NoPath};
+  std::string reason;
+  Path path;
+  double cost{0.0};
+  RoadmapStats stats;
+  std::vector<PhaseTiming> timings;
+};
+
+/// C-PRM (Song & Amato, IROS 2001) in the form of Berger et al. (RSS 2010
+/// workshop): a control roadmap for a reduced body, an approximate roadmap of
+/// line–arc–line motions in both gears, and a lazy query that checks the full
+/// footprint only on the edges of the current cheapest route.
+///
+/// The roadmaps are built once (seeded) and reused by every query; a query
+/// copies the motion graph, so queries are const and may run concurrently.
+class CprmPlanner {
+ public:
+  CprmPlanner(const CollisionWorld& world, const CprmConfig& config);
+
+  /// Plans from `start` to `goal`. Start and goal connect to nearby roadmap
+  /// states through line–arc–line (either gear) or, where that is infeasible,
+  /// a Reeds–Shepp curve. When no route exists, escape maneuvers from tight
+  /// starts and goals are added and the search runs again.
+  CprmOutcome query(const Pose2& start, const Pose2& goal, Clock::time_point deadline) const;
+
+  const ControlRoadmap& controlRoadmap() const { return control_; }
+  const ApproximateRoadmap& approximateRoadmap() const { return approx_; }
+  double buildMs() const { return build_ms_; }
+
+ private:
+  const CollisionWorld& world_;
+  CprmConfig config_;
+  ControlRoadmap control_;
+  ApproximateRoadmap approx_;
+  double build_ms_{0.0};
+};
+
+}  // namespace hypark

@@ -1,0 +1,18 @@
+#pragma once
+
+#include "plan/plan_problem.h"
+#include "plan/plan_result.h"
+#include "plan/planner_config.h"
+
+namespace hypark {
+
+/// Plans a car maneuver for `problem`: the problem is moved into a local frame
+/// (origin at the start position, so coordinates around 1e9 m plan exactly as
+/// well as near 0), a collision world is built, C-PRM runs, and the path comes
+/// back in the problem's frame with its metrics and per-phase timings.
+///
+/// Outcomes are values (status + reason); std::invalid_argument is thrown only
+/// for broken inputs (non-finite poses, bad vehicle or weights).
+PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config);
+
+}  // namespace hypark

@@ -1,0 +1,85 @@
+#include "plan/motion_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace hypark {
+
+int MotionGraph::addVertex(const Pose2& pose) {
+  vertices_.push_back(pose);
+  out_.emplace_back();
+  return static_cast<int>(vertices_.size()) - 1;
+}
+
+int MotionGraph::addEdge(const Edge& e) {
+  edges_.push_back(e);
+  const int id = static_cast<int>(edges_.size()) - 1;
+  out_[static_cast<std::size_t>(e.from)].push_back(id);
+  return id;
+}
+
+void MotionGraph::markValid(int e, double exact_cost) {
+  Edge& ed = edges_[static_cast<std::size_t>(e)];
+  ed.status = EdgeStatus::Valid;
+  ed.cost = exact_cost;
+}
+
+std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal, double cusp_cost,
+                                                             double heuristic_per_m) const {
+  // Search vertex = 3·v + g with g = 0 (no motion yet), 1 forward, 2 reverse.
+  auto slot = [](Gear g) { return g == Gear::Forward ? 1 : 2; };
+  const std::size_t n = 3 * vertices_.size();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> dist(n, kInf);
+  std::vector<int> via(n, -1);  // edge that reached the search vertex
+  std::vector<std::size_t> prev(n, n);  // and the search vertex it came from
+  std::vector<char> closed(n, 0);
+  const Pose2& g = vertices_[static_cast<std::size_t>(goal)];
+  auto h = [&](int v) {
+    const Pose2& p = vertices_[static_cast<std::size_t>(v)];
+    return heuristic_per_m * std::hypot(p.x - g.x, p.y - g.y);
+  };
+  using Item = std::pair<double, std::size_t>;  // (f, search vertex)
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  const std::size_t s0 = 3 * static_cast<std::size_t>(start);
+  dist[s0] = 0.0;
+  open.emplace(h(start), s0);
+  std::size_t reached = n;
+  while (!open.empty()) {
+    const auto [f, sv] = open.top();
+    open.pop();
+    if (closed[sv]) continue;
+    closed[sv] = 1;
+    const int v = static_cast<int>(sv / 3);
+    if (v == goal) {
+      reached = sv;
+      break;
+    }
+    const int gin = static_cast<int>(sv % 3);
+    for (const int e : out_[static_cast<std::size_t>(v)]) {
+      const Edge& ed = edges_[static_cast<std::size_t>(e)];
+      if (ed.status == EdgeStatus::Invalid) continue;
+      const double c = dist[sv] + ed.cost + (gin != 0 && gin != slot(ed.entry) ? cusp_cost : 0.0);
+      const std::size_t tv = 3 * static_cast<std::size_t>(ed.to) + static_cast<std::size_t>(slot(ed.exit));
+      // Ties go to the lower edge index so the result never depends on
+      // anything but the graph.
+      if (c < dist[tv] || (c == dist[tv] && via[tv] > e)) {
+        if (closed[tv]) continue;
+        dist[tv] = c;
+        via[tv] = e;
+        prev[tv] = sv;
+        open.emplace(c + h(ed.to), tv);
+      }
+    }
+  }
+  if (reached == n) return std::nullopt;
+  Route route;
+  route.cost = dist[reached];
+  for (std::size_t sv = reached; sv != s0; sv = prev[sv]) route.edges.push_back(via[sv]);
+  std::reverse(route.edges.begin(), route.edges.end());
+  return route;
+}
+
+}  // namespace hypark

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/path.h"
+
+namespace hypark {
+
+/// A directed graph of car motions searched in gear-expanded form: a search
+/// vertex is (pose vertex, gear of the last motion), so a gear change between
+/// two edges is charged the cusp weight, while cusps inside an edge (a
+/// Reeds–Shepp curve) are already in its cost. An undirected graph could not
+/// do this: it would let the search drive a forward motion backwards in the
+/// same gear, which no car can, and it has no "last gear" to charge a cusp to.
+///
+/// Edges carry a lower bound of their cost until they are evaluated; the lazy
+/// query (Bohlin & Kavraki 2000) marks the edges of each shortest path valid
+/// (with their exact cost) or invalid and searches again.
+class MotionGraph {
+ public:
+  enum class EdgeStatus { Unknown, Valid, Invalid };
+
+  struct Edge {
+    int from{0};
+    int to{0};
+    Gear entry{Gear::Forward};  ///< gear of the first segment
+    Gear exit{Gear::Forward};   ///< gear of the last segment
+    double cost{0.0};
+    EdgeStatus status{EdgeStatus::Unknown};
+    int tag{-1};  ///< the owner's handle to the motion (e.g. a roadmap edge or a stored path)
+  };
+
+  int addVertex(const Pose2& pose);
+  int addEdge(const Edge& e);
+
+  const Pose2& vertex(int v) const { return vertices_[static_cast<std::size_t>(v)]; }
+  int vertexCount() const { return static_cast<int>(vertices_.size()); }
+  const Edge& edge(int e) const { return edges_[static_cast<std::size_t>(e)]; }
+  int edgeCount() const { return static_cast<int>(edges_.size()); }
+  void markInvalid(int e) { edges_[static_cast<std::size_t>(e)].status = EdgeStatus::Invalid; }
+  void markValid(int e, double exact_cost);
+
+  /// A* from `start` (no previous gear) to `goal` (any gear) over non-invalid
+  /// edges; `heuristic_per_m` times the straight-line distance to the goal
+  /// must not exceed the true remaining cost. Returns edge indices in driving
+  /// order and the total cost, or nullopt when the goal is unreachable.
+  struct Route {
+    std::vector<int> edges;
+    double cost{0.0};
+  };
+  std::optional<Route> shortestRoute(int start, int goal, double cusp_cost, double heuristic_per_m) const;
+
+ private:
+  std::vector<Pose2> vertices_;
+  std::vector<Edge> edges_;
+  std::vector<std::vector<int>> out_;
+};
+
+}  // namespace hypark
