@@ -1,2 +1,35 @@
-// Entry point of the hypark command line; the commands live in app/.
-int main() { return 0; }
+// hypark: car maneuver planning (C-PRM + gear-aware path hybridization) for SUMO.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/exit_codes.h"
+#include "app/inspect_command.h"
+#include "app/plan_command.h"
+#include "app/version.h"
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> command_line(argv, argv + argc);
+  CLI::App app{"hypark " + hypark::hyparkVersion() + ": parking and maneuvering planner for SUMO simulations"};
+  app.set_version_flag("--version", hypark::hyparkVersion());
+  app.require_subcommand(1);
+  hypark::PlanOptions plan;
+  hypark::InspectOptions inspect;
+  CLI::App* plan_cmd = hypark::addPlanCommand(app, plan);
+  CLI::App* inspect_cmd = hypark::addInspectCommand(app, inspect);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line naming the flag or value, and the bad-input status.
+    std::cerr << "hypark: " << e.what() << " (see hypark --help)\n";
+    return hypark::kExitBadInput;
+  }
+  if (plan_cmd->parsed()) return hypark::runPlanCommand(plan, command_line);
+  if (inspect_cmd->parsed()) return hypark::runInspectCommand(inspect);
+  return hypark::kExitBadInput;
+}

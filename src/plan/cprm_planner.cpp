@@ -130,7 +130,8 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
   // (driven backwards into the goal), each pose along them connected to the roadmap.
   auto addEscapes = [&]() {
     const int limit = std::max(4, config_.start_goal_candidates / 4);
-    for (const Path& esc : escapeManeuvers(world_, start, config_.escape_depth)) {
+    const EscapeConfig esc_cfg{.max_moves = config_.escape_depth};
+    if (const Path esc = escapeManeuver(world_, start, esc_cfg); !esc.empty()) {
       int prev = s;
       for (const Segment& seg : esc.segments()) {
         const int v = qg.addVertex(seg.end());
@@ -140,7 +141,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
         prev = v;
       }
     }
-    for (const Path& esc : escapeManeuvers(world_, goal, config_.escape_depth)) {
+    if (const Path esc = escapeManeuver(world_, goal, esc_cfg); !esc.empty()) {
       int next = g;
       for (const Segment& seg : esc.segments()) {
         const int v = qg.addVertex(seg.end());

@@ -24,8 +24,8 @@ struct CprmConfig {
   /// Footprint grown by this on every side during collision checks; the
   /// sampling step along segments is bounded by it (see CollisionWorld).
   double collision_margin_m{0.02};
-  /// Depth of the escape search for tight slots (alternating full-lock moves).
-  int escape_depth{12};
+  /// Most moves of the escape search out of a tight start or goal.
+  int escape_depth{24};
   CostWeights weights;
 };
 

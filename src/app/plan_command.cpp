@@ -1,0 +1,145 @@
+#include "app/plan_command.h"
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/example_problems.h"
+#include "app/exit_codes.h"
+#include "app/output_file.h"
+#include "app/version.h"
+#include "io/input_error.h"
+#include "io/log_writer.h"
+#include "io/problem_reader.h"
+#include "io/tpcap_reader.h"
+#include "plan/maneuver_planner.h"
+#include "render/svg_picture.h"
+
+namespace hypark {
+
+CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a maneuver for one problem (no simulation)");
+  auto* src = cmd->add_option_group("problem", "where the problem comes from");
+  src->add_option("--tpcap", o.tpcap_file, "a TPCAP benchmark case (CaseN.csv)");
+  src->add_option("--problem", o.problem_file, "a plan request in protobuf text format (.pbtxt)");
+  src->add_option("--example", o.example, "a built-in example: reverse-in, forward-in, parallel");
+  src->require_option(1);
+  cmd->add_option("--seed", o.seed, "random seed (same seed, same plan)");
+  cmd->add_option("--budget-ms", o.time_budget_ms, "planning time budget in milliseconds")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--k", o.k, "number of C-PRM paths to hybridize (1 = plain C-PRM)")->check(CLI::Range(1, 64));
+  cmd->add_option("--objective", o.objective, "cost preset: shortest, fewest-reversals, smooth, safe")
+      ->check(CLI::IsMember(costPresetNames()));
+  cmd->add_option("--w-length", o.w_length, "cost per metre driven");
+  cmd->add_option("--w-cusp", o.w_cusp, "cost per reverse motion (gear change)");
+  cmd->add_option("--w-reverse", o.w_reverse, "extra cost per metre driven in reverse");
+  cmd->add_option("--w-smooth", o.w_smooth, "cost per 1/m of curvature jump");
+  cmd->add_option("--w-clearance", o.w_clearance, "cost per metre driven closer than the safe distance");
+  cmd->add_option("--safe-distance", o.safe_distance, "safe distance to obstacles in metres");
+  cmd->add_option("--log", o.log_file, "write a protobuf log of the run here");
+  cmd->add_option("--svg", o.svg_file, "write an SVG picture of the maneuver here");
+  cmd->add_flag("--json", o.json, "print one JSON line with the outcome on stdout");
+  return cmd;
+}
+
+namespace {
+
+HybridConfig configFrom(const PlanOptions& o) {
+  HybridConfig cfg;
+  cfg.k = o.k;
+  cfg.cprm.seed = o.seed;
+  cfg.cprm.time_budget_ms = o.time_budget_ms;
+  CostWeights& w = cfg.cprm.weights;
+  w = costPreset(o.objective);
+  if (o.w_length) w.length_per_m = *o.w_length;
+  if (o.w_cusp) w.cusp = *o.w_cusp;
+  if (o.w_reverse) w.reverse_per_m = *o.w_reverse;
+  if (o.w_smooth) w.smooth_per_inv_m = *o.w_smooth;
+  if (o.w_clearance) w.clearance_per_m = *o.w_clearance;
+  if (o.safe_distance) w.safe_distance_m = *o.safe_distance;
+  validate(w);
+  return cfg;
+}
+
+PlanProblem loadProblem(const PlanOptions& o) {
+  if (!o.tpcap_file.empty()) return readTpcapFile(o.tpcap_file);
+  if (!o.problem_file.empty()) return readProblemFile(o.problem_file);
+  return exampleProblem(o.example);
+}
+
+nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
+  nlohmann::json j;
+  j["solved"] = r.solved();
+  j["status"] = toString(r.status);
+  j["reason"] = r.reason;
+  j["plan_ms"] = r.plan_ms;
+  j["length_m"] = r.metrics.length_m;
+  j["cusps"] = r.metrics.cusps;
+  j["reverse_length_m"] = r.metrics.reverse_length_m;
+  // JSON has no infinity: no obstacle at all is reported as null.
+  j["min_clearance_m"] = std::isfinite(r.metrics.min_clearance_m) ? nlohmann::json(r.metrics.min_clearance_m)
+                                                                   : nlohmann::json(nullptr);
+  j["max_curvature"] = r.metrics.max_abs_curvature;
+  j["smoothness"] = r.metrics.smoothness;
+  j["cost"] = r.cost;
+  j["seed"] = cfg.cprm.seed;
+  j["k"] = cfg.k;
+  nlohmann::json timings = nlohmann::json::object();
+  for (const PhaseTiming& t : r.timings) timings[t.phase] = t.ms;
+  j["timings_ms"] = timings;
+  return j;
+}
+
+}  // namespace
+
+int runPlanCommand(const PlanOptions& o, const std::vector<std::string>& command_line) {
+  PlanProblem problem;
+  HybridConfig cfg;
+  try {
+    cfg = configFrom(o);
+    problem = loadProblem(o);
+  } catch (const std::exception& e) {  // InputError or invalid_argument: both are the user's input
+    std::cerr << "hypark plan: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::optional<LogWriter> log;
+  PlanResult result;
+  try {
+    if (!o.log_file.empty()) {
+      log.emplace(o.log_file);
+      log->writeHeader(command_line, hyparkVersion());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "hypark plan: " << e.what() << "\n";
+    return kExitOutputError;
+  }
+  try {
+    result = planManeuver(problem, cfg);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "hypark plan: " << problem.name << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    if (log) log->writePlan(problem, cfg, result);
+    if (!o.svg_file.empty()) writeOutputFile(o.svg_file, renderManeuverSvg(problem, result));
+  } catch (const std::exception& e) {
+    std::cerr << "hypark plan: " << e.what() << "\n";
+    return kExitOutputError;
+  }
+  if (o.json) {
+    std::cout << outcomeJson(result, cfg).dump() << std::endl;
+  } else {
+    std::cout << problem.name << ": " << toString(result.status);
+    if (result.solved())
+      std::cout << ", length " << result.metrics.length_m << " m, " << result.metrics.cusps << " cusps, "
+                << result.plan_ms << " ms";
+    else
+      std::cout << " (" << result.reason << ")";
+    std::cout << "\n";
+    if (log) std::cout << "log: " << o.log_file << "\n";
+    if (!o.svg_file.empty()) std::cout << "svg: " << o.svg_file << "\n";
+  }
+  return result.solved() ? kExitOk : kExitNotSolved;
+}
+
+}  // namespace hypark

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace hypark {
+
+/// Broken user input: a file that is missing, unreadable or malformed, or a
+/// value that makes no sense. The message is one line and names the file and
+/// the field, value or position, so the CLI can print it as is and exit 2.
+/// Planning outcomes are never InputErrors (they are PlanStatus values).
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads a whole user-supplied file. `what` names the kind of file for the
+/// message ("TPCAP file", "problem file", "log"): a missing, unreadable or
+/// directory path throws InputError "cannot read WHAT PATH: <reason>".
+/// POSIX calls rather than std::ifstream so the reason is the real errno
+/// (an ifstream "opens" a directory and then reads nothing).
+inline std::string readInputFile(const std::string& path, std::string_view what) {
+  auto fail = [&](int err) {
+    return InputError("cannot read " + std::string(what) + " " + path + ": " + std::strerror(err));
+  };
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw fail(errno);
+  std::string data;
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw fail(EISDIR);
+  }
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      throw fail(err);
+    }
+    data.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return data;
+}
+
+}  // namespace hypark

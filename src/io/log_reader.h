@@ -1,0 +1,33 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "proto/hypark.pb.h"
+
+namespace hypark {
+
+/// Everything readable in a log.
+struct LogReadResult {
+  /// Every complete record in file order; the first is a header.
+  std::vector<hypark::pb::LogRecord> records;
+  /// The file ends inside its last record (a writer killed mid-record); that
+  /// record is dropped and `warning` says where.
+  bool truncated_tail{false};
+  /// One line naming the file and the byte offset, empty when there is nothing to warn about.
+  std::string warning;
+};
+
+/// Records larger than this are taken for corruption rather than allocated.
+inline constexpr std::size_t kMaxLogRecordBytes = 64u << 20;
+
+/// Reads a log written by LogWriter (length-delimited LogRecord messages).
+/// Throws InputError "FILE: ..." when the file is missing, unreadable or empty,
+/// holds no complete record, does not start with a header, has a record whose
+/// size is absurd (> 64 MiB) or whose bytes do not parse ("FILE: corrupt record
+/// at byte N", N = offset of the record's size prefix), or was written by a
+/// newer log format ("FILE: log format version V is newer than this hypark
+/// supports (1)"). A truncated last record is not an error (see LogReadResult).
+LogReadResult readLog(const std::string& path);
+
+}  // namespace hypark

@@ -1,0 +1,93 @@
+#include "io/log_writer.h"
+
+#include <fcntl.h>
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/stubs/common.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <ctime>
+#include <stdexcept>
+
+#include "io/input_error.h"
+#include "io/proto_convert.h"
+
+namespace hypark {
+
+namespace {
+
+std::string utcNowIso8601() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace
+
+LogWriter::LogWriter(const std::string& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError("cannot write log " + path_ + ": " + std::strerror(errno));
+}
+
+LogWriter::~LogWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void LogWriter::writeHeader(const std::vector<std::string>& argv, const std::string& hypark_version,
+                            const std::string& sumo_version) {
+  // Arguments are file names in whatever encoding the shell used; proto3
+  // would refuse to read back non-UTF-8 strings, so they are stored repaired.
+  pb::LogRecord rec;
+  pb::Header* h = rec.mutable_header();
+  h->set_format_version(kLogFormatVersion);
+  h->set_hypark_version(validUtf8(hypark_version));
+  h->set_protobuf_version(google::protobuf::internal::VersionString(GOOGLE_PROTOBUF_VERSION));
+  h->set_sumo_version(validUtf8(sumo_version));
+  for (const std::string& a : argv) h->add_command_line(validUtf8(a));
+  h->set_created_utc(utcNowIso8601());
+  writeRecord(rec.SerializeAsString());
+  header_written_ = true;
+}
+
+void LogWriter::writePlan(const PlanProblem& problem, const HybridConfig& config, const PlanResult& result) {
+  if (!header_written_) throw std::logic_error("LogWriter::writePlan before writeHeader");
+  pb::LogRecord rec;
+  pb::Plan* plan = rec.mutable_plan();
+  *plan->mutable_request() = toProto(problem);
+  *plan->mutable_config() = toProto(config);
+  *plan->mutable_result() = toProto(result);
+  writeRecord(rec.SerializeAsString());
+}
+
+void LogWriter::writeWorld(const WorldSpec& world) {
+  if (!header_written_) throw std::logic_error("LogWriter::writeWorld before writeHeader");
+  pb::LogRecord rec;
+  *rec.mutable_world() = toProto(world);
+  writeRecord(rec.SerializeAsString());
+}
+
+void LogWriter::writeRecord(const std::string& record_bytes) {
+  // Size prefix and bytes in one buffer and one write(): the record reaches
+  // the kernel whole or (on error) not at all in the common case.
+  std::string buf;
+  const auto size = static_cast<std::uint32_t>(record_bytes.size());
+  buf.resize(google::protobuf::io::CodedOutputStream::VarintSize32(size));
+  google::protobuf::io::CodedOutputStream::WriteVarint32ToArray(size, reinterpret_cast<std::uint8_t*>(buf.data()));
+  buf += record_bytes;
+  std::size_t done = 0;
+  while (done < buf.size()) {
+    const ssize_t n = ::write(fd_, buf.data() + done, buf.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw InputError("cannot write log " + path_ + ": " + std::strerror(errno));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace hypark

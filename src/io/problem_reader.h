@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/pose2.h"
+#include "plan/plan_problem.h"
+
+namespace hypark {
+
+/// Reads a plan request in protobuf text format (message hypark.pb.PlanRequest
+/// of proto/hypark.proto) and validates it (see validateProblem). Defaults: no
+/// `vehicle` → the TPCAP car (CarModel{}); no `world.bounds` → the bounding box
+/// of start, goal and all obstacle points grown by 10 m; no `name` → the file
+/// stem. Start and goal headings are normalised to (-π, π].
+/// Throws InputError "FILE:LINE:COLUMN: ..." for syntax errors and unknown
+/// fields, "FILE: ..." naming the field for invalid values.
+PlanProblem readProblemFile(const std::string& path);
+
+/// Writes `problem` as a text-format PlanRequest that readProblemFile reads
+/// back exactly (doubles are printed with enough digits to round-trip).
+/// Throws InputError "cannot write problem file FILE: <reason>".
+void writeProblemFile(const std::string& path, const PlanProblem& problem);
+
+/// Checks what the planner relies on and throws InputError "SOURCE: ..."
+/// naming the offending field: a valid car (CarModel::validate), finite start
+/// and goal, finite non-empty bounds, and obstacles that make sense for their
+/// kind (Polygon: ≥ 3 points, non-zero area, not self-intersecting; Wall: ≥ 2
+/// points and width > 0; Car: exactly 4 points that pass the polygon checks),
+/// every coordinate finite.
+void validateProblem(const PlanProblem& problem, const std::string& source);
+
+/// Why `points` is not a usable closed polygon, or "" when it is: fewer than 3
+/// points, a non-finite coordinate, zero area, a repeated vertex or
+/// self-intersection. Checked relative to the first vertex, so a polygon far
+/// from the origin (coordinates ~1e9 m) is judged like the same one near 0.
+std::string polygonDefect(const std::vector<Point2>& points);
+
+}  // namespace hypark

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "plan/plan_problem.h"
+
+namespace hypark {
+
+/// Reads a TPCAP benchmark case (CaseN.csv: one line of comma-separated
+/// numbers, see shared/benchmarks/tpcap/README.md). Throws InputError naming
+/// the file when it is missing, unreadable or malformed (see parseTpcap).
+PlanProblem readTpcapFile(const std::string& path);
+
+/// Parses the text of a TPCAP case. `source_name` names the input in error
+/// messages, and its file stem becomes the problem name ("dir/Case1.csv" →
+/// "Case1").
+///
+/// The result: start and goal with θ normalised to (-π, π]; the competition's
+/// bounds [min(x0,xf)−10, max(x0,xf)+10] × [min(y0,yf)−10, max(y0,yf)+10];
+/// obstacles of kind Polygon with ids "obstacle_1", "obstacle_2", ...; the
+/// TPCAP car (CarModel{}).
+///
+/// Throws InputError "SOURCE: ..." giving the 1-based position V[n] for an
+/// empty input, a token that is not a number, NaN or infinity, an obstacle
+/// count that is not a non-negative integer, a vertex count that is not an
+/// integer ≥ 3, too few or too many numbers for the declared counts, and
+/// polygons of zero area or that intersect themselves. Whitespace around
+/// numbers, a trailing newline, one trailing comma and a UTF-8 byte order mark
+/// are accepted.
+PlanProblem parseTpcap(std::string_view text, const std::string& source_name);
+
+}  // namespace hypark

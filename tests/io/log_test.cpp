@@ -1,0 +1,370 @@
+#include <google/protobuf/stubs/common.h>
+#include <google/protobuf/util/delimited_message_util.h>
+#include <google/protobuf/util/json_util.h>
+#include <google/protobuf/util/message_differencer.h>
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "io/input_error.h"
+#include "io/log_json.h"
+#include "io/log_reader.h"
+#include "io/log_writer.h"
+#include "io/proto_convert.h"
+#include "io/tpcap_reader.h"
+#include "support/tpcap_dir.h"
+
+namespace hypark {
+namespace {
+
+namespace fs = std::filesystem;
+using google::protobuf::util::MessageDifferencer;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void spit(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+/// The message of readLog(path), or "" when it does not throw.
+std::string errorOf(const std::string& path) {
+  try {
+    readLog(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+PlanResult sampleResult() {
+  PlanResult r;
+  r.status = PlanStatus::Solved;
+  const Segment first{.start = {1.0, 2.0, 0.5}, .length_m = 3.25, .curvature = 0.0, .gear = Gear::Forward};
+  r.path =
+      Path({first, Segment{.start = first.end(), .length_m = 1.0 / 3.0, .curvature = -0.33, .gear = Gear::Reverse}});
+  r.metrics = computeMetrics(r.path);
+  r.cost = 31.5;
+  r.plan_ms = 12.75;
+  r.timings = {{"roadmap", 8.0}, {"query", 4.75}};
+  r.roadmap.control_nodes = 300;
+  r.roadmap.edges_checked = 41;
+  r.input_paths = {r.path, r.path};
+  r.input_metrics = {r.metrics, r.metrics};
+  r.input_costs = {31.5, 40.0};
+  return r;
+}
+
+class Log : public testing::Test {
+ protected:
+  void SetUp() override {
+    std::string tmpl = (fs::temp_directory_path() / "hypark_log_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
+    dir_ = tmpl;
+    problem_ = readTpcapFile(test::tpcapCase(1));
+    config_.k = 4;
+    config_.cprm.seed = 7;
+    result_ = sampleResult();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  /// Writes header, world, plan; returns the file's size after each record.
+  std::vector<std::size_t> writeSample(const std::string& file) {
+    LogWriter w(file);
+    std::vector<std::size_t> ends;
+    w.writeHeader({"hypark", "plan", "--tpcap", "Case1.csv"}, "0.1.0", "1.15.0");
+    ends.push_back(fs::file_size(file));  // visible at once: nothing is buffered
+    w.writeWorld(problem_.world);
+    ends.push_back(fs::file_size(file));
+    w.writePlan(problem_, config_, result_);
+    ends.push_back(fs::file_size(file));
+    return ends;
+  }
+
+  fs::path dir_;
+  PlanProblem problem_;
+  HybridConfig config_;
+  PlanResult result_;
+};
+
+TEST_F(Log, RoundTripOfEveryRecordType) {
+  const std::string file = path("run.hlog");
+  writeSample(file);
+  const LogReadResult log = readLog(file);
+  EXPECT_FALSE(log.truncated_tail);
+  EXPECT_EQ(log.warning, "");
+  ASSERT_EQ(log.records.size(), 3u);
+
+  ASSERT_TRUE(log.records[0].has_header());
+  const pb::Header& h = log.records[0].header();
+  EXPECT_EQ(h.format_version(), kLogFormatVersion);
+  EXPECT_EQ(h.hypark_version(), "0.1.0");
+  EXPECT_EQ(h.sumo_version(), "1.15.0");
+  EXPECT_EQ(h.protobuf_version(), google::protobuf::internal::VersionString(GOOGLE_PROTOBUF_VERSION));
+  ASSERT_EQ(h.command_line_size(), 4);
+  EXPECT_EQ(h.command_line(3), "Case1.csv");
+  EXPECT_TRUE(std::regex_match(h.created_utc(), std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)"))) << h.created_utc();
+
+  ASSERT_TRUE(log.records[1].has_world());
+  EXPECT_TRUE(MessageDifferencer::Equals(log.records[1].world(), toProto(problem_.world)));
+
+  ASSERT_TRUE(log.records[2].has_plan());
+  const pb::Plan& plan = log.records[2].plan();
+  EXPECT_TRUE(MessageDifferencer::Equals(plan.request(), toProto(problem_)));
+  EXPECT_TRUE(MessageDifferencer::Equals(plan.config(), toProto(config_)));
+  EXPECT_TRUE(MessageDifferencer::Equals(plan.result(), toProto(result_)));
+  // And back to C++.
+  const PlanProblem p = fromProto(plan.request());
+  EXPECT_EQ(p.name, "Case1");
+  EXPECT_EQ(p.world.obstacles.size(), problem_.world.obstacles.size());
+  EXPECT_EQ(fromProto(plan.config()).k, 4);
+  const PlanResult r = fromProto(plan.result());
+  EXPECT_EQ(r.status, PlanStatus::Solved);
+  EXPECT_EQ(r.path.segments(), result_.path.segments());
+  EXPECT_EQ(r.input_costs, result_.input_costs);
+}
+
+TEST_F(Log, FramingIsProtobufsDelimitedStream) {
+  const std::string file = path("run.hlog");
+  writeSample(file);
+  // Read with protobuf's own delimited reader...
+  std::ifstream in(file, std::ios::binary);
+  google::protobuf::io::IstreamInputStream zin(&in);
+  int n = 0;
+  for (;; ++n) {
+    pb::LogRecord rec;
+    bool clean_eof = false;
+    if (!google::protobuf::util::ParseDelimitedFromZeroCopyStream(&rec, &zin, &clean_eof)) {
+      EXPECT_TRUE(clean_eof);
+      break;
+    }
+  }
+  EXPECT_EQ(n, 3);
+  // ...and a stream written by protobuf's delimited writer is read by readLog.
+  pb::LogRecord header;
+  header.mutable_header()->set_format_version(1);
+  pb::LogRecord world;
+  *world.mutable_world() = toProto(problem_.world);
+  std::ofstream out(path("pb.hlog"), std::ios::binary);
+  ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(header, &out));
+  ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(world, &out));
+  out.close();
+  EXPECT_EQ(readLog(path("pb.hlog")).records.size(), 2u);
+}
+
+TEST_F(Log, CutInsideTheLastRecordKeepsEveryEarlierRecord) {
+  const std::string file = path("run.hlog");
+  const std::vector<std::size_t> ends = writeSample(file);
+  const std::string bytes = slurp(file);
+  ASSERT_EQ(bytes.size(), ends[2]);
+  const std::string cut = path("cut.hlog");
+
+  spit(cut, bytes.substr(0, ends[1]));  // cut exactly between records: nothing lost
+  LogReadResult clean = readLog(cut);
+  EXPECT_EQ(clean.records.size(), 2u);
+  EXPECT_FALSE(clean.truncated_tail);
+
+  for (std::size_t at = ends[1] + 1; at < ends[2]; ++at) {
+    SCOPED_TRACE(at);
+    spit(cut, bytes.substr(0, at));
+    const LogReadResult log = readLog(cut);
+    ASSERT_EQ(log.records.size(), 2u);
+    EXPECT_TRUE(log.records[0].has_header());
+    EXPECT_TRUE(log.records[1].has_world());
+    EXPECT_TRUE(log.truncated_tail);
+    EXPECT_NE(log.warning.find(cut), std::string::npos) << log.warning;
+    EXPECT_NE(log.warning.find("byte " + std::to_string(ends[1])), std::string::npos) << log.warning;
+  }
+}
+
+TEST_F(Log, CutInsideTheHeaderIsAnInputError) {
+  const std::string file = path("run.hlog");
+  const std::vector<std::size_t> ends = writeSample(file);
+  const std::string bytes = slurp(file);
+  for (std::size_t at = 1; at < ends[0]; ++at) {
+    spit(path("cut.hlog"), bytes.substr(0, at));
+    EXPECT_THROW(readLog(path("cut.hlog")), InputError) << at;
+  }
+}
+
+TEST_F(Log, RandomBytesAreAnInputError) {
+  std::mt19937 rng(20261201);
+  for (int i = 0; i < 300; ++i) {
+    std::string bytes(1 + rng() % 400, '\0');
+    for (char& c : bytes) c = static_cast<char>(rng());
+    spit(path("noise.hlog"), bytes);
+    EXPECT_FALSE(errorOf(path("noise.hlog")).empty()) << "accepted noise #" << i;
+  }
+}
+
+TEST_F(Log, FlippedByteIsACorruptRecord) {
+  const std::string file = path("run.hlog");
+  const std::vector<std::size_t> ends = writeSample(file);
+  std::string bytes = slurp(file);
+  // The plan record starts with its size varint, then the tag of LogRecord.plan
+  // (field 3, length-delimited: 0x1A). Flipping bit 2 makes wire type 6, which
+  // does not exist, so the record cannot parse.
+  std::size_t tag = ends[1];
+  while (static_cast<unsigned char>(bytes[tag]) & 0x80) ++tag;
+  ++tag;
+  ASSERT_EQ(static_cast<unsigned char>(bytes[tag]), 0x1A);
+  bytes[tag] = static_cast<char>(bytes[tag] ^ 0x04);
+  spit(path("flip.hlog"), bytes);
+  const std::string msg = errorOf(path("flip.hlog"));
+  EXPECT_NE(msg.find(path("flip.hlog") + ": corrupt record at byte " + std::to_string(ends[1])), std::string::npos)
+      << msg;
+}
+
+TEST_F(Log, AnyFlippedByteGivesRecordsOrAnInputErrorNeverACrash) {
+  const std::string file = path("run.hlog");
+  LogWriter w(file);
+  w.writeHeader({"hypark"}, "0.1.0");
+  PlanProblem small = problem_;
+  small.world.obstacles.resize(1);
+  w.writePlan(small, config_, result_);
+  const std::string bytes = slurp(file);
+  int errors = 0;
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    for (const unsigned char mask : {0x01, 0x80, 0xFF}) {
+      std::string b = bytes;
+      b[i] = static_cast<char>(b[i] ^ mask);
+      spit(path("flip.hlog"), b);
+      try {
+        readLog(path("flip.hlog"));
+      } catch (const InputError&) {
+        ++errors;
+      }  // any other exception fails the test
+    }
+  }
+  EXPECT_GT(errors, 0);
+}
+
+TEST_F(Log, AbsurdSizeIsCorrupt) {
+  const std::string file = path("run.hlog");
+  const std::vector<std::size_t> ends = writeSample(file);
+  std::string bytes = slurp(file).substr(0, ends[0]);
+  bytes += std::string("\xFF\xFF\xFF\xFF\x0F", 5);  // 4 GiB - 1
+  bytes += "tail";
+  spit(path("big.hlog"), bytes);
+  const std::string msg = errorOf(path("big.hlog"));
+  EXPECT_NE(msg.find("corrupt record at byte " + std::to_string(ends[0])), std::string::npos) << msg;
+  bytes = slurp(file).substr(0, ends[0]) + std::string(6, '\x80');  // varint that never ends
+  spit(path("big.hlog"), bytes);
+  EXPECT_NE(errorOf(path("big.hlog")).find("corrupt record at byte"), std::string::npos);
+}
+
+TEST_F(Log, FutureFormatVersionIsRefused) {
+  pb::LogRecord header;
+  header.mutable_header()->set_format_version(kLogFormatVersion + 1);
+  std::ofstream out(path("future.hlog"), std::ios::binary);
+  ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(header, &out));
+  out.close();
+  EXPECT_EQ(errorOf(path("future.hlog")),
+            path("future.hlog") + ": log format version 2 is newer than this hypark supports (1)");
+}
+
+TEST_F(Log, FirstRecordMustBeAHeader) {
+  pb::LogRecord world;
+  *world.mutable_world() = toProto(problem_.world);
+  std::ofstream out(path("headless.hlog"), std::ios::binary);
+  ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(world, &out));
+  out.close();
+  EXPECT_NE(errorOf(path("headless.hlog")).find("header"), std::string::npos);
+}
+
+TEST_F(Log, EmptyOrMissingFileIsAnInputError) {
+  spit(path("empty.hlog"), "");
+  EXPECT_NE(errorOf(path("empty.hlog")).find(path("empty.hlog")), std::string::npos);
+  EXPECT_NE(errorOf(path("missing.hlog")).find(path("missing.hlog")), std::string::npos);
+}
+
+TEST_F(Log, WritingToAFullDeviceIsAnInputError) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  LogWriter w("/dev/full");
+  try {
+    w.writeHeader({"hypark"}, "0.1.0");
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write log /dev/full"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(Log, UnopenablePathIsAnInputError) { EXPECT_THROW(LogWriter(path("no/such/dir/run.hlog")), InputError); }
+
+TEST_F(Log, RecordsBeforeTheHeaderAreAProgrammingError) {
+  LogWriter w(path("run.hlog"));
+  EXPECT_THROW(w.writeWorld(problem_.world), std::logic_error);
+}
+
+TEST_F(Log, NonUtf8ArgumentsKeepTheLogReadable) {
+  const std::string file = path("latin1.hlog");
+  {
+    LogWriter w(file);
+    w.writeHeader({"hypark", "plan", "caf\xE9.csv"}, "0.1.0");
+    PlanProblem p = problem_;
+    p.name = "caf\xE9";
+    w.writePlan(p, config_, result_);
+  }
+  const LogReadResult log = readLog(file);
+  ASSERT_EQ(log.records.size(), 2u);
+  EXPECT_EQ(log.records[0].header().command_line(2), "caf\xEF\xBF\xBD.csv");
+}
+
+TEST_F(Log, JsonRoundTripsAndIsOneLineUnlessPretty) {
+  const std::string file = path("run.hlog");
+  writeSample(file);
+  const LogReadResult log = readLog(file);
+  for (const pb::LogRecord& rec : log.records) {
+    const std::string line = recordToJson(rec, false);
+    EXPECT_EQ(line.find('\n'), std::string::npos);
+    const std::string pretty = recordToJson(rec, true);
+    EXPECT_NE(pretty.find('\n'), std::string::npos);
+    pb::LogRecord back;
+    ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(line, &back).ok());
+    EXPECT_TRUE(MessageDifferencer::Equals(back, rec));
+  }
+  const std::string plan = recordToJson(log.records[2], false);
+  EXPECT_NE(plan.find("\"plan\""), std::string::npos);
+  EXPECT_NE(plan.find("\"length_m\""), std::string::npos);  // .proto names, not lowerCamelCase
+  EXPECT_NE(plan.find("\"cusps\""), std::string::npos);
+}
+
+TEST_F(Log, JsonWritesInfiniteClearance) {
+  PlanResult r = result_;
+  r.metrics.min_clearance_m = std::numeric_limits<double>::infinity();
+  pb::LogRecord rec;
+  *rec.mutable_plan()->mutable_result() = toProto(r);
+  const std::string json = recordToJson(rec, false);
+  EXPECT_NE(json.find("Infinity"), std::string::npos) << json;
+}
+
+TEST_F(Log, SummaryNamesHeaderCountsAndPlans) {
+  const std::string file = path("run.hlog");
+  const std::vector<std::size_t> ends = writeSample(file);
+  spit(path("cut.hlog"), slurp(file).substr(0, ends[2] - 3));
+  std::string summary = summarizeLog(readLog(file));
+  for (const char* s : {"format 1", "hypark 0.1.0", "sumo 1.15.0", "hypark plan --tpcap Case1.csv",
+                        "3 (1 header, 1 world, 1 plan)", "plan Case1: solved", "cusps 1", "plan 12.8 ms"})
+    EXPECT_NE(summary.find(s), std::string::npos) << summary << "\nlacks: " << s;
+  const std::string length = "length " + std::to_string(result_.metrics.length_m).substr(0, 4) + " m";
+  EXPECT_NE(summary.find(length), std::string::npos) << summary;
+  summary = summarizeLog(readLog(path("cut.hlog")));
+  EXPECT_NE(summary.find("2 (1 header, 1 world, 0 plan)"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("warning: "), std::string::npos) << summary;
+}
+
+}  // namespace
+}  // namespace hypark

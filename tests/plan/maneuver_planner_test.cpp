@@ -1,0 +1,139 @@
+#include "plan/maneuver_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "app/example_problems.h"
+#include "io/tpcap_reader.h"
+#include "support/path_checker.h"
+#include "support/tpcap_dir.h"
+
+namespace hypark {
+namespace {
+
+HybridConfig cprmOnly(std::uint64_t seed) {
+  HybridConfig cfg;
+  cfg.k = 1;
+  cfg.cprm.seed = seed;
+  return cfg;
+}
+
+void expectValid(const PlanProblem& problem, const PlanResult& r, const std::string& label) {
+  ASSERT_TRUE(r.solved()) << label << ": " << toString(r.status) << ": " << r.reason;
+  const test::PathCheck check = test::checkPath(r.path, problem);
+  EXPECT_TRUE(check.ok) << label << ": " << check.failure;
+  EXPECT_NEAR(r.metrics.length_m, r.path.length(), 1e-9) << label;
+  EXPECT_LE(r.metrics.max_abs_curvature, problem.car.maxCurvature() * (1 + 1e-12)) << label;
+  EXPECT_GT(r.metrics.min_clearance_m, 0.0) << label;
+}
+
+TEST(ManeuverPlanner, SolvesTheBuiltInExamples) {
+  for (const std::string& name : exampleNames()) {
+    const PlanProblem p = exampleProblem(name);
+    for (std::uint64_t seed : {1, 2, 3}) expectValid(p, planManeuver(p, cprmOnly(seed)), name + " seed " + std::to_string(seed));
+  }
+}
+
+TEST(ManeuverPlanner, SolvesTheOpenPlaneWithOneLocalMotion) {
+  PlanProblem p;
+  p.name = "open";
+  p.world.bounds = {-20, -20, 20, 20};
+  p.start = {0, 0, 0};
+  p.goal = {8, 5, std::numbers::pi / 2};
+  const PlanResult r = planManeuver(p, cprmOnly(1));
+  expectValid(p, r, "open");
+  EXPECT_EQ(r.metrics.cusps, 0);
+}
+
+TEST(ManeuverPlanner, SameSeedGivesTheSamePathBitForBit) {
+  const PlanProblem p = exampleProblem("reverse-in");
+  const PlanResult a = planManeuver(p, cprmOnly(7));
+  const PlanResult b = planManeuver(p, cprmOnly(7));
+  ASSERT_TRUE(a.solved());
+  EXPECT_EQ(a.path.segments(), b.path.segments());
+  const PlanResult c = planManeuver(p, cprmOnly(8));
+  ASSERT_TRUE(c.solved());
+  EXPECT_NE(a.path.segments(), c.path.segments());  // the seed matters
+}
+
+TEST(ManeuverPlanner, StartOrGoalInCollisionIsAResultWithAReason) {
+  PlanProblem p = exampleProblem("reverse-in");
+  p.goal = {1.3, -2.5, std::numbers::pi / 2};  // on the parked car of space 0
+  PlanResult r = planManeuver(p, cprmOnly(1));
+  EXPECT_EQ(r.status, PlanStatus::GoalInCollision);
+  EXPECT_NE(r.reason.find("goal"), std::string::npos);
+  p = exampleProblem("reverse-in");
+  p.start = {1.3, -2.5, std::numbers::pi / 2};
+  r = planManeuver(p, cprmOnly(1));
+  EXPECT_EQ(r.status, PlanStatus::StartInCollision);
+}
+
+TEST(ManeuverPlanner, AWalledOffGoalHasNoPath) {
+  PlanProblem p;
+  p.name = "walled";
+  p.world.bounds = {-20, -20, 20, 20};
+  p.start = {-10, 0, 0};
+  p.goal = {10, 0, 0};
+  p.world.obstacles.push_back(Obstacle{.kind = ObstacleKind::Wall, .id = "wall", .points = {{0, -20}, {0, 20}}, .width_m = 0.3});
+  const PlanResult r = planManeuver(p, cprmOnly(1));
+  EXPECT_EQ(r.status, PlanStatus::NoPath);
+  EXPECT_FALSE(r.reason.empty());
+}
+
+TEST(ManeuverPlanner, ATinyBudgetIsReportedAsExhausted) {
+  const PlanProblem p = readTpcapFile(test::tpcapCase(10));
+  HybridConfig cfg = cprmOnly(1);
+  cfg.cprm.time_budget_ms = 0.001;
+  const PlanResult r = planManeuver(p, cfg);
+  EXPECT_EQ(r.status, PlanStatus::BudgetExhausted);
+  EXPECT_NE(r.reason.find("budget"), std::string::npos);
+}
+
+TEST(ManeuverPlanner, FarFromTheOriginPlansExactlyAsNearIt) {
+  const PlanProblem near = exampleProblem("reverse-in");
+  PlanProblem far = near;
+  const double dx = 1e9, dy = -2e9;
+  auto move = [&](Pose2 p) { return Pose2{p.x + dx, p.y + dy, p.theta}; };
+  far.start = move(near.start);
+  far.goal = move(near.goal);
+  for (Obstacle& o : far.world.obstacles)
+    for (Point2& q : o.points) q = {q.x + dx, q.y + dy};
+  far.world.bounds = {near.world.bounds.min_x + dx, near.world.bounds.min_y + dy, near.world.bounds.max_x + dx,
+                      near.world.bounds.max_y + dy};
+  const PlanResult a = planManeuver(near, cprmOnly(3));
+  const PlanResult b = planManeuver(far, cprmOnly(3));
+  ASSERT_TRUE(a.solved());
+  ASSERT_TRUE(b.solved());
+  // The far problem's obstacles are rounded to the 1e-7 m grid of doubles
+  // near 1e9, so the plans agree to that precision, not bit for bit.
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_NEAR(a.path.segments()[i].length_m, b.path.segments()[i].length_m, 1e-6);
+    EXPECT_NEAR(a.path.segments()[i].curvature, b.path.segments()[i].curvature, 1e-6);
+    EXPECT_EQ(a.path.segments()[i].gear, b.path.segments()[i].gear);
+  }
+  EXPECT_NEAR(a.metrics.min_clearance_m, b.metrics.min_clearance_m, 1e-6);
+}
+
+// The public TPCAP cases (data from outside this project, read from
+// ../shared/benchmarks/tpcap or $HYPARK_TPCAP_DIR), several seeds each.
+class TpcapCase : public ::testing::TestWithParam<int> {};
+
+TEST_P(TpcapCase, SolvedAndEveryPathPassesTheChecker) {
+  const PlanProblem p = readTpcapFile(test::tpcapCase(GetParam()));
+  int solved = 0;
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    const PlanResult r = planManeuver(p, cprmOnly(seed));
+    if (!r.solved()) continue;
+    ++solved;
+    expectValid(p, r, p.name + " seed " + std::to_string(seed));
+  }
+  EXPECT_GE(solved, 3) << p.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(PublicCases, TpcapCase, ::testing::Range(1, 11),
+                         [](const ::testing::TestParamInfo<int>& info) { return "Case" + std::to_string(info.param); });
+
+}  // namespace
+}  // namespace hypark
