@@ -181,15 +181,52 @@ double CollisionWorld::sampleStep_m(double curvature) const {
   return 2.0 * config_.margin_m / (1.0 + std::abs(curvature) * car_.maxCornerRadius_m());
 }
 
+double CollisionWorld::freeDistance_m(const Pose2& pose) const {
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  const double back = -car_.rear_overhang_m;
+  const double front = car_.wheelbase_m + car_.front_overhang_m;
+  const double half = 0.5 * car_.width_m;
+  // The exact footprint is convex, so its distance to the outside of the
+  // bounds box is the smallest corner distance to the box sides.
+  double slack = std::numeric_limits<double>::infinity();
+  for (const double lx : {back, front})
+    for (const double ly : {-half, half}) {
+      const double x = pose.x + c * lx - s * ly, y = pose.y + s * lx + c * ly;
+      slack = std::min({slack, x - bounds_.min_x, bounds_.max_x - x, y - bounds_.min_y, bounds_.max_y - y});
+    }
+  return std::max(0.0, std::min(slack, clearance(pose)) - config_.margin_m);
+}
+
+double CollisionWorld::freeLength_m(const Segment& seg) const {
+  if (collides(seg.start)) return 0.0;
+  const double lipschitz = 1.0 + std::abs(seg.curvature) * car_.maxCornerRadius_m();
+  const double step = sampleStep_m(seg.curvature);
+  // Near obstacles a distance query buys less than a step, so after a short
+  // advance the next few poses are only checked (a check is ~3× cheaper).
+  constexpr int kDenseRun = 8;
+  double s = 0.0;
+  int dense_left = 0;
+  while (s < seg.length_m) {
+    if (dense_left == 0) {
+      const double safe = freeDistance_m(seg.poseAt(s)) / lipschitz;
+      if (safe >= step) {
+        s = std::min(seg.length_m, s + safe);
+        continue;
+      }
+      dense_left = kDenseRun;
+    }
+    --dense_left;
+    const double next = std::min(seg.length_m, s + step);
+    if (collides(seg.poseAt(next))) return s;
+    s = next;
+  }
+  return seg.length_m;
+}
+
 bool CollisionWorld::collides(const Segment& s) const {
-  const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / sampleStep_m(s.curvature))));
-  // Check the ends first, then bisect the interval order: a collision is
-  // usually found after a few checks instead of a sweep from one end.
   if (collides(s.start) || collides(s.end())) return true;
-  for (int step = 1 << static_cast<int>(std::ceil(std::log2(n))); step >= 1; step >>= 1)
-    for (int i = step; i < n; i += 2 * step)
-      if (collides(s.poseAt(s.length_m * i / n))) return true;
-  return false;
+  return freeLength_m(s) < s.length_m;
 }
 
 bool CollisionWorld::collides(const Path& p) const {

@@ -55,8 +55,18 @@ class CollisionWorld {
   /// obstacle corner, however thin, can pass between samples.
   double sampleStep_m(double curvature) const;
 
-  /// Any pose along the segment collides (checked at sampleStep_m spacing, both ends included).
+  /// How far every point of the car may move from `pose` before the grown
+  /// footprint touches an obstacle or leaves the bounds (0 when it already does).
+  double freeDistance_m(const Pose2& pose) const;
+
+  /// Any pose along the segment collides. Checked by conservative advancement:
+  /// from a pose with free distance d the axle may drive d / (1 + |κ|·ρ_max)
+  /// without any body point moving d, so long free stretches take few
+  /// queries; where that step is shorter than sampleStep_m, poses are checked
+  /// every sampleStep_m instead (both ends included).
   bool collides(const Segment& s) const;
+  /// Length of the longest collision-free prefix of `s`, at most s.length_m.
+  double freeLength_m(const Segment& s) const;
   bool collides(const Path& p) const;
 
   /// A disc of radius r at c overlaps an obstacle or leaves the bounds (the

@@ -59,9 +59,12 @@ std::string summarizeLog(const LogReadResult& log) {
         ++plans;
         const pb::PlanResult& res = r.plan().result();
         plan_lines += "  plan " + orDash(r.plan().request().name()) + ": " + orDash(res.status());
+        // An unsolved query has no path: a length of 0 would read as a result.
         if (res.solved())
           plan_lines +=
               ", length " + fixed(res.metrics().length_m(), 2) + " m, cusps " + std::to_string(res.metrics().cusps());
+        else
+          plan_lines += ", length -, cusps -";
         plan_lines += ", plan " + fixed(res.plan_ms(), 1) + " ms";
         if (!res.solved() && !res.reason().empty()) plan_lines += " (" + res.reason() + ")";
         plan_lines += "\n";

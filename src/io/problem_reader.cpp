@@ -58,6 +58,7 @@ std::string obstacleDefect(const Obstacle& o) {
   for (std::size_t k = 0; k < o.points.size(); ++k)
     if (!std::isfinite(o.points[k].x) || !std::isfinite(o.points[k].y))
       return "point " + std::to_string(k) + " (" + num(o.points[k].x) + ", " + num(o.points[k].y) + ") is not finite";
+  if (!std::isfinite(o.width_m)) return "width_m " + num(o.width_m) + " is not finite";
   switch (o.kind) {
     case ObstacleKind::Polygon:
       return polygonDefect(o.points);

@@ -26,29 +26,51 @@ ApproximateRoadmap ApproximateRoadmap::build(const ControlRoadmap& control, cons
       rm.states_.push_back(p);
     }
   }
+  // Unit direction u → v and half length of every control edge: the pair
+  // test below is then plain arithmetic, no trigonometry.
+  std::vector<Point2> dir(cedges.size());
+  std::vector<double> half(cedges.size());
+  for (std::size_t e = 0; e < cedges.size(); ++e) {
+    const Point2& u = nodes[static_cast<std::size_t>(cedges[e].u)];
+    const Point2& v = nodes[static_cast<std::size_t>(cedges[e].v)];
+    const double len = std::hypot(v.x - u.x, v.y - u.y);
+    dir[e] = {(v.x - u.x) / len, (v.y - u.y) / len};
+    half[e] = 0.5 * len;
+  }
+  // A hair above R_min, so that edgePath() rebuilding the curve from the two
+  // states with trigonometry never lands a rounding error below R_min.
+  const double rmin = rm.min_radius_m_ * (1.0 + 1e-9);
   for (std::size_t vn = 0; vn < nodes.size(); ++vn) {
-    const auto& inc = control.incident(static_cast<int>(vn));
+    const int V = static_cast<int>(vn);
+    const auto& inc = control.incident(V);
     for (const int j : inc) {
-      // Heading toward V along j is u → v when V is j's v end.
-      const int toward = state_of[2 * static_cast<std::size_t>(j) + (cedges[static_cast<std::size_t>(j)].v ==
-                                                                          static_cast<int>(vn) ? 0 : 1)];
+      const auto js = static_cast<std::size_t>(j);
+      const bool j_ends_here = cedges[js].v == V;
+      const int toward = state_of[2 * js + (j_ends_here ? 0 : 1)];
       if (toward < 0) continue;
+      const Point2 u1 = j_ends_here ? dir[js] : Point2{-dir[js].x, -dir[js].y};
       for (const int k : inc) {
         if (k == j) continue;
-        const int away = state_of[2 * static_cast<std::size_t>(k) + (cedges[static_cast<std::size_t>(k)].u ==
-                                                                         static_cast<int>(vn) ? 0 : 1)];
+        const auto ks = static_cast<std::size_t>(k);
+        const bool k_starts_here = cedges[ks].u == V;
+        const int away = state_of[2 * ks + (k_starts_here ? 0 : 1)];
         if (away < 0) continue;
-        const auto len = lineArcLineLength(rm.states_[static_cast<std::size_t>(toward)],
-                                           rm.states_[static_cast<std::size_t>(away)], Gear::Forward,
-                                           rm.min_radius_m_);
-        if (!len) continue;
-        rm.edges_.push_back({toward, away, Gear::Forward, *len});
-        // The reverse motion is the same curve; recomputing it from its own
-        // end guards edgePath() against rounding right at R = R_min.
-        const auto back = lineArcLineLength(rm.states_[static_cast<std::size_t>(away)],
-                                            rm.states_[static_cast<std::size_t>(toward)], Gear::Reverse,
-                                            rm.min_radius_m_);
-        if (back) rm.edges_.push_back({away, toward, Gear::Reverse, *back});
+        const Point2 u2 = k_starts_here ? dir[ks] : Point2{-dir[ks].x, -dir[ks].y};
+        const double c = u1.x * u2.x + u1.y * u2.y;
+        const double sn = std::abs(u1.x * u2.y - u1.y * u2.x);
+        const double r1 = half[js], r2 = half[ks];
+        double length;
+        if (sn < 1e-9) {
+          if (c < 0) continue;  // a U-turn on the spot
+          length = r1 + r2;     // straight through V
+        } else {
+          // R = min(r1, r2)/tan(|Δ|/2) with tan(|Δ|/2) = sin|Δ|/(1 + cos Δ).
+          const double radius = std::min(r1, r2) * (1.0 + c) / sn;
+          if (radius < rmin) continue;
+          length = std::abs(r1 - r2) + radius * std::atan2(sn, c);
+        }
+        rm.edges_.push_back({toward, away, Gear::Forward, length});
+        rm.edges_.push_back({away, toward, Gear::Reverse, length});
       }
     }
   }

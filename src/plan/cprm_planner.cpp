@@ -77,6 +77,7 @@ CprmPlanner::CprmPlanner(const CollisionWorld& world, const CprmConfig& config) 
   const auto t0 = Clock::now();
   Rng rng(config.seed);
   control_ = ControlRoadmap::build(world, config, rng);
+  control_ms_ = msSince(t0);
   approx_ = ApproximateRoadmap::build(control_, world);
   build_ms_ = msSince(t0);
 }
@@ -87,7 +88,8 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
   out.stats.control_edges = static_cast<int>(control_.edges().size());
   out.stats.nodes = static_cast<int>(approx_.states().size());
   out.stats.edges = static_cast<int>(approx_.edges().size());
-  out.timings.push_back({"roadmap", build_ms_});
+  out.timings.push_back({"control_roadmap", control_ms_});
+  out.timings.push_back({"approximate_roadmap", build_ms_ - control_ms_});
   const CostWeights& w = config_.weights;
   const double rmin = world_.car().minTurningRadius_m();
   ClearanceFn clearance;
@@ -124,14 +126,17 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
   connectFrom(s, config_.start_goal_candidates);
   connectTo(g, config_.start_goal_candidates);
   for (Path& m : localMotions(start, goal, rmin)) qg.addMotion(s, g, std::move(m), false);
-  double connect_ms = msSince(t_connect);
+  double connect_ms = 0.0;
 
-  // Adds the escape maneuvers of the start (driven as found) and of the goal
-  // (driven backwards into the goal), each pose along them connected to the roadmap.
-  auto addEscapes = [&]() {
-    const int limit = std::max(4, config_.start_goal_candidates / 4);
-    const EscapeConfig esc_cfg{.max_moves = config_.escape_depth};
-    if (const Path esc = escapeManeuver(world_, start, esc_cfg); !esc.empty()) {
+  // Escape maneuvers (DESIGN.md, "Tight slots"): from a tight start they are
+  // driven as found, into a tight goal backwards; every pose along them is
+  // connected to the roadmap and to the other end.
+  const int limit = config_.start_goal_candidates;
+  const EscapeConfig esc_cfg{.max_moves = config_.escape_depth};
+  bool start_escapes = false, goal_escapes = false;
+  auto addStartEscapes = [&]() {
+    start_escapes = true;
+    for (const Path& esc : escapeManeuvers(world_, start, esc_cfg)) {
       int prev = s;
       for (const Segment& seg : esc.segments()) {
         const int v = qg.addVertex(seg.end());
@@ -141,7 +146,10 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
         prev = v;
       }
     }
-    if (const Path esc = escapeManeuver(world_, goal, esc_cfg); !esc.empty()) {
+  };
+  auto addGoalEscapes = [&]() {
+    goal_escapes = true;
+    for (const Path& esc : escapeManeuvers(world_, goal, esc_cfg)) {
       int next = g;
       for (const Segment& seg : esc.segments()) {
         const int v = qg.addVertex(seg.end());
@@ -152,10 +160,14 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
       }
     }
   };
+  // A tight end gets its escapes at once: searching the roadmap first would
+  // only spend lazy iterations on connections that cannot fit.
+  if (world_.clearance(start) < config_.tight_clearance_m) addStartEscapes();
+  if (world_.clearance(goal) < config_.tight_clearance_m) addGoalEscapes();
+  connect_ms = msSince(t_connect);
 
   auto t_search = Clock::now();
   double check_ms = 0.0;
-  bool escapes_added = false;
   while (true) {
     if (Clock::now() > deadline) {
       out.status = PlanStatus::BudgetExhausted;
@@ -166,10 +178,10 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
     ++out.stats.lazy_iterations;
     auto route = qg.graph().shortestRoute(s, g, w.cusp, w.length_per_m);
     if (!route) {
-      if (!escapes_added) {
-        escapes_added = true;
+      if (!start_escapes || !goal_escapes) {
         const auto t_esc = Clock::now();
-        addEscapes();
+        if (!start_escapes) addStartEscapes();
+        if (!goal_escapes) addGoalEscapes();
         connect_ms += msSince(t_esc);
         continue;
       }
@@ -212,6 +224,37 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
   out.timings.push_back({"search", search_ms});
   out.timings.push_back({"check", check_ms});
   return out;
+}
+
+CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
+                     Clock::time_point deadline) {
+  CprmOutcome total;
+  CprmConfig round_config = config;
+  for (int round = 0; round < std::max(1, config.roadmap_rounds); ++round) {
+    const CprmPlanner planner(world, round_config);
+    CprmOutcome out = planner.query(start, goal, deadline);
+    for (const PhaseTiming& t : out.timings) {
+      auto it = std::find_if(total.timings.begin(), total.timings.end(),
+                             [&](const PhaseTiming& x) { return x.phase == t.phase; });
+      if (it == total.timings.end()) total.timings.push_back(t);
+      else it->ms += t.ms;
+    }
+    const RoadmapStats before = total.stats;
+    total.stats = out.stats;  // sizes are the last roadmap's, work counts add up
+    total.stats.lazy_iterations += before.lazy_iterations;
+    total.stats.edges_checked += before.edges_checked;
+    total.stats.edges_rejected += before.edges_rejected;
+    total.status = out.status;
+    total.reason = out.reason;
+    total.path = std::move(out.path);
+    total.cost = out.cost;
+    if (out.status != PlanStatus::NoPath) break;
+    round_config.control_nodes_per_100m2 *= 2.0;
+    round_config.max_control_nodes *= 2;
+    // A distinct, still seed-determined sample stream for the next roadmap.
+    round_config.seed = Rng(round_config.seed ^ 0xA5A5A5A5DEADBEEFull).next();
+  }
+  return total;
 }
 
 }  // namespace hypark

@@ -50,7 +50,15 @@ class CprmPlanner {
   CprmConfig config_;
   ControlRoadmap control_;
   ApproximateRoadmap approx_;
+  double control_ms_{0.0};
   double build_ms_{0.0};
 };
+
+/// One seeded C-PRM run: builds a roadmap and queries it; when the roadmap
+/// holds no route, a denser one (twice the samples, the next seed stream) is
+/// built and queried, up to `CprmConfig::roadmap_rounds` roadmaps or the
+/// deadline. Timings and statistics add up over the rounds.
+CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
+                     Clock::time_point deadline);
 
 }  // namespace hypark

@@ -12,22 +12,6 @@ namespace hypark {
 
 namespace {
 
-// Longest collision-free prefix of a move, found by stepping at the collision
-// world's sampling step so the kept prefix is checked as densely as any other
-// motion (the grown footprints at the steps cover the swept area).
-double freeLength(const CollisionWorld& world, const Segment& move, double max_length_m) {
-  const double step = world.sampleStep_m(move.curvature);
-  double s = 0.0;
-  Segment probe = move;
-  while (s < max_length_m) {
-    const double next = std::min(max_length_m, s + step);
-    probe.length_m = next;
-    if (world.collides(probe.end())) break;
-    s = next;
-  }
-  return s;
-}
-
 constexpr int kMoves = 6;  // {forward, reverse} × {left, straight, right}
 
 Gear moveGear(int m) { return m < 3 ? Gear::Forward : Gear::Reverse; }
@@ -35,6 +19,7 @@ double moveSteer(int m) { return 1.0 - static_cast<double>(m % 3); }
 
 struct Node {
   Segment move;  // the move that reached this node (unused for the root)
+  bool move_was_capped{false};  // it stopped at its length limit, not at an obstacle
   int parent{-1};
   int depth{0};
   std::array<double, kMoves> free_m{};  // how far each move could go from here
@@ -43,21 +28,19 @@ struct Node {
 
 }  // namespace
 
-Path escapeManeuver(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config) {
+std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config) {
   const double kappa = world.car().maxCurvature();
   const double max_arc_m = std::min(config.max_move_m, 0.5 * std::numbers::pi / kappa);  // a quarter turn at most
+  auto limit = [&](int m) { return moveSteer(m) == 0.0 ? config.max_move_m : max_arc_m; };
   auto moveAt = [&](const Pose2& from, int m) {
     return Segment{.start = from, .length_m = 0.0, .curvature = moveSteer(m) * kappa, .gear = moveGear(m)};
   };
-  // A pose's room is the longest move it allows: in a slot every move ends
-  // against an obstacle after centimetres, in the open one can drive
-  // max_move_m. Clearance alone cannot lead the search, since each move ends
-  // in contact with something.
-  auto makeNode = [&](const Segment& move, const Pose2& at, int parent, int depth) {
-    Node nd{.move = move, .parent = parent, .depth = depth};
+  auto makeNode = [&](const Segment& move, bool capped, const Pose2& at, int parent, int depth) {
+    Node nd{.move = move, .move_was_capped = capped, .parent = parent, .depth = depth};
     for (int m = 0; m < kMoves; ++m) {
-      nd.free_m[static_cast<std::size_t>(m)] =
-          freeLength(world, moveAt(at, m), moveSteer(m) == 0.0 ? config.max_move_m : max_arc_m);
+      Segment move = moveAt(at, m);
+      move.length_m = limit(m);
+      nd.free_m[static_cast<std::size_t>(m)] = world.freeLength_m(move);
       nd.room_m = std::max(nd.room_m, nd.free_m[static_cast<std::size_t>(m)]);
     }
     return nd;
@@ -65,57 +48,66 @@ Path escapeManeuver(const CollisionWorld& world, const Pose2& pose, const Escape
   auto isOpen = [&](const Node& nd, const Pose2& at) {
     return nd.room_m >= config.max_move_m && world.clearance(at) >= config.open_clearance_m;
   };
-  std::vector<Node> nodes{makeNode(Segment{.start = pose}, pose, -1, 0)};
-  if (isOpen(nodes[0], pose)) return {};
+  auto priority = [&](const Node& nd, const Pose2& at) {
+    return nd.room_m + config.turn_priority_per_rad * std::abs(normalizeAngle(at.theta - pose.theta));
+  };
+  std::vector<Node> nodes{makeNode(Segment{.start = pose}, false, pose, -1, 0)};
+  std::vector<Path> out;
+  if (isOpen(nodes[0], pose)) return out;
   auto endOf = [&](int i) { return i == 0 ? pose : nodes[static_cast<std::size_t>(i)].move.end(); };
-  // Poses already reached, on a 1 cm / 0.25° grid: the search must not revisit
-  // the same spot through a different sequence of moves.
+  // Poses already reached, on a 1 cm / 0.25° grid: the search must not
+  // revisit a spot through a different sequence of moves.
   std::set<std::tuple<long, long, long>> seen;
   auto key = [](const Pose2& p) {
     return std::tuple{std::lround(p.x / 0.01), std::lround(p.y / 0.01), std::lround(p.theta / 0.004)};
   };
   seen.insert(key(pose));
-  using Item = std::pair<double, int>;  // (room, node): most room first, ties to the older node
+  using Item = std::pair<double, int>;  // (priority, node); ties go to the older node
   auto cmp = [](const Item& a, const Item& b) { return a.first < b.first || (a.first == b.first && a.second > b.second); };
   std::priority_queue<Item, std::vector<Item>, decltype(cmp)> open(cmp);
-  open.emplace(nodes[0].room_m, 0);
-  int found = -1;
-  for (int expansions = 0; !open.empty() && expansions < config.max_expansions && found < 0; ++expansions) {
+  open.emplace(priority(nodes[0], pose), 0);
+  auto chain = [&](int i) {
+    std::vector<Segment> moves;
+    for (; i != 0; i = nodes[static_cast<std::size_t>(i)].parent) moves.push_back(nodes[static_cast<std::size_t>(i)].move);
+    std::reverse(moves.begin(), moves.end());
+    return Path(std::move(moves));
+  };
+  for (int expansions = 0; !open.empty() && expansions < config.max_expansions; ++expansions) {
     const int n = open.top().second;
     open.pop();
     if (nodes[static_cast<std::size_t>(n)].depth >= config.max_moves) continue;
     const Pose2 from = endOf(n);
-    for (int m = 0; m < kMoves && found < 0; ++m) {
-      const Node& cur = nodes[static_cast<std::size_t>(n)];
-      // Repeating the move that got here only continues a move that was already as long as it could be.
-      if (n != 0 && cur.move.gear == moveGear(m) && cur.move.curvature == moveSteer(m) * kappa) continue;
-      // A move to contact, and the same move stopped halfway: the way out of
-      // a slot often needs room on both sides of the next move.
+    for (int m = 0; m < kMoves; ++m) {
+      {
+        const Node& cur = nodes[static_cast<std::size_t>(n)];
+        // Repeating a move that ended against an obstacle gets nowhere.
+        if (n != 0 && !cur.move_was_capped && cur.move.gear == moveGear(m) &&
+            cur.move.curvature == moveSteer(m) * kappa)
+          continue;
+      }
+      // To contact, and stopped halfway: the way out of a slot often needs
+      // room on both sides of the next move.
       for (const double fraction : {1.0, 0.5}) {
         const Node& at = nodes[static_cast<std::size_t>(n)];
+        const double free = at.free_m[static_cast<std::size_t>(m)];
         Segment move = moveAt(from, m);
-        move.length_m = fraction * at.free_m[static_cast<std::size_t>(m)];
+        move.length_m = fraction * free;
         if (move.length_m < config.min_move_m) continue;
         const Pose2 to = move.end();
         if (!seen.insert(key(to)).second) continue;
-        nodes.push_back(makeNode(move, to, n, at.depth + 1));
+        const bool capped = fraction == 1.0 && free >= limit(m);
+        nodes.push_back(makeNode(move, capped, to, n, at.depth + 1));
         const int id = static_cast<int>(nodes.size()) - 1;
         if (isOpen(nodes.back(), to)) {
-          found = id;
-          break;
+          out.push_back(chain(id));
+          if (static_cast<int>(out.size()) >= config.max_results) return out;
+        } else {
+          open.emplace(priority(nodes.back(), to), id);
         }
-        open.emplace(nodes.back().room_m +
-                         config.turn_priority_per_rad * std::abs(normalizeAngle(to.theta - pose.theta)),
-                     id);
       }
     }
   }
-  if (found < 0) return {};
-  std::vector<Segment> moves;
-  for (int i = found; i != 0; i = nodes[static_cast<std::size_t>(i)].parent)
-    moves.push_back(nodes[static_cast<std::size_t>(i)].move);
-  std::reverse(moves.begin(), moves.end());
-  return Path(std::move(moves));
+  return out;
 }
 
 }  // namespace hypark

@@ -74,8 +74,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config) 
   };
   if (!blocked(start, problem.start, PlanStatus::StartInCollision, "start") &&
       !blocked(goal, problem.goal, PlanStatus::GoalInCollision, "goal")) {
-    const CprmPlanner planner(world, config.cprm);
-    CprmOutcome outcome = planner.query(start, goal, deadline);
+    CprmOutcome outcome = planCprm(world, config.cprm, start, goal, deadline);
     result.status = outcome.status;
     result.reason = outcome.reason;
     result.roadmap = outcome.stats;

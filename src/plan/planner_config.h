@@ -12,8 +12,10 @@ struct CprmConfig {
   std::uint64_t seed{1};
   double time_budget_ms{2000.0};
   /// Control-roadmap positions sampled per 100 m² of free area (see ControlRoadmap).
-  double control_nodes_per_100m2{28.0};
+  double control_nodes_per_100m2{50.0};
   int max_control_nodes{1200};
+  /// Roadmaps built, each twice as dense as the last, before a query gives up.
+  int roadmap_rounds{3};
   /// Control edges join positions closer than this; line–arc–line needs long
   /// edges (R = min(r1, r2)/tan(|Δ|/2) ≥ R_min), so this is several turning radii.
   double connect_radius_m{9.0};
@@ -24,6 +26,9 @@ struct CprmConfig {
   /// Footprint grown by this on every side during collision checks; the
   /// sampling step along segments is bounded by it (see CollisionWorld).
   double collision_margin_m{0.02};
+  /// A start or goal with less clearance than this is tight: its escape
+  /// maneuvers are searched at once rather than only when the roadmap fails.
+  double tight_clearance_m{0.5};
   /// Most moves of the escape search out of a tight start or goal.
   int escape_depth{24};
   CostWeights weights;

@@ -4,7 +4,10 @@
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -163,6 +166,24 @@ TEST_F(Log, FramingIsProtobufsDelimitedStream) {
   ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(world, &out));
   out.close();
   EXPECT_EQ(readLog(path("pb.hlog")).records.size(), 2u);
+}
+
+TEST_F(Log, RecordsSurviveAWriterKilledRightAfterwards) {
+  const std::string file = path("killed.hlog");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    LogWriter w(file);
+    w.writeHeader({"hypark"}, "0.1.0");
+    w.writePlan(problem_, config_, result_);
+    ::raise(SIGKILL);  // no destructor, no exit handlers, no flush
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const LogReadResult log = readLog(file);
+  EXPECT_EQ(log.records.size(), 2u);
+  EXPECT_FALSE(log.truncated_tail);
 }
 
 TEST_F(Log, CutInsideTheLastRecordKeepsEveryEarlierRecord) {
@@ -361,6 +382,18 @@ TEST_F(Log, SummaryNamesHeaderCountsAndPlans) {
     EXPECT_NE(summary.find(s), std::string::npos) << summary << "\nlacks: " << s;
   const std::string length = "length " + std::to_string(result_.metrics.length_m).substr(0, 4) + " m";
   EXPECT_NE(summary.find(length), std::string::npos) << summary;
+  PlanResult failed;
+  failed.status = PlanStatus::NoPath;
+  failed.reason = "roadmap disconnected";
+  {
+    LogWriter w(path("failed.hlog"));
+    w.writeHeader({"hypark"}, "0.1.0");
+    w.writePlan(problem_, config_, failed);
+  }
+  summary = summarizeLog(readLog(path("failed.hlog")));
+  EXPECT_NE(summary.find("plan Case1: no_path, length -, cusps -, plan 0.0 ms (roadmap disconnected)"),
+            std::string::npos)
+      << summary;
   summary = summarizeLog(readLog(path("cut.hlog")));
   EXPECT_NE(summary.find("2 (1 header, 1 world, 0 plan)"), std::string::npos) << summary;
   EXPECT_NE(summary.find("warning: "), std::string::npos) << summary;

@@ -183,6 +183,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "world.obstacles[1] (id \"bow\"): is self-intersecting"},
         Invalid{"nan vertex", kPoses + "world { obstacles { kind: POLYGON " + kTri + " points { x: nan } } }",
                 "point 3"},
+        Invalid{"nan width", kPoses + "world { obstacles { kind: POLYGON width_m: nan " + kTri + " } }", "width_m"},
         Invalid{"wall of 1 point", kPoses + "world { obstacles { kind: WALL width_m: 0.2 points { x: 1 } } }",
                 "at least 2 points"},
         Invalid{"wall without width", kPoses + "world { obstacles { kind: WALL points { x: 1 } points { x: 2 } } }",

@@ -91,29 +91,39 @@ TEST(ManeuverPlanner, ATinyBudgetIsReportedAsExhausted) {
 }
 
 TEST(ManeuverPlanner, FarFromTheOriginPlansExactlyAsNearIt) {
-  const PlanProblem near = exampleProblem("reverse-in");
+  // Coordinates on a 1/1024 m grid shifted by powers of two stay exact in
+  // doubles, so the far problem is the same problem: the plan must be the
+  // same bit for bit (this is what the local frame buys).
+  auto quantize = [](double v) { return std::round(v * 1024.0) / 1024.0; };
+  PlanProblem near = exampleProblem("reverse-in");
+  auto q = [&](Pose2 p) { return Pose2{quantize(p.x), quantize(p.y), p.theta}; };
+  near.start = q(near.start);
+  near.goal = q(near.goal);
+  for (Obstacle& o : near.world.obstacles)
+    for (Point2& pt : o.points) pt = {quantize(pt.x), quantize(pt.y)};
+  Bounds& nb = near.world.bounds;
+  nb = {quantize(nb.min_x), quantize(nb.min_y), quantize(nb.max_x), quantize(nb.max_y)};
   PlanProblem far = near;
-  const double dx = 1e9, dy = -2e9;
+  const double dx = std::ldexp(1.0, 30), dy = -std::ldexp(1.0, 31);  // ~1e9 and ~-2e9
   auto move = [&](Pose2 p) { return Pose2{p.x + dx, p.y + dy, p.theta}; };
   far.start = move(near.start);
   far.goal = move(near.goal);
   for (Obstacle& o : far.world.obstacles)
-    for (Point2& q : o.points) q = {q.x + dx, q.y + dy};
+    for (Point2& pt : o.points) pt = {pt.x + dx, pt.y + dy};
   far.world.bounds = {near.world.bounds.min_x + dx, near.world.bounds.min_y + dy, near.world.bounds.max_x + dx,
                       near.world.bounds.max_y + dy};
   const PlanResult a = planManeuver(near, cprmOnly(3));
   const PlanResult b = planManeuver(far, cprmOnly(3));
   ASSERT_TRUE(a.solved());
   ASSERT_TRUE(b.solved());
-  // The far problem's obstacles are rounded to the 1e-7 m grid of doubles
-  // near 1e9, so the plans agree to that precision, not bit for bit.
   ASSERT_EQ(a.path.size(), b.path.size());
   for (std::size_t i = 0; i < a.path.size(); ++i) {
-    EXPECT_NEAR(a.path.segments()[i].length_m, b.path.segments()[i].length_m, 1e-6);
-    EXPECT_NEAR(a.path.segments()[i].curvature, b.path.segments()[i].curvature, 1e-6);
+    EXPECT_EQ(a.path.segments()[i].length_m, b.path.segments()[i].length_m);
+    EXPECT_EQ(a.path.segments()[i].curvature, b.path.segments()[i].curvature);
     EXPECT_EQ(a.path.segments()[i].gear, b.path.segments()[i].gear);
   }
-  EXPECT_NEAR(a.metrics.min_clearance_m, b.metrics.min_clearance_m, 1e-6);
+  EXPECT_EQ(a.metrics.min_clearance_m, b.metrics.min_clearance_m);
+  EXPECT_EQ(a.cost, b.cost);
 }
 
 // The public TPCAP cases (data from outside this project, read from
