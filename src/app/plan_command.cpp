@@ -8,6 +8,7 @@
 #include "app/exit_codes.h"
 #include "app/output_file.h"
 #include "app/version.h"
+#include "sumo/sumo_version.h"
 #include "io/input_error.h"
 #include "io/log_writer.h"
 #include "io/problem_reader.h"
@@ -107,7 +108,7 @@ int runPlanCommand(const PlanOptions& o, const std::vector<std::string>& command
   try {
     if (!o.log_file.empty()) {
       log.emplace(o.log_file);
-      log->writeHeader(command_line, hyparkVersion());
+      log->writeHeader(command_line, hyparkVersion(), sumoVersion());
     }
   } catch (const std::exception& e) {
     std::cerr << "hypark plan: " << e.what() << "\n";

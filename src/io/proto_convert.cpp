@@ -349,6 +349,8 @@ pb::PlannerConfig toProto(const HybridConfig& c) {
   m.set_start_goal_candidates(p.start_goal_candidates);
   m.set_collision_margin_m(p.collision_margin_m);
   m.set_escape_depth(p.escape_depth);
+  m.set_tight_clearance_m(p.tight_clearance_m);
+  m.set_roadmap_rounds(p.roadmap_rounds);
   m.set_threads(c.threads);
   return m;
 }
@@ -370,6 +372,8 @@ HybridConfig fromProto(const pb::PlannerConfig& m) {
   p.start_goal_candidates = m.start_goal_candidates();
   p.collision_margin_m = m.collision_margin_m();
   p.escape_depth = m.escape_depth();
+  p.tight_clearance_m = m.tight_clearance_m();
+  p.roadmap_rounds = m.roadmap_rounds();
   p.weights = CostWeights{.length_per_m = m.w_length(),
                           .cusp = m.w_cusp(),
                           .reverse_per_m = m.w_reverse(),

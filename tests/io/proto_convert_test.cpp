@@ -255,6 +255,8 @@ TEST(ProtoConvert, PlannerConfigRoundTrips) {
   c.cprm.start_goal_candidates = 44;
   c.cprm.collision_margin_m = 0.015;
   c.cprm.escape_depth = 9;
+  c.cprm.tight_clearance_m = 0.45 + kThird;
+  c.cprm.roadmap_rounds = 5;
   c.cprm.weights = CostWeights{.length_per_m = 1.5,
                                .cusp = kThird,
                                .reverse_per_m = 0.0,
@@ -276,6 +278,8 @@ TEST(ProtoConvert, PlannerConfigRoundTrips) {
   EXPECT_EQ(back.cprm.start_goal_candidates, c.cprm.start_goal_candidates);
   EXPECT_SAME(back.cprm.collision_margin_m, c.cprm.collision_margin_m);
   EXPECT_EQ(back.cprm.escape_depth, c.cprm.escape_depth);
+  EXPECT_SAME(back.cprm.tight_clearance_m, c.cprm.tight_clearance_m);
+  EXPECT_EQ(back.cprm.roadmap_rounds, c.cprm.roadmap_rounds);
   EXPECT_EQ(back.cprm.weights, c.cprm.weights);
   EXPECT_SAME(back.cprm.weights.cusp, c.cprm.weights.cusp);
 }
