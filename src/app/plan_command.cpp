@@ -1,5 +1,6 @@
 #include "app/plan_command.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -85,9 +86,27 @@ nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
   j["cost"] = r.cost;
   j["seed"] = cfg.cprm.seed;
   j["k"] = cfg.k;
+  if (!r.input_paths.empty()) {
+    nlohmann::json lengths = nlohmann::json::array(), cusps = nlohmann::json::array();
+    for (const PathMetrics& m : r.input_metrics) {
+      lengths.push_back(m.length_m);
+      cusps.push_back(m.cusps);
+    }
+    j["input_lengths_m"] = lengths;
+    j["input_cusps"] = cusps;
+    j["best_input_cost"] = *std::min_element(r.input_costs.begin(), r.input_costs.end());
+    j["hybrid_cost"] = r.cost;
+    j["hybrid"] = {{"states", r.hybrid.states}, {"edges", r.hybrid.edges},
+                   {"crossovers_checked", r.hybrid.crossovers_checked},
+                   {"crossovers_rejected", r.hybrid.crossovers_rejected}, {"lazy_iterations", r.hybrid.lazy_iterations}};
+  }
   nlohmann::json timings = nlohmann::json::object();
   for (const PhaseTiming& t : r.timings) timings[t.phase] = t.ms;
   j["timings_ms"] = timings;
+  j["roadmap"] = {{"control_nodes", r.roadmap.control_nodes}, {"control_edges", r.roadmap.control_edges},
+                  {"states", r.roadmap.nodes}, {"edges", r.roadmap.edges},
+                  {"lazy_iterations", r.roadmap.lazy_iterations}, {"edges_checked", r.roadmap.edges_checked},
+                  {"edges_rejected", r.roadmap.edges_rejected}};
   return j;
 }
 

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/collision.h>
@@ -99,7 +98,13 @@ struct CollisionWorld::Fcl {
 };
 
 CollisionWorld::CollisionWorld(const WorldSpec& world, const CarModel& car, const CollisionConfig& config)
-    : car_(car), config_(config), bounds_(world.bounds), fcl_(std::make_unique<Fcl>()) {
+    : car_(car),
+      config_(config),
+      bounds_(world.bounds),
+      // Coarser cells for huge areas keep the field within ~4 million cells.
+      grid_(world, std::max(config.reduced_body_cell_m,
+                            std::sqrt(std::max(0.0, world.bounds.width() * world.bounds.height()) / 4e6))),
+      fcl_(std::make_unique<Fcl>()) {
   car_.validate();
   if (!(config_.margin_m > 0.0)) throw std::invalid_argument("collision margin must be > 0");
   std::vector<fcl::CollisionObjectd*> raw;
@@ -233,32 +238,6 @@ bool CollisionWorld::collides(const Path& p) const {
   for (const Segment& s : p.segments())
     if (collides(s)) return true;
   return false;
-}
-
-bool CollisionWorld::discCollides(const Point2& c, double r) const {
-  if (c.x - r < bounds_.min_x || c.x + r > bounds_.max_x || c.y - r < bounds_.min_y || c.y + r > bounds_.max_y)
-    return true;
-  fcl::CollisionObjectd query(std::make_shared<fcl::Cylinderd>(r, kQueryHeight), planar(c.x, c.y, 0.0));
-  AnyCollision data;
-  fcl_->manager.collide(&query, &data, collideCallback);
-  return data.hit;
-}
-
-bool CollisionWorld::discSweepCollides(const Point2& a, const Point2& b, double r) const {
-  if (discCollides(a, r) || discCollides(b, r)) return true;
-  const double len = std::hypot(b.x - a.x, b.y - a.y);
-  if (len == 0.0) return false;
-  // A capsule lying in the plane: FCL's capsule axis is z, turn it onto the
-  // segment direction. Its section at z = 0 is exactly the swept disc.
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.translation() = fcl::Vector3d(0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.0);
-  tf.linear() = (Eigen::AngleAxisd(std::atan2(b.y - a.y, b.x - a.x), fcl::Vector3d::UnitZ()) *
-                 Eigen::AngleAxisd(0.5 * std::numbers::pi, fcl::Vector3d::UnitY()))
-                    .toRotationMatrix();
-  fcl::CollisionObjectd query(std::make_shared<fcl::Capsuled>(r, len), tf);
-  AnyCollision data;
-  fcl_->manager.collide(&query, &data, collideCallback);
-  return data.hit;
 }
 
 double CollisionWorld::clearance(const Pose2& pose) const {

@@ -3,6 +3,7 @@
 #include <memory>
 #include <vector>
 
+#include "collision/clearance_grid.h"
 #include "collision/obstacle.h"
 #include "core/car_model.h"
 #include "core/segment.h"
@@ -18,6 +19,8 @@ struct CollisionConfig {
   /// whole swept area (see CollisionWorld::sampleStep_m), so the margin is
   /// both a safety distance and the guarantee that nothing slips between samples.
   double margin_m{0.02};
+  /// Cell of the distance field behind the reduced-body (disc) queries.
+  double reduced_body_cell_m{0.1};
 };
 
 /// The static obstacles of one planning problem, in FCL (Pan, Chitta &
@@ -70,10 +73,14 @@ class CollisionWorld {
   bool collides(const Path& p) const;
 
   /// A disc of radius r at c overlaps an obstacle or leaves the bounds (the
-  /// reduced body of C-PRM's control roadmap).
-  bool discCollides(const Point2& c, double r) const;
-  /// The disc swept along the straight segment a → b collides.
-  bool discSweepCollides(const Point2& a, const Point2& b, double r) const;
+  /// reduced body of C-PRM's control roadmap). Answered from a distance field
+  /// (ClearanceGrid), conservatively: a disc within about 1.2 cells of an
+  /// obstacle may be called colliding; a colliding one is never called free.
+  bool discCollides(const Point2& c, double r) const { return grid_.discCollides(c, r); }
+  /// The disc swept along the straight segment a → b collides (same field).
+  bool discSweepCollides(const Point2& a, const Point2& b, double r) const {
+    return grid_.discSweepCollides(a, b, r);
+  }
 
   /// Distance from the exact footprint at `pose` to the nearest obstacle
   /// (0 when overlapping). The bounds do not count as obstacles here.
@@ -84,6 +91,7 @@ class CollisionWorld {
   CarModel car_;
   CollisionConfig config_;
   Bounds bounds_;
+  ClearanceGrid grid_;
   std::unique_ptr<Fcl> fcl_;
 
   bool footprintInBounds(const Pose2& pose, double grow_m) const;

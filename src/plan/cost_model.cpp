@@ -49,24 +49,32 @@ double jointCost(const Segment& before, const Segment& after, const CostWeights&
          w.smooth_per_inv_m * std::abs(after.curvature - before.curvature);
 }
 
-double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m) {
+double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m,
+                        double body_radius_m) {
   if (w.clearance_per_m == 0.0 || !clearance || s.length_m == 0.0) return 0.0;
   const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / spacing_m)));
   const double ds = s.length_m / n;
+  const double lipschitz = 1.0 + std::abs(s.curvature) * body_radius_m;
   // Midpoint rule: each sample stands for the interval of length ds around it.
   double sum = 0.0;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n;) {
     const double d = clearance(s.poseAt((i + 0.5) * ds));
     sum += std::max(0.0, 1.0 - d / w.safe_distance_m);
+    int skip = 1;
+    if (body_radius_m >= 0.0 && d > w.safe_distance_m) {
+      // Samples up to (d − safe)/lipschitz further on still have d ≥ safe.
+      skip = std::max(1, static_cast<int>(std::floor((d - w.safe_distance_m) / (lipschitz * ds))));
+    }
+    i += skip;
   }
   return w.clearance_per_m * sum * ds;
 }
 
-double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance) {
+double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance, double body_radius_m) {
   double c = 0.0;
   const auto& segs = p.segments();
   for (std::size_t i = 0; i < segs.size(); ++i) {
-    c += segmentCost(segs[i], w) + clearancePenalty(segs[i], w, clearance);
+    c += segmentCost(segs[i], w) + clearancePenalty(segs[i], w, clearance, 0.1, body_radius_m);
     if (i > 0) c += jointCost(segs[i - 1], segs[i], w);
   }
   return c;

@@ -42,10 +42,15 @@ double segmentCost(const Segment& s, const CostWeights& w);
 /// Cost of the joint between two consecutive segments (cusp and curvature jump).
 double jointCost(const Segment& before, const Segment& after, const CostWeights& w);
 
-/// Clearance penalty of a segment, sampled every `spacing_m` (0 when the weight is 0).
-double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m = 0.1);
+/// Clearance penalty of a segment by the midpoint rule on samples every
+/// `spacing_m` or closer (0 when the weight is 0). When `body_radius_m` ≥ 0 is
+/// the largest distance of a car point from the rear axle, the clearance can
+/// change by at most (1 + |κ|·body_radius_m) per metre driven, so samples that
+/// provably see no penalty are skipped: same value, far fewer queries.
+double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m = 0.1,
+                        double body_radius_m = -1.0);
 
 /// Full cost of a path: segments, joints and (when given) clearance.
-double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance = {});
+double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance = {}, double body_radius_m = -1.0);
 
 }  // namespace hypark

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "plan/cost_model.h"
-#include "plan/escape_maneuver.h"
 #include "plan/line_arc_line.h"
 #include "plan/motion_graph.h"
 #include "plan/reeds_shepp.h"
@@ -20,7 +19,9 @@ double msSince(Clock::time_point t0) {
 /// The graph of one query plus the motions its non-roadmap edges stand for.
 class QueryGraph {
  public:
-  QueryGraph(const ApproximateRoadmap& rm, const CostWeights& w) : rm_(rm), w_(w) {
+  QueryGraph(const ApproximateRoadmap& rm, const CollisionWorld& world, const CostWeights& w,
+             const ClearanceFn& clearance)
+      : rm_(rm), world_(world), w_(w), clearance_(clearance), body_radius_m_(world.car().maxCornerRadius_m()) {
     for (const Pose2& s : rm.states()) graph_.addVertex(s);
     for (int e = 0; e < static_cast<int>(rm.edges().size()); ++e) {
       const auto& ed = rm.edges()[static_cast<std::size_t>(e)];
@@ -34,13 +35,24 @@ class QueryGraph {
   MotionGraph& graph() { return graph_; }
   int addVertex(const Pose2& p) { return graph_.addVertex(p); }
 
-  /// Adds a motion already known to be collision-free or to be checked lazily.
-  void addMotion(int from, int to, Path path, bool known_valid) {
+  enum class Check {
+    Known,  ///< collision-free already (escape moves): exact cost now
+    Lazy,   ///< checked when a route uses it; until then its cost is a lower bound
+  };
+
+  /// Adds a start, goal or escape motion. A lazy one is first probed at a
+  /// few poses: most connections that collide do so near their tight end and
+  /// are dropped here for a few pose checks, instead of costing a search each.
+  void addMotion(int from, int to, Path path, Check check) {
     const auto& segs = path.segments();
     if (segs.empty()) return;
+    const bool known = check == Check::Known;
+    if (!known)
+      for (const PathSample& p : path.sample(kProbeSpacing_m))
+        if (world_.collides(p.pose)) return;
     MotionGraph::Edge e{.from = from, .to = to, .entry = segs.front().gear, .exit = segs.back().gear,
-                        .cost = pathCost(path, w_),
-                        .status = known_valid ? MotionGraph::EdgeStatus::Valid : MotionGraph::EdgeStatus::Unknown,
+                        .cost = known ? pathCost(path, w_, clearance_, body_radius_m_) : pathCost(path, w_),
+                        .status = known ? MotionGraph::EdgeStatus::Valid : MotionGraph::EdgeStatus::Unknown,
                         .tag = -1 - static_cast<int>(extra_.size())};
     extra_.push_back(std::move(path));
     graph_.addEdge(e);
@@ -52,8 +64,12 @@ class QueryGraph {
   }
 
  private:
+  static constexpr double kProbeSpacing_m = 0.5;
   const ApproximateRoadmap& rm_;
+  const CollisionWorld& world_;
   const CostWeights& w_;
+  const ClearanceFn& clearance_;
+  double body_radius_m_;
   MotionGraph graph_;
   std::vector<Path> extra_;
 };
@@ -82,7 +98,8 @@ CprmPlanner::CprmPlanner(const CollisionWorld& world, const CprmConfig& config) 
   build_ms_ = msSince(t0);
 }
 
-CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::time_point deadline) const {
+CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes,
+                               Clock::time_point deadline) const {
   CprmOutcome out;
   out.stats.control_nodes = static_cast<int>(control_.nodes().size());
   out.stats.control_edges = static_cast<int>(control_.edges().size());
@@ -92,11 +109,13 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
   out.timings.push_back({"approximate_roadmap", build_ms_ - control_ms_});
   const CostWeights& w = config_.weights;
   const double rmin = world_.car().minTurningRadius_m();
+  const double body_radius = world_.car().maxCornerRadius_m();
   ClearanceFn clearance;
   if (w.clearance_per_m > 0) clearance = [this](const Pose2& p) { return world_.clearance(p); };
 
   auto t_connect = Clock::now();
-  QueryGraph qg(approx_, w);
+  QueryGraph qg(approx_, world_, w, clearance);
+  using Check = QueryGraph::Check;
   const int s = qg.addVertex(start);
   const int g = qg.addVertex(goal);
 
@@ -116,46 +135,51 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
   auto connectFrom = [&](int v, int limit) {
     for (const auto& [d2, i] : nearStates(qg.graph().vertex(v), limit))
       for (Path& m : localMotions(qg.graph().vertex(v), approx_.states()[static_cast<std::size_t>(i)], rmin))
-        qg.addMotion(v, i, std::move(m), false);
+        qg.addMotion(v, i, std::move(m), Check::Lazy);
   };
   auto connectTo = [&](int v, int limit) {
     for (const auto& [d2, i] : nearStates(qg.graph().vertex(v), limit))
       for (Path& m : localMotions(approx_.states()[static_cast<std::size_t>(i)], qg.graph().vertex(v), rmin))
-        qg.addMotion(i, v, std::move(m), false);
+        qg.addMotion(i, v, std::move(m), Check::Lazy);
   };
   connectFrom(s, config_.start_goal_candidates);
   connectTo(g, config_.start_goal_candidates);
-  for (Path& m : localMotions(start, goal, rmin)) qg.addMotion(s, g, std::move(m), false);
+  for (Path& m : localMotions(start, goal, rmin)) qg.addMotion(s, g, std::move(m), Check::Lazy);
   double connect_ms = 0.0;
 
   // Escape maneuvers (DESIGN.md, "Tight slots"): from a tight start they are
   // driven as found, into a tight goal backwards; every pose along them is
-  // connected to the roadmap and to the other end.
-  const int limit = config_.start_goal_candidates;
-  const EscapeConfig esc_cfg{.max_moves = config_.escape_depth};
+  // connected to the roadmap and to the other end, the open pose at the end
+  // to as many states as the start and goal, the poses inside the tight spot
+  // (whose connections rarely fit) to a few.
+  auto limitAt = [&](std::size_t i, std::size_t n) {
+    return i + 1 == n ? config_.start_goal_candidates : std::max(1, config_.start_goal_candidates / 5);
+  };
   bool start_escapes = false, goal_escapes = false;
   auto addStartEscapes = [&]() {
     start_escapes = true;
-    for (const Path& esc : escapeManeuvers(world_, start, esc_cfg)) {
+    for (const Path& esc : escapes.fromStart()) {
       int prev = s;
-      for (const Segment& seg : esc.segments()) {
+      for (std::size_t i = 0; i < esc.size(); ++i) {
+        const Segment& seg = esc.segments()[i];
         const int v = qg.addVertex(seg.end());
-        qg.addMotion(prev, v, Path({seg}), true);
-        connectFrom(v, limit);
-        for (Path& m : localMotions(seg.end(), goal, rmin)) qg.addMotion(v, g, std::move(m), false);
+        qg.addMotion(prev, v, Path({seg}), Check::Known);
+        connectFrom(v, limitAt(i, esc.size()));
+        for (Path& m : localMotions(seg.end(), goal, rmin)) qg.addMotion(v, g, std::move(m), Check::Lazy);
         prev = v;
       }
     }
   };
   auto addGoalEscapes = [&]() {
     goal_escapes = true;
-    for (const Path& esc : escapeManeuvers(world_, goal, esc_cfg)) {
+    for (const Path& esc : escapes.fromGoal()) {
       int next = g;
-      for (const Segment& seg : esc.segments()) {
+      for (std::size_t i = 0; i < esc.size(); ++i) {
+        const Segment& seg = esc.segments()[i];
         const int v = qg.addVertex(seg.end());
-        qg.addMotion(v, next, Path({reversed(seg)}), true);
-        connectTo(v, limit);
-        for (Path& m : localMotions(start, seg.end(), rmin)) qg.addMotion(s, v, std::move(m), false);
+        qg.addMotion(v, next, Path({reversed(seg)}), Check::Known);
+        connectTo(v, limitAt(i, esc.size()));
+        for (Path& m : localMotions(start, seg.end(), rmin)) qg.addMotion(s, v, std::move(m), Check::Lazy);
         next = v;
       }
     }
@@ -206,7 +230,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
         ++out.stats.edges_rejected;
         rejected = changed = true;
       } else {
-        const double exact = pathCost(m, w, clearance);
+        const double exact = pathCost(m, w, clearance, body_radius);
         changed = changed || exact > qg.graph().edge(e).cost + 1e-12;
         qg.graph().markValid(e, exact);
       }
@@ -215,7 +239,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
     if (changed) continue;
     // Every edge is valid and costed exactly: this is the cheapest route.
     for (const int e : es) out.path.append(qg.motion(e));
-    out.cost = pathCost(out.path, w, clearance);
+    out.cost = pathCost(out.path, w, clearance, body_radius);
     out.status = PlanStatus::Solved;
     break;
   }
@@ -227,12 +251,12 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, Clock::tim
 }
 
 CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
-                     Clock::time_point deadline) {
+                     const QueryEscapes& escapes, Clock::time_point deadline) {
   CprmOutcome total;
   CprmConfig round_config = config;
   for (int round = 0; round < std::max(1, config.roadmap_rounds); ++round) {
     const CprmPlanner planner(world, round_config);
-    CprmOutcome out = planner.query(start, goal, deadline);
+    CprmOutcome out = planner.query(start, goal, escapes, deadline);
     for (const PhaseTiming& t : out.timings) {
       auto it = std::find_if(total.timings.begin(), total.timings.end(),
                              [&](const PhaseTiming& x) { return x.phase == t.phase; });

@@ -9,6 +9,7 @@
 #include "plan/control_roadmap.h"
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
+#include "plan/query_escapes.h"
 
 namespace hypark {
 
@@ -39,7 +40,9 @@ class CprmPlanner {
   /// states through line–arc–line (either gear) or, where that is infeasible,
   /// a Reeds–Shepp curve. When no route exists, escape maneuvers from tight
   /// starts and goals are added and the search runs again.
-  CprmOutcome query(const Pose2& start, const Pose2& goal, Clock::time_point deadline) const;
+  /// `escapes` belong to this start and goal (shared between runs).
+  CprmOutcome query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes,
+                    Clock::time_point deadline) const;
 
   const ControlRoadmap& controlRoadmap() const { return control_; }
   const ApproximateRoadmap& approximateRoadmap() const { return approx_; }
@@ -59,6 +62,6 @@ class CprmPlanner {
 /// built and queried, up to `CprmConfig::roadmap_rounds` roadmaps or the
 /// deadline. Timings and statistics add up over the rounds.
 CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
-                     Clock::time_point deadline);
+                     const QueryEscapes& escapes, Clock::time_point deadline);
 
 }  // namespace hypark

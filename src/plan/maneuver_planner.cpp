@@ -1,12 +1,17 @@
 #include "plan/maneuver_planner.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <sstream>
 #include <stdexcept>
 
 #include "collision/collision_world.h"
 #include "plan/cost_model.h"
 #include "plan/cprm_planner.h"
+#include "plan/path_hybridization.h"
+#include "plan/random.h"
 
 namespace hypark {
 
@@ -30,6 +35,52 @@ WorldSpec shifted(const WorldSpec& w, double dx, double dy) {
 }
 
 Pose2 shifted(const Pose2& p, double dx, double dy) { return {p.x + dx, p.y + dy, p.theta}; }
+
+void addTiming(std::vector<PhaseTiming>& timings, const std::string& phase, double ms) {
+  auto it = std::find_if(timings.begin(), timings.end(), [&](const PhaseTiming& t) { return t.phase == phase; });
+  if (it == timings.end()) timings.push_back({phase, ms});
+  else it->ms += ms;
+}
+
+// Back from the local frame; the first segment starts at the problem's start
+// exactly, not at start − origin + origin.
+Path toProblemFrame(const Path& local, const Pose2& start, double ox, double oy) {
+  std::vector<Segment> segs;
+  for (const Segment& sg : local.segments()) segs.push_back({shifted(sg.start, ox, oy), sg.length_m, sg.curvature, sg.gear});
+  if (!segs.empty()) segs.front().start = {start.x, start.y, normalizeAngle(start.theta)};
+  return Path(std::move(segs));
+}
+
+// The seed of run i: run 0 uses the configured seed (so k = 1 is plain
+// C-PRM with that seed), the others a stream derived from it.
+std::uint64_t runSeed(std::uint64_t seed, int i) {
+  if (i == 0) return seed;
+  Rng rng(seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(i)));
+  return rng.next();
+}
+
+// The k independent C-PRM runs on a small thread pool. Each run writes only
+// its own slot, so the outcome does not depend on the number of threads.
+std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridConfig& config, const Pose2& start,
+                                     const Pose2& goal, Clock::time_point deadline) {
+  const int k = std::max(1, config.k);
+  std::vector<CprmOutcome> runs(static_cast<std::size_t>(k));
+  const QueryEscapes escapes(world, start, goal, EscapeConfig{.max_moves = config.cprm.escape_depth});
+  std::atomic<int> next{0};
+  auto work = [&]() {
+    for (int i = next++; i < k; i = next++) {
+      CprmConfig c = config.cprm;
+      c.seed = runSeed(config.cprm.seed, i);
+      runs[static_cast<std::size_t>(i)] = planCprm(world, c, start, goal, escapes, deadline);
+    }
+  };
+  const int threads = std::clamp(config.threads, 1, k);
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  return runs;
+}
 
 std::string describe(const Pose2& p) {
   std::ostringstream o;
@@ -74,21 +125,46 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config) 
   };
   if (!blocked(start, problem.start, PlanStatus::StartInCollision, "start") &&
       !blocked(goal, problem.goal, PlanStatus::GoalInCollision, "goal")) {
-    CprmOutcome outcome = planCprm(world, config.cprm, start, goal, deadline);
-    result.status = outcome.status;
-    result.reason = outcome.reason;
-    result.roadmap = outcome.stats;
-    result.timings.insert(result.timings.end(), outcome.timings.begin(), outcome.timings.end());
-    if (outcome.status == PlanStatus::Solved) {
+    const auto t_cprm = Clock::now();
+    std::vector<CprmOutcome> runs = runCprmPool(world, config, start, goal, deadline);
+    const double cprm_wall_ms = msSince(t_cprm);
+    // Phase times summed over the k runs (CPU time; the runs overlap on the pool).
+    for (const CprmOutcome& r : runs)
+      for (const PhaseTiming& t : r.timings) addTiming(result.timings, t.phase, t.ms);
+    result.timings.push_back({"cprm_wall", cprm_wall_ms});
+    result.roadmap = runs.front().stats;
+    std::vector<Path> inputs;
+    for (const CprmOutcome& r : runs)
+      if (r.status == PlanStatus::Solved) inputs.push_back(r.path);
+    if (inputs.empty()) {
+      result.status = runs.front().status;
+      result.reason = runs.front().reason;
+    } else {
+      result.status = PlanStatus::Solved;
+      Path local = inputs.front();
+      result.cost = runs.front().cost;
+      if (config.k > 1) {
+        const HybridizationOutcome h = hybridize(inputs, world, config.cprm.weights, config, deadline);
+        local = h.path;
+        result.cost = h.cost;
+        result.timings.push_back({"hybrid_graph", h.graph_ms});
+        result.timings.push_back({"hybrid_search", h.search_ms});
+        result.timings.push_back({"hybrid_checks", h.check_ms});
+        result.hybrid = {h.states, h.edges, h.crossovers_checked, h.crossovers_rejected, h.lazy_iterations};
+      }
       const auto t_metrics = Clock::now();
-      result.metrics = computeMetrics(outcome.path, [&](const Pose2& p) { return world.clearance(p); });
-      result.cost = outcome.cost;
-      std::vector<Segment> segs;
-      for (const Segment& sg : outcome.path.segments())
-        segs.push_back({shifted(sg.start, ox, oy), sg.length_m, sg.curvature, sg.gear});
-      // The first segment starts at the start exactly, not at start − origin + origin.
-      if (!segs.empty()) segs.front().start = {problem.start.x, problem.start.y, start.theta};
-      result.path = Path(std::move(segs));
+      const ClearanceFn clearance = [&](const Pose2& p) { return world.clearance(p); };
+      ClearanceFn cost_clearance;
+      if (config.cprm.weights.clearance_per_m > 0) cost_clearance = clearance;
+      result.metrics = computeMetrics(local, clearance);
+      result.path = toProblemFrame(local, problem.start, ox, oy);
+      if (config.k > 1)
+        for (const Path& in : inputs) {
+          result.input_paths.push_back(toProblemFrame(in, problem.start, ox, oy));
+          result.input_metrics.push_back(computeMetrics(in, clearance, 0.1));
+          result.input_costs.push_back(
+              pathCost(in, config.cprm.weights, cost_clearance, problem.car.maxCornerRadius_m()));
+        }
       result.timings.push_back({"metrics", msSince(t_metrics)});
     }
   }

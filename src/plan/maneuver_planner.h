@@ -8,8 +8,10 @@ namespace hypark {
 
 /// Plans a car maneuver for `problem`: the problem is moved into a local frame
 /// (origin at the start position, so coordinates around 1e9 m plan exactly as
-/// well as near 0), a collision world is built, C-PRM runs, and the path comes
-/// back in the problem's frame with its metrics and per-phase timings.
+/// well as near 0), a collision world is built, C-PRM runs k times with
+/// different seeds on a thread pool, and for k > 1 the solved runs' paths are
+/// hybridized into one. The path comes back in the problem's frame with its
+/// metrics, the inputs with theirs, and per-phase timings.
 ///
 /// Outcomes are values (status + reason); std::invalid_argument is thrown only
 /// for broken inputs (non-finite poses, bad vehicle or weights).

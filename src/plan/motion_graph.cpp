@@ -39,7 +39,8 @@ std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal
   const Pose2& g = vertices_[static_cast<std::size_t>(goal)];
   auto h = [&](int v) {
     const Pose2& p = vertices_[static_cast<std::size_t>(v)];
-    return heuristic_per_m * std::hypot(p.x - g.x, p.y - g.y);
+    const double dx = p.x - g.x, dy = p.y - g.y;
+    return heuristic_per_m * std::sqrt(dx * dx + dy * dy);
   };
   using Item = std::pair<double, std::size_t>;  // (f, search vertex)
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;

@@ -31,6 +31,15 @@ struct RoadmapStats {
   int edges_rejected{0};
 };
 
+/// Sizes and work of the hybridization graph (H-graph).
+struct HybridStats {
+  int states{0};
+  int edges{0};
+  int crossovers_checked{0};
+  int crossovers_rejected{0};
+  int lazy_iterations{0};
+};
+
 /// Wall time of one planning phase.
 struct PhaseTiming {
   std::string phase;
@@ -51,6 +60,7 @@ struct PlanResult {
   std::vector<Path> input_paths;
   std::vector<PathMetrics> input_metrics;
   std::vector<double> input_costs;
+  HybridStats hybrid;  ///< k > 1 only
 
   bool solved() const { return status == PlanStatus::Solved; }
 };

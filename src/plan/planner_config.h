@@ -36,8 +36,17 @@ struct CprmConfig {
 
 /// Parameters of hybridization over k C-PRM runs (Raveh, Enosh & Halperin 2011).
 struct HybridConfig {
+  /// C-PRM runs whose paths are merged; 1 is plain C-PRM.
   int k{6};
+  /// Worker threads for the k runs; the result does not depend on it.
   int threads{2};
+  /// Input paths are cut into states at most this far apart, so that paths
+  /// can cross over in the middle of a long segment.
+  double state_spacing_m{1.0};
+  /// States of different paths closer than this get crossover edges.
+  double crossover_radius_m{3.0};
+  /// Crossovers tried from a state to each other path (nearest first).
+  int crossovers_per_path{3};
   CprmConfig cprm;
 };
 

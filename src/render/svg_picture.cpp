@@ -69,7 +69,7 @@ std::string renderManeuverSvg(const PlanProblem& problem, const PlanResult& resu
   if (!(b.width() > 0 && b.height() > 0)) b = {problem.start.x, problem.start.y, problem.start.x, problem.start.y};
   for (const Pose2& p : {problem.start, problem.goal})
     for (const Point2& c : problem.car.footprint(p)) grow(c.x, c.y);
-  const double legend_h = 7.5;  // metres of legend below the scene
+  const double legend_h = 90.0 / options.pixels_per_m;  // room for the legend below the scene
   const Bounds scene = b;
   b.min_y -= legend_h;
   const Canvas cv(b, options.pixels_per_m);

@@ -1,0 +1,166 @@
+#include "collision/clearance_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hypark {
+
+namespace {
+
+double pointSegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+bool insidePolygon(const Point2& p, const std::vector<Point2>& poly) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+      in = !in;
+  return in;
+}
+
+// Stands for "no obstacle in this row/column yet": large but finite, so the
+// parabola intersections below stay ordinary arithmetic.
+constexpr double kFar = 1e20;
+
+// 1-D squared distance transform of f (Felzenszwalb & Huttenlocher 2012):
+// d[q] = min_p (q − p)² + f[p], by the lower envelope of parabolas.
+void distanceTransform1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
+                         std::vector<double>& z) {
+  const int n = static_cast<int>(f.size());
+  auto F = [&](int i) { return f[static_cast<std::size_t>(i)]; };
+  int k = 0;
+  v[0] = 0;
+  z[0] = -std::numeric_limits<double>::infinity();
+  z[1] = std::numeric_limits<double>::infinity();
+  for (int q = 1; q < n; ++q) {
+    double s;
+    while (true) {
+      const int r = v[static_cast<std::size_t>(k)];
+      s = ((F(q) + static_cast<double>(q) * q) - (F(r) + static_cast<double>(r) * r)) / (2.0 * (q - r));
+      if (k > 0 && s <= z[static_cast<std::size_t>(k)]) {
+        --k;
+        continue;
+      }
+      break;
+    }
+    ++k;
+    v[static_cast<std::size_t>(k)] = q;
+    z[static_cast<std::size_t>(k)] = s;
+    z[static_cast<std::size_t>(k) + 1] = std::numeric_limits<double>::infinity();
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[static_cast<std::size_t>(k) + 1] < q) ++k;
+    const int r = v[static_cast<std::size_t>(k)];
+    d[static_cast<std::size_t>(q)] = static_cast<double>(q - r) * (q - r) + F(r);
+  }
+}
+
+}  // namespace
+
+ClearanceGrid::ClearanceGrid(const WorldSpec& world, double cell_m) : cell_(cell_m) {
+  const Bounds& b = world.bounds;
+  // One ring of cells outside the bounds stands for "outside".
+  x0_ = b.min_x - 0.5 * cell_;
+  y0_ = b.min_y - 0.5 * cell_;
+  nx_ = std::max(1, static_cast<int>(std::ceil(b.width() / cell_)) + 2);
+  ny_ = std::max(1, static_cast<int>(std::ceil(b.height() / cell_)) + 2);
+  const double half_diag = 0.5 * std::sqrt(2.0) * cell_;
+  std::vector<char> blocked(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
+  auto at = [&](int ix, int iy) -> char& { return blocked[static_cast<std::size_t>(iy) * nx_ + ix]; };
+  for (int iy = 0; iy < ny_; ++iy)
+    for (int ix = 0; ix < nx_; ++ix) {
+      const Point2 c{x0_ + ix * cell_, y0_ + iy * cell_};
+      if (c.x - half_diag < b.min_x || c.x + half_diag > b.max_x || c.y - half_diag < b.min_y ||
+          c.y + half_diag > b.max_y)
+        at(ix, iy) = 1;
+    }
+  // A cell is blocked when an obstacle comes within half a diagonal of its
+  // centre: polygon interiors by the centre test, boundaries (and walls) by
+  // walking them at half-cell steps and testing the cells around each step.
+  auto blockNear = [&](const Point2& a, const Point2& b, double reach) {
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * cell_))));
+    const int span = static_cast<int>(std::ceil(reach / cell_)) + 1;
+    for (int i = 0; i <= steps; ++i) {
+      const double t = static_cast<double>(i) / steps;
+      const int cx = static_cast<int>(std::lround((a.x + t * (b.x - a.x) - x0_) / cell_));
+      const int cy = static_cast<int>(std::lround((a.y + t * (b.y - a.y) - y0_) / cell_));
+      for (int iy = std::max(0, cy - span); iy <= std::min(ny_ - 1, cy + span); ++iy)
+        for (int ix = std::max(0, cx - span); ix <= std::min(nx_ - 1, cx + span); ++ix)
+          if (!at(ix, iy) && pointSegmentDistance({x0_ + ix * cell_, y0_ + iy * cell_}, a, b) <= reach) at(ix, iy) = 1;
+    }
+  };
+  for (const Obstacle& ob : world.obstacles) {
+    const auto& pts = ob.points;
+    if (pts.empty()) continue;
+    if (ob.kind == ObstacleKind::Wall) {
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) blockNear(pts[i], pts[i + 1], 0.5 * ob.width_m + half_diag);
+      if (pts.size() == 1) blockNear(pts[0], pts[0], 0.5 * ob.width_m + half_diag);
+      continue;
+    }
+    for (std::size_t i = 0; i < pts.size(); ++i) blockNear(pts[i], pts[(i + 1) % pts.size()], half_diag);
+    double lo_x = pts[0].x, hi_x = lo_x, lo_y = pts[0].y, hi_y = lo_y;
+    for (const Point2& p : pts) {
+      lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+    }
+    const int ix0 = std::max(0, static_cast<int>(std::floor((lo_x - x0_) / cell_)));
+    const int ix1 = std::min(nx_ - 1, static_cast<int>(std::ceil((hi_x - x0_) / cell_)));
+    const int iy0 = std::max(0, static_cast<int>(std::floor((lo_y - y0_) / cell_)));
+    const int iy1 = std::min(ny_ - 1, static_cast<int>(std::ceil((hi_y - y0_) / cell_)));
+    for (int iy = iy0; iy <= iy1; ++iy)
+      for (int ix = ix0; ix <= ix1; ++ix)
+        if (!at(ix, iy) && insidePolygon({x0_ + ix * cell_, y0_ + iy * cell_}, pts)) at(ix, iy) = 1;
+  }
+  // Exact EDT: columns then rows, squared distances in cells.
+  std::vector<double> grid(blocked.size());
+  for (std::size_t i = 0; i < blocked.size(); ++i) grid[i] = blocked[i] ? 0.0 : kFar;
+  const int n = std::max(nx_, ny_);
+  std::vector<double> f(static_cast<std::size_t>(n)), d(static_cast<std::size_t>(n)), z(static_cast<std::size_t>(n) + 1);
+  std::vector<int> v(static_cast<std::size_t>(n));
+  for (int ix = 0; ix < nx_; ++ix) {
+    f.resize(static_cast<std::size_t>(ny_));
+    d.resize(static_cast<std::size_t>(ny_));
+    for (int iy = 0; iy < ny_; ++iy) f[static_cast<std::size_t>(iy)] = grid[static_cast<std::size_t>(iy) * nx_ + ix];
+    distanceTransform1d(f, d, v, z);
+    for (int iy = 0; iy < ny_; ++iy) grid[static_cast<std::size_t>(iy) * nx_ + ix] = d[static_cast<std::size_t>(iy)];
+  }
+  for (int iy = 0; iy < ny_; ++iy) {
+    f.assign(grid.begin() + static_cast<long>(iy) * nx_, grid.begin() + static_cast<long>(iy + 1) * nx_);
+    d.resize(static_cast<std::size_t>(nx_));
+    distanceTransform1d(f, d, v, z);
+    std::copy(d.begin(), d.end(), grid.begin() + static_cast<long>(iy) * nx_);
+  }
+  dist_.resize(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    dist_[i] = static_cast<float>(std::sqrt(std::min(grid[i], 1e12)) * cell_);
+}
+
+double ClearanceGrid::lowerBoundDistance(const Point2& p) const {
+  const int ix = static_cast<int>(std::lround((p.x - x0_) / cell_));
+  const int iy = static_cast<int>(std::lround((p.y - y0_) / cell_));
+  if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return -1.0;
+  // p is within half a diagonal of its cell centre, the obstacle within half
+  // a diagonal of the blocked cell's centre; float storage loses < 1e-5 m.
+  return static_cast<double>(dist_[static_cast<std::size_t>(iy) * nx_ + ix]) - std::sqrt(2.0) * cell_ - 1e-5;
+}
+
+bool ClearanceGrid::discSweepCollides(const Point2& a, const Point2& b, double r) const {
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  const int n = std::max(1, static_cast<int>(std::ceil(len / cell_)));
+  // Every point of the segment is within half a step of a sample.
+  const double need = r + 0.5 * len / n;
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    if (lowerBoundDistance({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}) < need) return true;
+  }
+  return false;
+}
+
+}  // namespace hypark

@@ -1,0 +1,285 @@
+#include "plan/path_hybridization.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "plan/line_arc_line.h"
+#include "plan/reeds_shepp.h"
+
+namespace hypark {
+
+namespace {
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct HState {
+  Pose2 pose;
+  int path{-1};          // input path it lies on (-1 for the shared start and goal)
+  double s_m{0.0};       // arc length along that path
+};
+
+enum class EdgeStatus { Unknown, Valid, Invalid };
+
+struct HEdge {
+  int from{0};
+  int to{0};
+  Path motion;
+  double cost{0.0};  // segments and internal joints (+ clearance once checked)
+  EdgeStatus status{EdgeStatus::Unknown};
+};
+
+class HGraph {
+ public:
+  int addState(const HState& s) {
+    states_.push_back(s);
+    out_.emplace_back();
+    return static_cast<int>(states_.size()) - 1;
+  }
+  void addEdge(HEdge e) {
+    out_[static_cast<std::size_t>(e.from)].push_back(static_cast<int>(edges_.size()));
+    edges_.push_back(std::move(e));
+  }
+  const HState& state(int i) const { return states_[static_cast<std::size_t>(i)]; }
+  HEdge& edge(int e) { return edges_[static_cast<std::size_t>(e)]; }
+  const HEdge& edge(int e) const { return edges_[static_cast<std::size_t>(e)]; }
+  int stateCount() const { return static_cast<int>(states_.size()); }
+  int edgeCount() const { return static_cast<int>(edges_.size()); }
+  const std::vector<int>& out(int v) const { return out_[static_cast<std::size_t>(v)]; }
+
+  /// Cheapest route from `start` to `goal` over non-invalid edges, searched on
+  /// edges (the search state is the last edge driven) with A* on the
+  /// straight-line distance; nullopt when unreachable.
+  std::optional<std::vector<int>> cheapestRoute(int start, int goal, const CostWeights& w) const {
+    const std::size_t n = edges_.size();
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    std::vector<double> dist(n, kInf);
+    std::vector<int> prev(n, -1);
+    std::vector<char> closed(n, 0);
+    const Pose2& g = state(goal).pose;
+    auto h = [&](int e) {
+      const Pose2& p = state(edge(e).to).pose;
+      return w.length_per_m * std::hypot(p.x - g.x, p.y - g.y);
+    };
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    for (const int e : out(start)) {
+      if (edge(e).status == EdgeStatus::Invalid) continue;
+      dist[static_cast<std::size_t>(e)] = edge(e).cost;
+      open.emplace(edge(e).cost + h(e), e);
+    }
+    int reached = -1;
+    while (!open.empty()) {
+      const int e = open.top().second;
+      open.pop();
+      if (closed[static_cast<std::size_t>(e)]) continue;
+      closed[static_cast<std::size_t>(e)] = 1;
+      const HEdge& ed = edge(e);
+      if (ed.to == goal) {
+        reached = e;
+        break;
+      }
+      const Segment& last = ed.motion.segments().back();
+      for (const int f : out(ed.to)) {
+        const HEdge& fd = edge(f);
+        if (fd.status == EdgeStatus::Invalid || closed[static_cast<std::size_t>(f)]) continue;
+        const double c = dist[static_cast<std::size_t>(e)] + jointCost(last, fd.motion.segments().front(), w) + fd.cost;
+        // Ties go to the lower edge index: the result depends on the graph only.
+        if (c < dist[static_cast<std::size_t>(f)] ||
+            (c == dist[static_cast<std::size_t>(f)] && prev[static_cast<std::size_t>(f)] > e)) {
+          dist[static_cast<std::size_t>(f)] = c;
+          prev[static_cast<std::size_t>(f)] = e;
+          open.emplace(c + h(f), f);
+        }
+      }
+    }
+    if (reached < 0) return std::nullopt;
+    std::vector<int> route;
+    for (int e = reached; e >= 0; e = prev[static_cast<std::size_t>(e)]) route.push_back(e);
+    std::reverse(route.begin(), route.end());
+    return route;
+  }
+
+ private:
+  std::vector<HState> states_;
+  std::vector<HEdge> edges_;
+  std::vector<std::vector<int>> out_;
+};
+
+double motionCost(const Path& p, const CostWeights& w) {
+  double c = 0.0;
+  const auto& segs = p.segments();
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    c += segmentCost(segs[i], w);
+    if (i > 0) c += jointCost(segs[i - 1], segs[i], w);
+  }
+  return c;
+}
+
+double clearanceCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance, double body_radius_m) {
+  double c = 0.0;
+  for (const Segment& s : p.segments()) c += clearancePenalty(s, w, clearance, 0.1, body_radius_m);
+  return c;
+}
+
+// Merges consecutive pieces cut from the same segment back into one, so a
+// route that follows an input path reproduces that path segment for segment.
+Path mergePieces(const Path& p) {
+  std::vector<Segment> out;
+  for (const Segment& s : p.segments()) {
+    if (!out.empty()) {
+      Segment& b = out.back();
+      const Pose2 e = b.end();
+      if (b.gear == s.gear && b.curvature == s.curvature && std::hypot(e.x - s.start.x, e.y - s.start.y) < 1e-9 &&
+          std::abs(normalizeAngle(e.theta - s.start.theta)) < 1e-9) {
+        b.length_m += s.length_m;
+        continue;
+      }
+    }
+    out.push_back(s);
+  }
+  return Path(std::move(out));
+}
+
+}  // namespace
+
+HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionWorld& world, const CostWeights& w,
+                               const HybridConfig& config, Clock::time_point deadline) {
+  HybridizationOutcome out;
+  const double body_radius = world.car().maxCornerRadius_m();
+  ClearanceFn clearance;
+  if (w.clearance_per_m > 0) clearance = [&world](const Pose2& p) { return world.clearance(p); };
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const double c = pathCost(inputs[i], w, clearance, body_radius);
+    if (out.best_input < 0 || c < out.best_input_cost) {
+      out.best_input = static_cast<int>(i);
+      out.best_input_cost = c;
+    }
+  }
+  if (out.best_input < 0) return out;
+  out.path = inputs[static_cast<std::size_t>(out.best_input)];
+  out.cost = out.best_input_cost;
+  if (inputs.size() < 2 && config.crossovers_per_path <= 0) return out;
+
+  const auto t_graph = Clock::now();
+  const double rmin = world.car().minTurningRadius_m();
+  HGraph g;
+  const int start = g.addState({inputs.front().start(), -1, 0.0});
+  const int goal = g.addState({inputs.front().end(), -1, 0.0});
+  // States along each input and its pieces as valid edges.
+  std::vector<std::vector<int>> path_states(inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    int prev = start;
+    double s0 = 0.0;
+    path_states[i].push_back(start);
+    const auto& segs = inputs[i].segments();
+    for (std::size_t k = 0; k < segs.size(); ++k) {
+      const Segment& seg = segs[k];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(seg.length_m / config.state_spacing_m)));
+      for (int p = 0; p < pieces; ++p) {
+        const double a = seg.length_m * p / pieces, b = seg.length_m * (p + 1) / pieces;
+        const bool last = k + 1 == segs.size() && p + 1 == pieces;
+        const int to = last ? goal : g.addState({seg.poseAt(b), static_cast<int>(i), s0 + b});
+        Path piece({Segment{.start = seg.poseAt(a), .length_m = b - a, .curvature = seg.curvature, .gear = seg.gear}});
+        const double cost = motionCost(piece, w) + clearanceCost(piece, w, clearance, body_radius);
+        g.addEdge({prev, to, std::move(piece), cost, EdgeStatus::Valid});
+        if (!last) path_states[i].push_back(to);
+        prev = to;
+      }
+      s0 += seg.length_m;
+    }
+  }
+  // Crossovers: from each state to the nearest few states of every path
+  // (its own path too, where the path wanders: far along it, near in space).
+  const double r2 = config.crossover_radius_m * config.crossover_radius_m;
+  for (int a = 0; a < g.stateCount(); ++a) {
+    const HState& sa = g.state(a);
+    if (a == goal) continue;
+    for (std::size_t j = 0; j < inputs.size(); ++j) {
+      std::vector<std::pair<double, int>> near;
+      for (const int b : path_states[j]) {
+        if (b == a || b == start) continue;
+        const HState& sb = g.state(b);
+        const double dx = sb.pose.x - sa.pose.x, dy = sb.pose.y - sa.pose.y, d2 = dx * dx + dy * dy;
+        if (d2 > r2) continue;
+        if (sb.path == sa.path && sa.path >= 0) {
+          const double along = sb.s_m - sa.s_m;
+          if (along <= 1.5 * std::sqrt(d2) + 1.0) continue;  // no shortcut to be had
+        }
+        near.emplace_back(d2, b);
+      }
+      std::sort(near.begin(), near.end());
+      if (static_cast<int>(near.size()) > config.crossovers_per_path)
+        near.resize(static_cast<std::size_t>(config.crossovers_per_path));
+      for (const auto& [d2, b] : near) {
+        const Pose2& pa = sa.pose;
+        const Pose2& pb = g.state(b).pose;
+        bool any = false;
+        for (const Gear gear : {Gear::Forward, Gear::Reverse})
+          if (auto m = lineArcLine(pa, pb, gear, rmin)) {
+            any = true;
+            const double c = motionCost(*m, w);
+            g.addEdge({a, b, std::move(*m), c, EdgeStatus::Unknown});
+          }
+        if (!any) {
+          Path rs = reedsSheppShortest(pa, pb, rmin);
+          // A curve much longer than the gap is a loop no hybrid would take.
+          if (!rs.empty() && rs.length() <= 2.0 * std::sqrt(d2) + 2.0) {
+            const double c = motionCost(rs, w);
+            g.addEdge({a, b, std::move(rs), c, EdgeStatus::Unknown});
+          }
+        }
+      }
+    }
+  }
+  out.states = g.stateCount();
+  out.edges = g.edgeCount();
+  out.graph_ms = msSince(t_graph);
+
+  // Lazy search: check the crossovers of the cheapest route, drop the ones
+  // that collide, cost the rest exactly (clearance), search again.
+  std::optional<std::vector<int>> route;
+  while (Clock::now() <= deadline) {
+    const auto t_search = Clock::now();
+    ++out.lazy_iterations;
+    route = g.cheapestRoute(start, goal, w);
+    out.search_ms += msSince(t_search);
+    if (!route) break;  // cannot happen while the inputs are in the graph
+    const auto t_check = Clock::now();
+    bool changed = false;
+    for (const int e : *route) {
+      HEdge& ed = g.edge(e);
+      if (ed.status != EdgeStatus::Unknown) continue;
+      ++out.crossovers_checked;
+      if (world.collides(ed.motion)) {
+        ed.status = EdgeStatus::Invalid;
+        ++out.crossovers_rejected;
+        changed = true;
+        continue;
+      }
+      ed.status = EdgeStatus::Valid;
+      const double extra = clearanceCost(ed.motion, w, clearance, body_radius);
+      ed.cost += extra;
+      changed = changed || extra > 0.0;
+    }
+    out.check_ms += msSince(t_check);
+    if (changed) continue;
+    Path hybrid;
+    for (const int e : *route) hybrid.append(g.edge(e).motion);
+    hybrid = mergePieces(hybrid);
+    const double c = pathCost(hybrid, w, clearance, body_radius);
+    // Merging pieces changes where clearance is sampled by micrometres; keep
+    // the promise "never worse than the best input" exactly.
+    if (c < out.cost) {
+      out.path = std::move(hybrid);
+      out.cost = c;
+    }
+    break;
+  }
+  return out;
+}
+
+}  // namespace hypark

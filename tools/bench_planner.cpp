@@ -1,0 +1,131 @@
+// hypark's planner benchmark: plans the public TPCAP cases (and optionally the
+// built-in examples) over several seeds and prints a markdown table per run.
+//
+//   bench_planner [--seeds 10] [--k 1] [--objective fewest-reversals] [--threads 1]
+//
+// With --k 1 (plain C-PRM): per case the success rate, median and p95 plan
+// time, median length, cusps and minimum clearance. With --k > 1 the table
+// adds, as medians over the seeds, the best input path (lowest cost) and the
+// mean input path next to the hybrid, and the hybridization time.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <numeric>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/example_problems.h"
+#include "io/tpcap_reader.h"
+#include "plan/maneuver_planner.h"
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+double median(const std::vector<double>& v) { return quantile(v, 0.5); }
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+double timing(const hypark::PlanResult& r, const std::string& phase) {
+  for (const auto& t : r.timings)
+    if (t.phase == phase) return t.ms;
+  return 0.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hypark planner benchmark on the public TPCAP cases"};
+  std::string dir = std::getenv("HYPARK_TPCAP_DIR") ? std::getenv("HYPARK_TPCAP_DIR") : HYPARK_DEFAULT_TPCAP_DIR;
+  int seeds = 10, first = 1, last = 10;
+  hypark::HybridConfig base;
+  base.k = 1;
+  base.threads = 1;
+  std::string objective = "fewest-reversals";
+  std::vector<std::string> examples;
+  app.add_option("--dir", dir, "folder of CaseN.csv (default $HYPARK_TPCAP_DIR or ../shared/benchmarks/tpcap)");
+  app.add_option("--seeds", seeds, "seeds per case")->check(CLI::PositiveNumber);
+  app.add_option("--first", first, "first case");
+  app.add_option("--last", last, "last case");
+  app.add_option("--example", examples, "also plan these built-in examples");
+  app.add_option("--k", base.k, "C-PRM paths to hybridize (1 = plain C-PRM)")->check(CLI::Range(1, 64));
+  app.add_option("--threads", base.threads, "worker threads for the k runs")->check(CLI::Range(1, 64));
+  app.add_option("--objective", objective, "cost preset")->check(CLI::IsMember(hypark::costPresetNames()));
+  app.add_option("--density", base.cprm.control_nodes_per_100m2, "control nodes per 100 m²");
+  CLI11_PARSE(app, argc, argv);
+  base.cprm.weights = hypark::costPreset(objective);
+
+  std::vector<hypark::PlanProblem> problems;
+  try {
+    for (int c = first; c <= last; ++c) problems.push_back(hypark::readTpcapFile(dir + "/Case" + std::to_string(c) + ".csv"));
+    for (const std::string& e : examples) problems.push_back(hypark::exampleProblem(e));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_planner: %s\n", e.what());
+    return 1;
+  }
+  std::printf("# hypark, k = %d, objective %s, %d seeds, %d thread(s); %s, %u hardware threads\n\n", base.k,
+              objective.c_str(), seeds, base.threads, cpuModel().c_str(), std::thread::hardware_concurrency());
+  if (base.k == 1) {
+    std::printf("| case | solved | median ms | p95 ms | median length m | median cusps | median min clearance m |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
+  } else {
+    std::printf("| case | solved | best input length m | mean input length m | hybrid length m | best input cusps |"
+                " hybrid cusps | best input cost | hybrid cost | hybridization ms | median plan ms | p95 plan ms |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  }
+  for (const hypark::PlanProblem& problem : problems) {
+    std::vector<double> ms, len, cusps, clr, best_len, mean_len, best_cusps, best_cost, cost, hyb_ms;
+    int solved = 0;
+    for (int s = 1; s <= seeds; ++s) {
+      hypark::HybridConfig cfg = base;
+      cfg.cprm.seed = static_cast<std::uint64_t>(s);
+      const hypark::PlanResult r = hypark::planManeuver(problem, cfg);
+      ms.push_back(r.plan_ms);
+      if (!r.solved()) {
+        std::fprintf(stderr, "%s seed %d: %s: %s\n", problem.name.c_str(), s, hypark::toString(r.status).c_str(),
+                     r.reason.c_str());
+        continue;
+      }
+      ++solved;
+      len.push_back(r.metrics.length_m);
+      cusps.push_back(r.metrics.cusps);
+      clr.push_back(r.metrics.min_clearance_m);
+      cost.push_back(r.cost);
+      if (!r.input_costs.empty()) {
+        const auto best = static_cast<std::size_t>(
+            std::min_element(r.input_costs.begin(), r.input_costs.end()) - r.input_costs.begin());
+        best_len.push_back(r.input_metrics[best].length_m);
+        best_cusps.push_back(r.input_metrics[best].cusps);
+        best_cost.push_back(r.input_costs[best]);
+        double sum = 0;
+        for (const auto& m : r.input_metrics) sum += m.length_m;
+        mean_len.push_back(sum / static_cast<double>(r.input_metrics.size()));
+        hyb_ms.push_back(timing(r, "hybrid_graph") + timing(r, "hybrid_search") + timing(r, "hybrid_checks"));
+      }
+    }
+    if (base.k == 1)
+      std::printf("| %s | %d/%d | %.1f | %.1f | %.2f | %.1f | %.3f |\n", problem.name.c_str(), solved, seeds,
+                  median(ms), quantile(ms, 0.95), median(len), median(cusps), median(clr));
+    else
+      std::printf("| %s | %d/%d | %.2f | %.2f | %.2f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
+                  problem.name.c_str(), solved, seeds, median(best_len), median(mean_len), median(len),
+                  median(best_cusps), median(cusps), median(best_cost), median(cost), median(hyb_ms), median(ms),
+                  quantile(ms, 0.95));
+    std::fflush(stdout);
+  }
+  return 0;
+}
