@@ -1,5 +1,7 @@
 #include "app/output_file.h"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -14,9 +16,12 @@ void writeOutputFile(const std::string& path, const std::string& content) {
     std::remove(tmp.c_str());
     throw std::runtime_error("cannot " + std::string(what) + " " + path + ": " + why);
   };
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  // A device or pipe (/dev/stdout, /dev/full) is written in place: renaming a
+  // file over it would replace the device itself.
+  struct stat st {};
+  const bool special = ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+  std::FILE* f = special ? nullptr : std::fopen(tmp.c_str(), "wb");
   if (!f) {
-    // Some targets (a device such as /dev/full) cannot have a sibling: write in place.
     f = std::fopen(path.c_str(), "wb");
     if (!f) fail("write");
     const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0;

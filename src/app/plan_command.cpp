@@ -30,6 +30,8 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   cmd->add_option("--budget-ms", o.time_budget_ms, "planning time budget in milliseconds")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--k", o.k, "number of C-PRM paths to hybridize (1 = plain C-PRM)")->check(CLI::Range(1, 64));
+  cmd->add_option("--threads", o.threads, "worker threads for the k C-PRM runs (the plan does not depend on it)")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--objective", o.objective, "cost preset: shortest, fewest-reversals, smooth, safe")
       ->check(CLI::IsMember(costPresetNames()));
   cmd->add_option("--w-length", o.w_length, "cost per metre driven");
@@ -49,6 +51,7 @@ namespace {
 HybridConfig configFrom(const PlanOptions& o) {
   HybridConfig cfg;
   cfg.k = o.k;
+  cfg.threads = o.threads;
   cfg.cprm.seed = o.seed;
   cfg.cprm.time_budget_ms = o.time_budget_ms;
   CostWeights& w = cfg.cprm.weights;

@@ -19,7 +19,8 @@ struct PlanOptions {
   bool json{false};
   std::uint64_t seed{1};
   double time_budget_ms{CprmConfig{}.time_budget_ms};
-  int k{1};
+  int k{HybridConfig{}.k};
+  int threads{HybridConfig{}.threads};
   std::string objective{"fewest-reversals"};
   std::optional<double> w_length, w_cusp, w_reverse, w_smooth, w_clearance, safe_distance;
 };

@@ -19,7 +19,7 @@ namespace hypark {
 /// non-negative, so Dijkstra/A* apply. Defaults are the `fewest-reversals` preset.
 struct CostWeights {
   double length_per_m{1.0};
-  double cusp{25.0};  ///< a reverse motion costs as much as 25 m of driving
+  double cusp{100.0};  ///< a reverse motion costs as much as 100 m of driving
   double reverse_per_m{0.5};
   double smooth_per_inv_m{0.5};
   double clearance_per_m{1.0};

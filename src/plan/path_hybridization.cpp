@@ -198,9 +198,12 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
   for (int a = 0; a < g.stateCount(); ++a) {
     const HState& sa = g.state(a);
     if (a == goal) continue;
-    for (std::size_t j = 0; j < inputs.size(); ++j) {
+    // The candidate targets: each path's states, and (as a path of its own)
+    // the goal, so that any state may finish the maneuver directly.
+    for (std::size_t j = 0; j <= inputs.size(); ++j) {
       std::vector<std::pair<double, int>> near;
-      for (const int b : path_states[j]) {
+      const std::vector<int> goal_only{goal};
+      for (const int b : j < inputs.size() ? path_states[j] : goal_only) {
         if (b == a || b == start) continue;
         const HState& sb = g.state(b);
         const double dx = sb.pose.x - sa.pose.x, dy = sb.pose.y - sa.pose.y, d2 = dx * dx + dy * dy;

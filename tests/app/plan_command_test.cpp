@@ -1,0 +1,143 @@
+// End-to-end tests of `hypark plan` and `hypark inspect`: the real binary,
+// its exit status, stdout and stderr.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include "io/log_reader.h"
+#include "support/tpcap_dir.h"
+
+namespace hypark {
+namespace {
+
+struct CommandRun {
+  int status{-1};
+  std::string out;
+  std::string err;
+};
+
+CommandRun hypark(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string err_file = (dir / ("hypark_err_" + std::to_string(::getpid()))).string();
+  const std::string cmd = std::string(HYPARK_BINARY) + " " + args + " 2>" + err_file;
+  CommandRun r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))).string();
+}
+
+TEST(PlanCommand, ExampleWithJsonSvgAndLog) {
+  const std::string svg = tempPath("plan.svg"), log = tempPath("plan.log");
+  const CommandRun r = hypark("plan --example reverse-in --k 3 --seed 2 --json --svg " + svg + " --log " + log);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["solved"].get<bool>());
+  EXPECT_EQ(j["status"], "solved");
+  for (const char* key : {"plan_ms", "length_m", "cusps", "reverse_length_m", "min_clearance_m", "max_curvature", "k",
+                          "input_lengths_m", "input_cusps", "best_input_cost", "hybrid_cost"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["k"], 3);
+  EXPECT_EQ(j["input_lengths_m"].size(), 3u);
+  EXPECT_LE(j["hybrid_cost"].get<double>(), j["best_input_cost"].get<double>() + 1e-9);
+  EXPECT_GT(j["length_m"].get<double>(), 0.0);
+  std::ifstream in(svg);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("reverse-in"), std::string::npos);
+  const LogReadResult lr = readLog(log);
+  ASSERT_EQ(lr.records.size(), 2u);
+  EXPECT_TRUE(lr.records[0].has_header());
+  ASSERT_TRUE(lr.records[1].has_plan());
+  EXPECT_TRUE(lr.records[1].plan().result().solved());
+  EXPECT_EQ(lr.records[1].plan().result().input_paths_size(), 3);
+  const CommandRun inspect = hypark("inspect " + log);
+  EXPECT_EQ(inspect.status, 0);
+  EXPECT_NE(inspect.out.find("reverse-in"), std::string::npos);
+  const CommandRun inspect_json = hypark("inspect --json " + log);
+  EXPECT_EQ(inspect_json.status, 0);
+  EXPECT_NO_THROW(nlohmann::json::parse(inspect_json.out.substr(0, inspect_json.out.find('\n'))));
+  std::filesystem::remove(svg);
+  std::filesystem::remove(log);
+}
+
+TEST(PlanCommand, SameSeedSameOutputLine) {
+  const CommandRun a = hypark("plan --tpcap " + test::tpcapCase(2) + " --k 2 --seed 5 --json");
+  const CommandRun b = hypark("plan --tpcap " + test::tpcapCase(2) + " --k 2 --seed 5 --json");
+  ASSERT_EQ(a.status, 0) << a.err;
+  auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["length_m"], jb["length_m"]);
+  EXPECT_EQ(ja["hybrid_cost"], jb["hybrid_cost"]);
+}
+
+TEST(PlanCommand, NoPlanExitsTwo) {
+  // A goal on top of a parked car: the input is well formed, the plan impossible.
+  const std::string problem = tempPath("blocked.pbtxt");
+  std::ofstream(problem) << "name: 'blocked'\n"
+                            "start { x: 0 y: 0 theta: 0 }\n"
+                            "goal { x: 12 y: 0 theta: 0 }\n"
+                            "world { bounds { min_x: -10 min_y: -10 max_x: 30 max_y: 10 }\n"
+                            "  obstacles { kind: POLYGON id: 'block' points { x: 11 y: -1 } points { x: 14 y: -1 }\n"
+                            "              points { x: 14 y: 1 } points { x: 11 y: 1 } } }\n";
+  const CommandRun r = hypark("plan --problem " + problem + " --json");
+  EXPECT_EQ(r.status, 2) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["solved"].get<bool>());
+  EXPECT_EQ(j["status"], "goal_in_collision");
+  EXPECT_FALSE(j["reason"].get<std::string>().empty());
+  std::filesystem::remove(problem);
+}
+
+TEST(PlanCommand, BadTpcapFilesExitOneWithAMessage) {
+  const std::string bad = tempPath("Bad.csv");
+  for (const std::string content : {"1,2,3", "0,0,0,5,5,0,1,4,0,0,1,0,1,1", "0,0,nan,5,5,0,0", "abc"}) {
+    std::ofstream(bad) << content;
+    const CommandRun r = hypark("plan --tpcap " + bad);
+    EXPECT_EQ(r.status, 1) << content;
+    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  }
+  const CommandRun missing = hypark("plan --tpcap /nonexistent/Case99.csv");
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.err.find("/nonexistent/Case99.csv"), std::string::npos);
+  std::filesystem::remove(bad);
+}
+
+TEST(PlanCommand, BadFlagsExitOne) {
+  EXPECT_EQ(hypark("plan --example nowhere").status, 1);
+  EXPECT_EQ(hypark("plan --example reverse-in --objective fastest").status, 1);
+  EXPECT_EQ(hypark("plan --example reverse-in --w-cusp -3").status, 1);
+  EXPECT_EQ(hypark("plan").status, 1);  // no problem given
+}
+
+TEST(PlanCommand, UnwritableOutputsExitThreeAndKeepEarlierFiles) {
+  const CommandRun r = hypark("plan --example parallel --k 1 --log /nonexistent-dir/x.log");
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.err.find("/nonexistent-dir/x.log"), std::string::npos);
+  const CommandRun full = hypark("plan --example parallel --k 1 --svg /dev/full");
+  EXPECT_EQ(full.status, 3) << full.err;
+  EXPECT_NE(full.err.find("/dev/full"), std::string::npos);
+  // The device is still a device: outputs are never renamed over special files.
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/full", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+}  // namespace
+}  // namespace hypark
