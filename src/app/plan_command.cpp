@@ -87,6 +87,7 @@ nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
   j["max_curvature"] = r.metrics.max_abs_curvature;
   j["smoothness"] = r.metrics.smoothness;
   j["cost"] = r.cost;
+  j["collision_margin_m"] = r.collision_margin_m;
   j["seed"] = cfg.cprm.seed;
   j["k"] = cfg.k;
   if (!r.input_paths.empty()) {

@@ -279,6 +279,7 @@ pb::PlanResult toProto(const PlanResult& r) {
   *m.mutable_path() = toProto(r.path);
   *m.mutable_metrics() = toProto(r.metrics, r.cost);
   m.set_plan_ms(r.plan_ms);
+  m.set_collision_margin_m(r.collision_margin_m);
   for (const PhaseTiming& t : r.timings) {
     pb::PhaseTiming* pt = m.add_timings();
     pt->set_phase(validUtf8(t.phase));
@@ -306,6 +307,7 @@ PlanResult fromProto(const pb::PlanResult& m) {
   r.metrics = fromProto(m.metrics());
   r.cost = m.metrics().cost();
   r.plan_ms = m.plan_ms();
+  r.collision_margin_m = m.collision_margin_m();
   for (const pb::PhaseTiming& t : m.timings()) r.timings.push_back({t.phase(), t.ms()});
   r.roadmap = RoadmapStats{.control_nodes = m.roadmap_control_nodes(),
                            .control_edges = m.roadmap_control_edges(),
@@ -351,6 +353,7 @@ pb::PlannerConfig toProto(const HybridConfig& c) {
   m.set_escape_depth(p.escape_depth);
   m.set_tight_clearance_m(p.tight_clearance_m);
   m.set_roadmap_rounds(p.roadmap_rounds);
+  m.set_tight_margin_m(p.tight_margin_m);
   m.set_threads(c.threads);
   return m;
 }
@@ -374,6 +377,7 @@ HybridConfig fromProto(const pb::PlannerConfig& m) {
   p.escape_depth = m.escape_depth();
   p.tight_clearance_m = m.tight_clearance_m();
   p.roadmap_rounds = m.roadmap_rounds();
+  p.tight_margin_m = m.tight_margin_m();
   p.weights = CostWeights{.length_per_m = m.w_length(),
                           .cusp = m.w_cusp(),
                           .reverse_per_m = m.w_reverse(),

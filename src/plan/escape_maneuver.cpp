@@ -26,6 +26,64 @@ struct Node {
   double room_m{0.0};                   // the longest of them
 };
 
+// Consecutive moves of the same gear and curvature become one segment.
+Path mergeMoves(const std::vector<Segment>& moves) {
+  std::vector<Segment> out;
+  for (const Segment& m : moves) {
+    if (!out.empty() && out.back().gear == m.gear && out.back().curvature == m.curvature) {
+      out.back().length_m += m.length_m;
+      continue;
+    }
+    out.push_back(m);
+  }
+  // Re-chain the starts from the merged segments so the poses stay consistent.
+  for (std::size_t i = 1; i < out.size(); ++i) out[i].start = out[i - 1].end();
+  return Path(std::move(out));
+}
+
+Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config) {
+  const double kappa = world.car().maxCurvature();
+  const std::array<double, 5> steers{1.0, 0.5, 0.0, -0.5, -1.0};
+  struct LNode {
+    Pose2 pose;
+    Segment move;
+    int parent{-1};
+    double cost{0.0};
+  };
+  std::vector<LNode> nodes{LNode{.pose = pose}};
+  std::set<std::tuple<long, long, long>> closed;
+  auto key = [](const Pose2& p) {
+    return std::tuple{std::lround(p.x / 0.01), std::lround(p.y / 0.01), std::lround(normalizeAngle(p.theta) / 0.00873)};
+  };
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  open.emplace(0.0, 0);
+  for (int expansions = 0; !open.empty() && expansions < config.lattice_max_expansions; ++expansions) {
+    const auto [c, n] = open.top();
+    open.pop();
+    const LNode cur = nodes[static_cast<std::size_t>(n)];
+    if (!closed.insert(key(cur.pose)).second) continue;
+    if (n != 0 && world.clearance(cur.pose) >= config.open_clearance_m) {
+      std::vector<Segment> moves;
+      for (int i = n; i != 0; i = nodes[static_cast<std::size_t>(i)].parent)
+        moves.push_back(nodes[static_cast<std::size_t>(i)].move);
+      std::reverse(moves.begin(), moves.end());
+      return mergeMoves(moves);
+    }
+    for (const Gear gear : {Gear::Forward, Gear::Reverse})
+      for (const double steer : steers) {
+        const Segment move{.start = cur.pose, .length_m = config.lattice_step_m, .curvature = steer * kappa, .gear = gear};
+        const Pose2 to = move.end();
+        if (closed.count(key(to)) || world.collides(move)) continue;
+        const bool cusp = n != 0 && cur.move.gear != gear;
+        nodes.push_back(LNode{.pose = to, .move = move, .parent = n,
+                              .cost = c + move.length_m + (cusp ? config.lattice_cusp_cost_m : 0.0)});
+        open.emplace(nodes.back().cost, static_cast<int>(nodes.size()) - 1);
+      }
+  }
+  return {};
+}
+
 }  // namespace
 
 std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config) {
@@ -107,6 +165,8 @@ std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose
       }
     }
   }
+  if (out.empty())
+    if (Path fine = latticeEscape(world, pose, config); !fine.empty()) out.push_back(std::move(fine));
   return out;
 }
 

@@ -20,6 +20,11 @@ struct EscapeConfig {
   double min_move_m{0.02};
   /// Turning away from the starting heading counts as this much room per radian.
   double turn_priority_per_rad{2.0};
+
+  // The fine lattice search, used when the move search finds no way out.
+  int lattice_max_expansions{40000};
+  double lattice_step_m{0.04};
+  double lattice_cusp_cost_m{1.0};
 };
 
 /// Ways out of a tight spot (DESIGN.md, "Tight slots"): a best-first search
@@ -30,6 +35,12 @@ struct EscapeConfig {
 /// drives max_move_m; clearance alone cannot lead the search, since each move
 /// ends in contact. Returns up to max_results move sequences from `pose` to
 /// distinct open poses (none when `pose` is open itself or the limits are hit).
+///
+/// When that search finds nothing (a slot barely longer than the car, where
+/// the way out needs precise moves of a few centimetres), a Dijkstra search
+/// on a fine lattice takes over: short moves of five curvatures in both
+/// gears, poses kept exact and deduplicated on a 2 cm / 1° grid, cost =
+/// length + lattice_cusp_cost_m per gear change, until an open pose.
 ///
 /// Used backwards for a tight goal: plan the escape from the goal, then drive
 /// it in reverse order and reversed gear (core `reversed(Path)`).

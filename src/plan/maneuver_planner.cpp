@@ -104,69 +104,89 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config) 
   const Pose2 start{0.0, 0.0, normalizeAngle(problem.start.theta)};
   const Pose2 goal = shifted({problem.goal.x, problem.goal.y, normalizeAngle(problem.goal.theta)}, -ox, -oy);
   PlanResult result;
-  const auto t_world = Clock::now();
-  const CollisionWorld world(shifted(problem.world, -ox, -oy), problem.car,
-                             CollisionConfig{.margin_m = config.cprm.collision_margin_m});
-  result.timings.push_back({"world", msSince(t_world)});
+  const WorldSpec local_world = shifted(problem.world, -ox, -oy);
+  // One attempt with a given collision margin; returns whether a smaller
+  // margin could change the answer.
+  auto attempt = [&](double margin_m) {
+    result = PlanResult{};
+    bool margin_blocked = false;
+    const auto t_world = Clock::now();
+    const CollisionWorld world(local_world, problem.car, CollisionConfig{.margin_m = margin_m});
+    result.collision_margin_m = margin_m;
+    result.timings.push_back({"world", msSince(t_world)});
 
-  auto blocked = [&](const Pose2& local, const Pose2& global, PlanStatus status, const char* what) {
-    if (world.collidesExact(local)) {
-      result.status = status;
-      result.reason = std::string(what) + " pose " + describe(global) + " overlaps an obstacle or leaves the bounds";
-      return true;
-    }
-    if (world.collides(local)) {
-      result.status = status;
-      result.reason = std::string(what) + " pose " + describe(global) + " is closer than the collision margin (" +
-                      std::to_string(world.margin_m()) + " m) to an obstacle or the bounds";
-      return true;
-    }
-    return false;
-  };
-  if (!blocked(start, problem.start, PlanStatus::StartInCollision, "start") &&
-      !blocked(goal, problem.goal, PlanStatus::GoalInCollision, "goal")) {
-    const auto t_cprm = Clock::now();
-    std::vector<CprmOutcome> runs = runCprmPool(world, config, start, goal, deadline);
-    const double cprm_wall_ms = msSince(t_cprm);
-    // Phase times summed over the k runs (CPU time; the runs overlap on the pool).
-    for (const CprmOutcome& r : runs)
-      for (const PhaseTiming& t : r.timings) addTiming(result.timings, t.phase, t.ms);
-    result.timings.push_back({"cprm_wall", cprm_wall_ms});
-    result.roadmap = runs.front().stats;
-    std::vector<Path> inputs;
-    for (const CprmOutcome& r : runs)
-      if (r.status == PlanStatus::Solved) inputs.push_back(r.path);
-    if (inputs.empty()) {
-      result.status = runs.front().status;
-      result.reason = runs.front().reason;
-    } else {
-      result.status = PlanStatus::Solved;
-      Path local = inputs.front();
-      result.cost = runs.front().cost;
-      if (config.k > 1) {
-        const HybridizationOutcome h = hybridize(inputs, world, config.cprm.weights, config, deadline);
-        local = h.path;
-        result.cost = h.cost;
-        result.timings.push_back({"hybrid_graph", h.graph_ms});
-        result.timings.push_back({"hybrid_search", h.search_ms});
-        result.timings.push_back({"hybrid_checks", h.check_ms});
-        result.hybrid = {h.states, h.edges, h.crossovers_checked, h.crossovers_rejected, h.lazy_iterations};
+    auto blocked = [&](const Pose2& local, const Pose2& global, PlanStatus status, const char* what) {
+      if (world.collidesExact(local)) {
+        result.status = status;
+        result.reason = std::string(what) + " pose " + describe(global) + " overlaps an obstacle or leaves the bounds";
+        return true;
       }
-      const auto t_metrics = Clock::now();
-      const ClearanceFn clearance = [&](const Pose2& p) { return world.clearance(p); };
-      ClearanceFn cost_clearance;
-      if (config.cprm.weights.clearance_per_m > 0) cost_clearance = clearance;
-      result.metrics = computeMetrics(local, clearance);
-      result.path = toProblemFrame(local, problem.start, ox, oy);
-      if (config.k > 1)
-        for (const Path& in : inputs) {
-          result.input_paths.push_back(toProblemFrame(in, problem.start, ox, oy));
-          result.input_metrics.push_back(computeMetrics(in, clearance, 0.1));
-          result.input_costs.push_back(
-              pathCost(in, config.cprm.weights, cost_clearance, problem.car.maxCornerRadius_m()));
+      if (world.collides(local)) {
+        margin_blocked = true;
+        result.status = status;
+        result.reason = std::string(what) + " pose " + describe(global) + " is closer than the collision margin (" +
+                        std::to_string(world.margin_m()) + " m) to an obstacle or the bounds";
+        return true;
+      }
+      return false;
+    };
+    if (!blocked(start, problem.start, PlanStatus::StartInCollision, "start") &&
+        !blocked(goal, problem.goal, PlanStatus::GoalInCollision, "goal")) {
+      const auto t_cprm = Clock::now();
+      std::vector<CprmOutcome> runs = runCprmPool(world, config, start, goal, deadline);
+      const double cprm_wall_ms = msSince(t_cprm);
+      // Phase times summed over the k runs (CPU time; the runs overlap on the pool).
+      for (const CprmOutcome& r : runs)
+        for (const PhaseTiming& t : r.timings) addTiming(result.timings, t.phase, t.ms);
+      result.timings.push_back({"cprm_wall", cprm_wall_ms});
+      result.roadmap = runs.front().stats;
+      std::vector<Path> inputs;
+      for (const CprmOutcome& r : runs)
+        if (r.status == PlanStatus::Solved) inputs.push_back(r.path);
+      if (inputs.empty()) {
+        result.status = runs.front().status;
+        result.reason = runs.front().reason;
+      } else {
+        result.status = PlanStatus::Solved;
+        Path local = inputs.front();
+        result.cost = runs.front().cost;
+        if (config.k > 1) {
+          const HybridizationOutcome h = hybridize(inputs, world, config.cprm.weights, config, deadline);
+          local = h.path;
+          result.cost = h.cost;
+          result.timings.push_back({"hybrid_graph", h.graph_ms});
+          result.timings.push_back({"hybrid_search", h.search_ms});
+          result.timings.push_back({"hybrid_checks", h.check_ms});
+          result.hybrid = {h.states, h.edges, h.crossovers_checked, h.crossovers_rejected, h.lazy_iterations};
         }
-      result.timings.push_back({"metrics", msSince(t_metrics)});
+        const auto t_metrics = Clock::now();
+        const ClearanceFn clearance = [&](const Pose2& p) { return world.clearance(p); };
+        ClearanceFn cost_clearance;
+        if (config.cprm.weights.clearance_per_m > 0) cost_clearance = clearance;
+        result.metrics = computeMetrics(local, clearance);
+        result.path = toProblemFrame(local, problem.start, ox, oy);
+        if (config.k > 1)
+          for (const Path& in : inputs) {
+            result.input_paths.push_back(toProblemFrame(in, problem.start, ox, oy));
+            result.input_metrics.push_back(computeMetrics(in, clearance, 0.1));
+            result.input_costs.push_back(
+                pathCost(in, config.cprm.weights, cost_clearance, problem.car.maxCornerRadius_m()));
+          }
+        result.timings.push_back({"metrics", msSince(t_metrics)});
+      }
     }
+    return margin_blocked || result.status == PlanStatus::NoPath;
+  };
+  // A slot barely longer than the car (TPCAP Case 7) can need more room than
+  // the margin leaves: when nothing is found and time remains, plan once more
+  // with the tight margin. The path is still checked with the full footprint,
+  // grown by that smaller margin.
+  const auto t_first = Clock::now();
+  if (attempt(config.cprm.collision_margin_m) && config.cprm.tight_margin_m > 0.0 &&
+      config.cprm.tight_margin_m < config.cprm.collision_margin_m && Clock::now() < deadline) {
+    const double first_ms = msSince(t_first);
+    attempt(config.cprm.tight_margin_m);
+    result.timings.insert(result.timings.begin(), PhaseTiming{"first_margin_attempt", first_ms});
   }
   result.plan_ms = msSince(t0);
   return result;

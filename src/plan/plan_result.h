@@ -54,6 +54,7 @@ struct PlanResult {
   PathMetrics metrics;
   double cost{0.0};
   double plan_ms{0.0};
+  double collision_margin_m{0.0};  ///< the margin the path was checked with
   std::vector<PhaseTiming> timings;
   RoadmapStats roadmap;
   /// Hybridization inputs (empty for plain C-PRM).

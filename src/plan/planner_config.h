@@ -26,6 +26,9 @@ struct CprmConfig {
   /// Footprint grown by this on every side during collision checks; the
   /// sampling step along segments is bounded by it (see CollisionWorld).
   double collision_margin_m{0.02};
+  /// When nothing is found with collision_margin_m, one more attempt with
+  /// this margin (0 = none): for slots barely longer than the car.
+  double tight_margin_m{0.005};
   /// A start or goal with less clearance than this is tight: its escape
   /// maneuvers are searched at once rather than only when the roadmap fails.
   double tight_clearance_m{0.5};

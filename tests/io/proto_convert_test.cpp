@@ -257,6 +257,7 @@ TEST(ProtoConvert, PlannerConfigRoundTrips) {
   c.cprm.escape_depth = 9;
   c.cprm.tight_clearance_m = 0.45 + kThird;
   c.cprm.roadmap_rounds = 5;
+  c.cprm.tight_margin_m = 0.004 + kThird;
   c.cprm.weights = CostWeights{.length_per_m = 1.5,
                                .cusp = kThird,
                                .reverse_per_m = 0.0,
@@ -280,6 +281,7 @@ TEST(ProtoConvert, PlannerConfigRoundTrips) {
   EXPECT_EQ(back.cprm.escape_depth, c.cprm.escape_depth);
   EXPECT_SAME(back.cprm.tight_clearance_m, c.cprm.tight_clearance_m);
   EXPECT_EQ(back.cprm.roadmap_rounds, c.cprm.roadmap_rounds);
+  EXPECT_SAME(back.cprm.tight_margin_m, c.cprm.tight_margin_m);
   EXPECT_EQ(back.cprm.weights, c.cprm.weights);
   EXPECT_SAME(back.cprm.weights.cusp, c.cprm.weights.cusp);
 }
