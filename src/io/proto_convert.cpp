@@ -355,6 +355,10 @@ pb::PlannerConfig toProto(const HybridConfig& c) {
   m.set_roadmap_rounds(p.roadmap_rounds);
   m.set_tight_margin_m(p.tight_margin_m);
   m.set_threads(c.threads);
+  m.set_state_spacing_m(c.state_spacing_m);
+  m.set_crossover_radius_m(c.crossover_radius_m);
+  m.set_crossovers_per_path(c.crossovers_per_path);
+  m.set_hybrid_rounds(c.hybrid_rounds);
   return m;
 }
 
@@ -364,6 +368,10 @@ HybridConfig fromProto(const pb::PlannerConfig& m) {
   HybridConfig c;
   c.k = m.k();
   c.threads = m.threads();
+  c.state_spacing_m = m.state_spacing_m();
+  c.crossover_radius_m = m.crossover_radius_m();
+  c.crossovers_per_path = m.crossovers_per_path();
+  c.hybrid_rounds = m.hybrid_rounds();
   CprmConfig& p = c.cprm;
   p.seed = m.seed();
   p.time_budget_ms = m.time_budget_ms();

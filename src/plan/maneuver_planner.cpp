@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <thread>
 #include <sstream>
 #include <stdexcept>
@@ -151,13 +152,27 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config) 
         Path local = inputs.front();
         result.cost = runs.front().cost;
         if (config.k > 1) {
-          const HybridizationOutcome h = hybridize(inputs, world, config.cprm.weights, config, deadline);
-          local = h.path;
-          result.cost = h.cost;
-          result.timings.push_back({"hybrid_graph", h.graph_ms});
-          result.timings.push_back({"hybrid_search", h.search_ms});
-          result.timings.push_back({"hybrid_checks", h.check_ms});
-          result.hybrid = {h.states, h.edges, h.crossovers_checked, h.crossovers_rejected, h.lazy_iterations};
+          // Hybridize, then again with the hybrid among the inputs: its states
+          // open crossovers the first graph did not have. Stop when a round
+          // no longer lowers the cost.
+          std::vector<Path> pool = inputs;
+          double best = std::numeric_limits<double>::infinity();
+          for (int round = 0; round < std::max(1, config.hybrid_rounds); ++round) {
+            const HybridizationOutcome h = hybridize(pool, world, config.cprm.weights, config, deadline);
+            addTiming(result.timings, "hybrid_graph", h.graph_ms);
+            addTiming(result.timings, "hybrid_search", h.search_ms);
+            addTiming(result.timings, "hybrid_checks", h.check_ms);
+            if (round == 0) result.hybrid = {h.states, h.edges, h.crossovers_checked, h.crossovers_rejected, 0};
+            result.hybrid.lazy_iterations += h.lazy_iterations;
+            const bool improved = h.cost < best - 1e-9;
+            if (improved) {
+              best = h.cost;
+              local = h.path;
+              result.cost = h.cost;
+            }
+            if (!improved || Clock::now() > deadline) break;
+            pool.push_back(h.path);
+          }
         }
         const auto t_metrics = Clock::now();
         const ClearanceFn clearance = [&](const Pose2& p) { return world.clearance(p); };

@@ -47,9 +47,11 @@ struct HybridConfig {
   /// can cross over in the middle of a long segment.
   double state_spacing_m{1.0};
   /// States of different paths closer than this get crossover edges.
-  double crossover_radius_m{3.0};
+  double crossover_radius_m{10.0};
   /// Crossovers tried from a state to each other path (nearest first).
   int crossovers_per_path{3};
+  /// Hybridization rounds: each adds the last hybrid to the inputs.
+  int hybrid_rounds{1};
   CprmConfig cprm;
 };
 

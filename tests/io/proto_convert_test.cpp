@@ -245,6 +245,10 @@ TEST(ProtoConvert, PlannerConfigRoundTrips) {
   HybridConfig c;
   c.k = 5;
   c.threads = 3;
+  c.state_spacing_m = 0.75 + kThird;
+  c.crossover_radius_m = 7.5;
+  c.crossovers_per_path = 5;
+  c.hybrid_rounds = 2;
   c.cprm.seed = 0xFFFF'FFFF'FFFF'FFF1ull;  // needs all 64 bits
   c.cprm.time_budget_ms = 250.0 + kThird;
   c.cprm.control_nodes_per_100m2 = 31.5;
@@ -269,6 +273,10 @@ TEST(ProtoConvert, PlannerConfigRoundTrips) {
   const HybridConfig back = fromProto(m);
   EXPECT_EQ(back.k, c.k);
   EXPECT_EQ(back.threads, c.threads);
+  EXPECT_SAME(back.state_spacing_m, c.state_spacing_m);
+  EXPECT_SAME(back.crossover_radius_m, c.crossover_radius_m);
+  EXPECT_EQ(back.crossovers_per_path, c.crossovers_per_path);
+  EXPECT_EQ(back.hybrid_rounds, c.hybrid_rounds);
   EXPECT_EQ(back.cprm.seed, c.cprm.seed);
   EXPECT_SAME(back.cprm.time_budget_ms, c.cprm.time_budget_ms);
   EXPECT_SAME(back.cprm.control_nodes_per_100m2, c.cprm.control_nodes_per_100m2);
