@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "collision/obstacle.h"
@@ -21,6 +22,8 @@ class ClearanceGrid {
   ClearanceGrid(const WorldSpec& world, double cell_m);
 
   double cell_m() const { return cell_; }
+  /// The most by which lowerBoundDistance() underestimates: a cell diagonal.
+  double slack_m() const { return std::sqrt(2.0) * cell_; }
   /// A lower bound of the distance from p to the nearest obstacle or bound (≤ 0 inside).
   double lowerBoundDistance(const Point2& p) const;
   bool discCollides(const Point2& c, double r) const { return lowerBoundDistance(c) < r; }

@@ -77,6 +77,8 @@ class CollisionWorld {
   /// (ClearanceGrid), conservatively: a disc within about 1.2 cells of an
   /// obstacle may be called colliding; a colliding one is never called free.
   bool discCollides(const Point2& c, double r) const { return grid_.discCollides(c, r); }
+  /// How much earlier than exact the disc queries may report a collision.
+  double reducedBodySlack_m() const { return grid_.slack_m(); }
   /// The disc swept along the straight segment a → b collides (same field).
   bool discSweepCollides(const Point2& a, const Point2& b, double r) const {
     return grid_.discSweepCollides(a, b, r);

@@ -8,7 +8,11 @@ namespace hypark {
 ControlRoadmap ControlRoadmap::build(const CollisionWorld& world, const CprmConfig& config, Rng& rng) {
   ControlRoadmap rm;
   const Bounds& b = world.bounds();
-  const double radius = 0.5 * world.car().width_m;
+  // The reduced body is the disc of half the car's width. The distance field
+  // answers conservatively, about 1.2 cells early; taking that out of the
+  // radius keeps narrow passages (a gap a little wider than the car) in the
+  // roadmap. Nothing is lost: every motion is checked with the full car.
+  const double radius = std::max(0.1, 0.5 * world.car().width_m - world.reducedBodySlack_m());
   const double area = std::max(0.0, b.width()) * std::max(0.0, b.height());
   const int samples =
       std::clamp(static_cast<int>(std::lround(config.control_nodes_per_100m2 * area / 100.0)), 2,

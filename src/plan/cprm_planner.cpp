@@ -184,6 +184,33 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
       }
     }
   };
+  // The last resort before giving up: a fan of straight and full-lock moves
+  // of a few lengths out of the start and into the goal, each end pose
+  // connected to the roadmap. It helps where the nearest roadmap states all
+  // face the wrong way for a curve that fits (a start between two obstacles).
+  bool fans_added = false;
+  auto addFans = [&]() {
+    fans_added = true;
+    const double kappa = world_.car().maxCurvature();
+    const int limit = std::max(1, config_.start_goal_candidates / 4);
+    for (const Gear gear : {Gear::Forward, Gear::Reverse})
+      for (const double steer : {-1.0, 0.0, 1.0})
+        for (const double length : {1.0, 2.5, 5.0}) {
+          const Segment out_move{.start = start, .length_m = length, .curvature = steer * kappa, .gear = gear};
+          if (!world_.collides(out_move)) {
+            const int v = qg.addVertex(out_move.end());
+            qg.addMotion(s, v, Path({out_move}), Check::Known);
+            connectFrom(v, limit);
+          }
+          // Into the goal: the move that leaves the goal, driven backwards.
+          const Segment leave{.start = goal, .length_m = length, .curvature = steer * kappa, .gear = gear};
+          if (!world_.collides(leave)) {
+            const int v = qg.addVertex(leave.end());
+            qg.addMotion(v, g, Path({reversed(leave)}), Check::Known);
+            connectTo(v, limit);
+          }
+        }
+  };
   // A tight end gets its escapes at once: searching the roadmap first would
   // only spend lazy iterations on connections that cannot fit.
   if (world_.clearance(start) < config_.tight_clearance_m) addStartEscapes();
@@ -207,6 +234,12 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
         if (!start_escapes) addStartEscapes();
         if (!goal_escapes) addGoalEscapes();
         connect_ms += msSince(t_esc);
+        continue;
+      }
+      if (!fans_added) {
+        const auto t_fan = Clock::now();
+        addFans();
+        connect_ms += msSince(t_fan);
         continue;
       }
       out.status = PlanStatus::NoPath;
