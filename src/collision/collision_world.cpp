@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "collision/convex_decomposition.h"
+#include "core/polygon.h"
 #include "core/path.h"
 
 namespace hypark {
@@ -78,13 +79,7 @@ bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* 
 }
 
 std::vector<Point2> ccw(std::vector<Point2> pts) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const Point2& p = pts[i];
-    const Point2& q = pts[(i + 1) % pts.size()];
-    a += p.x * q.y - q.x * p.y;
-  }
-  if (a < 0) std::reverse(pts.begin(), pts.end());
+  if (signedArea(pts) < 0) std::reverse(pts.begin(), pts.end());
   return pts;
 }
 

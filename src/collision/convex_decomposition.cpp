@@ -9,12 +9,8 @@ namespace hypark {
 
 namespace {
 
-double cross(const Point2& o, const Point2& a, const Point2& b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
 bool insideTriangle(const Point2& p, const Point2& a, const Point2& b, const Point2& c) {
-  return cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;
+  return orientation(a, b, p) >= 0 && orientation(b, c, p) >= 0 && orientation(c, a, p) >= 0;
 }
 
 }  // namespace
@@ -34,7 +30,7 @@ std::vector<std::vector<Point2>> convexPieces(const std::vector<Point2>& polygon
       const Point2& a = ring[(i + n - 1) % n];
       const Point2& b = ring[i];
       const Point2& c = ring[(i + 1) % n];
-      if (cross(a, b, c) <= 0) continue;  // reflex or degenerate corner: not an ear
+      if (orientation(a, b, c) <= 0) continue;  // reflex or degenerate corner: not an ear
       bool empty = true;
       for (std::size_t j = 0; j < n && empty; ++j) {
         if (j == i || j == (i + 1) % n || j == (i + n - 1) % n) continue;
@@ -48,7 +44,7 @@ std::vector<std::vector<Point2>> convexPieces(const std::vector<Point2>& polygon
     // Only collinear runs remain: drop one collinear vertex and go on.
     if (!clipped) {
       for (std::size_t i = 0; i < n; ++i)
-        if (cross(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]) == 0) {
+        if (orientation(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]) == 0) {
           ring.erase(ring.begin() + static_cast<long>(i));
           clipped = true;
           break;

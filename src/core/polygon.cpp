@@ -7,10 +7,6 @@ namespace hypark {
 
 namespace {
 
-double cross(const Point2& o, const Point2& a, const Point2& b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
 bool onSegment(const Point2& p, const Point2& a, const Point2& b) {
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
          p.y <= std::max(a.y, b.y);
@@ -29,10 +25,10 @@ double signedArea(const std::vector<Point2>& poly) {
 }
 
 bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  const double d1 = cross(c, d, a);
-  const double d2 = cross(c, d, b);
-  const double d3 = cross(a, b, c);
-  const double d4 = cross(a, b, d);
+  const double d1 = orientation(c, d, a);
+  const double d2 = orientation(c, d, b);
+  const double d3 = orientation(a, b, c);
+  const double d4 = orientation(a, b, d);
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
   if (d1 == 0 && onSegment(a, c, d)) return true;
   if (d2 == 0 && onSegment(b, c, d)) return true;
@@ -60,7 +56,7 @@ bool isConvexPolygon(const std::vector<Point2>& poly) {
   if (n < 3) return false;
   int sign = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double c = cross(poly[i], poly[(i + 1) % n], poly[(i + 2) % n]);
+    const double c = orientation(poly[i], poly[(i + 1) % n], poly[(i + 2) % n]);
     if (c == 0.0) continue;
     const int s = c > 0 ? 1 : -1;
     if (sign == 0) sign = s;

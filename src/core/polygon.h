@@ -6,6 +6,12 @@
 
 namespace hypark {
 
+/// Twice the signed area of the triangle (o, a, b): > 0 when a → b turns
+/// counter-clockwise around o.
+inline double orientation(const Point2& o, const Point2& a, const Point2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
 /// The signed area (m²) of a closed polygon; > 0 when counter-clockwise.
 double signedArea(const std::vector<Point2>& poly);
 

@@ -12,10 +12,6 @@ namespace hypark {
 
 namespace {
 
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
 /// The graph of one query plus the motions its non-roadmap edges stand for.
 class QueryGraph {
  public:
@@ -290,12 +286,7 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
   for (int round = 0; round < std::max(1, config.roadmap_rounds); ++round) {
     const CprmPlanner planner(world, round_config);
     CprmOutcome out = planner.query(start, goal, escapes, deadline);
-    for (const PhaseTiming& t : out.timings) {
-      auto it = std::find_if(total.timings.begin(), total.timings.end(),
-                             [&](const PhaseTiming& x) { return x.phase == t.phase; });
-      if (it == total.timings.end()) total.timings.push_back(t);
-      else it->ms += t.ms;
-    }
+    for (const PhaseTiming& t : out.timings) addTiming(total.timings, t.phase, t.ms);
     const RoadmapStats before = total.stats;
     total.stats = out.stats;  // sizes are the last roadmap's, work counts add up
     total.stats.lazy_iterations += before.lazy_iterations;

@@ -1,19 +1,17 @@
 #pragma once
 
-#include <chrono>
 #include <string>
 #include <vector>
 
 #include "collision/collision_world.h"
 #include "plan/approximate_roadmap.h"
+#include "plan/plan_clock.h"
 #include "plan/control_roadmap.h"
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
 #include "plan/query_escapes.h"
 
 namespace hypark {
-
-using Clock = std::chrono::steady_clock;
 
 /// What one C-PRM query found (in the collision world's frame).
 struct CprmOutcome {

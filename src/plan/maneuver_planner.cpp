@@ -18,10 +18,6 @@ namespace hypark {
 
 namespace {
 
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
 void requireFinite(const char* what, const Pose2& p) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta))
     throw std::invalid_argument(std::string(what) + " pose must be finite");
@@ -36,12 +32,6 @@ WorldSpec shifted(const WorldSpec& w, double dx, double dy) {
 }
 
 Pose2 shifted(const Pose2& p, double dx, double dy) { return {p.x + dx, p.y + dy, p.theta}; }
-
-void addTiming(std::vector<PhaseTiming>& timings, const std::string& phase, double ms) {
-  auto it = std::find_if(timings.begin(), timings.end(), [&](const PhaseTiming& t) { return t.phase == phase; });
-  if (it == timings.end()) timings.push_back({phase, ms});
-  else it->ms += ms;
-}
 
 // Back from the local frame; the first segment starts at the problem's start
 // exactly, not at start − origin + origin.

@@ -12,10 +12,6 @@ namespace hypark {
 
 namespace {
 
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
 struct HState {
   Pose2 pose;
   int path{-1};          // input path it lies on (-1 for the shared start and goal)

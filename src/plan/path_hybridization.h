@@ -5,7 +5,7 @@
 #include "collision/collision_world.h"
 #include "core/path.h"
 #include "plan/cost_model.h"
-#include "plan/cprm_planner.h"
+#include "plan/plan_clock.h"
 #include "plan/planner_config.h"
 
 namespace hypark {

@@ -1,5 +1,7 @@
 #include "plan/plan_result.h"
 
+#include <algorithm>
+
 namespace hypark {
 
 std::string toString(PlanStatus s) {
@@ -16,6 +18,14 @@ std::string toString(PlanStatus s) {
       return "budget_exhausted";
   }
   return "unknown";
+}
+
+void addTiming(std::vector<PhaseTiming>& timings, const std::string& phase, double ms) {
+  auto it = std::find_if(timings.begin(), timings.end(), [&](const PhaseTiming& t) { return t.phase == phase; });
+  if (it == timings.end())
+    timings.push_back({phase, ms});
+  else
+    it->ms += ms;
 }
 
 }  // namespace hypark

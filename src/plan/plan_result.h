@@ -46,6 +46,9 @@ struct PhaseTiming {
   double ms{0.0};
 };
 
+/// Adds `ms` to the phase's entry in `timings` (appending it when new).
+void addTiming(std::vector<PhaseTiming>& timings, const std::string& phase, double ms);
+
 /// The result of a planning query: status, path and everything measured.
 struct PlanResult {
   PlanStatus status{PlanStatus::NoPath};
