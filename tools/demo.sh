@@ -9,5 +9,4 @@ out="$HYPARK_ROOT/out"
 mkdir -p "$out"
 "$HYPARK_ROOT/build/hypark" plan --example reverse-in --seed 1 \
   --svg "$out/reverse-in.svg" --log "$out/reverse-in.log"
-echo "picture: $out/reverse-in.svg"
-echo "log:     $out/reverse-in.log (read it with: build/hypark inspect $out/reverse-in.log)"
+echo "read the log with: build/hypark inspect $out/reverse-in.log"

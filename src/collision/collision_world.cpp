@@ -181,6 +181,12 @@ double CollisionWorld::sampleStep_m(double curvature) const {
   return 2.0 * config_.margin_m / (1.0 + std::abs(curvature) * car_.maxCornerRadius_m());
 }
 
+bool CollisionWorld::probeCollides(const Path& p, double spacing_m) const {
+  for (const PathSample& smp : p.sample(spacing_m))
+    if (collides(smp.pose)) return true;
+  return false;
+}
+
 double CollisionWorld::freeDistance_m(const Pose2& pose) const {
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);

@@ -71,6 +71,10 @@ class CollisionWorld {
   /// Length of the longest collision-free prefix of `s`, at most s.length_m.
   double freeLength_m(const Segment& s) const;
   bool collides(const Path& p) const;
+  /// A quick test that can only prove a collision: whether any pose every
+  /// `spacing_m` along `p` collides. Used to drop candidate motions before
+  /// they cost a lazy search; a motion that passes still needs collides().
+  bool probeCollides(const Path& p, double spacing_m) const;
 
   /// A disc of radius r at c overlaps an obstacle or leaves the bounds (the
   /// reduced body of C-PRM's control roadmap). Answered from a distance field

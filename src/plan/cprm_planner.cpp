@@ -43,9 +43,7 @@ class QueryGraph {
     const auto& segs = path.segments();
     if (segs.empty()) return;
     const bool known = check == Check::Known;
-    if (!known)
-      for (const PathSample& p : path.sample(kProbeSpacing_m))
-        if (world_.collides(p.pose)) return;
+    if (!known && world_.probeCollides(path, kProbeSpacing_m)) return;
     MotionGraph::Edge e{.from = from, .to = to, .entry = segs.front().gear, .exit = segs.back().gear,
                         .cost = known ? pathCost(path, w_, clearance_, body_radius_m_) : pathCost(path, w_),
                         .status = known ? MotionGraph::EdgeStatus::Valid : MotionGraph::EdgeStatus::Unknown,

@@ -105,6 +105,8 @@ class HGraph {
   std::vector<std::vector<int>> out_;
 };
 
+constexpr double kProbeSpacing_m = 0.5;
+
 double motionCost(const Path& p, const CostWeights& w) {
   double c = 0.0;
   const auto& segs = p.segments();
@@ -216,20 +218,24 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
       for (const auto& [d2, b] : near) {
         const Pose2& pa = sa.pose;
         const Pose2& pb = g.state(b).pose;
+        // Candidates that collide at a probe pose are dropped at once: most
+        // crossovers that fail do so visibly, and each lazy rejection would
+        // cost a search.
+        auto add = [&](Path m) {
+          if (world.probeCollides(m, kProbeSpacing_m)) return;
+          const double c = motionCost(m, w);
+          g.addEdge({a, b, std::move(m), c, EdgeStatus::Unknown});
+        };
         bool any = false;
         for (const Gear gear : {Gear::Forward, Gear::Reverse})
           if (auto m = lineArcLine(pa, pb, gear, rmin)) {
             any = true;
-            const double c = motionCost(*m, w);
-            g.addEdge({a, b, std::move(*m), c, EdgeStatus::Unknown});
+            add(std::move(*m));
           }
         if (!any) {
           Path rs = reedsSheppShortest(pa, pb, rmin);
           // A curve much longer than the gap is a loop no hybrid would take.
-          if (!rs.empty() && rs.length() <= 2.0 * std::sqrt(d2) + 2.0) {
-            const double c = motionCost(rs, w);
-            g.addEdge({a, b, std::move(rs), c, EdgeStatus::Unknown});
-          }
+          if (!rs.empty() && rs.length() <= 2.0 * std::sqrt(d2) + 2.0) add(std::move(rs));
         }
       }
     }
