@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", base.threads, "worker threads for the k runs")->check(CLI::Range(1, 64));
   app.add_option("--objective", objective, "cost preset")->check(CLI::IsMember(hypark::costPresetNames()));
   app.add_option("--density", base.cprm.control_nodes_per_100m2, "control nodes per 100 m²");
+  app.add_option("--candidates", base.cprm.start_goal_candidates, "roadmap states a start or goal connects to");
   app.add_option("--crossover-radius", base.crossover_radius_m, "hybridization crossover radius, m");
   app.add_option("--crossovers", base.crossovers_per_path, "crossovers per state and path");
   app.add_option("--hybrid-rounds", base.hybrid_rounds, "hybridization rounds");

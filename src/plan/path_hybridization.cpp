@@ -105,8 +105,6 @@ class HGraph {
   std::vector<std::vector<int>> out_;
 };
 
-constexpr double kProbeSpacing_m = 0.5;
-
 double motionCost(const Path& p, const CostWeights& w) {
   double c = 0.0;
   const auto& segs = p.segments();
@@ -218,11 +216,9 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
       for (const auto& [d2, b] : near) {
         const Pose2& pa = sa.pose;
         const Pose2& pb = g.state(b).pose;
-        // Candidates that collide at a probe pose are dropped at once: most
-        // crossovers that fail do so visibly, and each lazy rejection would
-        // cost a search.
+        // Not probed up front: over thousands of candidates the probes cost
+        // more than the few searches that lazy rejections take.
         auto add = [&](Path m) {
-          if (world.probeCollides(m, kProbeSpacing_m)) return;
           const double c = motionCost(m, w);
           g.addEdge({a, b, std::move(m), c, EdgeStatus::Unknown});
         };
