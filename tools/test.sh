@@ -1,9 +1,21 @@
 #!/usr/bin/env bash
 # Sets up hypark on a fresh Debian 12 machine, builds it and runs the whole
 # test suite; exits non-zero on any failure.
+#   tools/test.sh              Release build in build/
+#   tools/test.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/
 set -euo pipefail
 source "$(dirname "$0")/setup.sh"
 hypark_install_dependencies
-hypark_build "$HYPARK_ROOT/build"
-cd "$HYPARK_ROOT/build"
+build="$HYPARK_ROOT/build"
+if [ "${1:-}" = "--sanitize" ]; then
+  build="$HYPARK_ROOT/build-sanitize"
+  hypark_build "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1
+  export LSAN_OPTIONS="suppressions=$HYPARK_ROOT/tools/lsan.supp"
+else
+  hypark_build "$build"
+fi
+cd "$build"
 ctest --output-on-failure -j "$(nproc)"

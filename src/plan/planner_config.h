@@ -10,7 +10,7 @@ namespace hypark {
 /// defaults; readers of config files and flags only override.
 struct CprmConfig {
   std::uint64_t seed{1};
-  double time_budget_ms{2000.0};
+  double time_budget_ms{5000.0};
   /// Control-roadmap positions sampled per 100 m² of free area (see ControlRoadmap).
   double control_nodes_per_100m2{50.0};
   int max_control_nodes{1200};

@@ -16,6 +16,9 @@ HybridConfig cprmOnly(std::uint64_t seed) {
   HybridConfig cfg;
   cfg.k = 1;
   cfg.cprm.seed = seed;
+  // Correctness, not speed, is under test here (benchmarks measure speed):
+  // a generous budget keeps slow or loaded machines from failing it.
+  cfg.cprm.time_budget_ms = 60000.0;
   return cfg;
 }
 

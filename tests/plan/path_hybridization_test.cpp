@@ -18,6 +18,9 @@ HybridConfig hybrid(std::uint64_t seed, int k, int threads = 2) {
   cfg.k = k;
   cfg.threads = threads;
   cfg.cprm.seed = seed;
+  // Correctness, not speed, is under test here (benchmarks measure speed):
+  // a generous budget keeps slow or loaded machines from failing it.
+  cfg.cprm.time_budget_ms = 60000.0;
   return cfg;
 }
 
