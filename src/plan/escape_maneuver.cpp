@@ -43,7 +43,7 @@ Path mergeMoves(const std::vector<Segment>& moves) {
 
 Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config) {
   const double kappa = world.car().maxCurvature();
-  const std::array<double, 5> steers{1.0, 0.5, 0.0, -0.5, -1.0};
+  const std::array<double, 3> steers{1.0, 0.0, -1.0};
   struct LNode {
     Pose2 pose;
     Segment move;

@@ -38,8 +38,8 @@ struct EscapeConfig {
 ///
 /// When that search finds nothing (a slot barely longer than the car, where
 /// the way out needs precise moves of a few centimetres), a Dijkstra search
-/// on a fine lattice takes over: short moves of five curvatures in both
-/// gears, poses kept exact and deduplicated on a 2 cm / 1° grid, cost =
+/// on a fine lattice takes over: short moves of full-left, straight and
+/// full-right steer in both gears, poses kept exact and deduplicated on a 2 cm / 1° grid, cost =
 /// length + lattice_cusp_cost_m per gear change, until an open pose.
 ///
 /// Used backwards for a tight goal: plan the escape from the goal, then drive
