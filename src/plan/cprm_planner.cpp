@@ -241,14 +241,15 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
                    " edges rejected by the full-footprint check)";
       break;
     }
-    // Check every unchecked edge of the route (a search costs far more than
-    // an edge check, so one search should learn as much as it can), from
-    // both ends inwards: the connections at start and goal are the likeliest
-    // to collide.
+    // Check the route's unchecked edges from both ends inwards (the
+    // connections at start and goal are the likeliest to collide) up to the
+    // first that collides: checking the rest too measured slower, since
+    // long valid edges cost more to check than the next search.
     const auto t_check = Clock::now();
     bool changed = false;
+    bool rejected = false;
     const auto& es = route->edges;
-    for (std::size_t i = 0, lo = 0, hi = es.size(); i < es.size(); ++i) {
+    for (std::size_t i = 0, lo = 0, hi = es.size(); i < es.size() && !rejected; ++i) {
       const int e = (i % 2 == 0) ? es[lo++] : es[--hi];
       if (qg.graph().edge(e).status != MotionGraph::EdgeStatus::Unknown) continue;
       ++out.stats.edges_checked;
@@ -256,7 +257,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
       if (world_.collides(m)) {
         qg.graph().markInvalid(e);
         ++out.stats.edges_rejected;
-        changed = true;
+        rejected = changed = true;
       } else {
         const double exact = pathCost(m, w, clearance, body_radius);
         changed = changed || exact > qg.graph().edge(e).cost + 1e-12;

@@ -91,6 +91,14 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config) 
   const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
                                  std::chrono::duration<double, std::milli>(config.cprm.time_budget_ms));
 
+  if (std::hypot(problem.goal.x - problem.start.x, problem.goal.y - problem.start.y) < 1e-9 &&
+      std::abs(normalizeAngle(problem.goal.theta - problem.start.theta)) < 1e-9) {
+    PlanResult trivial;
+    trivial.status = PlanStatus::Solved;
+    trivial.reason = "the start is the goal";
+    trivial.plan_ms = msSince(t0);
+    return trivial;  // an empty path: nothing to drive
+  }
   const double ox = problem.start.x, oy = problem.start.y;
   const Pose2 start{0.0, 0.0, normalizeAngle(problem.start.theta)};
   const Pose2 goal = shifted({problem.goal.x, problem.goal.y, normalizeAngle(problem.goal.theta)}, -ox, -oy);

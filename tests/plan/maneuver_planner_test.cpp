@@ -49,6 +49,16 @@ TEST(ManeuverPlanner, SolvesTheOpenPlaneWithOneLocalMotion) {
   EXPECT_EQ(r.metrics.cusps, 0);
 }
 
+TEST(ManeuverPlanner, StartEqualToGoalIsSolvedWithNothingToDrive) {
+  PlanProblem p = exampleProblem("parallel");
+  p.goal = p.start;
+  const PlanResult r = planManeuver(p, cprmOnly(1));
+  EXPECT_TRUE(r.solved());
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_EQ(r.metrics.length_m, 0.0);
+  EXPECT_EQ(r.metrics.cusps, 0);
+}
+
 TEST(ManeuverPlanner, SameSeedGivesTheSamePathBitForBit) {
   const PlanProblem p = exampleProblem("reverse-in");
   const PlanResult a = planManeuver(p, cprmOnly(7));
