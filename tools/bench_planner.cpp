@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
 
   std::vector<hypark::PlanProblem> problems;
   try {
-    for (int c = first; c <= last; ++c) problems.push_back(hypark::readTpcapFile(dir + "/Case" + std::to_string(c) + ".csv"));
+    for (int c = first; c <= last; ++c)
+      problems.push_back(hypark::readTpcapFile(dir + "/Case" + std::to_string(c) + ".csv"));
     for (const std::string& e : examples) problems.push_back(hypark::exampleProblem(e));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_planner: %s\n", e.what());
@@ -88,8 +89,9 @@ int main(int argc, char** argv) {
     std::printf("| case | solved | median ms | p95 ms | median length m | median cusps | median min clearance m |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
   } else {
-    std::printf("| case | solved | best input length m | mean input length m | hybrid length m | best input cusps |"
-                " hybrid cusps | best input cost | hybrid cost | hybridization ms | median plan ms | p95 plan ms |\n");
+    std::printf(
+        "| case | solved | best input length m | mean input length m | hybrid length m | best input cusps |"
+        " hybrid cusps | best input cost | hybrid cost | hybridization ms | median plan ms | p95 plan ms |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   }
   for (const hypark::PlanProblem& problem : problems) {
@@ -111,8 +113,8 @@ int main(int argc, char** argv) {
       clr.push_back(r.metrics.min_clearance_m);
       cost.push_back(r.cost);
       if (!r.input_costs.empty()) {
-        const auto best = static_cast<std::size_t>(
-            std::min_element(r.input_costs.begin(), r.input_costs.end()) - r.input_costs.begin());
+        const auto best = static_cast<std::size_t>(std::min_element(r.input_costs.begin(), r.input_costs.end()) -
+                                                   r.input_costs.begin());
         best_len.push_back(r.input_metrics[best].length_m);
         best_cusps.push_back(r.input_metrics[best].cusps);
         best_cost.push_back(r.input_costs[best]);

@@ -11,7 +11,7 @@ namespace {
 Obstacle parkedCar(const std::string& id, double cx, double cy, double h) {
   const double half_l = 2.3, half_w = 0.93;
   const double c = std::cos(h), s = std::sin(h);
-  Obstacle o{.kind = ObstacleKind::Car, .id = id};
+  Obstacle o{.kind = ObstacleKind::Car, .id = id, .points = {}};
   for (auto [lx, ly] : {std::pair{-half_l, -half_w}, {half_l, -half_w}, {half_l, half_w}, {-half_l, half_w}})
     o.points.push_back({cx + c * lx - s * ly, cy + s * lx + c * ly});
   return o;
@@ -30,9 +30,11 @@ PlanProblem perpendicularLot(bool reverse_in) {
   const double sw = 2.6, sl = 5.0, aisle = 6.5;
   for (int i = 0; i < 7; ++i) {
     const double cx = (i + 0.5) * sw;
-    if (i != 3) p.world.obstacles.push_back(parkedCar("lower_" + std::to_string(i), cx, -0.5 * sl, 0.5 * std::numbers::pi));
+    if (i != 3)
+      p.world.obstacles.push_back(parkedCar("lower_" + std::to_string(i), cx, -0.5 * sl, 0.5 * std::numbers::pi));
     if (i != 2 && i != 5)
-      p.world.obstacles.push_back(parkedCar("upper_" + std::to_string(i), cx, aisle + 0.5 * sl, -0.5 * std::numbers::pi));
+      p.world.obstacles.push_back(
+          parkedCar("upper_" + std::to_string(i), cx, aisle + 0.5 * sl, -0.5 * std::numbers::pi));
   }
   p.world.obstacles.push_back(wall("kerb_lower", {{0.0, -sl - 0.15}, {7 * sw, -sl - 0.15}}, 0.3));
   p.world.obstacles.push_back(wall("kerb_upper", {{0.0, aisle + sl + 0.15}, {7 * sw, aisle + sl + 0.15}}, 0.3));

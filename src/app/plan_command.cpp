@@ -9,13 +9,13 @@
 #include "app/exit_codes.h"
 #include "app/output_file.h"
 #include "app/version.h"
-#include "sumo/sumo_version.h"
 #include "io/input_error.h"
 #include "io/log_writer.h"
 #include "io/problem_reader.h"
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
 #include "render/svg_picture.h"
+#include "sumo/sumo_version.h"
 
 namespace hypark {
 
@@ -27,8 +27,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   src->add_option("--example", o.example, "a built-in example: reverse-in, forward-in, parallel");
   src->require_option(1);
   cmd->add_option("--seed", o.seed, "random seed (same seed, same plan)");
-  cmd->add_option("--budget-ms", o.time_budget_ms, "planning time budget in milliseconds")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--budget-ms", o.time_budget_ms, "planning time budget in milliseconds")->check(CLI::PositiveNumber);
   cmd->add_option("--k", o.k, "number of C-PRM paths to hybridize (1 = plain C-PRM)")->check(CLI::Range(1, 64));
   cmd->add_option("--threads", o.threads, "worker threads for the k C-PRM runs (the plan does not depend on it)")
       ->check(CLI::Range(1, 64));
@@ -82,8 +81,8 @@ nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
   j["cusps"] = r.metrics.cusps;
   j["reverse_length_m"] = r.metrics.reverse_length_m;
   // JSON has no infinity: no obstacle at all is reported as null.
-  j["min_clearance_m"] = std::isfinite(r.metrics.min_clearance_m) ? nlohmann::json(r.metrics.min_clearance_m)
-                                                                   : nlohmann::json(nullptr);
+  j["min_clearance_m"] =
+      std::isfinite(r.metrics.min_clearance_m) ? nlohmann::json(r.metrics.min_clearance_m) : nlohmann::json(nullptr);
   j["max_curvature"] = r.metrics.max_abs_curvature;
   j["smoothness"] = r.metrics.smoothness;
   j["cost"] = r.cost;
@@ -100,16 +99,21 @@ nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
     j["input_cusps"] = cusps;
     j["best_input_cost"] = *std::min_element(r.input_costs.begin(), r.input_costs.end());
     j["hybrid_cost"] = r.cost;
-    j["hybrid"] = {{"states", r.hybrid.states}, {"edges", r.hybrid.edges},
+    j["hybrid"] = {{"states", r.hybrid.states},
+                   {"edges", r.hybrid.edges},
                    {"crossovers_checked", r.hybrid.crossovers_checked},
-                   {"crossovers_rejected", r.hybrid.crossovers_rejected}, {"lazy_iterations", r.hybrid.lazy_iterations}};
+                   {"crossovers_rejected", r.hybrid.crossovers_rejected},
+                   {"lazy_iterations", r.hybrid.lazy_iterations}};
   }
   nlohmann::json timings = nlohmann::json::object();
   for (const PhaseTiming& t : r.timings) timings[t.phase] = t.ms;
   j["timings_ms"] = timings;
-  j["roadmap"] = {{"control_nodes", r.roadmap.control_nodes}, {"control_edges", r.roadmap.control_edges},
-                  {"states", r.roadmap.nodes}, {"edges", r.roadmap.edges},
-                  {"lazy_iterations", r.roadmap.lazy_iterations}, {"edges_checked", r.roadmap.edges_checked},
+  j["roadmap"] = {{"control_nodes", r.roadmap.control_nodes},
+                  {"control_edges", r.roadmap.control_edges},
+                  {"states", r.roadmap.nodes},
+                  {"edges", r.roadmap.edges},
+                  {"lazy_iterations", r.roadmap.lazy_iterations},
+                  {"edges_checked", r.roadmap.edges_checked},
                   {"edges_rejected", r.roadmap.edges_rejected}};
   return j;
 }

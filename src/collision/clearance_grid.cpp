@@ -122,7 +122,8 @@ ClearanceGrid::ClearanceGrid(const WorldSpec& world, double cell_m) : cell_(cell
   std::vector<double> grid(blocked.size());
   for (std::size_t i = 0; i < blocked.size(); ++i) grid[i] = blocked[i] ? 0.0 : kFar;
   const int n = std::max(nx_, ny_);
-  std::vector<double> f(static_cast<std::size_t>(n)), d(static_cast<std::size_t>(n)), z(static_cast<std::size_t>(n) + 1);
+  std::vector<double> f(static_cast<std::size_t>(n)), d(static_cast<std::size_t>(n)),
+      z(static_cast<std::size_t>(n) + 1);
   std::vector<int> v(static_cast<std::size_t>(n));
   for (int ix = 0; ix < nx_; ++ix) {
     f.resize(static_cast<std::size_t>(ny_));

@@ -1,19 +1,20 @@
 #include "collision/collision_world.h"
 
-#include <algorithm>
-#include <cmath>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "collision/convex_decomposition.h"
-#include "core/polygon.h"
 #include "core/path.h"
+#include "core/polygon.h"
 
 namespace hypark {
 
@@ -161,9 +162,9 @@ bool CollisionWorld::footprintInBounds(const Pose2& pose, double grow_m) const {
 
 bool CollisionWorld::boxCollides(const Pose2& pose, bool grown) const {
   const double off = car_.centerOffset_m();
-  fcl::CollisionObjectd query(grown ? fcl_->grown_box : fcl_->exact_box,
-                              planar(pose.x + off * std::cos(pose.theta), pose.y + off * std::sin(pose.theta),
-                                     pose.theta));
+  fcl::CollisionObjectd query(
+      grown ? fcl_->grown_box : fcl_->exact_box,
+      planar(pose.x + off * std::cos(pose.theta), pose.y + off * std::sin(pose.theta), pose.theta));
   AnyCollision data;
   fcl_->manager.collide(&query, &data, collideCallback);
   return data.hit;

@@ -84,9 +84,7 @@ class CollisionWorld {
   /// How much earlier than exact the disc queries may report a collision.
   double reducedBodySlack_m() const { return grid_.slack_m(); }
   /// The disc swept along the straight segment a → b collides (same field).
-  bool discSweepCollides(const Point2& a, const Point2& b, double r) const {
-    return grid_.discSweepCollides(a, b, r);
-  }
+  bool discSweepCollides(const Point2& a, const Point2& b, double r) const { return grid_.discSweepCollides(a, b, r); }
 
   /// Distance from the exact footprint at `pose` to the nearest obstacle
   /// (0 when overlapping). The bounds do not count as obstacles here.

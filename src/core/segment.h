@@ -21,7 +21,7 @@ inline double sign(Gear g) { return static_cast<double>(static_cast<int>(g)); }
 /// bounded by 1/R_min in both gears.
 struct Segment {
   Pose2 start;
-  double length_m{0.0};  ///< distance driven, >= 0
+  double length_m{0.0};   ///< distance driven, >= 0
   double curvature{0.0};  ///< 1/m, + = left steer
   Gear gear{Gear::Forward};
 

@@ -14,9 +14,8 @@ ControlRoadmap ControlRoadmap::build(const CollisionWorld& world, const CprmConf
   // roadmap. Nothing is lost: every motion is checked with the full car.
   const double radius = std::max(0.1, 0.5 * world.car().width_m - world.reducedBodySlack_m());
   const double area = std::max(0.0, b.width()) * std::max(0.0, b.height());
-  const int samples =
-      std::clamp(static_cast<int>(std::lround(config.control_nodes_per_100m2 * area / 100.0)), 2,
-                 std::max(2, config.max_control_nodes));
+  const int samples = std::clamp(static_cast<int>(std::lround(config.control_nodes_per_100m2 * area / 100.0)), 2,
+                                 std::max(2, config.max_control_nodes));
   for (int i = 0; i < samples; ++i) {
     const Point2 p{rng.uniform(b.min_x, b.max_x), rng.uniform(b.min_y, b.max_y)};
     if (!world.discCollides(p, radius)) rm.nodes_.push_back(p);
@@ -34,15 +33,15 @@ ControlRoadmap ControlRoadmap::build(const CollisionWorld& world, const CprmConf
       if (d2 <= r2max) near.emplace_back(d2, j);
     }
     std::sort(near.begin(), near.end());
-    if (static_cast<int>(near.size()) > config.max_neighbours) near.resize(static_cast<std::size_t>(config.max_neighbours));
+    if (static_cast<int>(near.size()) > config.max_neighbours)
+      near.resize(static_cast<std::size_t>(config.max_neighbours));
     for (const auto& [d2, j] : near) {
       // Each undirected edge once: the pair is tried from its lower index, and
       // from the higher one only when the lower did not list it as a neighbour.
       if (j < i) {
         const auto& inc = rm.incident_[static_cast<std::size_t>(i)];
-        const bool have = std::any_of(inc.begin(), inc.end(), [&](int e) {
-          return rm.edges_[static_cast<std::size_t>(e)].u == j;
-        });
+        const bool have =
+            std::any_of(inc.begin(), inc.end(), [&](int e) { return rm.edges_[static_cast<std::size_t>(e)].u == j; });
         if (have) continue;
       }
       if (world.discSweepCollides(rm.nodes_[i], rm.nodes_[j], radius)) continue;

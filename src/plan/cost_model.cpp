@@ -9,14 +9,18 @@ namespace hypark {
 CostWeights costPreset(std::string_view name) {
   if (name == "fewest-reversals") return CostWeights{};
   if (name == "shortest")
-    return CostWeights{.length_per_m = 1.0, .cusp = 1.0, .reverse_per_m = 0.0, .smooth_per_inv_m = 0.0,
-                       .clearance_per_m = 0.0};
+    return CostWeights{
+        .length_per_m = 1.0, .cusp = 1.0, .reverse_per_m = 0.0, .smooth_per_inv_m = 0.0, .clearance_per_m = 0.0};
   if (name == "smooth")
-    return CostWeights{.length_per_m = 1.0, .cusp = 10.0, .reverse_per_m = 0.2, .smooth_per_inv_m = 10.0,
-                       .clearance_per_m = 0.5};
+    return CostWeights{
+        .length_per_m = 1.0, .cusp = 10.0, .reverse_per_m = 0.2, .smooth_per_inv_m = 10.0, .clearance_per_m = 0.5};
   if (name == "safe")
-    return CostWeights{.length_per_m = 1.0, .cusp = 10.0, .reverse_per_m = 0.5, .smooth_per_inv_m = 0.5,
-                       .clearance_per_m = 10.0, .safe_distance_m = 0.6};
+    return CostWeights{.length_per_m = 1.0,
+                       .cusp = 10.0,
+                       .reverse_per_m = 0.5,
+                       .smooth_per_inv_m = 0.5,
+                       .clearance_per_m = 10.0,
+                       .safe_distance_m = 0.6};
   throw std::invalid_argument("unknown objective preset '" + std::string(name) +
                               "' (expected shortest, fewest-reversals, smooth or safe)");
 }
@@ -45,8 +49,7 @@ double segmentCost(const Segment& s, const CostWeights& w) {
 }
 
 double jointCost(const Segment& before, const Segment& after, const CostWeights& w) {
-  return (before.gear != after.gear ? w.cusp : 0.0) +
-         w.smooth_per_inv_m * std::abs(after.curvature - before.curvature);
+  return (before.gear != after.gear ? w.cusp : 0.0) + w.smooth_per_inv_m * std::abs(after.curvature - before.curvature);
 }
 
 double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m,

@@ -44,7 +44,10 @@ class QueryGraph {
     if (segs.empty()) return;
     const bool known = check == Check::Known;
     if (!known && world_.probeCollides(path, kProbeSpacing_m)) return;
-    MotionGraph::Edge e{.from = from, .to = to, .entry = segs.front().gear, .exit = segs.back().gear,
+    MotionGraph::Edge e{.from = from,
+                        .to = to,
+                        .entry = segs.front().gear,
+                        .exit = segs.back().gear,
                         .cost = known ? pathCost(path, w_, clearance_, body_radius_m_) : pathCost(path, w_),
                         .status = known ? MotionGraph::EdgeStatus::Valid : MotionGraph::EdgeStatus::Unknown,
                         .tag = -1 - static_cast<int>(extra_.size())};

@@ -5,8 +5,8 @@
 
 #include "collision/collision_world.h"
 #include "plan/approximate_roadmap.h"
-#include "plan/plan_clock.h"
 #include "plan/control_roadmap.h"
+#include "plan/plan_clock.h"
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
 #include "plan/query_escapes.h"

@@ -18,7 +18,7 @@ Gear moveGear(int m) { return m < 3 ? Gear::Forward : Gear::Reverse; }
 double moveSteer(int m) { return 1.0 - static_cast<double>(m % 3); }
 
 struct Node {
-  Segment move;  // the move that reached this node (unused for the root)
+  Segment move;                 // the move that reached this node (unused for the root)
   bool move_was_capped{false};  // it stopped at its length limit, not at an obstacle
   int parent{-1};
   int depth{0};
@@ -50,7 +50,7 @@ Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeC
     int parent{-1};
     double cost{0.0};
   };
-  std::vector<LNode> nodes{LNode{.pose = pose}};
+  std::vector<LNode> nodes{LNode{.pose = pose, .move = Segment{.start = pose}}};
   std::set<std::tuple<long, long, long>> closed;
   auto key = [](const Pose2& p) {
     return std::tuple{std::lround(p.x / 0.01), std::lround(p.y / 0.01), std::lround(normalizeAngle(p.theta) / 0.00873)};
@@ -72,11 +72,14 @@ Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeC
     }
     for (const Gear gear : {Gear::Forward, Gear::Reverse})
       for (const double steer : steers) {
-        const Segment move{.start = cur.pose, .length_m = config.lattice_step_m, .curvature = steer * kappa, .gear = gear};
+        const Segment move{
+            .start = cur.pose, .length_m = config.lattice_step_m, .curvature = steer * kappa, .gear = gear};
         const Pose2 to = move.end();
         if (closed.count(key(to)) || world.collides(move)) continue;
         const bool cusp = n != 0 && cur.move.gear != gear;
-        nodes.push_back(LNode{.pose = to, .move = move, .parent = n,
+        nodes.push_back(LNode{.pose = to,
+                              .move = move,
+                              .parent = n,
                               .cost = c + move.length_m + (cusp ? config.lattice_cusp_cost_m : 0.0)});
         open.emplace(nodes.back().cost, static_cast<int>(nodes.size()) - 1);
       }
@@ -121,12 +124,15 @@ std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose
   };
   seen.insert(key(pose));
   using Item = std::pair<double, int>;  // (priority, node); ties go to the older node
-  auto cmp = [](const Item& a, const Item& b) { return a.first < b.first || (a.first == b.first && a.second > b.second); };
+  auto cmp = [](const Item& a, const Item& b) {
+    return a.first < b.first || (a.first == b.first && a.second > b.second);
+  };
   std::priority_queue<Item, std::vector<Item>, decltype(cmp)> open(cmp);
   open.emplace(priority(nodes[0], pose), 0);
   auto chain = [&](int i) {
     std::vector<Segment> moves;
-    for (; i != 0; i = nodes[static_cast<std::size_t>(i)].parent) moves.push_back(nodes[static_cast<std::size_t>(i)].move);
+    for (; i != 0; i = nodes[static_cast<std::size_t>(i)].parent)
+      moves.push_back(nodes[static_cast<std::size_t>(i)].move);
     std::reverse(moves.begin(), moves.end());
     return Path(std::move(moves));
   };

@@ -4,9 +4,9 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "collision/collision_world.h"
 #include "plan/cost_model.h"
@@ -37,7 +37,8 @@ Pose2 shifted(const Pose2& p, double dx, double dy) { return {p.x + dx, p.y + dy
 // exactly, not at start − origin + origin.
 Path toProblemFrame(const Path& local, const Pose2& start, double ox, double oy) {
   std::vector<Segment> segs;
-  for (const Segment& sg : local.segments()) segs.push_back({shifted(sg.start, ox, oy), sg.length_m, sg.curvature, sg.gear});
+  for (const Segment& sg : local.segments())
+    segs.push_back({shifted(sg.start, ox, oy), sg.length_m, sg.curvature, sg.gear});
   if (!segs.empty()) segs.front().start = {start.x, start.y, normalizeAngle(start.theta)};
   return Path(std::move(segs));
 }

@@ -33,7 +33,7 @@ std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal
   const std::size_t n = 3 * vertices_.size();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> dist(n, kInf);
-  std::vector<int> via(n, -1);  // edge that reached the search vertex
+  std::vector<int> via(n, -1);          // edge that reached the search vertex
   std::vector<std::size_t> prev(n, n);  // and the search vertex it came from
   std::vector<char> closed(n, 0);
   const Pose2& g = vertices_[static_cast<std::size_t>(goal)];

@@ -14,8 +14,8 @@ namespace {
 
 struct HState {
   Pose2 pose;
-  int path{-1};          // input path it lies on (-1 for the shared start and goal)
-  double s_m{0.0};       // arc length along that path
+  int path{-1};     // input path it lies on (-1 for the shared start and goal)
+  double s_m{0.0};  // arc length along that path
 };
 
 enum class EdgeStatus { Unknown, Valid, Invalid };

@@ -14,10 +14,10 @@ namespace hypark {
 struct HybridizationOutcome {
   Path path;
   double cost{0.0};
-  int best_input{-1};      ///< index of the cheapest input path
+  int best_input{-1};  ///< index of the cheapest input path
   double best_input_cost{0.0};
-  int states{0};           ///< H-graph vertices
-  int edges{0};            ///< H-graph edges (input pieces and crossovers)
+  int states{0};  ///< H-graph vertices
+  int edges{0};   ///< H-graph edges (input pieces and crossovers)
   int crossovers_checked{0};
   int crossovers_rejected{0};
   int lazy_iterations{0};

@@ -42,8 +42,8 @@ void polyline(std::ostringstream& o, const Canvas& cv, const std::vector<PathSam
               std::size_t to, const char* colour, double width_px, double opacity) {
   std::vector<Point2> pts;
   for (std::size_t i = from; i <= to && i < smp.size(); ++i) pts.push_back({smp[i].pose.x, smp[i].pose.y});
-  o << "<polyline fill='none' stroke='" << colour << "' stroke-width='" << width_px << "' stroke-opacity='"
-    << opacity << "' stroke-linejoin='round' points='" << cv.points(pts) << "'/>\n";
+  o << "<polyline fill='none' stroke='" << colour << "' stroke-width='" << width_px << "' stroke-opacity='" << opacity
+    << "' stroke-linejoin='round' points='" << cv.points(pts) << "'/>\n";
 }
 
 // One polyline per run of equal gear, so the colour says the gear.
@@ -141,8 +141,7 @@ std::string renderManeuverSvg(const PlanProblem& problem, const PlanResult& resu
   o << "<line x1='" << lx << "' y1='" << ly - 5 << "' x2='" << lx + 30 << "' y2='" << ly - 5 << "' stroke='" << kForward
     << "' stroke-width='4'/><text x='" << lx + 36 << "' y='" << ly << "' font-size='13'>forward</text>\n";
   o << "<line x1='" << lx + 110 << "' y1='" << ly - 5 << "' x2='" << lx + 140 << "' y2='" << ly - 5 << "' stroke='"
-    << kReverse << "' stroke-width='4'/><text x='" << lx + 146 << "' y='" << ly
-    << "' font-size='13'>reverse</text>\n";
+    << kReverse << "' stroke-width='4'/><text x='" << lx + 146 << "' y='" << ly << "' font-size='13'>reverse</text>\n";
   o << "<circle cx='" << lx + 225 << "' cy='" << ly - 5
     << "' r='5' fill='white' stroke='#c0392b' stroke-width='2.5'/><text x='" << lx + 236 << "' y='" << ly
     << "' font-size='13'>cusp</text>\n";

@@ -1,6 +1,8 @@
 // End-to-end tests of `hypark plan` and `hypark inspect`: the real binary,
 // its exit status, stdout and stderr.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
@@ -8,8 +10,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/stat.h>
-#include <sys/wait.h>
 
 #include "io/log_reader.h"
 #include "support/tpcap_dir.h"

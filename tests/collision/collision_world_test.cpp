@@ -25,8 +25,8 @@ TEST(CollisionWorld, OverlappingAndSeparatedFootprints) {
   w.obstacles.push_back(box("b", 5, -1, 6, 1));
   const CollisionWorld world(w, CarModel{});
   // The front bumper is 3.76 m ahead of the rear axle.
-  EXPECT_FALSE(world.collides(Pose2{0, 0, 0}));           // bumper at x = 3.76
-  EXPECT_TRUE(world.collides(Pose2{1.3, 0, 0}));          // bumper at 5.06: inside
+  EXPECT_FALSE(world.collides(Pose2{0, 0, 0}));                     // bumper at x = 3.76
+  EXPECT_TRUE(world.collides(Pose2{1.3, 0, 0}));                    // bumper at 5.06: inside
   EXPECT_FALSE(world.collides(Pose2{5.5, 1.0 + 0.971 + 0.03, 0}));  // alongside, 3 cm gap
   EXPECT_TRUE(world.collides(Pose2{5.5, 1.0 + 0.971 + 0.01, 0}));   // 1 cm gap < 2 cm margin
   EXPECT_FALSE(world.collidesExact(Pose2{5.5, 1.0 + 0.971 + 0.01, 0}));
@@ -46,8 +46,10 @@ TEST(CollisionWorld, NonConvexPolygonNotchIsFree) {
   w.obstacles.push_back(Obstacle{.kind = ObstacleKind::Polygon,
                                  .id = "u",
                                  .points = {{0, 0}, {8, 0}, {8, 4}, {7, 4}, {7, 1}, {1, 1}, {1, 4}, {0, 4}}});
-  EXPECT_GT(convexPieces(w.obstacles[0].points).size(), 1u);
+  const std::size_t pieces = convexPieces(w.obstacles[0].points).size();
+  EXPECT_GT(pieces, 1u);
   const CollisionWorld world(w, CarModel{});
+  EXPECT_EQ(world.pieceCount(), pieces);
   EXPECT_FALSE(world.collides(Pose2{2.1, 2.5, 0}));  // car spans x 1.17..5.86, y 1.53..3.47
   EXPECT_TRUE(world.collides(Pose2{2.1, 1.5, 0}));   // its side dips into the bottom bar
   EXPECT_TRUE(world.collides(Pose2{0.5, 2.5, 0}));   // its rear is in the left arm
@@ -85,7 +87,8 @@ TEST(CollisionWorld, ThinWallBetweenTwoSamplesIsFound) {
   const Pose2 at = arc.poseAt(1.05);
   const Point2 along{std::cos(at.theta) * 0.01, std::sin(at.theta) * 0.01};
   WorldSpec w = openWorld();
-  w.obstacles.push_back(Obstacle{.kind = ObstacleKind::Wall, .id = "wire",
+  w.obstacles.push_back(Obstacle{.kind = ObstacleKind::Wall,
+                                 .id = "wire",
                                  .points = {{c.x - along.x, c.y - along.y}, {c.x + along.x, c.y + along.y}},
                                  .width_m = 0.001});
   const CollisionWorld world(w, car);
@@ -130,14 +133,19 @@ TEST(CollisionWorld, ClearanceIsTheFootprintDistance) {
 
 TEST(CollisionWorld, ConcurrentQueriesAgreeWithSerialOnes) {
   WorldSpec w = openWorld();
-  for (int i = 0; i < 30; ++i) w.obstacles.push_back(box("b" + std::to_string(i), -40 + 2.7 * i, 0, -39 + 2.7 * i, 2));
+  for (int i = 0; i < 30; ++i)
+    w.obstacles.push_back(box(std::string("b").append(std::to_string(i)), -40 + 2.7 * i, 0, -39 + 2.7 * i, 2));
   const CollisionWorld world(w, CarModel{});
   std::vector<Pose2> poses;
   for (int i = 0; i < 4000; ++i) poses.push_back({-45 + 0.0225 * i, std::fmod(0.37 * i, 6.0) - 3.0, 0.01 * i});
   std::vector<char> serial(poses.size()), parallel(poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) serial[i] = world.collides(poses[i]);
-  std::thread t1([&] { for (std::size_t i = 0; i < poses.size(); i += 2) parallel[i] = world.collides(poses[i]); });
-  std::thread t2([&] { for (std::size_t i = 1; i < poses.size(); i += 2) parallel[i] = world.collides(poses[i]); });
+  std::thread t1([&] {
+    for (std::size_t i = 0; i < poses.size(); i += 2) parallel[i] = world.collides(poses[i]);
+  });
+  std::thread t2([&] {
+    for (std::size_t i = 1; i < poses.size(); i += 2) parallel[i] = world.collides(poses[i]);
+  });
   t1.join();
   t2.join();
   EXPECT_EQ(serial, parallel);

@@ -54,7 +54,8 @@ TEST(PathMetrics, CountsCuspsReverseLengthAndCurvatureJumps) {
   p.append(Segment{.start = p.end(), .length_m = 1.5, .curvature = 0.3, .gear = Gear::Forward});
   p.append(Segment{.start = p.end(), .length_m = 1.0, .curvature = -0.2, .gear = Gear::Reverse});
   p.append(Segment{.start = p.end(), .length_m = 0.5, .curvature = 0.0, .gear = Gear::Forward});
-  const PathMetrics m = computeMetrics(p, [](const Pose2& q) { return 1.0 + q.x; }, 0.01);
+  const PathMetrics m = computeMetrics(
+      p, [](const Pose2& q) { return 1.0 + q.x; }, 0.01);
   EXPECT_DOUBLE_EQ(m.length_m, 5.0);
   EXPECT_EQ(m.cusps, 2);
   EXPECT_DOUBLE_EQ(m.reverse_length_m, 1.0);

@@ -72,7 +72,8 @@ TEST(LineArcLine, ParallelAndCollinearCases) {
   EXPECT_FALSE(lineArcLine(p1, ahead, Gear::Reverse, kRmin));  // it is not behind
   EXPECT_TRUE(lineArcLine(ahead, p1, Gear::Reverse, kRmin));
   // Parallel but offset sideways: no single arc joins them.
-  EXPECT_FALSE(lineArcLine(p1, {ahead.x - 0.5 * std::sin(0.3), ahead.y + 0.5 * std::cos(0.3), 0.3}, Gear::Forward, kRmin));
+  EXPECT_FALSE(
+      lineArcLine(p1, {ahead.x - 0.5 * std::sin(0.3), ahead.y + 0.5 * std::cos(0.3), 0.3}, Gear::Forward, kRmin));
   // Opposite headings never.
   EXPECT_FALSE(lineArcLine({0, 0, 0}, {0, 10, kPi}, Gear::Forward, kRmin));
   EXPECT_FALSE(lineArcLine({0, 0, 0}, {0, 10, kPi}, Gear::Reverse, kRmin));

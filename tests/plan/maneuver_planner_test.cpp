@@ -34,7 +34,8 @@ void expectValid(const PlanProblem& problem, const PlanResult& r, const std::str
 TEST(ManeuverPlanner, SolvesTheBuiltInExamples) {
   for (const std::string& name : exampleNames()) {
     const PlanProblem p = exampleProblem(name);
-    for (std::uint64_t seed : {1, 2, 3}) expectValid(p, planManeuver(p, cprmOnly(seed)), name + " seed " + std::to_string(seed));
+    for (std::uint64_t seed : {1, 2, 3})
+      expectValid(p, planManeuver(p, cprmOnly(seed)), name + " seed " + std::to_string(seed));
   }
 }
 
@@ -88,7 +89,8 @@ TEST(ManeuverPlanner, AWalledOffGoalHasNoPath) {
   p.world.bounds = {-20, -20, 20, 20};
   p.start = {-10, 0, 0};
   p.goal = {10, 0, 0};
-  p.world.obstacles.push_back(Obstacle{.kind = ObstacleKind::Wall, .id = "wall", .points = {{0, -20}, {0, 20}}, .width_m = 0.3});
+  p.world.obstacles.push_back(
+      Obstacle{.kind = ObstacleKind::Wall, .id = "wall", .points = {{0, -20}, {0, 20}}, .width_m = 0.3});
   const PlanResult r = planManeuver(p, cprmOnly(1));
   EXPECT_EQ(r.status, PlanStatus::NoPath);
   EXPECT_FALSE(r.reason.empty());

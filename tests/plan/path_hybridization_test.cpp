@@ -55,8 +55,8 @@ TEST(PathHybridization, TheCostIsPathCostOfTheResult) {
   const PlanResult r = planManeuver(p, hybrid(4, 5));
   ASSERT_TRUE(r.solved());
   const CollisionWorld world(p.world, p.car);
-  const double recomputed = pathCost(
-      r.path, HybridConfig{}.cprm.weights, [&](const Pose2& q) { return world.clearance(q); });
+  const double recomputed =
+      pathCost(r.path, HybridConfig{}.cprm.weights, [&](const Pose2& q) { return world.clearance(q); });
   EXPECT_NEAR(r.cost, recomputed, 1e-6 * r.cost);
 }
 
@@ -90,12 +90,11 @@ TEST(PathHybridization, TakesTheGoodHalfOfEachInput) {
   ASSERT_NEAR(a.end().x, b.end().x, 1e-9);
 
   CostWeights w;
-  const HybridizationOutcome h =
-      hybridize({a, b}, cw, w, HybridConfig{}, Clock::now() + std::chrono::seconds(10));
+  const HybridizationOutcome h = hybridize({a, b}, cw, w, HybridConfig{}, Clock::now() + std::chrono::seconds(10));
   const double cost_a = pathCost(a, w, [&](const Pose2& q) { return cw.clearance(q); });
   const double cost_b = pathCost(b, w, [&](const Pose2& q) { return cw.clearance(q); });
   EXPECT_LT(h.cost, std::min(cost_a, cost_b) - 1.0);  // each detour costs 1.1 m and its curvature jumps
-  EXPECT_NEAR(h.path.length(), goal_x, 1e-6);  // the straight line
+  EXPECT_NEAR(h.path.length(), goal_x, 1e-6);         // the straight line
   EXPECT_LT(h.path.length(), std::min(a.length(), b.length()) - 0.5);
   EXPECT_EQ(countCusps(h.path), 0);
   EXPECT_EQ(curvatureJumps(h.path), 0.0);
@@ -121,11 +120,12 @@ TEST(PathHybridization, NeverDrivesAnInputPieceBackwardsInItsGear) {
   Path b;
   b.append(Segment{.start = start, .length_m = 5.0, .curvature = 0, .gear = Gear::Reverse});
   b.append(Segment{.start = b.end(), .length_m = 15.0, .curvature = 0, .gear = Gear::Forward});
-  CostWeights w{.length_per_m = 1.0, .cusp = 25.0, .reverse_per_m = 0.0, .smooth_per_inv_m = 0.0,
-                .clearance_per_m = 0.0};
+  CostWeights w{
+      .length_per_m = 1.0, .cusp = 25.0, .reverse_per_m = 0.0, .smooth_per_inv_m = 0.0, .clearance_per_m = 0.0};
   const HybridizationOutcome h = hybridize({a, b}, cw, w, HybridConfig{}, Clock::now() + std::chrono::seconds(10));
   // The valid optimum is straight ahead, 10 m forward.
   EXPECT_NEAR(h.path.length(), 10.0, 1e-6);
+  EXPECT_NEAR(h.path.end().x, goal.x, 1e-9);
   EXPECT_EQ(countCusps(h.path), 0);
   for (const Segment& s : h.path.segments()) {
     // Every piece moves the way its gear says: along +x when forward.
@@ -135,8 +135,7 @@ TEST(PathHybridization, NeverDrivesAnInputPieceBackwardsInItsGear) {
     // No input piece appears reversed in time with its own gear.
     for (const Path* in : {&a, &b})
       for (const Segment& t : in->segments())
-        EXPECT_FALSE(t.gear == s.gear && std::abs(s.start.x - t.end().x) < 1e-9 &&
-                     std::abs(e.x - t.start.x) < 1e-9);
+        EXPECT_FALSE(t.gear == s.gear && std::abs(s.start.x - t.end().x) < 1e-9 && std::abs(e.x - t.start.x) < 1e-9);
   }
 }
 

@@ -21,8 +21,7 @@ bool properOrTouching(const Point2& a, const Point2& b, const Point2& c, const P
     return std::min(s.x, e.x) <= p.x && p.x <= std::max(s.x, e.x) && std::min(s.y, e.y) <= p.y &&
            p.y <= std::max(s.y, e.y);
   };
-  return (d1 == 0 && on(a, c, d)) || (d2 == 0 && on(b, c, d)) || (d3 == 0 && on(c, a, b)) ||
-         (d4 == 0 && on(d, a, b));
+  return (d1 == 0 && on(a, c, d)) || (d2 == 0 && on(b, c, d)) || (d3 == 0 && on(c, a, b)) || (d4 == 0 && on(d, a, b));
 }
 
 // Even-odd rule; works for non-convex polygons.
@@ -62,8 +61,8 @@ bool wallOverlaps(const std::vector<Point2>& rect, const Obstacle& wall) {
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     if (len == 0) continue;
     const double nx = -(b.y - a.y) / len * half, ny = (b.x - a.x) / len * half;
-    const std::vector<Point2> stretch{{a.x + nx, a.y + ny}, {b.x + nx, b.y + ny}, {b.x - nx, b.y - ny},
-                                      {a.x - nx, a.y - ny}};
+    const std::vector<Point2> stretch{
+        {a.x + nx, a.y + ny}, {b.x + nx, b.y + ny}, {b.x - nx, b.y - ny}, {a.x - nx, a.y - ny}};
     if (polygonsOverlap(rect, stretch)) return true;
   }
   for (std::size_t k = 1; k + 1 < wall.points.size(); ++k) {
@@ -77,11 +76,10 @@ bool wallOverlaps(const std::vector<Point2>& rect, const Obstacle& wall) {
 
 std::vector<Point2> footprint(const CarModel& car, const Pose2& p) {
   const double c = std::cos(p.theta), s = std::sin(p.theta);
-  const double back = -car.rear_overhang_m, front = car.wheelbase_m + car.front_overhang_m,
-               half = 0.5 * car.width_m;
+  const double back = -car.rear_overhang_m, front = car.wheelbase_m + car.front_overhang_m, half = 0.5 * car.width_m;
   std::vector<Point2> out;
-  for (auto [lx, ly] : std::array<std::pair<double, double>, 4>{
-           {{back, -half}, {front, -half}, {front, half}, {back, half}}})
+  for (auto [lx, ly] :
+       std::array<std::pair<double, double>, 4>{{{back, -half}, {front, -half}, {front, half}, {back, half}}})
     out.push_back({p.x + c * lx - s * ly, p.y + s * lx + c * ly});
   return out;
 }
@@ -115,8 +113,8 @@ PathCheck checkPath(const Path& path, const PlanProblem& problem, double spacing
       return fail("segment " + std::to_string(i) + " curvature " + std::to_string(segs[i].curvature) +
                   " exceeds 1/R_min = " + std::to_string(kmax));
     if (i > 0 && !posesMeet(segs[i - 1].end(), segs[i].start, 1e-6))
-      return fail("segments " + std::to_string(i - 1) + " and " + std::to_string(i) + " do not meet: " +
-                  str(segs[i - 1].end()) + " vs " + str(segs[i].start));
+      return fail("segments " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                  " do not meet: " + str(segs[i - 1].end()) + " vs " + str(segs[i].start));
   }
   const Bounds& bd = problem.world.bounds;
   double s0 = 0;
