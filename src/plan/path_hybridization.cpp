@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 #include <queue>
 
 #include "plan/line_arc_line.h"
@@ -167,6 +169,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
   const int goal = g.addState({inputs.front().end(), -1, 0.0});
   // States along each input and its pieces as valid edges.
   std::vector<std::vector<int>> path_states(inputs.size());
+  std::map<std::tuple<double, double, double>, int> state_at;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     int prev = start;
     double s0 = 0.0;
@@ -178,11 +181,20 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
       for (int p = 0; p < pieces; ++p) {
         const double a = seg.length_m * p / pieces, b = seg.length_m * (p + 1) / pieces;
         const bool last = k + 1 == segs.size() && p + 1 == pieces;
-        const int to = last ? goal : g.addState({seg.poseAt(b), static_cast<int>(i), s0 + b});
+        int to = goal;
+        if (!last) {
+          const Pose2 at = seg.poseAt(b);
+          // Inputs that share a stretch (the escape out of a tight goal is
+          // the same in every run) share its states: one vertex, and no
+          // crossovers between copies of the same pose.
+          const auto [it, fresh] = state_at.try_emplace(std::tuple{at.x, at.y, at.theta}, g.stateCount());
+          if (fresh) g.addState({at, static_cast<int>(i), s0 + b});
+          to = it->second;
+        }
         Path piece({Segment{.start = seg.poseAt(a), .length_m = b - a, .curvature = seg.curvature, .gear = seg.gear}});
         const double cost = motionCost(piece, w) + clearanceCost(piece, w, clearance, body_radius);
         g.addEdge({prev, to, std::move(piece), cost, EdgeStatus::Valid});
-        if (!last) path_states[i].push_back(to);
+        if (!last && (path_states[i].empty() || path_states[i].back() != to)) path_states[i].push_back(to);
         prev = to;
       }
       s0 += seg.length_m;
