@@ -63,6 +63,10 @@ std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridCo
     for (int i = next++; i < k; i = next++) {
       CprmConfig c = config.cprm;
       c.seed = runSeed(config.cprm.seed, i);
+      // Only run 0 grows its roadmap when the first one holds no route: the
+      // denser rounds cost several times a run, and hybridization needs just
+      // one solved input (run 0 is the k = 1 plan), not six.
+      if (i > 0) c.roadmap_rounds = 1;
       runs[static_cast<std::size_t>(i)] = planCprm(world, c, start, goal, escapes, deadline);
     }
   };
