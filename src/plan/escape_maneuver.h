@@ -11,7 +11,7 @@ namespace hypark {
 struct EscapeConfig {
   int max_moves{24};
   int max_expansions{300};
-  int max_results{3};
+  int max_results{2};
   /// A pose is open when some move can be driven max_move_m from it and its
   /// footprint has this much clearance.
   double open_clearance_m{0.4};
