@@ -79,7 +79,7 @@ target_compile_options(hypark_proto PRIVATE -w)
 
 hypark_layer(io hypark_plan hypark_proto)
 hypark_layer(render hypark_plan)
-hypark_layer(sumo hypark_plan libsumo::libsumo)
+hypark_layer(sumo hypark_plan libsumo::libsumo pugixml::pugixml)
 
 file(GLOB APP_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 list(FILTER APP_SRCS EXCLUDE REGEX ".*/main\\.cpp$")

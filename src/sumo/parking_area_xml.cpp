@@ -1,0 +1,93 @@
+#include "sumo/parking_area_xml.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <pugixml.hpp>
+
+namespace hypark {
+
+namespace {
+
+double number(const pugi::xml_node& node, const char* attr, double fallback, const std::string& file) {
+  const pugi::xml_attribute a = node.attribute(attr);
+  if (!a) return fallback;  // NaN fallbacks stay NaN: "not given"
+  const char* text = a.value();
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v))
+    throw SumoInputError(file + ": <" + node.name() + " id=\"" + node.attribute("id").value() + "\"> attribute " +
+                         attr + "=\"" + text + "\" is not a finite number");
+  return v;
+}
+
+}  // namespace
+
+std::vector<ParkingAreaXml> readParkingAreas(const std::string& file) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_file(file.c_str());
+  if (!parsed)
+    throw SumoInputError(file + ": cannot read additional file: " + parsed.description() + " (at byte " +
+                         std::to_string(parsed.offset) + ")");
+  std::vector<ParkingAreaXml> out;
+  for (const pugi::xml_node pa : doc.child("additional").children("parkingArea")) {
+    ParkingAreaXml a;
+    a.id = pa.attribute("id").value();
+    a.lane = pa.attribute("lane").value();
+    if (a.id.empty()) throw SumoInputError(file + ": a <parkingArea> has no id");
+    if (a.lane.empty()) throw SumoInputError(file + ": <parkingArea id=\"" + a.id + "\"> has no lane");
+    a.start_pos_m = number(pa, "startPos", 0.0, file);
+    a.end_pos_m = number(pa, "endPos", std::numeric_limits<double>::quiet_NaN(), file);
+    const double capacity = number(pa, "roadsideCapacity", 0.0, file);
+    if (capacity < 0 || capacity != std::floor(capacity))
+      throw SumoInputError(file + ": <parkingArea id=\"" + a.id + "\"> roadsideCapacity must be a whole number >= 0");
+    a.roadside_capacity = static_cast<int>(capacity);
+    a.width_m = number(pa, "width", 3.2, file);
+    for (const pugi::xml_node sp : pa.children("space"))
+      a.spaces.push_back({number(sp, "x", 0.0, file), number(sp, "y", 0.0, file), number(sp, "angle", 0.0, file),
+                          number(sp, "width", a.width_m, file), number(sp, "length", 5.0, file)});
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+double LaneGeometry::length() const {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < shape.size(); ++i)
+    sum += std::hypot(shape[i].x - shape[i - 1].x, shape[i].y - shape[i - 1].y);
+  return sum;
+}
+
+SumoPose parkedFrontPose(const ParkingAreaXml& area, int index, const LaneGeometry& lane) {
+  if (index < 0 || index >= area.lotCount())
+    throw std::out_of_range("parking area '" + area.id + "' has no lot " + std::to_string(index) + " (it has " +
+                            std::to_string(area.lotCount()) + ")");
+  if (index >= area.roadside_capacity) {
+    const ParkingSpaceXml& s = area.spaces[static_cast<std::size_t>(index - area.roadside_capacity)];
+    double nav = std::fmod(180.0 - s.angle_deg, 360.0);
+    if (nav < 0) nav += 360.0;
+    return {s.x, s.y, nav};
+  }
+  if (lane.shape.size() < 2) throw std::out_of_range("lane of parking area '" + area.id + "' has no shape");
+  const double end = std::isnan(area.end_pos_m) ? lane.length()
+                     : area.end_pos_m < 0       ? lane.length() + area.end_pos_m
+                                                : area.end_pos_m;
+  const double pos = area.start_pos_m + (index + 1) * (end - area.start_pos_m) / area.roadside_capacity;
+  // Walk the centreline to `pos`; beyond the end, stay on the last piece.
+  double walked = 0.0;
+  for (std::size_t i = 1; i < lane.shape.size(); ++i) {
+    const Point2& a = lane.shape[i - 1];
+    const Point2& b = lane.shape[i];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (walked + len >= pos || i + 1 == lane.shape.size()) {
+      const double t = len > 0 ? (pos - walked) / len : 0.0;
+      const double ux = len > 0 ? (b.x - a.x) / len : 1.0, uy = len > 0 ? (b.y - a.y) / len : 0.0;
+      const double right = 0.5 * lane.width_m + 0.5 * area.width_m;
+      const Point2 c{a.x + t * (b.x - a.x) + right * uy, a.y + t * (b.y - a.y) - right * ux};
+      return {c.x, c.y, navigationFromMathHeading(std::atan2(uy, ux))};
+    }
+    walked += len;
+  }
+  return {};
+}
+
+}  // namespace hypark
