@@ -12,6 +12,8 @@
 
 #include "sumo/parking_area_xml.h"
 #include "sumo/sumo_pose.h"
+#include "sumo/sumo_session.h"
+#include "support/lot_scenario.h"
 
 namespace hypark {
 namespace {
@@ -61,43 +63,17 @@ TEST(ParkingAreaXml, BadFilesNameTheFileAndElement) {
 // <space> lots; six cars park; every SUMO-reported pose must be one of the
 // lot poses hypark computes from the XML.
 TEST(ParkingAreaXml, LotPosesMatchWhereSumoParksTheCars) {
-  const auto dir = std::filesystem::temp_directory_path() / ("hypark_lots_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "n.nod.xml") << "<nodes><node id='a' x='0' y='0'/><node id='b' x='200' y='0'/></nodes>\n";
-  std::ofstream(dir / "e.edg.xml") << "<edges><edge id='ab' from='a' to='b' numLanes='1' speed='13.9'/></edges>\n";
-  const std::string add = (dir / "lots.add.xml").string();
-  std::ofstream(add) << "<additional>\n"
-                        "  <parkingArea id='road' lane='ab_0' startPos='20' endPos='60' roadsideCapacity='4'/>\n"
-                        "  <parkingArea id='lot' lane='ab_0' startPos='100' endPos='140' roadsideCapacity='0'>\n"
-                        "    <space x='110' y='-12' angle='90' width='2.5' length='5'/>\n"
-                        "    <space x='115' y='-12' angle='90' width='2.5' length='5'/>\n"
-                        "  </parkingArea>\n"
-                        "</additional>\n";
-  {
-    std::ofstream r(dir / "r.rou.xml");
-    r << "<routes><vType id='car' length='4.5' width='1.8'/>\n";
-    for (int i = 0; i < 4; ++i)
-      r << "<vehicle id='r" << i << "' type='car' depart='" << i << "' departPos='stop'><route edges='ab'/>"
-        << "<stop parkingArea='road' parking='true' duration='1000'/></vehicle>\n";
-    for (int i = 0; i < 2; ++i)
-      r << "<vehicle id='s" << i << "' type='car' depart='" << 4 + i << "' departPos='stop'><route edges='ab'/>"
-        << "<stop parkingArea='lot' parking='true' duration='1000'/></vehicle>\n";
-    r << "</routes>\n";
-  }
-  const std::string netconvert = "netconvert --no-warnings -n " + (dir / "n.nod.xml").string() + " -e " +
-                                 (dir / "e.edg.xml").string() + " -o " + (dir / "net.xml").string() +
-                                 " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(netconvert.c_str()), 0);
-  libsumo::Simulation::start({"sumo", "-n", (dir / "net.xml").string(), "-a", add, "-r", (dir / "r.rou.xml").string(),
-                              "--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true"});
-  const std::vector<std::string> cars{"r0", "r1", "r2", "r3", "s0", "s1"};
+  const test::LotScenario sc = test::makeLotScenario();
+  SumoSession sumo(sc.sumoArgs());
+  const std::vector<std::string>& cars = sc.parked_cars;
   auto parked = [&](const std::string& id) {
     const auto ids = libsumo::Vehicle::getIDList();
     return std::find(ids.begin(), ids.end(), id) != ids.end() && (libsumo::Vehicle::getStopState(id) & 2) != 0;
   };
-  for (int step = 0; step < 200 && !std::all_of(cars.begin(), cars.end(), parked); ++step) libsumo::Simulation::step();
+  for (int step = 0; step < 200 && !std::all_of(cars.begin(), cars.end(), parked); ++step) sumo.step();
   ASSERT_TRUE(std::all_of(cars.begin(), cars.end(), parked)) << "not every car parked";
 
+  const std::string& add = sc.additional;
   const std::vector<ParkingAreaXml> areas = readParkingAreas(add);
   ASSERT_EQ(areas.size(), 2u);
   LaneGeometry lane;
@@ -121,8 +97,6 @@ TEST(ParkingAreaXml, LotPosesMatchWhereSumoParksTheCars) {
     EXPECT_TRUE(matched) << id << " parked at (" << pos.x << ", " << pos.y << ", " << angle << "°), no lot there";
   }
   for (int u : used) EXPECT_EQ(u, 1);
-  libsumo::Simulation::close();
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

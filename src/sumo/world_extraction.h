@@ -1,0 +1,29 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "collision/obstacle.h"
+
+namespace hypark {
+
+/// What to take from the running simulation as the ego's static world.
+struct WorldExtractionOptions {
+  std::string ego_id;
+  /// Polygons of these SUMO types are not obstacles (e.g. "parking" markings).
+  std::vector<std::string> ignore_polygon_types;
+  /// A vehicle slower than this (or parked) is a standing obstacle.
+  double standing_speed_mps{0.1};
+  /// The area the ego may use; without it, the network's bounding box.
+  std::optional<std::vector<Point2>> boundary;
+};
+
+/// Reads the obstacles of the running SUMO simulation (a SumoSession must be
+/// open): filled polygons as solid obstacles, unfilled ones and lines as walls
+/// of their line width, and every parked or standing vehicle but the ego as
+/// its footprint rectangle (from its front-bumper pose, length and width).
+/// Obstacle ids are the SUMO ids. z is ignored.
+WorldSpec extractWorld(const WorldExtractionOptions& options);
+
+}  // namespace hypark

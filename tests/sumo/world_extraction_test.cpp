@@ -1,0 +1,99 @@
+#include "sumo/world_extraction.h"
+
+#include <gtest/gtest.h>
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+
+#include "core/polygon.h"
+#include "sumo/sumo_session.h"
+#include "support/lot_scenario.h"
+
+namespace hypark {
+namespace {
+
+const Obstacle* find(const WorldSpec& w, const std::string& id) {
+  for (const Obstacle& o : w.obstacles)
+    if (o.id == id) return &o;
+  return nullptr;
+}
+
+void parkAll(SumoSession& sumo, const test::LotScenario& sc) {
+  auto parked = [&](const std::string& id) {
+    const auto ids = libsumo::Vehicle::getIDList();
+    return std::find(ids.begin(), ids.end(), id) != ids.end() && (libsumo::Vehicle::getStopState(id) & 2) != 0;
+  };
+  for (int i = 0; i < 200 && !std::all_of(sc.parked_cars.begin(), sc.parked_cars.end(), parked); ++i) sumo.step();
+  ASSERT_TRUE(std::all_of(sc.parked_cars.begin(), sc.parked_cars.end(), parked));
+}
+
+TEST(WorldExtraction, ParkedCarsAndPolygonsBecomeObstacles) {
+  const test::LotScenario sc = test::makeLotScenario(
+      "  <poly id='building' type='building' color='red' fill='1' shape='150,-30 170,-30 170,-20 150,-20'/>\n"
+      "  <poly id='kerb' type='kerb' color='gray' fill='0' lineWidth='0.3' shape='0,-16 200,-16'/>\n"
+      "  <poly id='marking' type='parking' color='white' fill='0' shape='100,-5 140,-5'/>\n");
+  SumoSession sumo(sc.sumoArgs());
+  parkAll(sumo, sc);
+  WorldExtractionOptions options;
+  options.ego_id = "s1";
+  options.ignore_polygon_types = {"parking"};
+  const WorldSpec w = extractWorld(options);
+
+  // Every parked car but the ego is a 4.5 m × 1.8 m footprint whose front edge
+  // is centred on SUMO's front-bumper position.
+  for (const std::string& id : sc.parked_cars) {
+    const Obstacle* o = find(w, id);
+    if (id == "s1") {
+      EXPECT_EQ(o, nullptr) << "the ego is not an obstacle";
+      continue;
+    }
+    ASSERT_NE(o, nullptr) << id;
+    EXPECT_EQ(o->kind, ObstacleKind::Car);
+    ASSERT_EQ(o->points.size(), 4u);
+    EXPECT_NEAR(std::abs(signedArea(o->points)), 4.5 * 1.8, 1e-9);
+    const auto front = libsumo::Vehicle::getPosition(id);
+    EXPECT_NEAR(0.5 * (o->points[1].x + o->points[2].x), front.x, 1e-9);
+    EXPECT_NEAR(0.5 * (o->points[1].y + o->points[2].y), front.y, 1e-9);
+  }
+  const Obstacle* building = find(w, "building");
+  ASSERT_NE(building, nullptr);
+  EXPECT_EQ(building->kind, ObstacleKind::Polygon);
+  EXPECT_EQ(building->points.size(), 4u);  // SUMO's closing point is dropped
+  EXPECT_NEAR(std::abs(signedArea(building->points)), 200.0, 1e-9);
+  const Obstacle* kerb = find(w, "kerb");
+  ASSERT_NE(kerb, nullptr);
+  EXPECT_EQ(kerb->kind, ObstacleKind::Wall);
+  EXPECT_DOUBLE_EQ(kerb->width_m, 0.3);
+  EXPECT_EQ(find(w, "marking"), nullptr) << "ignored polygon type";
+  // Without a boundary polygon: the network's bounding box.
+  const auto nb = libsumo::Simulation::getNetBoundary().value;
+  EXPECT_DOUBLE_EQ(w.bounds.min_x, nb[0].x);
+  EXPECT_DOUBLE_EQ(w.bounds.max_x, nb[1].x);
+  options.boundary = std::vector<Point2>{{-5, -40}, {210, 10}};
+  const WorldSpec boxed = extractWorld(options);
+  EXPECT_DOUBLE_EQ(boxed.bounds.min_y, -40.0);
+  EXPECT_DOUBLE_EQ(boxed.bounds.max_x, 210.0);
+}
+
+TEST(SumoSession, ABadFileGivesSumosOwnMessage) {
+  try {
+    SumoSession sumo({"-n", "/nonexistent/net.xml", "--no-step-log", "true"});
+    FAIL() << "expected SumoError";
+  } catch (const SumoError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("/nonexistent/net.xml"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("Process Error"), std::string::npos) << msg;
+  }
+}
+
+TEST(SumoSession, OnlyOneAtATime) {
+  const test::LotScenario sc = test::makeLotScenario();
+  SumoSession first(sc.sumoArgs());
+  EXPECT_THROW(SumoSession second(sc.sumoArgs()), SumoError);
+  first.step();
+  EXPECT_NEAR(first.time_s(), 0.1, 1e-9);
+  EXPECT_DOUBLE_EQ(first.stepLength_s(), 0.1);
+}
+
+}  // namespace
+}  // namespace hypark

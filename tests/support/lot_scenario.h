@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace hypark::test {
+
+/// A small SUMO scenario written to a temporary folder for tests: a straight
+/// 200 m road (edge "ab", lane "ab_0") built with netconvert, a roadside
+/// parkingArea "road" (lots at 20–60 m, capacity 4), a parkingArea "lot" with
+/// two <space>s, and cars r0–r3, s0, s1 parking there one per second.
+/// `extra_additional` is added inside <additional> (e.g. polygons).
+struct LotScenario {
+  std::string dir;
+  std::string net;
+  std::string additional;
+  std::string routes;
+  std::vector<std::string> parked_cars{"r0", "r1", "r2", "r3", "s0", "s1"};
+
+  /// The SUMO arguments that load it (0.1 s steps, quiet).
+  std::vector<std::string> sumoArgs() const;
+  ~LotScenario();
+};
+
+LotScenario makeLotScenario(const std::string& extra_additional = "");
+
+}  // namespace hypark::test
