@@ -1,0 +1,47 @@
+#pragma once
+
+#include <vector>
+
+#include "core/path.h"
+
+namespace hypark {
+
+/// Limits of the time parameterization; in-class values are the defaults.
+struct TrajectoryLimits {
+  double forward_speed_mps{2.0};
+  double reverse_speed_mps{1.0};
+  double accel_mps2{1.0};    ///< both speeding up and braking
+  double cusp_dwell_s{0.5};  ///< standstill at every gear change
+};
+
+/// One sample of a trajectory: where the rear axle is at time t, how fast it
+/// moves (≥ 0; the gear says which way) and how far along the path it is.
+struct TrajectoryPoint {
+  double t_s{0.0};
+  Pose2 pose;
+  double speed_mps{0.0};
+  Gear gear{Gear::Forward};
+  double s_m{0.0};
+};
+
+/// A time-parameterized path sampled every `dt_s` (the last sample is the
+/// path's end, at the end time, even between two steps).
+struct Trajectory {
+  std::vector<TrajectoryPoint> points;
+  double duration_s() const { return points.empty() ? 0.0 : points.back().t_s; }
+};
+
+/// Drives `path` within `limits`: each stretch between cusps is a
+/// trapezoidal speed profile (accelerate, cruise at the gear's limit, brake to
+/// a stop), with a dwell at every cusp. The first stretch starts at
+/// `initial_speed_mps` (the vehicle's speed at take-over) and, where that is
+/// above the limit, brakes to it first; no jump in speed or pose anywhere.
+/// Throws std::invalid_argument for non-positive limits or step, or an
+/// initial speed that cannot be braked to a stop within the first stretch.
+Trajectory timeParameterize(const Path& path, const TrajectoryLimits& limits, double dt_s,
+                            double initial_speed_mps = 0.0);
+
+/// The pose `s_m` metres along the path (clamped to its ends).
+Pose2 poseAlong(const Path& path, double s_m);
+
+}  // namespace hypark
