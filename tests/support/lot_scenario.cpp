@@ -19,7 +19,7 @@ LotScenario::~LotScenario() {
   if (!dir.empty()) std::filesystem::remove_all(dir, ignored);
 }
 
-LotScenario makeLotScenario(const std::string& extra_additional) {
+LotScenario makeLotScenario(const std::string& extra_additional, const std::string& extra_vehicles) {
   static int counter = 0;
   LotScenario s;
   const auto dir = std::filesystem::temp_directory_path() /
@@ -50,7 +50,7 @@ LotScenario makeLotScenario(const std::string& extra_additional) {
   for (int i = 0; i < 2; ++i)
     r << "<vehicle id='s" << i << "' type='car' depart='" << 4 + i << "' departPos='stop'><route edges='ab'/>"
       << "<stop parkingArea='lot' parking='true' duration='1000'/></vehicle>\n";
-  r << "</routes>\n";
+  r << extra_vehicles << "</routes>\n";
   return s;
 }
 

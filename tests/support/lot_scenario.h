@@ -9,7 +9,9 @@ namespace hypark::test {
 /// 200 m road (edge "ab", lane "ab_0") built with netconvert, a roadside
 /// parkingArea "road" (lots at 20–60 m, capacity 4), a parkingArea "lot" with
 /// two <space>s, and cars r0–r3, s0, s1 parking there one per second.
-/// `extra_additional` is added inside <additional> (e.g. polygons).
+/// `extra_additional` is added inside <additional> (e.g. polygons),
+/// `extra_vehicles` inside <routes> after the parked cars (e.g. an ego;
+/// SUMO wants departures in order: the parked cars leave at 0–5 s).
 struct LotScenario {
   std::string dir;
   std::string net;
@@ -22,6 +24,6 @@ struct LotScenario {
   ~LotScenario();
 };
 
-LotScenario makeLotScenario(const std::string& extra_additional = "");
+LotScenario makeLotScenario(const std::string& extra_additional = "", const std::string& extra_vehicles = "");
 
 }  // namespace hypark::test
