@@ -71,6 +71,15 @@ add_custom_command(
           ${CMAKE_SOURCE_DIR}/proto/hypark.proto
   DEPENDS ${CMAKE_SOURCE_DIR}/proto/hypark.proto
   COMMENT "protoc proto/hypark.proto")
+# Python bindings of the same schema, for tools/hypark_log.py (Debian's python3-protobuf).
+file(MAKE_DIRECTORY ${PROTO_OUT}/python)
+add_custom_command(
+  OUTPUT ${PROTO_OUT}/python/proto/hypark_pb2.py
+  COMMAND ${Protobuf_PROTOC_EXECUTABLE} --proto_path=${CMAKE_SOURCE_DIR} --python_out=${PROTO_OUT}/python
+          ${CMAKE_SOURCE_DIR}/proto/hypark.proto
+  DEPENDS ${CMAKE_SOURCE_DIR}/proto/hypark.proto
+  COMMENT "protoc --python_out proto/hypark.proto")
+add_custom_target(hypark_python_proto ALL DEPENDS ${PROTO_OUT}/python/proto/hypark_pb2.py)
 add_library(hypark_proto STATIC ${PROTO_OUT}/proto/hypark.pb.cc)
 target_include_directories(hypark_proto PUBLIC ${PROTO_OUT})
 target_link_libraries(hypark_proto PUBLIC protobuf::libprotobuf)
@@ -121,3 +130,8 @@ foreach(layer core collision plan io render app sumo)
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
   endif()
 endforeach()
+
+# The Python log reader, run by Debian's interpreter (which has python3-protobuf).
+add_test(NAME python_log_reader COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/test_hypark_log.py)
+set_tests_properties(python_log_reader PROPERTIES ENVIRONMENT
+  "HYPARK_BINARY=$<TARGET_FILE:hypark>;HYPARK_PROTO_PY=${PROTO_OUT}/python;PYTHONDONTWRITEBYTECODE=1")
