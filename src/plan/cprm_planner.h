@@ -30,6 +30,11 @@ struct CprmOutcome {
 ///
 /// The roadmaps are built once (seeded) and reused by every query; a query
 /// copies the motion graph, so queries are const and may run concurrently.
+///
+/// The search charges every term of the cost but one: the curvature jump at
+/// the joint between two edges, which a (state, gear) vertex cannot know
+/// (hybridization's edge-based search charges it too). The reported cost is
+/// the exact pathCost() of the route.
 class CprmPlanner {
  public:
   CprmPlanner(const CollisionWorld& world, const CprmConfig& config);
