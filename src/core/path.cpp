@@ -50,4 +50,21 @@ Path reversed(const Path& p) {
   return Path(std::move(segs));
 }
 
+Path mergeContinuations(const Path& p) {
+  std::vector<Segment> out;
+  for (const Segment& s : p.segments()) {
+    if (!out.empty()) {
+      Segment& b = out.back();
+      const Pose2 e = b.end();
+      if (b.gear == s.gear && b.curvature == s.curvature && std::hypot(e.x - s.start.x, e.y - s.start.y) < 1e-9 &&
+          std::abs(normalizeAngle(e.theta - s.start.theta)) < 1e-9) {
+        b.length_m += s.length_m;
+        continue;
+      }
+    }
+    out.push_back(s);
+  }
+  return Path(std::move(out));
+}
+
 }  // namespace hypark

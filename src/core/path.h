@@ -45,4 +45,9 @@ class Path {
 /// The path driven backwards: reversed order, each segment reversed.
 Path reversed(const Path& p);
 
+/// The same path with every segment that merely continues its predecessor
+/// (same gear and curvature, starting where it ends, to 1e-9) folded into it:
+/// pieces cut from one segment become that segment again.
+Path mergeContinuations(const Path& p);
+
 }  // namespace hypark

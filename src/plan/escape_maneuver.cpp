@@ -26,21 +26,6 @@ struct Node {
   double room_m{0.0};                   // the longest of them
 };
 
-// Consecutive moves of the same gear and curvature become one segment.
-Path mergeMoves(const std::vector<Segment>& moves) {
-  std::vector<Segment> out;
-  for (const Segment& m : moves) {
-    if (!out.empty() && out.back().gear == m.gear && out.back().curvature == m.curvature) {
-      out.back().length_m += m.length_m;
-      continue;
-    }
-    out.push_back(m);
-  }
-  // Re-chain the starts from the merged segments so the poses stay consistent.
-  for (std::size_t i = 1; i < out.size(); ++i) out[i].start = out[i - 1].end();
-  return Path(std::move(out));
-}
-
 Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config) {
   const double kappa = world.car().maxCurvature();
   const std::array<double, 3> steers{1.0, 0.0, -1.0};
@@ -68,7 +53,7 @@ Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeC
       for (int i = n; i != 0; i = nodes[static_cast<std::size_t>(i)].parent)
         moves.push_back(nodes[static_cast<std::size_t>(i)].move);
       std::reverse(moves.begin(), moves.end());
-      return mergeMoves(moves);
+      return mergeContinuations(Path(std::move(moves)));  // runs of one move are one segment
     }
     for (const Gear gear : {Gear::Forward, Gear::Reverse})
       for (const double steer : steers) {

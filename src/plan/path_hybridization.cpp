@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <tuple>
 #include <queue>
+#include <tuple>
 
 #include "plan/line_arc_line.h"
 #include "plan/reeds_shepp.h"
@@ -121,25 +121,6 @@ double clearanceCost(const Path& p, const CostWeights& w, const ClearanceFn& cle
   double c = 0.0;
   for (const Segment& s : p.segments()) c += clearancePenalty(s, w, clearance, 0.1, body_radius_m);
   return c;
-}
-
-// Merges consecutive pieces cut from the same segment back into one, so a
-// route that follows an input path reproduces that path segment for segment.
-Path mergePieces(const Path& p) {
-  std::vector<Segment> out;
-  for (const Segment& s : p.segments()) {
-    if (!out.empty()) {
-      Segment& b = out.back();
-      const Pose2 e = b.end();
-      if (b.gear == s.gear && b.curvature == s.curvature && std::hypot(e.x - s.start.x, e.y - s.start.y) < 1e-9 &&
-          std::abs(normalizeAngle(e.theta - s.start.theta)) < 1e-9) {
-        b.length_m += s.length_m;
-        continue;
-      }
-    }
-    out.push_back(s);
-  }
-  return Path(std::move(out));
 }
 
 }  // namespace
@@ -282,7 +263,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
     if (changed) continue;
     Path hybrid;
     for (const int e : *route) hybrid.append(g.edge(e).motion);
-    hybrid = mergePieces(hybrid);
+    hybrid = mergeContinuations(hybrid);  // a route along an input is that input again
     const double c = pathCost(hybrid, w, clearance, body_radius);
     // Merging pieces changes where clearance is sampled by micrometres; keep
     // the promise "never worse than the best input" exactly.

@@ -108,6 +108,24 @@ TEST(Path, ReversedPathRunsBackwards) {
   EXPECT_DOUBLE_EQ(r.length(), 3.0);
 }
 
+TEST(Path, MergeContinuationsFoldsPiecesOfOneSegment) {
+  const Segment whole{.start = {1, 2, 0.3}, .length_m = 3.0, .curvature = 0.2, .gear = Gear::Forward};
+  Path cut;
+  cut.append(Segment{.start = whole.start, .length_m = 1.0, .curvature = 0.2, .gear = Gear::Forward});
+  cut.append(Segment{.start = cut.end(), .length_m = 2.0, .curvature = 0.2, .gear = Gear::Forward});
+  cut.append(Segment{.start = cut.end(), .length_m = 1.0, .curvature = 0.2, .gear = Gear::Reverse});
+  const Path merged = mergeContinuations(cut);
+  ASSERT_EQ(merged.size(), 2u);
+  EXPECT_DOUBLE_EQ(merged.segments()[0].length_m, 3.0);
+  EXPECT_NEAR(merged.segments()[0].end().x, whole.end().x, 1e-12);
+  EXPECT_EQ(merged.segments()[1].gear, Gear::Reverse);  // a gear change is never folded
+  // Same gear and curvature but not touching: kept apart.
+  Path gap;
+  gap.append(Segment{.start = {0, 0, 0}, .length_m = 1.0, .curvature = 0.0, .gear = Gear::Forward});
+  gap.append(Segment{.start = {5, 0, 0}, .length_m = 1.0, .curvature = 0.0, .gear = Gear::Forward});
+  EXPECT_EQ(mergeContinuations(gap).size(), 2u);
+}
+
 TEST(Path, ZeroLengthSegmentsAreDroppedAndNegativeOnesRefused) {
   Path p;
   p.append(Segment{.start = {}, .length_m = 0.0});
