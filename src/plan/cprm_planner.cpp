@@ -23,7 +23,7 @@ class QueryGraph {
       const auto& ed = rm.edges()[static_cast<std::size_t>(e)];
       // Length and reverse terms are a lower bound of the exact cost: the
       // curvature jumps and clearance are added when the edge is checked.
-      const double lb = ed.length_m * (w.length_per_m + (ed.gear == Gear::Reverse ? w.reverse_per_m : 0.0));
+      const double lb = segmentCost(Segment{.start = {}, .length_m = ed.length_m, .gear = ed.gear}, w);
       graph_.addEdge({.from = ed.from, .to = ed.to, .entry = ed.gear, .exit = ed.gear, .cost = lb, .tag = e});
     }
   }

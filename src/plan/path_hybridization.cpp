@@ -107,16 +107,6 @@ class HGraph {
   std::vector<std::vector<int>> out_;
 };
 
-double motionCost(const Path& p, const CostWeights& w) {
-  double c = 0.0;
-  const auto& segs = p.segments();
-  for (std::size_t i = 0; i < segs.size(); ++i) {
-    c += segmentCost(segs[i], w);
-    if (i > 0) c += jointCost(segs[i - 1], segs[i], w);
-  }
-  return c;
-}
-
 double clearanceCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance, double body_radius_m) {
   double c = 0.0;
   for (const Segment& s : p.segments()) c += clearancePenalty(s, w, clearance, 0.1, body_radius_m);
@@ -173,7 +163,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
           to = it->second;
         }
         Path piece({Segment{.start = seg.poseAt(a), .length_m = b - a, .curvature = seg.curvature, .gear = seg.gear}});
-        const double cost = motionCost(piece, w) + clearanceCost(piece, w, clearance, body_radius);
+        const double cost = pathCost(piece, w, clearance, body_radius);
         g.addEdge({prev, to, std::move(piece), cost, EdgeStatus::Valid});
         if (!last && (path_states[i].empty() || path_states[i].back() != to)) path_states[i].push_back(to);
         prev = to;
@@ -212,7 +202,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
         // Not probed up front: over thousands of candidates the probes cost
         // more than the few searches that lazy rejections take.
         auto add = [&](Path m) {
-          const double c = motionCost(m, w);
+          const double c = pathCost(m, w);  // clearance is added once the crossover is checked
           g.addEdge({a, b, std::move(m), c, EdgeStatus::Unknown});
         };
         bool any = false;
