@@ -66,12 +66,7 @@ TEST(ParkingAreaXml, LotPosesMatchWhereSumoParksTheCars) {
   const test::LotScenario sc = test::makeLotScenario();
   SumoSession sumo(sc.sumoArgs());
   const std::vector<std::string>& cars = sc.parked_cars;
-  auto parked = [&](const std::string& id) {
-    const auto ids = libsumo::Vehicle::getIDList();
-    return std::find(ids.begin(), ids.end(), id) != ids.end() && (libsumo::Vehicle::getStopState(id) & 2) != 0;
-  };
-  for (int step = 0; step < 200 && !std::all_of(cars.begin(), cars.end(), parked); ++step) sumo.step();
-  ASSERT_TRUE(std::all_of(cars.begin(), cars.end(), parked)) << "not every car parked";
+  ASSERT_TRUE(test::stepUntilParked(sumo, sc)) << "not every car parked";
 
   const std::string& add = sc.additional;
   const std::vector<ParkingAreaXml> areas = readParkingAreas(add);

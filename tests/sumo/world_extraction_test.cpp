@@ -18,22 +18,13 @@ const Obstacle* find(const WorldSpec& w, const std::string& id) {
   return nullptr;
 }
 
-void parkAll(SumoSession& sumo, const test::LotScenario& sc) {
-  auto parked = [&](const std::string& id) {
-    const auto ids = libsumo::Vehicle::getIDList();
-    return std::find(ids.begin(), ids.end(), id) != ids.end() && (libsumo::Vehicle::getStopState(id) & 2) != 0;
-  };
-  for (int i = 0; i < 200 && !std::all_of(sc.parked_cars.begin(), sc.parked_cars.end(), parked); ++i) sumo.step();
-  ASSERT_TRUE(std::all_of(sc.parked_cars.begin(), sc.parked_cars.end(), parked));
-}
-
 TEST(WorldExtraction, ParkedCarsAndPolygonsBecomeObstacles) {
   const test::LotScenario sc = test::makeLotScenario(
       "  <poly id='building' type='building' color='red' fill='1' shape='150,-30 170,-30 170,-20 150,-20'/>\n"
       "  <poly id='kerb' type='kerb' color='gray' fill='0' lineWidth='0.3' shape='0,-16 200,-16'/>\n"
       "  <poly id='marking' type='parking' color='white' fill='0' shape='100,-5 140,-5'/>\n");
   SumoSession sumo(sc.sumoArgs());
-  parkAll(sumo, sc);
+  ASSERT_TRUE(test::stepUntilParked(sumo, sc)) << "not every car parked";
   WorldExtractionOptions options;
   options.ego_id = "s1";
   options.ignore_polygon_types = {"parking"};

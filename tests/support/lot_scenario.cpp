@@ -1,11 +1,15 @@
 #include "support/lot_scenario.h"
 
+#include <libsumo/libsumo.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include "sumo/sumo_session.h"
 
 namespace hypark::test {
 
@@ -17,6 +21,16 @@ std::vector<std::string> LotScenario::sumoArgs() const {
 LotScenario::~LotScenario() {
   std::error_code ignored;
   if (!dir.empty()) std::filesystem::remove_all(dir, ignored);
+}
+
+bool stepUntilParked(SumoSession& sumo, const LotScenario& sc, int max_steps) {
+  auto parked = [](const std::string& id) {
+    const auto ids = libsumo::Vehicle::getIDList();
+    return std::find(ids.begin(), ids.end(), id) != ids.end() && (libsumo::Vehicle::getStopState(id) & 2) != 0;
+  };
+  auto all = [&] { return std::all_of(sc.parked_cars.begin(), sc.parked_cars.end(), parked); };
+  for (int step = 0; step < max_steps && !all(); ++step) sumo.step();
+  return all();
 }
 
 LotScenario makeLotScenario(const std::string& extra_additional, const std::string& extra_vehicles) {

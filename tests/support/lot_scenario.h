@@ -3,6 +3,10 @@
 #include <string>
 #include <vector>
 
+namespace hypark {
+class SumoSession;
+}
+
 namespace hypark::test {
 
 /// A small SUMO scenario written to a temporary folder for tests: a straight
@@ -23,6 +27,11 @@ struct LotScenario {
   std::vector<std::string> sumoArgs() const;
   ~LotScenario();
 };
+
+/// Steps the simulation until every car of `sc.parked_cars` reports the
+/// parking stop state (SUMO inserts them one per step); false when that has
+/// not happened after `max_steps`.
+bool stepUntilParked(SumoSession& sumo, const LotScenario& sc, int max_steps = 200);
 
 LotScenario makeLotScenario(const std::string& extra_additional = "", const std::string& extra_vehicles = "");
 
