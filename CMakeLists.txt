@@ -45,7 +45,7 @@ add_library(libsumo::libsumo UNKNOWN IMPORTED)
 set_target_properties(libsumo::libsumo PROPERTIES IMPORTED_LOCATION "${LIBSUMO_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${LIBSUMO_INCLUDE_DIR}")
 
-# ---- layers: core <- collision <- plan <- io, sumo, render <- app ----------
+# ---- layers: core <- collision <- plan <- scenario <- io, sumo; plan <- render; all <- app ----------
 function(hypark_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   if(srcs)
@@ -86,9 +86,10 @@ target_link_libraries(hypark_proto PUBLIC protobuf::libprotobuf)
 # Generated code is not ours to warn about.
 target_compile_options(hypark_proto PRIVATE -w)
 
-hypark_layer(io hypark_plan hypark_proto)
+hypark_layer(scenario hypark_plan)
+hypark_layer(io hypark_scenario hypark_proto)
 hypark_layer(render hypark_plan)
-hypark_layer(sumo hypark_plan libsumo::libsumo pugixml::pugixml)
+hypark_layer(sumo hypark_scenario libsumo::libsumo pugixml::pugixml)
 
 file(GLOB APP_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 list(FILTER APP_SRCS EXCLUDE REGEX ".*/main\\.cpp$")

@@ -7,6 +7,7 @@
 #include "app/exit_codes.h"
 #include "app/inspect_command.h"
 #include "app/plan_command.h"
+#include "app/run_command.h"
 #include "app/version.h"
 
 int main(int argc, char** argv) {
@@ -16,8 +17,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   hypark::PlanOptions plan;
   hypark::InspectOptions inspect;
+  hypark::RunOptions run;
   CLI::App* plan_cmd = hypark::addPlanCommand(app, plan);
   CLI::App* inspect_cmd = hypark::addInspectCommand(app, inspect);
+  CLI::App* run_cmd = hypark::addRunCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -30,6 +33,7 @@ int main(int argc, char** argv) {
     return hypark::kExitBadInput;
   }
   if (plan_cmd->parsed()) return hypark::runPlanCommand(plan, command_line);
+  if (run_cmd->parsed()) return hypark::runRunCommand(run, command_line);
   if (inspect_cmd->parsed()) return hypark::runInspectCommand(inspect);
   return hypark::kExitBadInput;
 }

@@ -8,6 +8,7 @@
 #include "app/example_problems.h"
 #include "app/exit_codes.h"
 #include "app/output_file.h"
+#include "app/planner_flags.h"
 #include "app/version.h"
 #include "io/input_error.h"
 #include "io/log_writer.h"
@@ -27,18 +28,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   src->add_option("--example", o.example, "a built-in example: reverse-in, forward-in, parallel");
   src->require_option(1);
   cmd->add_option("--seed", o.seed, "random seed (same seed, same plan)");
-  cmd->add_option("--budget-ms", o.time_budget_ms, "planning time budget in milliseconds")->check(CLI::PositiveNumber);
-  cmd->add_option("--k", o.k, "number of C-PRM paths to hybridize (1 = plain C-PRM)")->check(CLI::Range(1, 64));
-  cmd->add_option("--threads", o.threads, "worker threads for the k C-PRM runs (the plan does not depend on it)")
-      ->check(CLI::Range(1, 64));
-  cmd->add_option("--objective", o.objective, "cost preset: shortest, fewest-reversals, smooth, safe")
-      ->check(CLI::IsMember(costPresetNames()));
-  cmd->add_option("--w-length", o.w_length, "cost per metre driven");
-  cmd->add_option("--w-cusp", o.w_cusp, "cost per reverse motion (gear change)");
-  cmd->add_option("--w-reverse", o.w_reverse, "extra cost per metre driven in reverse");
-  cmd->add_option("--w-smooth", o.w_smooth, "cost per 1/m of curvature jump");
-  cmd->add_option("--w-clearance", o.w_clearance, "cost per metre driven closer than the safe distance");
-  cmd->add_option("--safe-distance", o.safe_distance, "safe distance to obstacles in metres");
+  addPlannerFlags(cmd, o.planner);
   cmd->add_option("--log", o.log_file, "write a protobuf log of the run here");
   cmd->add_option("--svg", o.svg_file, "write an SVG picture of the maneuver here");
   cmd->add_flag("--json", o.json, "print one JSON line with the outcome on stdout");
@@ -47,23 +37,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
 
 namespace {
 
-HybridConfig configFrom(const PlanOptions& o) {
-  HybridConfig cfg;
-  cfg.k = o.k;
-  cfg.threads = o.threads;
-  cfg.cprm.seed = o.seed;
-  cfg.cprm.time_budget_ms = o.time_budget_ms;
-  CostWeights& w = cfg.cprm.weights;
-  w = costPreset(o.objective);
-  if (o.w_length) w.length_per_m = *o.w_length;
-  if (o.w_cusp) w.cusp = *o.w_cusp;
-  if (o.w_reverse) w.reverse_per_m = *o.w_reverse;
-  if (o.w_smooth) w.smooth_per_inv_m = *o.w_smooth;
-  if (o.w_clearance) w.clearance_per_m = *o.w_clearance;
-  if (o.safe_distance) w.safe_distance_m = *o.safe_distance;
-  validate(w);
-  return cfg;
-}
+HybridConfig configFrom(const PlanOptions& o) { return hybridConfigFrom(o.planner, o.seed); }
 
 PlanProblem loadProblem(const PlanOptions& o) {
   if (!o.tpcap_file.empty()) return readTpcapFile(o.tpcap_file);

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "plan/planner_config.h"
+#include "scenario/planner_settings.h"
 
 namespace hypark {
 
@@ -18,11 +18,7 @@ struct PlanOptions {
   std::string svg_file;
   bool json{false};
   std::uint64_t seed{1};
-  double time_budget_ms{CprmConfig{}.time_budget_ms};
-  int k{HybridConfig{}.k};
-  int threads{HybridConfig{}.threads};
-  std::string objective{"fewest-reversals"};
-  std::optional<double> w_length, w_cusp, w_reverse, w_smooth, w_clearance, safe_distance;
+  PlannerSettings planner;
 };
 
 /// Registers `plan` and its flags on the application.

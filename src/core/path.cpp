@@ -1,5 +1,6 @@
 #include "core/path.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,6 +38,22 @@ std::vector<PathSample> Path::sample(double spacing_m) const {
     for (int i = 0; i <= n; ++i) {
       const double s = seg.length_m * i / n;
       out.push_back({seg.poseAt(s), seg.gear, seg.curvature, s0 + s});
+    }
+    s0 += seg.length_m;
+  }
+  return out;
+}
+
+Path pathFrom(const Path& p, double s_m) {
+  Path out;
+  double s0 = 0.0;
+  for (const Segment& seg : p.segments()) {
+    const double cut = std::clamp(s_m - s0, 0.0, seg.length_m);
+    if (cut < seg.length_m) {
+      Segment rest = seg;
+      rest.start = seg.poseAt(cut);
+      rest.length_m = seg.length_m - cut;
+      out.append(rest);
     }
     s0 += seg.length_m;
   }

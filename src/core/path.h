@@ -42,6 +42,11 @@ class Path {
   std::vector<Segment> segments_;
 };
 
+/// The rest of `p` after driving `s_m` along it: the segment that holds s_m is
+/// cut there (s_m is clamped to [0, length]; at the end the result is empty).
+/// Used to re-time what is left of a maneuver after the car had to stop.
+Path pathFrom(const Path& p, double s_m);
+
 /// The path driven backwards: reversed order, each segment reversed.
 Path reversed(const Path& p);
 

@@ -1,7 +1,6 @@
 #include "io/problem_reader.h"
 
 #include <fcntl.h>
-#include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 #include <unistd.h>
 
@@ -16,6 +15,7 @@
 #include "core/polygon.h"
 #include "io/input_error.h"
 #include "io/proto_convert.h"
+#include "io/text_format_errors.h"
 
 namespace hypark {
 
@@ -23,20 +23,6 @@ namespace {
 
 /// The margin the competition grows its bounds by; used when a file has none.
 constexpr double kDefaultBoundsMargin_m = 10.0;
-
-/// Keeps the first text-format error with its position (the parser numbers
-/// lines and columns from 0; people count from 1).
-class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
- public:
-  void AddError(int line, google::protobuf::io::ColumnNumber column, const std::string& message) override {
-    if (!message_.empty()) return;
-    message_ = std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " + message;
-  }
-  const std::string& message() const { return message_; }
-
- private:
-  std::string message_;
-};
 
 std::string num(double v) {
   std::ostringstream s;

@@ -121,4 +121,29 @@ Trajectory timeParameterize(const Path& path, const TrajectoryLimits& lim, doubl
   return out;
 }
 
+Trajectory brakeAlong(const Path& path, double speed_mps, double accel_mps2, double dt_s) {
+  if (!std::isfinite(dt_s) || dt_s <= 0) throw std::invalid_argument("time step must be > 0");
+  if (!std::isfinite(accel_mps2) || accel_mps2 <= 0) throw std::invalid_argument("braking deceleration must be > 0");
+  if (!std::isfinite(speed_mps) || speed_mps < 0) throw std::invalid_argument("speed must be >= 0");
+  Trajectory out;
+  const Gear gear = path.empty() ? Gear::Forward : path.segments().front().gear;
+  double room = 0.0;
+  for (const Segment& seg : path.segments()) {
+    if (seg.gear != gear) break;
+    room += seg.length_m;
+  }
+  // Where the stretch ends sooner than the braking distance, brake just hard
+  // enough to stop at its end (the timed profile was braking there anyway).
+  const double a = std::max(accel_mps2, room > 0 ? speed_mps * speed_mps / (2 * room) : accel_mps2);
+  const double stop_t = speed_mps / a;
+  for (long i = 0;; ++i) {
+    const double t = std::min(static_cast<double>(i) * dt_s, stop_t);
+    const double s = std::min(room, speed_mps * t - 0.5 * a * t * t);
+    const double v = std::max(0.0, speed_mps - a * t);
+    out.points.push_back({static_cast<double>(i) * dt_s, poseAlong(path, s), t >= stop_t ? 0.0 : v, gear, s});
+    if (t >= stop_t) break;
+  }
+  return out;
+}
+
 }  // namespace hypark

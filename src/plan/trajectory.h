@@ -41,6 +41,14 @@ struct Trajectory {
 Trajectory timeParameterize(const Path& path, const TrajectoryLimits& limits, double dt_s,
                             double initial_speed_mps = 0.0);
 
+/// Brakes at `accel_mps2` from `speed_mps` to a standstill along `path` (what
+/// is left of a maneuver), in its first gear: the car's answer to a conflict
+/// ahead. Sampled every `dt_s` from t = 0 until the stop, which the last point
+/// holds; never drives past the end of the first stretch (it stops there,
+/// braking harder if it has to). Throws std::invalid_argument for a
+/// non-positive step or acceleration or a negative speed.
+Trajectory brakeAlong(const Path& path, double speed_mps, double accel_mps2, double dt_s);
+
 /// The pose `s_m` metres along the path (clamped to its ends).
 Pose2 poseAlong(const Path& path, double s_m);
 

@@ -4,11 +4,11 @@
 #include <cstdlib>
 #include <pugixml.hpp>
 
+#include "sumo/xml_attributes.h"
+
 namespace hypark {
 
-namespace {
-
-double number(const pugi::xml_node& node, const char* attr, double fallback, const std::string& file) {
+double xmlNumber(const pugi::xml_node& node, const char* attr, double fallback, const std::string& file) {
   const pugi::xml_attribute a = node.attribute(attr);
   if (!a) return fallback;  // NaN fallbacks stay NaN: "not given"
   const char* text = a.value();
@@ -19,8 +19,6 @@ double number(const pugi::xml_node& node, const char* attr, double fallback, con
                          attr + "=\"" + text + "\" is not a finite number");
   return v;
 }
-
-}  // namespace
 
 std::vector<ParkingAreaXml> readParkingAreas(const std::string& file) {
   pugi::xml_document doc;
@@ -35,16 +33,16 @@ std::vector<ParkingAreaXml> readParkingAreas(const std::string& file) {
     a.lane = pa.attribute("lane").value();
     if (a.id.empty()) throw SumoInputError(file + ": a <parkingArea> has no id");
     if (a.lane.empty()) throw SumoInputError(file + ": <parkingArea id=\"" + a.id + "\"> has no lane");
-    a.start_pos_m = number(pa, "startPos", 0.0, file);
-    a.end_pos_m = number(pa, "endPos", std::numeric_limits<double>::quiet_NaN(), file);
-    const double capacity = number(pa, "roadsideCapacity", 0.0, file);
+    a.start_pos_m = xmlNumber(pa, "startPos", 0.0, file);
+    a.end_pos_m = xmlNumber(pa, "endPos", std::numeric_limits<double>::quiet_NaN(), file);
+    const double capacity = xmlNumber(pa, "roadsideCapacity", 0.0, file);
     if (capacity < 0 || capacity != std::floor(capacity))
       throw SumoInputError(file + ": <parkingArea id=\"" + a.id + "\"> roadsideCapacity must be a whole number >= 0");
     a.roadside_capacity = static_cast<int>(capacity);
-    a.width_m = number(pa, "width", 3.2, file);
+    a.width_m = xmlNumber(pa, "width", 3.2, file);
     for (const pugi::xml_node sp : pa.children("space"))
-      a.spaces.push_back({number(sp, "x", 0.0, file), number(sp, "y", 0.0, file), number(sp, "angle", 0.0, file),
-                          number(sp, "width", a.width_m, file), number(sp, "length", 5.0, file)});
+      a.spaces.push_back({xmlNumber(sp, "x", 0.0, file), xmlNumber(sp, "y", 0.0, file), xmlNumber(sp, "angle", 0.0, file),
+                          xmlNumber(sp, "width", a.width_m, file), xmlNumber(sp, "length", 5.0, file)});
     out.push_back(std::move(a));
   }
   return out;
@@ -55,6 +53,23 @@ double LaneGeometry::length() const {
   for (std::size_t i = 1; i < shape.size(); ++i)
     sum += std::hypot(shape[i].x - shape[i - 1].x, shape[i].y - shape[i - 1].y);
   return sum;
+}
+
+LanePoint LaneGeometry::at(double pos_m) const {
+  if (shape.empty()) return {};
+  // Walk the centreline to `pos_m`; beyond the end, stay on the last piece.
+  double walked = 0.0;
+  for (std::size_t i = 1; i < shape.size(); ++i) {
+    const Point2& a = shape[i - 1];
+    const Point2& b = shape[i];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (walked + len >= pos_m || i + 1 == shape.size()) {
+      const double t = len > 0 ? (pos_m - walked) / len : 0.0;
+      return {{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, std::atan2(b.y - a.y, b.x - a.x)};
+    }
+    walked += len;
+  }
+  return {shape.front(), 0.0};
 }
 
 SumoPose parkedFrontPose(const ParkingAreaXml& area, int index, const LaneGeometry& lane) {
@@ -72,22 +87,10 @@ SumoPose parkedFrontPose(const ParkingAreaXml& area, int index, const LaneGeomet
                      : area.end_pos_m < 0       ? lane.length() + area.end_pos_m
                                                 : area.end_pos_m;
   const double pos = area.start_pos_m + (index + 1) * (end - area.start_pos_m) / area.roadside_capacity;
-  // Walk the centreline to `pos`; beyond the end, stay on the last piece.
-  double walked = 0.0;
-  for (std::size_t i = 1; i < lane.shape.size(); ++i) {
-    const Point2& a = lane.shape[i - 1];
-    const Point2& b = lane.shape[i];
-    const double len = std::hypot(b.x - a.x, b.y - a.y);
-    if (walked + len >= pos || i + 1 == lane.shape.size()) {
-      const double t = len > 0 ? (pos - walked) / len : 0.0;
-      const double ux = len > 0 ? (b.x - a.x) / len : 1.0, uy = len > 0 ? (b.y - a.y) / len : 0.0;
-      const double right = 0.5 * lane.width_m + 0.5 * area.width_m;
-      const Point2 c{a.x + t * (b.x - a.x) + right * uy, a.y + t * (b.y - a.y) - right * ux};
-      return {c.x, c.y, navigationFromMathHeading(std::atan2(uy, ux))};
-    }
-    walked += len;
-  }
-  return {};
+  const LanePoint at = lane.at(pos);
+  const double right = 0.5 * lane.width_m + 0.5 * area.width_m;
+  return {at.point.x + right * std::sin(at.theta), at.point.y - right * std::cos(at.theta),
+          navigationFromMathHeading(at.theta)};
 }
 
 }  // namespace hypark

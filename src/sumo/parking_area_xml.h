@@ -46,11 +46,21 @@ struct ParkingAreaXml {
 /// a number that does not parse or is not finite.
 std::vector<ParkingAreaXml> readParkingAreas(const std::string& additional_file);
 
+/// A point on a lane's centreline and the lane's math heading there.
+struct LanePoint {
+  Point2 point;
+  double theta{0.0};
+};
+
 /// The centreline of a lane and its width (from libsumo's Lane API or the net file).
 struct LaneGeometry {
   std::vector<Point2> shape;
   double width_m{3.2};
   double length() const;
+  /// The centreline `pos_m` metres from the lane's start (SUMO's lane
+  /// position), on the piece that holds it; beyond the end, extrapolated
+  /// along the last piece.
+  LanePoint at(double pos_m) const;
 };
 
 /// Where SUMO puts the front bumper of a car parked in lot `index` of

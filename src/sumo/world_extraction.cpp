@@ -11,15 +11,28 @@ namespace hypark {
 
 namespace {
 
-std::vector<Point2> planar(const libsumo::TraCIPositionVector& shape) {
+std::vector<Point2> planar(const libsumo::TraCIPositionVector& shape, bool closed) {
   std::vector<Point2> pts;
   for (const libsumo::TraCIPosition& p : shape.value) pts.push_back({p.x, p.y});
-  // SUMO closes filled shapes by repeating the first point.
-  if (pts.size() > 1 && pts.front() == pts.back()) pts.pop_back();
+  // SUMO closes filled shapes by repeating the first point; an open wall
+  // that returns to its start keeps that point, or it would lose its last side.
+  if (closed && pts.size() > 1 && pts.front() == pts.back()) pts.pop_back();
   return pts;
 }
 
 }  // namespace
+
+Footprint vehicleFootprint(const std::string& id) {
+  const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(id);
+  const double theta = mathHeadingFromNavigation(libsumo::Vehicle::getAngle(id));
+  const double length = libsumo::Vehicle::getLength(id), half = 0.5 * libsumo::Vehicle::getWidth(id);
+  const double c = std::cos(theta), s = std::sin(theta);
+  Footprint f;
+  std::size_t k = 0;
+  for (const auto& [lx, ly] : {std::pair{-length, -half}, {0.0, -half}, {0.0, half}, {-length, half}})
+    f[k++] = {front.x + c * lx - s * ly, front.y + s * lx + c * ly};
+  return f;
+}
 
 WorldSpec extractWorld(const WorldExtractionOptions& o) {
   WorldSpec world;
@@ -27,9 +40,10 @@ WorldSpec extractWorld(const WorldExtractionOptions& o) {
     const std::string type = libsumo::Polygon::getType(id);
     if (std::find(o.ignore_polygon_types.begin(), o.ignore_polygon_types.end(), type) != o.ignore_polygon_types.end())
       continue;
-    std::vector<Point2> pts = planar(libsumo::Polygon::getShape(id));
+    const bool filled = libsumo::Polygon::getFilled(id);
+    std::vector<Point2> pts = planar(libsumo::Polygon::getShape(id), filled);
     if (pts.empty()) continue;
-    if (libsumo::Polygon::getFilled(id) && pts.size() >= 3) {
+    if (filled && pts.size() >= 3) {
       world.obstacles.push_back({.kind = ObstacleKind::Polygon, .id = id, .points = std::move(pts), .width_m = 0.0});
     } else {
       world.obstacles.push_back({.kind = ObstacleKind::Wall,
@@ -42,13 +56,9 @@ WorldSpec extractWorld(const WorldExtractionOptions& o) {
     if (id == o.ego_id) continue;
     const bool parked = (libsumo::Vehicle::getStopState(id) & 2) != 0;
     if (!parked && libsumo::Vehicle::getSpeed(id) >= o.standing_speed_mps) continue;
-    const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(id);
-    const double theta = mathHeadingFromNavigation(libsumo::Vehicle::getAngle(id));
-    const double length = libsumo::Vehicle::getLength(id), half = 0.5 * libsumo::Vehicle::getWidth(id);
-    const double c = std::cos(theta), s = std::sin(theta);
     Obstacle car{.kind = ObstacleKind::Car, .id = id, .points = {}, .width_m = 0.0};
-    for (const auto& [lx, ly] : {std::pair{-length, -half}, {0.0, -half}, {0.0, half}, {-length, half}})
-      car.points.push_back({front.x + c * lx - s * ly, front.y + s * lx + c * ly});
+    const Footprint f = vehicleFootprint(id);
+    car.points.assign(f.begin(), f.end());
     world.obstacles.push_back(std::move(car));
   }
   if (o.boundary && !o.boundary->empty()) {
@@ -58,7 +68,7 @@ WorldSpec extractWorld(const WorldExtractionOptions& o) {
       world.bounds = {std::min(world.bounds.min_x, p.x), std::min(world.bounds.min_y, p.y),
                       std::max(world.bounds.max_x, p.x), std::max(world.bounds.max_y, p.y)};
   } else {
-    const std::vector<Point2> box = planar(libsumo::Simulation::getNetBoundary());
+    const std::vector<Point2> box = planar(libsumo::Simulation::getNetBoundary(), false);
     if (box.size() >= 2) world.bounds = {box[0].x, box[0].y, box[1].x, box[1].y};
   }
   return world;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/moving_vehicle.h"
 #include "collision/obstacle.h"
 
 namespace hypark {
@@ -18,6 +19,10 @@ struct WorldExtractionOptions {
   /// The area the ego may use; without it, the network's bounding box.
   std::optional<std::vector<Point2>> boundary;
 };
+
+/// The footprint rectangle of a SUMO vehicle from its front-bumper pose,
+/// length and width (corners counter-clockwise from rear-right).
+Footprint vehicleFootprint(const std::string& vehicle_id);
 
 /// Reads the obstacles of the running SUMO simulation (a SumoSession must be
 /// open): filled polygons as solid obstacles, unfilled ones and lines as walls

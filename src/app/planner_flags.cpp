@@ -1,0 +1,24 @@
+#include "app/planner_flags.h"
+
+#include "plan/cost_model.h"
+
+namespace hypark {
+
+void addPlannerFlags(CLI::App* cmd, PlannerSettings& s) {
+  cmd->add_option("--budget-ms", s.time_budget_ms, "planning time budget in milliseconds (default 5000)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--k", s.k, "number of C-PRM paths to hybridize, 1 = plain C-PRM (default 6)")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--threads", s.threads, "worker threads for the k C-PRM runs; the plan does not depend on it (default 2)")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--objective", s.objective, "cost preset: shortest, fewest-reversals (default), smooth, safe")
+      ->check(CLI::IsMember(costPresetNames()));
+  cmd->add_option("--w-length", s.w_length, "cost per metre driven");
+  cmd->add_option("--w-cusp", s.w_cusp, "cost per reverse motion (gear change)");
+  cmd->add_option("--w-reverse", s.w_reverse, "extra cost per metre driven in reverse");
+  cmd->add_option("--w-smooth", s.w_smooth, "cost per 1/m of curvature jump");
+  cmd->add_option("--w-clearance", s.w_clearance, "cost per metre driven closer than the safe distance");
+  cmd->add_option("--safe-distance", s.safe_distance_m, "safe distance to obstacles in metres");
+}
+
+}  // namespace hypark

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/planner_settings.h"
+
+namespace hypark {
+
+/// Options of `hypark run`; each flag overrides the scenario file's field.
+struct RunOptions {
+  std::string scenario;  ///< a folder with scenario.pbtxt, or a .pbtxt file
+  std::string sumocfg;
+  std::string ego;
+  std::string goal;       ///< PARKING_AREA[:SPACE_INDEX]
+  std::string goal_pose;  ///< X,Y,ANGLE_DEG (front bumper, navigation degrees)
+  std::string exit_to;    ///< LANE_ID:POS
+  std::optional<double> take_over_at_s;
+  std::optional<std::uint64_t> seed;
+  PlannerSettings planner;
+  std::string log_file;
+  std::string svg_file;
+  std::string fcd_file;
+  bool json{false};
+};
+
+/// Registers `run` and its flags on the application.
+CLI::App* addRunCommand(CLI::App& app, RunOptions& options);
+
+/// Runs `hypark run`; returns the process exit code (see exit_codes.h).
+int runRunCommand(const RunOptions& options, const std::vector<std::string>& command_line);
+
+}  // namespace hypark

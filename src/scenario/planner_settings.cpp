@@ -1,0 +1,23 @@
+#include "scenario/planner_settings.h"
+
+namespace hypark {
+
+HybridConfig hybridConfigFrom(const PlannerSettings& s, std::uint64_t seed) {
+  HybridConfig cfg;
+  cfg.cprm.seed = seed;
+  if (s.k) cfg.k = *s.k;
+  if (s.threads) cfg.threads = *s.threads;
+  if (s.time_budget_ms) cfg.cprm.time_budget_ms = *s.time_budget_ms;
+  CostWeights& w = cfg.cprm.weights;
+  w = costPreset(s.objective.value_or("fewest-reversals"));
+  if (s.w_length) w.length_per_m = *s.w_length;
+  if (s.w_cusp) w.cusp = *s.w_cusp;
+  if (s.w_reverse) w.reverse_per_m = *s.w_reverse;
+  if (s.w_smooth) w.smooth_per_inv_m = *s.w_smooth;
+  if (s.w_clearance) w.clearance_per_m = *s.w_clearance;
+  if (s.safe_distance_m) w.safe_distance_m = *s.safe_distance_m;
+  validate(w);
+  return cfg;
+}
+
+}  // namespace hypark

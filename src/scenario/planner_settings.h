@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "plan/planner_config.h"
+
+namespace hypark {
+
+/// The planner flags of `hypark plan` and `hypark run` (and a scenario's
+/// `planner` block); unset values keep the planner's defaults.
+struct PlannerSettings {
+  std::optional<int> k;
+  std::optional<std::string> objective;
+  std::optional<double> time_budget_ms;
+  std::optional<int> threads;
+  std::optional<double> w_length, w_cusp, w_reverse, w_smooth, w_clearance, safe_distance_m;
+};
+
+/// The planner configuration these settings ask for: the objective's preset
+/// weights with the given ones on top. Throws std::invalid_argument (from
+/// validate(CostWeights)) for unusable weights.
+HybridConfig hybridConfigFrom(const PlannerSettings& settings, std::uint64_t seed);
+
+}  // namespace hypark

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/pose2.h"
+#include "plan/trajectory.h"
+#include "scenario/planner_settings.h"
+
+namespace hypark {
+
+/// Park in: lot `space_index` of a `<parkingArea>` (SUMO's lot order:
+/// roadside lots first, then the `<space>`s).
+struct ParkInGoal {
+  std::string parking_area;
+  int space_index{0};
+};
+
+/// An explicit goal in SUMO's convention: front-bumper centre in network
+/// coordinates, navigation degrees (0 = north, clockwise).
+struct GoalPose {
+  double x{0.0};
+  double y{0.0};
+  double angle_deg{0.0};
+};
+
+/// Park out: the ego starts parked, leaves its space and is handed back to
+/// SUMO's driver with its front bumper at `pos_m` on `lane`.
+struct ExitToLane {
+  std::string lane;
+  double pos_m{0.0};
+};
+
+using ScenarioGoal = std::variant<std::monostate, ParkInGoal, GoalPose, ExitToLane>;
+
+/// How the ego drives its maneuver among the traffic; in-class values are the defaults.
+struct ExecutionSettings {
+  TrajectoryLimits limits;
+  /// The conflict check looks this far ahead along the ego's path and the
+  /// other vehicles' motion.
+  double yield_horizon_s{5.0};
+  /// Grown around other vehicles' footprints in the conflict check.
+  double yield_margin_m{0.5};
+  /// Blocked this long: plan again from where the ego stands.
+  double replan_after_s{8.0};
+  int max_replans{3};
+  /// Simulation time from take-over until the maneuver must be finished.
+  double max_maneuver_s{300.0};
+  /// After parking, the ego is watched standing still this long.
+  double settle_s{5.0};
+  /// How long (simulation time) to wait for the parked cars to reach their spaces.
+  double parked_wait_s{60.0};
+};
+
+/// Everything `hypark run` is asked to do: a scenario file (scenario.pbtxt)
+/// or the same fields given as flags. Paths are as given (the reader makes
+/// them relative to the scenario file's folder).
+struct ScenarioSpec {
+  std::string name;
+  std::string sumocfg;
+  std::string ego;
+  ScenarioGoal goal;
+  std::optional<double> take_over_at_s;  ///< default: when the ego first appears
+  std::uint64_t seed{1};
+  PlannerSettings planner;
+  ExecutionSettings execution;
+  std::vector<std::string> ignore_polygon_types;
+  std::vector<Point2> boundary;  ///< empty: the network's boundary grown to cover the lots and polygons
+  std::vector<std::string> sumo_args;
+};
+
+/// The goal's kind as the outcome and the log name it.
+inline std::string goalKind(const ScenarioGoal& goal) {
+  switch (goal.index()) {
+    case 1: return "park_in";
+    case 2: return "goal_pose";
+    case 3: return "exit_to";
+    default: return "none";
+  }
+}
+
+}  // namespace hypark

@@ -1,0 +1,60 @@
+#include "sumo/goal_resolution.h"
+
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace hypark {
+
+LaneGeometry laneGeometry(const std::string& lane_id) {
+  const auto lanes = libsumo::Lane::getIDList();
+  if (std::find(lanes.begin(), lanes.end(), lane_id) == lanes.end())
+    throw SumoInputError("unknown lane \"" + lane_id + "\": the network has no lane with that id");
+  LaneGeometry g;
+  for (const libsumo::TraCIPosition& p : libsumo::Lane::getShape(lane_id).value) g.shape.push_back({p.x, p.y});
+  g.width_m = libsumo::Lane::getWidth(lane_id);
+  return g;
+}
+
+const ParkingAreaXml& findParkingLot(const ParkInGoal& goal, const std::vector<ParkingAreaXml>& areas) {
+  const auto it = std::find_if(areas.begin(), areas.end(),
+                               [&](const ParkingAreaXml& a) { return a.id == goal.parking_area; });
+  if (it == areas.end()) {
+    std::ostringstream known;
+    for (std::size_t i = 0; i < areas.size(); ++i) known << (i ? ", " : "") << areas[i].id;
+    throw SumoInputError("unknown parking area \"" + goal.parking_area + "\" (the additional files define: " +
+                         (areas.empty() ? std::string("none") : known.str()) + ")");
+  }
+  if (goal.space_index < 0 || goal.space_index >= it->lotCount())
+    throw SumoInputError("parking area \"" + goal.parking_area + "\" has " + std::to_string(it->lotCount()) +
+                         " lots (0.." + std::to_string(it->lotCount() - 1) + "); space index " +
+                         std::to_string(goal.space_index) + " does not exist");
+  return *it;
+}
+
+ResolvedGoal resolveGoal(const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas, const CarModel& car) {
+  ResolvedGoal r;
+  if (const auto* g = std::get_if<ParkInGoal>(&goal)) {
+    const ParkingAreaXml& area = findParkingLot(*g, areas);
+    r.front = parkedFrontPose(area, g->space_index, laneGeometry(area.lane));
+    r.description = g->parking_area + ":" + std::to_string(g->space_index);
+  } else if (const auto* g = std::get_if<GoalPose>(&goal)) {
+    r.front = {g->x, g->y, g->angle_deg};
+    r.description = "pose";
+  } else if (const auto* g = std::get_if<ExitToLane>(&goal)) {
+    const LaneGeometry lane = laneGeometry(g->lane);
+    if (g->pos_m > lane.length())
+      throw SumoInputError("exit_to position " + std::to_string(g->pos_m) + " m is beyond the end of lane \"" +
+                           g->lane + "\" (" + std::to_string(lane.length()) + " m long)");
+    const LanePoint at = lane.at(g->pos_m);
+    r.front = {at.point.x, at.point.y, navigationFromMathHeading(at.theta)};
+    r.description = "lane " + g->lane + " at " + std::to_string(g->pos_m) + " m";
+  } else {
+    throw SumoInputError("the scenario has no goal");
+  }
+  r.rear_axle = rearAxleFromSumo(r.front, car);
+  return r;
+}
+
+}  // namespace hypark

@@ -1,0 +1,574 @@
+#include "sumo/scenario_run.h"
+
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <set>
+
+#include "collision/collision_world.h"
+#include "core/path_metrics.h"
+#include "plan/maneuver_planner.h"
+#include "sumo/ego_car.h"
+#include "sumo/goal_resolution.h"
+#include "sumo/parking_area_xml.h"
+#include "sumo/scenario_files.h"
+#include "sumo/sumo_session.h"
+#include "sumo/traffic_view.h"
+#include "sumo/world_extraction.h"
+
+namespace hypark {
+
+namespace {
+
+/// Vehicles farther than this from the ego cannot reach it within the yield
+/// horizon at urban speeds; they are not looked at.
+constexpr double kNearbyRadius_m = 60.0;
+/// How often the other vehicles' predicted motion is sampled.
+constexpr double kPredictionSample_s = 0.25;
+/// Spacing of the ego's upcoming footprints in the conflict check.
+constexpr double kUpcomingSpacing_m = 0.25;
+/// Margin of the default area around the network, lots and obstacles.
+constexpr double kAreaMargin_m = 1.0;
+/// Below this the ego counts as standing at take-over.
+constexpr double kStandingSpeed_mps = 0.05;
+/// After yielding, the way must be clear this long before the ego moves again.
+constexpr double kResumeAfterClear_s = 1.0;
+/// Yielding brakes this many times harder than the maneuver's acceleration limit.
+constexpr double kYieldBrakeFactor = 2.0;
+
+bool present(const std::string& id) {
+  const auto ids = libsumo::Vehicle::getIDList();
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+bool parked(const std::string& id) { return present(id) && (libsumo::Vehicle::getStopState(id) & 2) != 0; }
+
+SumoPose sumoPoseOf(const std::string& id) {
+  const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(id);
+  return {p.x, p.y, libsumo::Vehicle::getAngle(id)};
+}
+
+bool hasOption(const std::vector<std::string>& args, const std::string& name) {
+  return std::find(args.begin(), args.end(), name) != args.end();
+}
+
+void grow(Bounds& b, const Point2& p) {
+  b = {std::min(b.min_x, p.x), std::min(b.min_y, p.y), std::max(b.max_x, p.x), std::max(b.max_y, p.y)};
+}
+
+/// The area the ego may use. A boundary polygon gives its bounding box, and
+/// its outline becomes a wall so a non-rectangular boundary holds too.
+/// Without one: the network's bounding box grown to hold every obstacle, every
+/// lot of every parking area, the start and the goal, plus a margin.
+void setArea(WorldSpec& world, const std::vector<Point2>& boundary, const std::vector<Point2>& must_hold) {
+  if (!boundary.empty()) {
+    world.bounds = {boundary[0].x, boundary[0].y, boundary[0].x, boundary[0].y};
+    for (const Point2& p : boundary) grow(world.bounds, p);
+    Obstacle outline{.kind = ObstacleKind::Wall, .id = "boundary", .points = boundary, .width_m = 0.1};
+    outline.points.push_back(boundary.front());
+    world.obstacles.push_back(std::move(outline));
+    return;
+  }
+  Bounds& b = world.bounds;
+  for (const Obstacle& o : world.obstacles)
+    for (const Point2& p : o.points) grow(b, p);
+  for (const Point2& p : must_hold) grow(b, p);
+  b = {b.min_x - kAreaMargin_m, b.min_y - kAreaMargin_m, b.max_x + kAreaMargin_m, b.max_y + kAreaMargin_m};
+}
+
+double headingErrorDeg(double a, double b) { return std::abs(normalizeAngle(a - b)) * 180.0 / std::numbers::pi; }
+
+/// One timed stretch of driving: a trajectory over (what is left of) the
+/// current path, `s_offset` metres into it, and how far it has been driven.
+struct Timed {
+  Trajectory trajectory;
+  double s_offset{0.0};
+  std::size_t index{0};
+  const TrajectoryPoint& now() const { return trajectory.points[index]; }
+  double pathS() const { return s_offset + now().s_m; }
+  bool finished() const { return index + 1 >= trajectory.points.size(); }
+};
+
+class Run {
+ public:
+  Run(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer)
+      : spec_(spec), outputs_(outputs), observer_(observer) {}
+
+  RunOutcome execute();
+
+ private:
+  void prepareInputs();
+  std::vector<std::string> sumoArgs() const;
+  std::optional<std::string> waitForTakeOver();
+  std::optional<std::string> waitForParkedCars();
+  WorldSpec worldNow(const Pose2& start) const;
+  bool plan(const Pose2& start, double speed_mps);
+  void command(const TrajectoryPoint& p, RunStep& step);
+  double sumoBodyLength(const SumoPose& front, const Pose2& rear_axle);
+  void afterStep(RunStep& step, bool maneuvering);
+  RunOutcome finish(RunStatus status, const std::string& reason);
+  RunOutcome drive();
+  RunOutcome holdAtGoal();
+  RunOutcome handBack();
+
+  const ScenarioSpec& spec_;
+  const RunOutputs& outputs_;
+  RunObserver& observer_;
+
+  SumoConfigFiles files_;
+  std::vector<ParkingAreaXml> areas_;
+  std::vector<RouteVehicle> vehicles_;
+  std::unique_ptr<SumoSession> sumo_;
+  double dt_{0.1};
+
+  CarModel car_;
+  ResolvedGoal goal_;
+  bool ego_was_parked_{false};
+  std::vector<std::string> ego_route_;
+  WorldSpec world_;
+  std::unique_ptr<CollisionWorld> checker_;
+  std::set<std::string> static_ids_;
+  std::unique_ptr<LaneStrips> lanes_;
+  Path path_;
+  Timed timed_;
+
+  RunOutcome outcome_;
+  bool in_collision_{false};
+  std::set<std::string> vehicles_hit_, sumo_hits_;
+  double min_clearance_{std::numeric_limits<double>::infinity()};
+  bool resumed_{false};
+  double sumo_length_{0.0};
+  std::map<std::string, LaneGeometry> lane_cache_;
+};
+
+void Run::prepareInputs() {
+  files_ = readSumoConfig(spec_.sumocfg);
+  for (const std::string& f : files_.additional_files) {
+    std::vector<ParkingAreaXml> a = readParkingAreas(f);
+    areas_.insert(areas_.end(), a.begin(), a.end());
+  }
+  vehicles_ = readRouteVehicles(files_.route_files);
+  if (std::none_of(vehicles_.begin(), vehicles_.end(), [&](const RouteVehicle& v) { return v.id == spec_.ego; })) {
+    std::string list;
+    for (const std::string& f : files_.route_files) list += (list.empty() ? "" : ", ") + f;
+    throw SumoInputError("unknown ego \"" + spec_.ego + "\": no <vehicle> or <trip> with that id in " +
+                         (list.empty() ? std::string("the routes (none listed in ") + spec_.sumocfg + ")" : list));
+  }
+  if (const auto* g = std::get_if<ParkInGoal>(&spec_.goal)) findParkingLot(*g, areas_);
+}
+
+std::vector<std::string> Run::sumoArgs() const {
+  std::vector<std::string> args{"-c", spec_.sumocfg, "--collision.action", "warn", "--collision.mingap-factor", "0",
+                                "--no-step-log", "true"};
+  if (!files_.step_length_s && !hasOption(spec_.sumo_args, "--step-length")) {
+    args.push_back("--step-length");
+    args.push_back("0.1");
+  }
+  if (!outputs_.fcd_file.empty()) {
+    args.push_back("--fcd-output");
+    args.push_back(outputs_.fcd_file);
+  }
+  args.insert(args.end(), spec_.sumo_args.begin(), spec_.sumo_args.end());
+  return args;
+}
+
+std::optional<std::string> Run::waitForTakeOver() {
+  const auto ego = std::find_if(vehicles_.begin(), vehicles_.end(), [&](const RouteVehicle& v) { return v.id == spec_.ego; });
+  const double due = spec_.take_over_at_s.value_or(std::isfinite(ego->depart_s) ? ego->depart_s : 0.0);
+  const double deadline = due + spec_.execution.parked_wait_s;
+  while (!(present(spec_.ego) && sumo_->time_s() >= (spec_.take_over_at_s ? *spec_.take_over_at_s - 1e-9 : 0.0))) {
+    if (sumo_->time_s() > deadline)
+      return "the ego \"" + spec_.ego + "\" did not appear in the simulation by t = " +
+             std::to_string(sumo_->time_s()) + " s";
+    sumo_->step();
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Run::waitForParkedCars() {
+  const double now = sumo_->time_s(), deadline = now + spec_.execution.parked_wait_s;
+  std::vector<std::string> expected;
+  for (const RouteVehicle& v : vehicles_)
+    if (!v.parks_at.empty() && v.id != spec_.ego && v.depart_s <= now + 1e-9 && v.parked_until_s > now + 1.0)
+      expected.push_back(v.id);
+  for (;;) {
+    std::vector<std::string> missing;
+    for (const std::string& id : expected)
+      if (!parked(id)) missing.push_back(id);
+    if (missing.empty()) return std::nullopt;
+    if (sumo_->time_s() > deadline) {
+      std::string list;
+      for (const std::string& id : missing) list += (list.empty() ? "" : ", ") + id;
+      return "parked cars did not reach their spaces within " + std::to_string(spec_.execution.parked_wait_s) +
+             " s: " + list;
+    }
+    // The ego waits with the rest: hypark has not taken it over yet.
+    sumo_->step();
+    if (!present(spec_.ego)) return "SUMO removed the ego \"" + spec_.ego + "\" before the take-over";
+  }
+}
+
+WorldSpec Run::worldNow(const Pose2& start) const {
+  WorldExtractionOptions o;
+  o.ego_id = spec_.ego;
+  o.ignore_polygon_types = spec_.ignore_polygon_types;
+  WorldSpec world = extractWorld(o);
+  world.bounds = {};
+  std::vector<Point2> hold;
+  for (const Footprint& f : {car_.footprint(start), car_.footprint(goal_.rear_axle)}) hold.insert(hold.end(), f.begin(), f.end());
+  if (spec_.boundary.empty()) {
+    const libsumo::TraCIPositionVector net = libsumo::Simulation::getNetBoundary();
+    for (const libsumo::TraCIPosition& p : net.value) hold.push_back({p.x, p.y});
+    for (const ParkingAreaXml& a : areas_)
+      for (const ParkingSpaceXml& s : a.spaces) hold.push_back({s.x, s.y});
+    world.bounds = {hold[0].x, hold[0].y, hold[0].x, hold[0].y};
+  }
+  setArea(world, spec_.boundary, hold);
+  return world;
+}
+
+bool Run::plan(const Pose2& start, double speed_mps) {
+  const double t = sumo_->time_s();
+  world_ = worldNow(start);
+  checker_ = std::make_unique<CollisionWorld>(world_, car_, CollisionConfig{.margin_m = 0.001});
+  static_ids_.clear();
+  for (const Obstacle& o : world_.obstacles)
+    if (o.kind == ObstacleKind::Car) static_ids_.insert(o.id);
+  observer_.onWorld(t, world_);
+
+  // A moving ego first brakes straight ahead; the maneuver starts where it
+  // would stop, and the trajectory runs the two together without a jump.
+  Path prefix;
+  Pose2 from = start;
+  if (speed_mps > kStandingSpeed_mps) {
+    prefix.append(Segment{start, speed_mps * speed_mps / (2 * spec_.execution.limits.accel_mps2), 0.0, Gear::Forward});
+    from = prefix.end();
+  }
+  PlanProblem problem{spec_.name, car_, from, goal_.rear_axle, world_};
+  const HybridConfig config = hybridConfigFrom(spec_.planner, spec_.seed + static_cast<std::uint64_t>(outcome_.replans));
+  if (std::holds_alternative<ParkInGoal>(spec_.goal)) {
+    const Footprint g = car_.footprint(goal_.rear_axle);
+    for (const Obstacle& o : world_.obstacles)
+      if (o.kind == ObstacleKind::Car && o.points.size() == 4 &&
+          footprintsOverlap(g, {o.points[0], o.points[1], o.points[2], o.points[3]})) {
+        PlanResult occupied;
+        occupied.status = PlanStatus::GoalInCollision;
+        occupied.reason = "the goal space " + goal_.description + " is occupied by \"" + o.id + "\"";
+        observer_.onPlan(t, problem, config, occupied);
+        outcome_.reason = occupied.reason;
+        return false;
+      }
+  }
+  const PlanResult result = planManeuver(problem, config);
+  observer_.onPlan(t, problem, config, result);
+  outcome_.plan_ms += result.plan_ms;
+  if (!result.solved()) {
+    outcome_.reason = toString(result.status) + std::string(": ") + result.reason;
+    return false;
+  }
+  path_ = prefix;
+  path_.append(result.path);
+  const PathMetrics m = computeMetrics(path_);
+  outcome_.length_m = m.length_m;
+  outcome_.cusps = m.cusps;
+  timed_ = {timeParameterize(path_, spec_.execution.limits, dt_, speed_mps), 0.0, 0};
+  observer_.onTrajectory(t, timed_.trajectory);
+  return true;
+}
+
+// SUMO's drivers see every vehicle as an interval of its lane behind the
+// front bumper, as long as its vType. A car turned across the aisle covers far
+// less of the lane than that, and a follower that stopped behind what SUMO
+// thinks is its rear would "collide" the moment the ego reverses, metres
+// away in truth. So SUMO is told the length the ego really covers behind its
+// bumper along the lane it is mapped to.
+double Run::sumoBodyLength(const SumoPose& front, const Pose2& rear_axle) {
+  const libsumo::TraCIRoadPosition road = libsumo::Simulation::convertRoad(front.x, front.y);
+  if (road.edgeID.empty() || road.laneIndex < 0) return car_.length_m();
+  const std::string lane = road.edgeID + "_" + std::to_string(road.laneIndex);
+  auto it = lane_cache_.find(lane);
+  if (it == lane_cache_.end()) it = lane_cache_.emplace(lane, laneGeometry(lane)).first;
+  const double theta = it->second.at(road.pos).theta;
+  const double ux = std::cos(theta), uy = std::sin(theta);
+  double rear_most = front.x * ux + front.y * uy;
+  for (const Point2& c : car_.footprint(rear_axle)) rear_most = std::min(rear_most, c.x * ux + c.y * uy);
+  return std::clamp(front.x * ux + front.y * uy - rear_most, 0.1, car_.length_m());
+}
+
+void Run::command(const TrajectoryPoint& p, RunStep& step) {
+  if (!std::isfinite(p.pose.x) || !std::isfinite(p.pose.y) || !std::isfinite(p.pose.theta))
+    throw SumoError("refusing to send a non-finite pose to SUMO (it would remove the vehicle)");
+  const SumoPose cmd = sumoFromRearAxle(p.pose, car_);
+  try {
+    if (ego_was_parked_ && !resumed_) {
+      libsumo::Vehicle::resume(spec_.ego);  // a parked car ignores moveToXY until it resumes
+      resumed_ = true;
+    }
+    if (const double length = sumoBodyLength(cmd, p.pose); std::abs(length - sumo_length_) > 0.01) {
+      libsumo::Vehicle::setLength(spec_.ego, length);
+      sumo_length_ = length;
+    }
+    libsumo::Vehicle::setSpeedMode(spec_.ego, 0);
+    libsumo::Vehicle::moveToXY(spec_.ego, "", -1, cmd.x, cmd.y, cmd.angle_deg, 2);
+    libsumo::Vehicle::setSpeed(spec_.ego, p.speed_mps);
+  } catch (const libsumo::TraCIException& e) {
+    throw SumoError("SUMO refused to move \"" + spec_.ego + "\": " + e.what());
+  }
+  step.commanded = p.pose;
+  step.speed_mps = p.speed_mps;
+  step.gear = p.gear;
+}
+
+void Run::afterStep(RunStep& step, bool maneuvering) {
+  step.t_s = sumo_->time_s();
+  if (!present(spec_.ego))
+    throw SumoError("SUMO removed the ego \"" + spec_.ego + "\" at t = " + std::to_string(step.t_s) + " s");
+  step.reported = rearAxleFromSumo(sumoPoseOf(spec_.ego), car_);
+  ++outcome_.steps;
+  outcome_.max_command_err_m = std::max(
+      outcome_.max_command_err_m, std::hypot(step.reported.x - step.commanded.x, step.reported.y - step.commanded.y));
+
+  // hypark's own check: the static world, then the vehicles around.
+  const bool hit = checker_->collidesExact(step.reported);
+  if (hit && !in_collision_) {
+    ++outcome_.collisions_hypark;
+    step.events.push_back("collision static");
+  }
+  in_collision_ = hit;
+  const Footprint ego = car_.footprint(step.reported);
+  const std::vector<MovingVehicle> around = vehiclesNear({step.reported.x, step.reported.y}, kNearbyRadius_m,
+                                                          spec_.ego, static_ids_);
+  for (const MovingVehicle& v : around)
+    if (footprintsOverlap(ego, v.footprint) && vehicles_hit_.insert(v.id).second) {
+      ++outcome_.collisions_hypark;
+      step.events.push_back("collision " + v.id);
+    }
+  for (const libsumo::TraCICollision& c : libsumo::Simulation::getCollisions()) {
+    if (c.collider != spec_.ego && c.victim != spec_.ego) continue;
+    const std::string other = c.collider == spec_.ego ? c.victim : c.collider;
+    if (sumo_hits_.insert(other).second) {
+      ++outcome_.collisions_sumo;
+      step.events.push_back("sumo_collision " + other);
+    }
+  }
+  step.nearby = asNearby(around);
+  if (maneuvering) {
+    min_clearance_ = std::min(min_clearance_, checker_->clearance(step.reported));
+    if (lanes_->covers(ego)) outcome_.lane_blocked_s += dt_;
+  }
+  if (std::getenv("HYPARK_TRACE")) {
+    std::fprintf(stderr, "t=%.1f ego (%.2f,%.2f,%.2f) v=%.2f hold=%d len=%.2f", step.t_s, step.reported.x, step.reported.y, step.reported.theta, step.speed_mps, step.holding, sumo_length_);
+    for (const auto& v : around) std::fprintf(stderr, " | %s (%.2f,%.2f) v=(%.2f,%.2f)", v.id.c_str(), 0.25*(v.footprint[0].x+v.footprint[1].x+v.footprint[2].x+v.footprint[3].x), 0.25*(v.footprint[0].y+v.footprint[1].y+v.footprint[2].y+v.footprint[3].y), v.vx_mps, v.vy_mps);
+    for (const auto& e : step.events) std::fprintf(stderr, " [%s]", e.c_str());
+    for (const auto& v : around) { auto l = libsumo::Vehicle::getLeader(v.id, 50); std::fprintf(stderr, " {%s leader %s %.2f}", v.id.c_str(), l.first.c_str(), l.second); }
+    std::fprintf(stderr, " ego lane=%s pos=%.2f lat=%.2f", libsumo::Vehicle::getLaneID(spec_.ego).c_str(), libsumo::Vehicle::getLanePosition(spec_.ego), libsumo::Vehicle::getLateralLanePosition(spec_.ego));
+    std::fprintf(stderr, "\n");
+  }
+  observer_.onStep(step);
+}
+
+RunOutcome Run::finish(RunStatus status, const std::string& reason) {
+  outcome_.status = status;
+  if (!reason.empty()) outcome_.reason = reason;
+  if (succeeded(status) && (outcome_.collisions_hypark > 0 || outcome_.collisions_sumo > 0)) {
+    outcome_.status = RunStatus::Collision;
+    outcome_.reason = std::to_string(outcome_.collisions_hypark) + " collision(s) by hypark's checker, " +
+                      std::to_string(outcome_.collisions_sumo) + " reported by SUMO";
+  }
+  outcome_.min_clearance_m = std::isfinite(min_clearance_) ? min_clearance_ : 0.0;
+  observer_.onOutcome(outcome_);
+  return outcome_;
+}
+
+RunOutcome Run::drive() {
+  const ExecutionSettings& x = spec_.execution;
+  enum class Mode { Following, Braking, Holding } mode = Mode::Following;
+  double blocked_s = 0.0, clear_s = 0.0;
+  std::string blocker;
+  const double start_t = outcome_.take_over_s;
+  for (;;) {
+    const double t = sumo_->time_s();
+    if (t - start_t > x.max_maneuver_s)
+      return finish(RunStatus::Blocked, "the maneuver did not finish within " + std::to_string(x.max_maneuver_s) +
+                                            " s of simulation time" + (blocker.empty() ? "" : " (held by \"" + blocker + "\")"));
+    if (files_.end_s && *files_.end_s > 0 && t + dt_ > *files_.end_s + 1e-9)
+      return finish(RunStatus::Error, "the simulation ends at " + std::to_string(*files_.end_s) +
+                                          " s (the sumocfg's <end>) before the maneuver finished");
+    if (mode == Mode::Following && timed_.finished()) break;
+
+    RunStep step;
+    // Look at where the ego is about to go, whatever its timing will be.
+    const TrajectoryPoint here = timed_.now();
+    std::vector<Footprint> upcoming;
+    bool leaves_sumo_view = false;  // its bumper leaves every lane while its body still covers one
+    const double reach = std::max(2.0, x.limits.forward_speed_mps * x.yield_horizon_s);
+    for (double s = kUpcomingSpacing_m; s <= reach && timed_.pathS() + s <= path_.length() + 1e-9; s += kUpcomingSpacing_m) {
+      const Pose2 pose = poseAlong(path_, timed_.pathS() + s);
+      upcoming.push_back(car_.footprint(pose));
+      const SumoPose front = sumoFromRearAxle(pose, car_);
+      leaves_sumo_view = leaves_sumo_view || (!lanes_->contains({front.x, front.y}) && lanes_->covers(upcoming.back()));
+    }
+    const auto around =
+        vehiclesNear({here.pose.x, here.pose.y}, kNearbyRadius_m, spec_.ego, static_ids_, !leaves_sumo_view);
+    std::optional<std::string> conflict =
+        firstConflict(upcoming, around, x.yield_horizon_s, kPredictionSample_s, x.yield_margin_m);
+    // Resume only after the way has been clear for a while, not the first
+    // step a prediction flickers off.
+    if (conflict) clear_s = 0.0; else clear_s += dt_;
+    if (!conflict && mode != Mode::Following && clear_s < kResumeAfterClear_s) conflict = blocker;
+
+    if (conflict) {
+      if (mode == Mode::Following) {
+        step.events.push_back("yield " + *conflict);
+        const Path rest = pathFrom(path_, timed_.pathS());
+        if (here.speed_mps > 0) {
+          timed_ = {brakeAlong(rest, here.speed_mps, kYieldBrakeFactor * x.limits.accel_mps2, dt_), timed_.pathS(), 0};
+          mode = Mode::Braking;
+        } else {
+          mode = Mode::Holding;
+        }
+      }
+      blocker = *conflict;
+      outcome_.yield_s += dt_;
+      if (mode == Mode::Holding || (mode == Mode::Braking && timed_.finished())) blocked_s += dt_;
+      if (blocked_s >= x.replan_after_s) {
+        blocked_s = 0.0;
+        if (outcome_.replans >= x.max_replans)
+          return finish(RunStatus::Blocked, "still held by \"" + blocker + "\" after " +
+                                                std::to_string(outcome_.replans) + " replans");
+        ++outcome_.replans;
+        step.events.push_back("replan");
+        // From where it stands, with the vehicles standing around it now as obstacles.
+        const Path old_path = path_;
+        const Timed old_timed = timed_;
+        const double old_length = outcome_.length_m;
+        const int old_cusps = outcome_.cusps;
+        if (plan(here.pose, 0.0)) {
+          mode = Mode::Following;
+          blocker.clear();
+          continue;
+        }
+        path_ = old_path;  // no way around: keep waiting on the old plan
+        timed_ = old_timed;
+        outcome_.length_m = old_length;
+        outcome_.cusps = old_cusps;
+      }
+    } else {
+      blocked_s = 0.0;
+      if (mode != Mode::Following) {
+        const Path rest = pathFrom(path_, timed_.pathS());
+        try {
+          timed_ = {timeParameterize(rest, x.limits, dt_, here.speed_mps), timed_.pathS(), 0};
+          mode = Mode::Following;
+        } catch (const std::invalid_argument&) {
+          // Too fast to stop where the stretch ends: keep braking, resume from rest.
+        }
+        if (mode == Mode::Following && timed_.finished()) break;
+      }
+    }
+
+    TrajectoryPoint next = here;
+    if (mode == Mode::Holding || (mode == Mode::Braking && timed_.finished())) {
+      next.speed_mps = 0.0;
+      step.holding = true;
+    } else {
+      ++timed_.index;
+      next = timed_.now();
+      step.holding = mode == Mode::Braking;
+    }
+    command(next, step);
+    sumo_->step();
+    afterStep(step, true);
+  }
+  outcome_.maneuver_s = sumo_->time_s() - start_t;
+  return std::holds_alternative<ExitToLane>(spec_.goal) ? handBack() : holdAtGoal();
+}
+
+RunOutcome Run::holdAtGoal() {
+  // Off every lane the ego vanishes unless commanded, so hypark keeps it in
+  // its space for the rest of the run.
+  const TrajectoryPoint at{0.0, goal_.rear_axle, 0.0, timed_.now().gear, 0.0};
+  Pose2 last = rearAxleFromSumo(sumoPoseOf(spec_.ego), car_);
+  const double until = sumo_->time_s() + spec_.execution.settle_s;
+  while (sumo_->time_s() < until - 1e-9 && !(files_.end_s && *files_.end_s > 0 && sumo_->time_s() + dt_ > *files_.end_s + 1e-9)) {
+    RunStep step;
+    command(at, step);
+    sumo_->step();
+    afterStep(step, false);
+    last = step.reported;
+  }
+  outcome_.final_pos_err_m = std::hypot(last.x - goal_.rear_axle.x, last.y - goal_.rear_axle.y);
+  outcome_.final_heading_err_deg = headingErrorDeg(last.theta, goal_.rear_axle.theta);
+  return finish(RunStatus::Parked, "");
+}
+
+RunOutcome Run::handBack() {
+  const Pose2 last = rearAxleFromSumo(sumoPoseOf(spec_.ego), car_);
+  outcome_.final_pos_err_m = std::hypot(last.x - goal_.rear_axle.x, last.y - goal_.rear_axle.y);
+  outcome_.final_heading_err_deg = headingErrorDeg(last.theta, goal_.rear_axle.theta);
+  try {
+    // moveToXY may have replaced the route by the edge the ego was put on:
+    // give it back the rest of the route it came with.
+    const std::string edge = libsumo::Vehicle::getRoadID(spec_.ego);
+    const auto at = std::find(ego_route_.begin(), ego_route_.end(), edge);
+    if (at != ego_route_.end()) libsumo::Vehicle::setRoute(spec_.ego, std::vector<std::string>(at, ego_route_.end()));
+    libsumo::Vehicle::setLength(spec_.ego, car_.length_m());
+    libsumo::Vehicle::setSpeed(spec_.ego, -1);
+    libsumo::Vehicle::setSpeedMode(spec_.ego, 31);
+  } catch (const libsumo::TraCIException& e) {
+    return finish(RunStatus::Error, std::string("SUMO refused to take the ego back: ") + e.what());
+  }
+  const double until = sumo_->time_s() + spec_.execution.max_maneuver_s;
+  while (sumo_->time_s() < until) {
+    sumo_->step();
+    const auto arrived = libsumo::Simulation::getArrivedIDList();
+    if (std::find(arrived.begin(), arrived.end(), spec_.ego) != arrived.end()) return finish(RunStatus::Exited, "");
+    if (!present(spec_.ego)) return finish(RunStatus::Error, "SUMO removed the ego after the hand-back without it arriving");
+    for (const libsumo::TraCICollision& c : libsumo::Simulation::getCollisions())
+      if ((c.collider == spec_.ego || c.victim == spec_.ego) &&
+          sumo_hits_.insert(c.collider == spec_.ego ? c.victim : c.collider).second)
+        ++outcome_.collisions_sumo;
+  }
+  return finish(RunStatus::Blocked, "the ego did not complete its route within " +
+                                        std::to_string(spec_.execution.max_maneuver_s) + " s after the hand-back");
+}
+
+RunOutcome Run::execute() {
+  prepareInputs();
+  sumo_ = std::make_unique<SumoSession>(sumoArgs());
+  outcome_.goal_kind = goalKind(spec_.goal);
+  try {
+    dt_ = sumo_->stepLength_s();
+    if (auto problem = waitForTakeOver()) return finish(RunStatus::Error, *problem);
+    if (auto problem = waitForParkedCars()) return finish(RunStatus::Error, *problem);
+    outcome_.take_over_s = sumo_->time_s();
+    car_ = egoCarModel(spec_.ego);
+    sumo_length_ = car_.length_m();
+    goal_ = resolveGoal(spec_.goal, areas_, car_);
+    ego_was_parked_ = parked(spec_.ego);
+    ego_route_ = libsumo::Vehicle::getRoute(spec_.ego);
+    const Pose2 start = rearAxleFromSumo(sumoPoseOf(spec_.ego), car_);
+    const double speed = ego_was_parked_ ? 0.0 : libsumo::Vehicle::getSpeed(spec_.ego);
+    lanes_ = std::make_unique<LaneStrips>(Point2{start.x, start.y}, kNearbyRadius_m);
+    if (!plan(start, speed)) return finish(RunStatus::NoPlan, "");
+    return drive();
+  } catch (const SumoError& e) {
+    return finish(RunStatus::Error, e.what());
+  } catch (const libsumo::TraCIException& e) {
+    return finish(RunStatus::Error, std::string("SUMO: ") + e.what());
+  }
+}
+
+}  // namespace
+
+RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer) {
+  Run run(spec, outputs, observer);
+  return run.execute();
+}
+
+}  // namespace hypark

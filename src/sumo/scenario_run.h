@@ -1,0 +1,28 @@
+#pragma once
+
+#include <string>
+
+#include "scenario/run_observer.h"
+#include "scenario/run_outcome.h"
+#include "scenario/scenario_spec.h"
+
+namespace hypark {
+
+/// Outputs of a run that SUMO itself writes.
+struct RunOutputs {
+  std::string fcd_file;  ///< SUMO's FCD output (--fcd-output), "" for none
+};
+
+/// Runs one scenario in SUMO: starts the simulation (with collision reports
+/// on), waits for the ego and the parked cars, takes the ego over, extracts
+/// the obstacles, plans, and drives the trajectory step by step, yielding to
+/// the other vehicles and replanning when blocked; then holds the ego in its
+/// space (park in) or hands it back to SUMO's driver until it arrives (park
+/// out). Everything that happens goes to `observer` as it happens.
+///
+/// Throws SumoInputError (a file, id, lot, lane or vType param is wrong) and
+/// SumoError (SUMO refused to start) before the run begins; what goes wrong
+/// once the simulation runs is an outcome (status error, with SUMO's message).
+RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer);
+
+}  // namespace hypark

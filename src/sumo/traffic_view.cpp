@@ -1,0 +1,101 @@
+#include "sumo/traffic_view.h"
+
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/polygon.h"
+#include "sumo/sumo_pose.h"
+#include "sumo/world_extraction.h"
+
+namespace hypark {
+
+namespace {
+
+double pointSegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+bool insideConvex(const Point2& p, const Footprint& f) {
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Point2& a = f[i];
+    const Point2& b = f[(i + 1) % f.size()];
+    if ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) < 0) return false;
+  }
+  return true;
+}
+
+// Distance between a segment and a convex footprint (0 when they touch).
+double segmentFootprintDistance(const Point2& a, const Point2& b, const Footprint& f) {
+  if (insideConvex(a, f) || insideConvex(b, f)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Point2& c = f[i];
+    const Point2& e = f[(i + 1) % f.size()];
+    if (segmentsIntersect(a, b, c, e)) return 0.0;
+    d = std::min({d, pointSegmentDistance(c, a, b), pointSegmentDistance(a, c, e), pointSegmentDistance(b, c, e)});
+  }
+  return d;
+}
+
+}  // namespace
+
+std::vector<MovingVehicle> vehiclesNear(const Point2& centre, double radius_m, const std::string& ego_id,
+                                        const std::set<std::string>& static_ids, bool trust_following) {
+  std::vector<MovingVehicle> out;
+  for (const std::string& id : libsumo::Vehicle::getIDList()) {
+    if (id == ego_id || static_ids.count(id)) continue;
+    const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(id);
+    if (std::hypot(p.x - centre.x, p.y - centre.y) > radius_m) continue;
+    const double theta = mathHeadingFromNavigation(libsumo::Vehicle::getAngle(id));
+    const double v = libsumo::Vehicle::getSpeed(id);
+    MovingVehicle m{id, vehicleFootprint(id), v * std::cos(theta), v * std::sin(theta)};
+    m.accel_mps2 = libsumo::Vehicle::getAccel(id);
+    m.max_speed_mps = libsumo::Vehicle::getAllowedSpeed(id);
+    if (trust_following) {
+      const std::pair<std::string, double> leader = libsumo::Vehicle::getLeader(id, radius_m);
+      if (leader.first == ego_id) m.max_travel_m = std::max(0.0, leader.second);
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::vector<NearbyVehicle> asNearby(const std::vector<MovingVehicle>& vehicles) {
+  std::vector<NearbyVehicle> out;
+  for (const MovingVehicle& v : vehicles) out.push_back({v.id, v.footprint, std::hypot(v.vx_mps, v.vy_mps)});
+  return out;
+}
+
+LaneStrips::LaneStrips(const Point2& centre, double radius_m) {
+  for (const std::string& id : libsumo::Lane::getIDList()) {
+    Strip s{{}, 0.5 * libsumo::Lane::getWidth(id)};
+    bool near = false;
+    for (const libsumo::TraCIPosition& p : libsumo::Lane::getShape(id).value) {
+      s.centreline.push_back({p.x, p.y});
+      near = near || std::hypot(p.x - centre.x, p.y - centre.y) <= radius_m;
+    }
+    for (std::size_t i = 1; !near && i < s.centreline.size(); ++i)
+      near = pointSegmentDistance(centre, s.centreline[i - 1], s.centreline[i]) <= radius_m;
+    if (near && !s.centreline.empty()) strips_.push_back(std::move(s));
+  }
+}
+
+bool LaneStrips::contains(const Point2& p) const {
+  for (const Strip& s : strips_)
+    for (std::size_t i = 1; i < s.centreline.size(); ++i)
+      if (pointSegmentDistance(p, s.centreline[i - 1], s.centreline[i]) <= s.half_width_m) return true;
+  return false;
+}
+
+bool LaneStrips::covers(const Footprint& f) const {
+  for (const Strip& s : strips_)
+    for (std::size_t i = 1; i < s.centreline.size(); ++i)
+      if (segmentFootprintDistance(s.centreline[i - 1], s.centreline[i], f) < s.half_width_m) return true;
+  return false;
+}
+
+}  // namespace hypark

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "collision/moving_vehicle.h"
+#include "scenario/run_observer.h"
+
+namespace hypark {
+
+/// The other vehicles within `radius_m` of `centre` (front-bumper distance),
+/// except the ego and those already in the static world (`static_ids`):
+/// their footprints and velocities as SUMO reports them now, and how they
+/// may move: speeding up to their allowed speed, or, for a driver whose
+/// leader is the ego when `trust_following` holds, no farther than its gap.
+std::vector<MovingVehicle> vehiclesNear(const Point2& centre, double radius_m, const std::string& ego_id,
+                                        const std::set<std::string>& static_ids, bool trust_following = true);
+
+/// The same vehicles as the log and the step records keep them.
+std::vector<NearbyVehicle> asNearby(const std::vector<MovingVehicle>& vehicles);
+
+/// The network's lanes (internal junction lanes included, since they are
+/// driven too) as strips of their width, for telling when the ego stands in
+/// the way of the traffic.
+class LaneStrips {
+ public:
+  /// Reads every lane from the running simulation whose shape comes within
+  /// `radius_m` of `centre`.
+  LaneStrips(const Point2& centre, double radius_m);
+  /// Whether the footprint overlaps any lane strip.
+  bool covers(const Footprint& footprint) const;
+  /// Whether the point lies on a lane (SUMO maps a vehicle whose front bumper
+  /// is off every lane to no lane, and its drivers stop seeing it).
+  bool contains(const Point2& p) const;
+
+ private:
+  struct Strip {
+    std::vector<Point2> centreline;
+    double half_width_m;
+  };
+  std::vector<Strip> strips_;
+};
+
+}  // namespace hypark
