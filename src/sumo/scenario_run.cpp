@@ -361,14 +361,6 @@ void Run::afterStep(RunStep& step, bool maneuvering) {
     min_clearance_ = std::min(min_clearance_, checker_->clearance(step.reported));
     if (lanes_->covers(ego)) outcome_.lane_blocked_s += dt_;
   }
-  if (std::getenv("HYPARK_TRACE")) {
-    std::fprintf(stderr, "t=%.1f ego (%.2f,%.2f,%.2f) v=%.2f hold=%d len=%.2f", step.t_s, step.reported.x, step.reported.y, step.reported.theta, step.speed_mps, step.holding, sumo_length_);
-    for (const auto& v : around) std::fprintf(stderr, " | %s (%.2f,%.2f) v=(%.2f,%.2f)", v.id.c_str(), 0.25*(v.footprint[0].x+v.footprint[1].x+v.footprint[2].x+v.footprint[3].x), 0.25*(v.footprint[0].y+v.footprint[1].y+v.footprint[2].y+v.footprint[3].y), v.vx_mps, v.vy_mps);
-    for (const auto& e : step.events) std::fprintf(stderr, " [%s]", e.c_str());
-    for (const auto& v : around) { auto l = libsumo::Vehicle::getLeader(v.id, 50); std::fprintf(stderr, " {%s leader %s %.2f}", v.id.c_str(), l.first.c_str(), l.second); }
-    std::fprintf(stderr, " ego lane=%s pos=%.2f lat=%.2f", libsumo::Vehicle::getLaneID(spec_.ego).c_str(), libsumo::Vehicle::getLanePosition(spec_.ego), libsumo::Vehicle::getLateralLanePosition(spec_.ego));
-    std::fprintf(stderr, "\n");
-  }
   observer_.onStep(step);
 }
 

@@ -12,36 +12,16 @@
 #include <string>
 
 #include "io/log_reader.h"
+#include "support/hypark_command.h"
 #include "support/tpcap_dir.h"
 
 namespace hypark {
 namespace {
 
-struct CommandRun {
-  int status{-1};
-  std::string out;
-  std::string err;
-};
+using test::CommandRun;
+using test::tempPath;
 
-CommandRun hypark(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string err_file = (dir / ("hypark_err_" + std::to_string(::getpid()))).string();
-  const std::string cmd = std::string(HYPARK_BINARY) + " " + args + " 2>" + err_file;
-  CommandRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  std::filesystem::remove(err_file);
-  return r;
-}
-
-std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))).string();
-}
+CommandRun hypark(const std::string& args) { return test::runHypark(args); }
 
 TEST(PlanCommand, ExampleWithJsonSvgAndLog) {
   const std::string svg = tempPath("plan.svg"), log = tempPath("plan.log");

@@ -1,0 +1,166 @@
+// End-to-end runs of the shipped SUMO scenarios (sumo_scenarios/) through
+// runScenario: each must finish its maneuver with the ego where it belongs,
+// SUMO reporting exactly the commanded poses, no collision by either checker,
+// and every planned path passing the independent path checker.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/tpcap_scenario.h"
+#include "io/scenario_reader.h"
+#include "io/tpcap_reader.h"
+#include "sumo/parking_area_xml.h"
+#include "sumo/scenario_run.h"
+#include "support/path_checker.h"
+#include "support/tpcap_dir.h"
+
+namespace hypark {
+namespace {
+
+/// Keeps what a run reports, and checks each plan as it comes.
+struct Recorder : RunObserver {
+  std::vector<RunStep> steps;
+  std::vector<std::string> path_failures;
+  int plans{0}, worlds{0}, trajectories{0};
+  bool outcome_seen{false};
+  void onWorld(double, const WorldSpec&) override { ++worlds; }
+  void onPlan(double, const PlanProblem& problem, const HybridConfig&, const PlanResult& result) override {
+    ++plans;
+    if (!result.solved()) return;
+    const test::PathCheck check = test::checkPath(result.path, problem);
+    if (!check.ok) path_failures.push_back(check.failure);
+  }
+  void onTrajectory(double, const Trajectory&) override { ++trajectories; }
+  void onStep(const RunStep& s) override { steps.push_back(s); }
+  void onOutcome(const RunOutcome&) override { outcome_seen = true; }
+};
+
+std::string scenarioPath(const std::string& name) { return std::string(HYPARK_SOURCE_DIR) + "/sumo_scenarios/" + name; }
+
+void expectSuccessfulRun(const ScenarioSpec& spec, RunStatus expected, Recorder& rec, RunOutcome& out) {
+  out = runScenario(spec, {}, rec);
+  EXPECT_EQ(out.status, expected) << toString(out.status) << ": " << out.reason;
+  EXPECT_LE(out.final_pos_err_m, 0.05);
+  EXPECT_LE(out.final_heading_err_deg, 1.0);
+  EXPECT_EQ(out.collisions_hypark, 0);
+  EXPECT_EQ(out.collisions_sumo, 0);
+  EXPECT_LE(out.max_command_err_m, 1e-6);
+  EXPECT_GT(out.length_m, 0.0);
+  EXPECT_GT(out.min_clearance_m, 0.0);
+  EXPECT_TRUE(rec.outcome_seen);
+  EXPECT_GE(rec.plans, 1);
+  EXPECT_EQ(rec.worlds, rec.plans);
+  EXPECT_TRUE(rec.path_failures.empty()) << rec.path_failures.front();
+  ASSERT_FALSE(rec.steps.empty());
+  EXPECT_EQ(static_cast<int>(rec.steps.size()), out.steps);
+  for (const RunStep& s : rec.steps) {
+    ASSERT_NEAR(s.reported.x, s.commanded.x, 1e-6) << "t = " << s.t_s;
+    ASSERT_NEAR(s.reported.y, s.commanded.y, 1e-6) << "t = " << s.t_s;
+    ASSERT_NEAR(std::remainder(s.reported.theta - s.commanded.theta, 2 * M_PI), 0.0, 1e-6) << "t = " << s.t_s;
+  }
+  // Consecutive commands never jump: at most one step of the speed limit apart.
+  for (std::size_t i = 1; i < rec.steps.size(); ++i) {
+    const double d = std::hypot(rec.steps[i].commanded.x - rec.steps[i - 1].commanded.x,
+                                rec.steps[i].commanded.y - rec.steps[i - 1].commanded.y);
+    ASSERT_LE(d, spec.execution.limits.forward_speed_mps * 0.1 + 1e-6) << "t = " << rec.steps[i].t_s;
+  }
+}
+
+struct ShippedScenario {
+  std::string path;
+  RunStatus expected;
+};
+
+class ShippedScenarioRun : public ::testing::TestWithParam<ShippedScenario> {};
+
+TEST_P(ShippedScenarioRun, FinishesWithoutCollisionAndExactPoses) {
+  const ScenarioSpec spec = readScenarioFile(scenarioPath(GetParam().path));
+  Recorder rec;
+  RunOutcome out;
+  expectSuccessfulRun(spec, GetParam().expected, rec, out);
+}
+
+INSTANTIATE_TEST_SUITE_P(SumoScenarios, ShippedScenarioRun,
+                         ::testing::Values(ShippedScenario{"perpendicular_lot", RunStatus::Parked},
+                                           ShippedScenario{"perpendicular_lot/forward_in.pbtxt", RunStatus::Parked},
+                                           ShippedScenario{"street_parallel", RunStatus::Parked},
+                                           ShippedScenario{"angled_lot", RunStatus::Parked},
+                                           ShippedScenario{"garage", RunStatus::Exited}),
+                         [](const auto& info) {
+                           std::string n = info.param.path;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+TEST(ScenarioRun, TheEgoYieldsToTheCarInTheAisleAndStillParks) {
+  // In the perpendicular lot a second car enters the aisle behind the ego
+  // and comes by while the ego maneuvers.
+  const ScenarioSpec spec = readScenarioFile(scenarioPath("perpendicular_lot"));
+  Recorder rec;
+  RunOutcome out;
+  expectSuccessfulRun(spec, RunStatus::Parked, rec, out);
+  EXPECT_GT(out.yield_s, 0.0);
+  bool yielded = false, saw_traffic = false;
+  for (const RunStep& s : rec.steps) {
+    yielded = yielded || s.holding;
+    for (const NearbyVehicle& v : s.nearby) saw_traffic = saw_traffic || (v.id == "through_1" && v.speed_mps > 0.5);
+  }
+  EXPECT_TRUE(yielded);
+  EXPECT_TRUE(saw_traffic);
+}
+
+TEST(ScenarioRun, ConvertedTpcapCaseRunsInSumo) {
+  const std::string dir = (std::filesystem::temp_directory_path() / ("hypark_tpcap_run_" + std::to_string(::getpid()))).string();
+  const TpcapScenarioFiles files = writeTpcapScenario(readTpcapFile(test::tpcapCase(1)), dir);
+  const ScenarioSpec spec = readScenarioFile(files.dir);
+  Recorder rec;
+  RunOutcome out;
+  expectSuccessfulRun(spec, RunStatus::Parked, rec, out);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScenarioRun, SameSeedSameRun) {
+  const ScenarioSpec spec = readScenarioFile(scenarioPath("angled_lot"));
+  Recorder a, b;
+  const RunOutcome ra = runScenario(spec, {}, a), rb = runScenario(spec, {}, b);
+  EXPECT_EQ(ra.length_m, rb.length_m);
+  EXPECT_EQ(ra.maneuver_s, rb.maneuver_s);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t i = 0; i < a.steps.size(); ++i) {
+    ASSERT_EQ(a.steps[i].reported.x, b.steps[i].reported.x);
+    ASSERT_EQ(a.steps[i].reported.y, b.steps[i].reported.y);
+  }
+}
+
+TEST(ScenarioRun, AnOccupiedGoalSpaceIsNoPlanNamingTheCar) {
+  ScenarioSpec spec = readScenarioFile(scenarioPath("perpendicular_lot"));
+  spec.goal = ParkInGoal{"north_row", 0};  // lots are filled in order: lot 0 is taken
+  Recorder rec;
+  const RunOutcome out = runScenario(spec, {}, rec);
+  EXPECT_EQ(out.status, RunStatus::NoPlan);
+  EXPECT_NE(out.reason.find("occupied by"), std::string::npos) << out.reason;
+}
+
+TEST(ScenarioRun, UnknownIdsAreInputErrors) {
+  ScenarioSpec spec = readScenarioFile(scenarioPath("perpendicular_lot"));
+  Recorder rec;
+  ScenarioSpec bad = spec;
+  bad.ego = "nobody";
+  EXPECT_THROW(runScenario(bad, {}, rec), SumoInputError);
+  bad = spec;
+  bad.goal = ParkInGoal{"no_such_area", 0};
+  EXPECT_THROW(runScenario(bad, {}, rec), SumoInputError);
+  bad = spec;
+  bad.goal = ParkInGoal{"north_row", 99};
+  EXPECT_THROW(runScenario(bad, {}, rec), SumoInputError);
+  bad = spec;
+  bad.goal = ExitToLane{"no_such_lane_0", 5.0};
+  EXPECT_THROW(runScenario(bad, {}, rec), SumoInputError);
+}
+
+}  // namespace
+}  // namespace hypark
