@@ -29,7 +29,7 @@ inline const char* toString(RunStatus s) {
 inline bool succeeded(RunStatus s) { return s == RunStatus::Parked || s == RunStatus::Exited; }
 
 /// The outcome of one run: what `--json` prints and the log's last record.
-/// Path figures are those of the plan driven last (after replans, that one).
+/// Length and cusps are those driven (over all plans, when the ego replanned).
 struct RunOutcome {
   RunStatus status{RunStatus::Error};
   std::string reason;

@@ -11,7 +11,6 @@
 #include <set>
 
 #include "collision/collision_world.h"
-#include "core/path_metrics.h"
 #include "plan/maneuver_planner.h"
 #include "sumo/ego_car.h"
 #include "sumo/goal_resolution.h"
@@ -143,6 +142,9 @@ class Run {
   double min_clearance_{std::numeric_limits<double>::infinity()};
   bool resumed_{false};
   double sumo_length_{0.0};
+  std::optional<Pose2> last_driven_;  // for the driven length and gear changes
+  Gear driven_gear_{Gear::Forward};
+  bool driven_moved_{false};
   std::map<std::string, LaneGeometry> lane_cache_;
 };
 
@@ -273,9 +275,6 @@ bool Run::plan(const Pose2& start, double speed_mps) {
   }
   path_ = prefix;
   path_.append(result.path);
-  const PathMetrics m = computeMetrics(path_);
-  outcome_.length_m = m.length_m;
-  outcome_.cusps = m.cusps;
   timed_ = {timeParameterize(path_, spec_.execution.limits, dt_, speed_mps), 0.0, 0};
   observer_.onTrajectory(t, timed_.trajectory);
   return true;
@@ -358,6 +357,16 @@ void Run::afterStep(RunStep& step, bool maneuvering) {
   }
   step.nearby = asNearby(around);
   if (maneuvering) {
+    if (last_driven_) {
+      const double d = std::hypot(step.commanded.x - last_driven_->x, step.commanded.y - last_driven_->y);
+      outcome_.length_m += d;
+      if (d > 0 && step.gear != driven_gear_ && driven_moved_) ++outcome_.cusps;
+      if (d > 0) {
+        driven_gear_ = step.gear;
+        driven_moved_ = true;
+      }
+    }
+    last_driven_ = step.commanded;
     min_clearance_ = std::min(min_clearance_, checker_->clearance(step.reported));
     if (lanes_->covers(ego)) outcome_.lane_blocked_s += dt_;
   }
@@ -438,8 +447,6 @@ RunOutcome Run::drive() {
         // From where it stands, with the vehicles standing around it now as obstacles.
         const Path old_path = path_;
         const Timed old_timed = timed_;
-        const double old_length = outcome_.length_m;
-        const int old_cusps = outcome_.cusps;
         if (plan(here.pose, 0.0)) {
           mode = Mode::Following;
           blocker.clear();
@@ -447,8 +454,6 @@ RunOutcome Run::drive() {
         }
         path_ = old_path;  // no way around: keep waiting on the old plan
         timed_ = old_timed;
-        outcome_.length_m = old_length;
-        outcome_.cusps = old_cusps;
       }
     } else {
       blocked_s = 0.0;
@@ -545,6 +550,7 @@ RunOutcome Run::execute() {
     ego_was_parked_ = parked(spec_.ego);
     ego_route_ = libsumo::Vehicle::getRoute(spec_.ego);
     const Pose2 start = rearAxleFromSumo(sumoPoseOf(spec_.ego), car_);
+    last_driven_ = start;
     const double speed = ego_was_parked_ ? 0.0 : libsumo::Vehicle::getSpeed(spec_.ego);
     lanes_ = std::make_unique<LaneStrips>(Point2{start.x, start.y}, kNearbyRadius_m);
     if (!plan(start, speed)) return finish(RunStatus::NoPlan, "");

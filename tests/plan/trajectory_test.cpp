@@ -108,3 +108,43 @@ TEST(Trajectory, BadLimitsAreRefused) {
 
 }  // namespace
 }  // namespace hypark
+
+namespace hypark {
+namespace {
+
+TEST(BrakeAlong, StopsWithinTheBrakingDistanceWithoutReversing) {
+  const Path path({Segment{{0, 0, 0}, 20.0, 0.0, Gear::Forward}, Segment{{20, 0, 0}, 5.0, 0.0, Gear::Reverse}});
+  const Trajectory t = brakeAlong(path, 2.0, 1.0, 0.1);
+  ASSERT_GE(t.points.size(), 2u);
+  EXPECT_EQ(t.points.back().speed_mps, 0.0);
+  EXPECT_NEAR(t.points.back().s_m, 2.0, 1e-9);  // v²/2a
+  for (std::size_t i = 1; i < t.points.size(); ++i) {
+    EXPECT_LE(t.points[i].speed_mps, t.points[i - 1].speed_mps);
+    EXPECT_GE(t.points[i].s_m, t.points[i - 1].s_m);
+    EXPECT_EQ(t.points[i].gear, Gear::Forward);
+  }
+}
+
+TEST(BrakeAlong, NeverDrivesPastTheEndOfTheStretch) {
+  const Path path({Segment{{0, 0, 0}, 1.0, 0.0, Gear::Forward}, Segment{{1, 0, 0}, 5.0, 0.0, Gear::Reverse}});
+  const Trajectory t = brakeAlong(path, 2.0, 1.0, 0.1);
+  EXPECT_NEAR(t.points.back().s_m, 1.0, 1e-9);
+  EXPECT_NEAR(t.points.back().pose.x, 1.0, 1e-9);
+  EXPECT_THROW(brakeAlong(path, 2.0, 0.0, 0.1), std::invalid_argument);
+}
+
+TEST(PathFrom, CutsInsideASegmentAndKeepsTheEnd) {
+  const Path path({Segment{{0, 0, 0}, 4.0, 0.25, Gear::Forward}, Segment{{0, 0, 0}, 3.0, 0.0, Gear::Reverse}});
+  const Path fixed({path.segments()[0], Segment{path.segments()[0].end(), 3.0, 0.0, Gear::Reverse}});
+  const Path rest = pathFrom(fixed, 2.5);
+  EXPECT_NEAR(rest.length(), fixed.length() - 2.5, 1e-12);
+  EXPECT_NEAR(rest.end().x, fixed.end().x, 1e-12);
+  EXPECT_NEAR(rest.end().y, fixed.end().y, 1e-12);
+  EXPECT_NEAR(rest.start().x, poseAlong(fixed, 2.5).x, 1e-12);
+  EXPECT_EQ(rest.segments().front().gear, Gear::Forward);
+  EXPECT_TRUE(pathFrom(fixed, 100.0).empty());
+  EXPECT_EQ(pathFrom(fixed, 0.0).segments(), fixed.segments());
+}
+
+}  // namespace
+}  // namespace hypark

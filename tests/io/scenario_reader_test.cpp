@@ -1,0 +1,87 @@
+#include "io/scenario_reader.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/input_error.h"
+
+namespace hypark {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ScenarioDir {
+  fs::path dir = fs::temp_directory_path() / ("hypark_scenario_" + std::to_string(::getpid()));
+  ScenarioDir() { fs::create_directories(dir); }
+  ~ScenarioDir() { fs::remove_all(dir); }
+  std::string write(const std::string& text, const std::string& name = "scenario.pbtxt") const {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  }
+};
+
+TEST(ScenarioReader, ReadsEveryFieldAndResolvesTheSumocfg) {
+  ScenarioDir d;
+  d.write(R"(sumocfg: "lot.sumocfg" ego: "car7"
+park_in { parking_area: "north" space_index: 3 }
+take_over_at_s: 12.5 seed: 9
+planner { k: 3 objective: "shortest" w_cusp: 20 }
+execution { forward_speed_mps: 1.5 yield_horizon_s: 4 max_replans: 1 }
+ignore_polygon_types: "marking"
+boundary { x: 0 y: 0 } boundary { x: 10 y: 0 } boundary { x: 10 y: 10 }
+sumo_args: "--seed" sumo_args: "4")");
+  const ScenarioSpec s = readScenarioFile(d.dir.string());
+  EXPECT_EQ(s.name, d.dir.filename().string());
+  EXPECT_EQ(s.sumocfg, (d.dir / "lot.sumocfg").string());
+  EXPECT_EQ(s.ego, "car7");
+  ASSERT_TRUE(std::holds_alternative<ParkInGoal>(s.goal));
+  EXPECT_EQ(std::get<ParkInGoal>(s.goal).space_index, 3);
+  EXPECT_EQ(s.take_over_at_s, 12.5);
+  EXPECT_EQ(s.seed, 9u);
+  EXPECT_EQ(s.planner.k, 3);
+  EXPECT_EQ(s.planner.objective, "shortest");
+  EXPECT_EQ(s.planner.w_cusp, 20.0);
+  EXPECT_FALSE(s.planner.w_length.has_value());
+  EXPECT_EQ(s.execution.limits.forward_speed_mps, 1.5);
+  EXPECT_EQ(s.execution.limits.reverse_speed_mps, ExecutionSettings{}.limits.reverse_speed_mps);  // default kept
+  EXPECT_EQ(s.execution.max_replans, 1);
+  EXPECT_EQ(s.boundary.size(), 3u);
+  EXPECT_EQ(s.sumo_args, (std::vector<std::string>{"--seed", "4"}));
+  // The text form reads back to the same spec.
+  const std::string again = d.write(scenarioText(s), "again.pbtxt");
+  const ScenarioSpec t = readScenarioFile(again);
+  EXPECT_EQ(t.sumocfg, s.sumocfg);
+  EXPECT_EQ(t.execution.limits.forward_speed_mps, 1.5);
+  EXPECT_EQ(t.planner.w_cusp, 20.0);
+}
+
+TEST(ScenarioReader, ErrorsNameTheFileAndTheField) {
+  ScenarioDir d;
+  auto message = [&](const std::string& text) {
+    try {
+      readScenarioFile(d.write(text));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" wheels: 4").find("scenario.pbtxt:1:"), std::string::npos);
+  EXPECT_NE(message("ego: \"e\" goal_pose { x: 1 }").find("sumocfg is missing"), std::string::npos);
+  EXPECT_NE(message("sumocfg: \"a\" ego: \"e\"").find("no goal"), std::string::npos);
+  EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" exit_to { lane: \"\" }").find("exit_to.lane"), std::string::npos);
+  EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" goal_pose { x: nan }").find("goal_pose.x"), std::string::npos);
+  EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" goal_pose {} execution { accel_mps2: -1 }").find("execution.accel_mps2"),
+            std::string::npos);
+  EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" goal_pose {} planner { objective: \"fast\" }").find("planner.objective"),
+            std::string::npos);
+  EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" goal_pose {} boundary { x: 0 } boundary { x: 1 } boundary { x: 2 }")
+                .find("boundary"),
+            std::string::npos);
+  EXPECT_THROW(readScenarioFile((d.dir / "missing.pbtxt").string()), InputError);
+}
+
+}  // namespace
+}  // namespace hypark
