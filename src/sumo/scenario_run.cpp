@@ -109,6 +109,7 @@ class Run {
   bool plan(const Pose2& start, double speed_mps);
   void command(const TrajectoryPoint& p, RunStep& step);
   double sumoBodyLength(const SumoPose& front, const Pose2& rear_axle);
+  std::optional<double> laneHeading(const SumoPose& front);
   void afterStep(RunStep& step, bool maneuvering);
   RunOutcome finish(RunStatus status, const std::string& reason);
   RunOutcome drive();
@@ -286,14 +287,19 @@ bool Run::plan(const Pose2& start, double speed_mps) {
 // thinks is its rear would "collide" the moment the ego reverses, metres
 // away in truth. So SUMO is told the length the ego really covers behind its
 // bumper along the lane it is mapped to.
-double Run::sumoBodyLength(const SumoPose& front, const Pose2& rear_axle) {
+std::optional<double> Run::laneHeading(const SumoPose& front) {
   const libsumo::TraCIRoadPosition road = libsumo::Simulation::convertRoad(front.x, front.y);
-  if (road.edgeID.empty() || road.laneIndex < 0) return car_.length_m();
+  if (road.edgeID.empty() || road.laneIndex < 0) return std::nullopt;
   const std::string lane = road.edgeID + "_" + std::to_string(road.laneIndex);
   auto it = lane_cache_.find(lane);
   if (it == lane_cache_.end()) it = lane_cache_.emplace(lane, laneGeometry(lane)).first;
-  const double theta = it->second.at(road.pos).theta;
-  const double ux = std::cos(theta), uy = std::sin(theta);
+  return it->second.at(road.pos).theta;
+}
+
+double Run::sumoBodyLength(const SumoPose& front, const Pose2& rear_axle) {
+  const std::optional<double> theta = laneHeading(front);
+  if (!theta) return car_.length_m();
+  const double ux = std::cos(*theta), uy = std::sin(*theta);
   double rear_most = front.x * ux + front.y * uy;
   for (const Point2& c : car_.footprint(rear_axle)) rear_most = std::min(rear_most, c.x * ux + c.y * uy);
   return std::clamp(front.x * ux + front.y * uy - rear_most, 0.1, car_.length_m());
@@ -418,6 +424,26 @@ RunOutcome Run::drive() {
         vehiclesNear({here.pose.x, here.pose.y}, kNearbyRadius_m, spec_.ego, static_ids_, !leaves_sumo_view);
     std::optional<std::string> conflict =
         firstConflict(upcoming, around, x.yield_horizon_s, kPredictionSample_s, x.yield_margin_m);
+    // In SUMO's view a follower keeps its gap to the ego's rear along the
+    // lane; backing into that gap is a collision to SUMO even where the
+    // footprints stay apart.
+    if (!conflict && !upcoming.empty())
+      if (const std::optional<double> theta = laneHeading(sumoFromRearAxle(here.pose, car_))) {
+        const double ux = std::cos(*theta), uy = std::sin(*theta);
+        auto rearMost = [&](const Footprint& f) {
+          double r = std::numeric_limits<double>::infinity();
+          for (const Point2& c : f) r = std::min(r, c.x * ux + c.y * uy);
+          return r;
+        };
+        double lowest = rearMost(car_.footprint(here.pose));
+        const double now_rear = lowest;
+        for (const Footprint& f : upcoming) lowest = std::min(lowest, rearMost(f));
+        for (const MovingVehicle& v : around)
+          if (std::isfinite(v.max_travel_m) && now_rear - lowest > v.max_travel_m - x.yield_margin_m) {
+            conflict = v.id;
+            break;
+          }
+      }
     // Resume only after the way has been clear for a while, not the first
     // step a prediction flickers off.
     if (conflict) clear_s = 0.0; else clear_s += dt_;
