@@ -154,7 +154,8 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
     case 1: {
       const auto& g = std::get<ParkInGoal>(s.goal);
       if (g.parking_area.empty()) throw fail("park_in.parking_area is empty");
-      if (g.space_index < 0) throw fail("park_in.space_index must be >= 0, got " + std::to_string(g.space_index));
+      if (g.space_index < -1)
+        throw fail("park_in.space_index must be >= 0 (or -1: the first free lot), got " + std::to_string(g.space_index));
       break;
     }
     case 2: {

@@ -13,7 +13,7 @@
 namespace hypark {
 
 /// Park in: lot `space_index` of a `<parkingArea>` (SUMO's lot order:
-/// roadside lots first, then the `<space>`s).
+/// roadside lots first, then the `<space>`s); -1 is the first free lot.
 struct ParkInGoal {
   std::string parking_area;
   int space_index{0};

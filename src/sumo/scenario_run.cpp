@@ -103,6 +103,7 @@ class Run {
  private:
   void prepareInputs();
   std::vector<std::string> sumoArgs() const;
+  ScenarioGoal chooseGoal() const;
   std::optional<std::string> waitForTakeOver();
   std::optional<std::string> waitForParkedCars();
   WorldSpec worldNow(const Pose2& start) const;
@@ -162,7 +163,28 @@ void Run::prepareInputs() {
     throw SumoInputError("unknown ego \"" + spec_.ego + "\": no <vehicle> or <trip> with that id in " +
                          (list.empty() ? std::string("the routes (none listed in ") + spec_.sumocfg + ")" : list));
   }
-  if (const auto* g = std::get_if<ParkInGoal>(&spec_.goal)) findParkingLot(*g, areas_);
+  if (const auto* g = std::get_if<ParkInGoal>(&spec_.goal); g && g->space_index >= 0) findParkingLot(*g, areas_);
+}
+
+ScenarioGoal Run::chooseGoal() const {
+  const auto* g = std::get_if<ParkInGoal>(&spec_.goal);
+  if (!g || g->space_index >= 0) return spec_.goal;
+  // "Any lot": the first one, in SUMO's order, that no standing car covers.
+  ParkInGoal probe{g->parking_area, 0};
+  const ParkingAreaXml& area = findParkingLot(probe, areas_);
+  WorldExtractionOptions o;
+  o.ego_id = spec_.ego;
+  const WorldSpec now = extractWorld(o);
+  const LaneGeometry lane = laneGeometry(area.lane);
+  for (int i = 0; i < area.lotCount(); ++i) {
+    const Footprint lot = car_.footprint(rearAxleFromSumo(parkedFrontPose(area, i, lane), car_));
+    const bool taken = std::any_of(now.obstacles.begin(), now.obstacles.end(), [&](const Obstacle& ob) {
+      return ob.kind == ObstacleKind::Car && ob.points.size() == 4 &&
+             footprintsOverlap(lot, {ob.points[0], ob.points[1], ob.points[2], ob.points[3]});
+    });
+    if (!taken) return ParkInGoal{g->parking_area, i};
+  }
+  throw SumoInputError("parking area \"" + g->parking_area + "\" has no free lot");
 }
 
 std::vector<std::string> Run::sumoArgs() const {
@@ -572,7 +594,7 @@ RunOutcome Run::execute() {
     outcome_.take_over_s = sumo_->time_s();
     car_ = egoCarModel(spec_.ego);
     sumo_length_ = car_.length_m();
-    goal_ = resolveGoal(spec_.goal, areas_, car_);
+    goal_ = resolveGoal(chooseGoal(), areas_, car_);
     ego_was_parked_ = parked(spec_.ego);
     ego_route_ = libsumo::Vehicle::getRoute(spec_.ego);
     const Pose2 start = rearAxleFromSumo(sumoPoseOf(spec_.ego), car_);

@@ -71,6 +71,10 @@ TEST(RunCommand, FlagsOverrideTheScenarioFile) {
   const auto r = runHypark("run " + shipped("perpendicular_lot") + " --goal south_row:8 --k 2 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "parked");
+  // No space index: the first free lot of the area.
+  const auto any = runHypark("run " + shipped("perpendicular_lot") + " --goal north_row --k 2 --json");
+  ASSERT_EQ(any.status, 0) << any.err;
+  EXPECT_EQ(nlohmann::json::parse(any.out)["status"], "parked");
 }
 
 TEST(RunCommand, MissingOrMalformedFilesAreOneLineErrors) {
