@@ -13,7 +13,8 @@ if [ "${1:-}" = "--sanitize" ]; then
     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1
-  export LSAN_OPTIONS="suppressions=$HYPARK_ROOT/tools/lsan.supp"
+  # print_suppressions=0: the summary would add lines to every one-line error the tests check.
+  export LSAN_OPTIONS="suppressions=$HYPARK_ROOT/tools/lsan.supp:print_suppressions=0"
 else
   hypark_build "$build"
 fi
