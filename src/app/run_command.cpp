@@ -105,6 +105,9 @@ ScenarioSpec specFrom(const RunOptions& o) {
   if (f.threads) p.threads = f.threads;
   if (f.objective) p.objective = f.objective;
   validateScenario(spec, o.scenario.empty() ? std::string("hypark run") : o.scenario);
+  // Absolute, so a log replays from any folder.
+  std::error_code ec;
+  if (const auto abs = std::filesystem::absolute(spec.sumocfg, ec); !ec) spec.sumocfg = abs.lexically_normal().string();
   return spec;
 }
 
@@ -137,14 +140,30 @@ nlohmann::json outcomeJson(const ScenarioSpec& spec, const RunOutcome& r) {
 /// error is reported after the run (the simulation is not cut short by it).
 class RunRecorder : public RunObserver {
  public:
-  explicit RunRecorder(LogWriter* log) : log_(log) {}
-  void onWorld(double, const WorldSpec& world) override {
-    guard([&] { log_->writeWorld(world); });
+  RunRecorder(LogWriter* log, const ScenarioSpec& spec, const std::vector<std::string>& command_line)
+      : log_(log), spec_(spec), command_line_(command_line) {}
+  void onSumoStart(const std::vector<std::string>& args) override {
+    guard([&] { log_->writeRunHeader(command_line_, hyparkVersion(), sumoVersion(), spec_, args); });
   }
-  void onPlan(double, const PlanProblem& problem, const HybridConfig& config, const PlanResult& result) override {
+  void onTakeOver(const TakeOver& t) override {
+    guard([&] { log_->writeTakeOver(t); });
+  }
+  void onWorld(double t, const WorldSpec& world) override {
+    guard([&] { log_->writeWorld(world, t); });
+  }
+  void onPlan(double t, const PlanProblem& problem, const HybridConfig& config, const PlanResult& result) override {
     last_problem_ = problem;
     last_result_ = result;
-    guard([&] { log_->writePlan(problem, config, result); });
+    guard([&] { log_->writePlan(problem, config, result, t); });
+  }
+  void onTrajectory(double t, const Trajectory& trajectory) override {
+    guard([&] { log_->writeTrajectory(trajectory, t); });
+  }
+  void onStep(const RunStep& step) override {
+    guard([&] { log_->writeStep(step); });
+  }
+  void onOutcome(const RunOutcome& outcome) override {
+    guard([&] { log_->writeOutcome(outcome); });
   }
   const std::optional<PlanProblem>& lastProblem() const { return last_problem_; }
   const PlanResult& lastResult() const { return last_result_; }
@@ -161,6 +180,8 @@ class RunRecorder : public RunObserver {
     }
   }
   LogWriter* log_;
+  const ScenarioSpec& spec_;
+  const std::vector<std::string>& command_line_;
   std::optional<PlanProblem> last_problem_;
   PlanResult last_result_;
   std::string error_;
@@ -179,15 +200,12 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
   }
   std::optional<LogWriter> log;
   try {
-    if (!o.log_file.empty()) {
-      log.emplace(o.log_file);
-      log->writeHeader(command_line, hyparkVersion(), sumoVersion());
-    }
+    if (!o.log_file.empty()) log.emplace(o.log_file);  // opened now: an unwritable log fails before SUMO starts
   } catch (const std::exception& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitOutputError;
   }
-  RunRecorder recorder(log ? &*log : nullptr);
+  RunRecorder recorder(log ? &*log : nullptr, spec, command_line);
   RunOutcome outcome;
   try {
     outcome = runScenario(spec, RunOutputs{o.fcd_file}, recorder);

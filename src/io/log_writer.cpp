@@ -38,10 +38,12 @@ LogWriter::~LogWriter() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void LogWriter::writeHeader(const std::vector<std::string>& argv, const std::string& hypark_version,
-                            const std::string& sumo_version) {
-  // Arguments are file names in whatever encoding the shell used; proto3
-  // would refuse to read back non-UTF-8 strings, so they are stored repaired.
+namespace {
+
+// Arguments are file names in whatever encoding the shell used; proto3
+// would refuse to read back non-UTF-8 strings, so they are stored repaired.
+pb::LogRecord headerRecord(const std::vector<std::string>& argv, const std::string& hypark_version,
+                           const std::string& sumo_version) {
   pb::LogRecord rec;
   pb::Header* h = rec.mutable_header();
   h->set_format_version(kLogFormatVersion);
@@ -50,24 +52,74 @@ void LogWriter::writeHeader(const std::vector<std::string>& argv, const std::str
   h->set_sumo_version(validUtf8(sumo_version));
   for (const std::string& a : argv) h->add_command_line(validUtf8(a));
   h->set_created_utc(utcNowIso8601());
+  return rec;
+}
+
+}  // namespace
+
+void LogWriter::writeHeader(const std::vector<std::string>& argv, const std::string& hypark_version,
+                            const std::string& sumo_version) {
+  writeRecord(headerRecord(argv, hypark_version, sumo_version).SerializeAsString());
+  header_written_ = true;
+}
+
+void LogWriter::writeRunHeader(const std::vector<std::string>& argv, const std::string& hypark_version,
+                               const std::string& sumo_version, const ScenarioSpec& scenario,
+                               const std::vector<std::string>& sumo_args) {
+  pb::LogRecord rec = headerRecord(argv, hypark_version, sumo_version);
+  pb::Header* h = rec.mutable_header();
+  *h->mutable_scenario() = toProto(scenario);
+  for (const std::string& a : sumo_args) h->add_sumo_args(validUtf8(a));
+  h->set_seed(scenario.seed);
   writeRecord(rec.SerializeAsString());
   header_written_ = true;
 }
 
-void LogWriter::writePlan(const PlanProblem& problem, const HybridConfig& config, const PlanResult& result) {
+void LogWriter::writeTakeOver(const TakeOver& take_over) {
+  if (!header_written_) throw std::logic_error("LogWriter::writeTakeOver before the header");
+  pb::LogRecord rec;
+  *rec.mutable_take_over() = toProto(take_over);
+  writeRecord(rec.SerializeAsString());
+}
+
+void LogWriter::writeTrajectory(const Trajectory& trajectory, double t_s) {
+  if (!header_written_) throw std::logic_error("LogWriter::writeTrajectory before the header");
+  pb::LogRecord rec;
+  *rec.mutable_trajectory() = toProto(trajectory, t_s);
+  writeRecord(rec.SerializeAsString());
+}
+
+void LogWriter::writeStep(const RunStep& step) {
+  if (!header_written_) throw std::logic_error("LogWriter::writeStep before the header");
+  pb::LogRecord rec;
+  *rec.mutable_step() = toProto(step);
+  writeRecord(rec.SerializeAsString());
+}
+
+void LogWriter::writeOutcome(const RunOutcome& outcome) {
+  if (!header_written_) throw std::logic_error("LogWriter::writeOutcome before the header");
+  pb::LogRecord rec;
+  *rec.mutable_outcome() = toProto(outcome);
+  writeRecord(rec.SerializeAsString());
+}
+
+void LogWriter::writePlan(const PlanProblem& problem, const HybridConfig& config, const PlanResult& result,
+                          double t_s) {
   if (!header_written_) throw std::logic_error("LogWriter::writePlan before writeHeader");
   pb::LogRecord rec;
   pb::Plan* plan = rec.mutable_plan();
   *plan->mutable_request() = toProto(problem);
   *plan->mutable_config() = toProto(config);
   *plan->mutable_result() = toProto(result);
+  plan->set_t_s(t_s);
   writeRecord(rec.SerializeAsString());
 }
 
-void LogWriter::writeWorld(const WorldSpec& world) {
+void LogWriter::writeWorld(const WorldSpec& world, double t_s) {
   if (!header_written_) throw std::logic_error("LogWriter::writeWorld before writeHeader");
   pb::LogRecord rec;
   *rec.mutable_world() = toProto(world);
+  rec.mutable_world()->set_t_s(t_s);
   writeRecord(rec.SerializeAsString());
 }
 

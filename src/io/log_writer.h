@@ -8,6 +8,9 @@
 #include "plan/plan_problem.h"
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
+#include "scenario/run_observer.h"
+#include "scenario/run_outcome.h"
+#include "scenario/scenario_spec.h"
 
 namespace hypark {
 
@@ -38,10 +41,20 @@ class LogWriter {
   /// known) SUMO, the command line and the creation time in UTC (ISO 8601).
   void writeHeader(const std::vector<std::string>& argv, const std::string& hypark_version,
                    const std::string& sumo_version = {});
-  /// One planning query with its configuration and outcome.
-  void writePlan(const PlanProblem& problem, const HybridConfig& config, const PlanResult& result);
+  /// The header of a `hypark run` log: the above plus the scenario as run,
+  /// the exact SUMO options and the seed.
+  void writeRunHeader(const std::vector<std::string>& argv, const std::string& hypark_version,
+                      const std::string& sumo_version, const ScenarioSpec& scenario,
+                      const std::vector<std::string>& sumo_args);
+  /// One planning query with its configuration and outcome (`t_s`: the
+  /// simulation time, for runs).
+  void writePlan(const PlanProblem& problem, const HybridConfig& config, const PlanResult& result, double t_s = 0.0);
   /// A static world (e.g. extracted from SUMO) on its own.
-  void writeWorld(const WorldSpec& world);
+  void writeWorld(const WorldSpec& world, double t_s = 0.0);
+  void writeTakeOver(const TakeOver& take_over);
+  void writeTrajectory(const Trajectory& trajectory, double t_s);
+  void writeStep(const RunStep& step);
+  void writeOutcome(const RunOutcome& outcome);
 
  private:
   /// Writes one serialized LogRecord with its size prefix.

@@ -395,4 +395,271 @@ HybridConfig fromProto(const pb::PlannerConfig& m) {
   return c;
 }
 
+namespace {
+
+template <typename T, typename P>
+void copyIf(std::optional<T>& to, bool has, const P& value) {
+  if (has) to = static_cast<T>(value);
+}
+
+}  // namespace
+
+ScenarioSpec fromProto(const pb::Scenario& m) {
+  ScenarioSpec s;
+  s.name = m.name();
+  s.sumocfg = m.sumocfg();
+  s.ego = m.ego();
+  switch (m.goal_case()) {
+    case pb::Scenario::kParkIn: s.goal = ParkInGoal{m.park_in().parking_area(), m.park_in().space_index()}; break;
+    case pb::Scenario::kGoalPose:
+      s.goal = GoalPose{m.goal_pose().x(), m.goal_pose().y(), m.goal_pose().angle_deg()};
+      break;
+    case pb::Scenario::kExitTo: s.goal = ExitToLane{m.exit_to().lane(), m.exit_to().pos_m()}; break;
+    case pb::Scenario::GOAL_NOT_SET: break;
+  }
+  if (m.has_take_over_at_s()) s.take_over_at_s = m.take_over_at_s();
+  if (m.has_seed()) s.seed = m.seed();
+  const pb::PlannerSettings& p = m.planner();
+  copyIf(s.planner.k, p.has_k(), p.k());
+  copyIf(s.planner.objective, p.has_objective(), p.objective());
+  copyIf(s.planner.time_budget_ms, p.has_time_budget_ms(), p.time_budget_ms());
+  copyIf(s.planner.threads, p.has_threads(), p.threads());
+  copyIf(s.planner.w_length, p.has_w_length(), p.w_length());
+  copyIf(s.planner.w_cusp, p.has_w_cusp(), p.w_cusp());
+  copyIf(s.planner.w_reverse, p.has_w_reverse(), p.w_reverse());
+  copyIf(s.planner.w_smooth, p.has_w_smooth(), p.w_smooth());
+  copyIf(s.planner.w_clearance, p.has_w_clearance(), p.w_clearance());
+  copyIf(s.planner.safe_distance_m, p.has_safe_distance_m(), p.safe_distance_m());
+  const pb::ExecutionSettings& e = m.execution();
+  ExecutionSettings& x = s.execution;
+  if (e.has_forward_speed_mps()) x.limits.forward_speed_mps = e.forward_speed_mps();
+  if (e.has_reverse_speed_mps()) x.limits.reverse_speed_mps = e.reverse_speed_mps();
+  if (e.has_accel_mps2()) x.limits.accel_mps2 = e.accel_mps2();
+  if (e.has_cusp_dwell_s()) x.limits.cusp_dwell_s = e.cusp_dwell_s();
+  if (e.has_yield_horizon_s()) x.yield_horizon_s = e.yield_horizon_s();
+  if (e.has_yield_margin_m()) x.yield_margin_m = e.yield_margin_m();
+  if (e.has_replan_after_s()) x.replan_after_s = e.replan_after_s();
+  if (e.has_max_replans()) x.max_replans = e.max_replans();
+  if (e.has_max_maneuver_s()) x.max_maneuver_s = e.max_maneuver_s();
+  if (e.has_settle_s()) x.settle_s = e.settle_s();
+  if (e.has_parked_wait_s()) x.parked_wait_s = e.parked_wait_s();
+  s.ignore_polygon_types.assign(m.ignore_polygon_types().begin(), m.ignore_polygon_types().end());
+  for (const pb::Point2& q : m.boundary()) s.boundary.push_back({q.x(), q.y()});
+  s.sumo_args.assign(m.sumo_args().begin(), m.sumo_args().end());
+  return s;
+}
+
+namespace {
+
+template <typename T, typename Set>
+void setIf(const std::optional<T>& v, Set set) {
+  if (v) set(*v);
+}
+
+}  // namespace
+
+pb::Scenario toProto(const ScenarioSpec& s) {
+  pb::Scenario m;
+  m.set_name(s.name);
+  m.set_sumocfg(s.sumocfg);
+  m.set_ego(s.ego);
+  if (const auto* g = std::get_if<ParkInGoal>(&s.goal)) {
+    m.mutable_park_in()->set_parking_area(g->parking_area);
+    m.mutable_park_in()->set_space_index(g->space_index);
+  } else if (const auto* g = std::get_if<GoalPose>(&s.goal)) {
+    m.mutable_goal_pose()->set_x(g->x);
+    m.mutable_goal_pose()->set_y(g->y);
+    m.mutable_goal_pose()->set_angle_deg(g->angle_deg);
+  } else if (const auto* g = std::get_if<ExitToLane>(&s.goal)) {
+    m.mutable_exit_to()->set_lane(g->lane);
+    m.mutable_exit_to()->set_pos_m(g->pos_m);
+  }
+  if (s.take_over_at_s) m.set_take_over_at_s(*s.take_over_at_s);
+  m.set_seed(s.seed);
+  pb::PlannerSettings* p = m.mutable_planner();
+  setIf(s.planner.k, [&](int v) { p->set_k(v); });
+  setIf(s.planner.objective, [&](const std::string& v) { p->set_objective(v); });
+  setIf(s.planner.time_budget_ms, [&](double v) { p->set_time_budget_ms(v); });
+  setIf(s.planner.threads, [&](int v) { p->set_threads(v); });
+  setIf(s.planner.w_length, [&](double v) { p->set_w_length(v); });
+  setIf(s.planner.w_cusp, [&](double v) { p->set_w_cusp(v); });
+  setIf(s.planner.w_reverse, [&](double v) { p->set_w_reverse(v); });
+  setIf(s.planner.w_smooth, [&](double v) { p->set_w_smooth(v); });
+  setIf(s.planner.w_clearance, [&](double v) { p->set_w_clearance(v); });
+  setIf(s.planner.safe_distance_m, [&](double v) { p->set_safe_distance_m(v); });
+  // The execution settings are written in full so a log states what was used.
+  const ExecutionSettings& x = s.execution;
+  pb::ExecutionSettings* e = m.mutable_execution();
+  e->set_forward_speed_mps(x.limits.forward_speed_mps);
+  e->set_reverse_speed_mps(x.limits.reverse_speed_mps);
+  e->set_accel_mps2(x.limits.accel_mps2);
+  e->set_cusp_dwell_s(x.limits.cusp_dwell_s);
+  e->set_yield_horizon_s(x.yield_horizon_s);
+  e->set_yield_margin_m(x.yield_margin_m);
+  e->set_replan_after_s(x.replan_after_s);
+  e->set_max_replans(x.max_replans);
+  e->set_max_maneuver_s(x.max_maneuver_s);
+  e->set_settle_s(x.settle_s);
+  e->set_parked_wait_s(x.parked_wait_s);
+  for (const std::string& t : s.ignore_polygon_types) m.add_ignore_polygon_types(t);
+  for (const Point2& q : s.boundary) {
+    pb::Point2* o = m.add_boundary();
+    o->set_x(q.x);
+    o->set_y(q.y);
+  }
+  for (const std::string& a : s.sumo_args) m.add_sumo_args(a);
+  return m;
+}
+
+
+pb::SumoPose toProto(const SumoPose& p) {
+  pb::SumoPose m;
+  m.set_x(p.x);
+  m.set_y(p.y);
+  m.set_angle_deg(p.angle_deg);
+  return m;
+}
+
+SumoPose fromProto(const pb::SumoPose& m) { return {m.x(), m.y(), m.angle_deg()}; }
+
+pb::TakeOver toProto(const TakeOver& t) {
+  pb::TakeOver m;
+  m.set_t_s(t.t_s);
+  *m.mutable_vehicle() = toProto(t.car);
+  *m.mutable_start() = toProto(t.start);
+  *m.mutable_start_sumo() = toProto(t.start_sumo);
+  m.set_speed_mps(t.speed_mps);
+  m.set_was_parked(t.was_parked);
+  *m.mutable_goal() = toProto(t.goal);
+  *m.mutable_goal_sumo() = toProto(t.goal_sumo);
+  m.set_goal_description(validUtf8(t.goal_description));
+  return m;
+}
+
+TakeOver fromProto(const pb::TakeOver& m) {
+  return {m.t_s(),         fromProto(m.vehicle()),    fromProto(m.start()), fromProto(m.start_sumo()),
+          m.speed_mps(),   m.was_parked(),            fromProto(m.goal()),  fromProto(m.goal_sumo()),
+          m.goal_description()};
+}
+
+pb::Trajectory toProto(const Trajectory& t, double t_s) {
+  pb::Trajectory m;
+  m.set_t_s(t_s);
+  for (const TrajectoryPoint& p : t.points) {
+    pb::TrajectoryPoint* q = m.add_points();
+    q->set_t_s(p.t_s);
+    *q->mutable_pose() = toProto(p.pose);
+    q->set_speed_mps(p.speed_mps);
+    q->set_gear(toProto(p.gear));
+    q->set_s_m(p.s_m);
+  }
+  return m;
+}
+
+Trajectory fromProto(const pb::Trajectory& m) {
+  Trajectory t;
+  for (const pb::TrajectoryPoint& q : m.points())
+    t.points.push_back({q.t_s(), fromProto(q.pose()), q.speed_mps(), fromProto(q.gear()), q.s_m()});
+  return t;
+}
+
+pb::Step toProto(const RunStep& s) {
+  pb::Step m;
+  m.set_t_s(s.t_s);
+  *m.mutable_commanded() = toProto(s.commanded);
+  *m.mutable_reported() = toProto(s.reported);
+  *m.mutable_commanded_sumo() = toProto(s.commanded_sumo);
+  *m.mutable_reported_sumo() = toProto(s.reported_sumo);
+  m.set_speed_mps(s.speed_mps);
+  m.set_gear(toProto(s.gear));
+  m.set_holding(s.holding);
+  for (const NearbyVehicle& v : s.nearby) {
+    pb::NearbyVehicle* n = m.add_nearby();
+    n->set_id(validUtf8(v.id));
+    for (const Point2& p : v.footprint) *n->add_footprint() = toProto(p);
+    n->set_speed_mps(v.speed_mps);
+  }
+  for (const std::string& e : s.events) m.add_events(validUtf8(e));
+  m.set_sumo_length_m(s.sumo_length_m);
+  m.set_sumo_driven(s.sumo_driven);
+  m.set_arrived(s.arrived);
+  return m;
+}
+
+RunStep fromProto(const pb::Step& m) {
+  RunStep s;
+  s.t_s = m.t_s();
+  s.commanded = fromProto(m.commanded());
+  s.reported = fromProto(m.reported());
+  s.commanded_sumo = fromProto(m.commanded_sumo());
+  s.reported_sumo = fromProto(m.reported_sumo());
+  s.speed_mps = m.speed_mps();
+  s.gear = m.gear() == pb::GEAR_UNSPECIFIED ? Gear::Forward : fromProto(m.gear());
+  s.holding = m.holding();
+  for (const pb::NearbyVehicle& n : m.nearby()) {
+    if (n.footprint_size() != 4) throw InputError("step nearby vehicle \"" + n.id() + "\" footprint needs 4 points");
+    NearbyVehicle v{n.id(), {}, n.speed_mps()};
+    for (int i = 0; i < 4; ++i) v.footprint[static_cast<std::size_t>(i)] = fromProto(n.footprint(i));
+    s.nearby.push_back(std::move(v));
+  }
+  s.events.assign(m.events().begin(), m.events().end());
+  s.sumo_length_m = m.sumo_length_m();
+  s.sumo_driven = m.sumo_driven();
+  s.arrived = m.arrived();
+  return s;
+}
+
+RunStatus runStatusFromString(const std::string& s) {
+  for (RunStatus r : {RunStatus::Parked, RunStatus::Exited, RunStatus::NoPlan, RunStatus::Blocked,
+                      RunStatus::Collision, RunStatus::Error})
+    if (s == toString(r)) return r;
+  throw InputError("outcome status \"" + s + "\" is unknown");
+}
+
+pb::Outcome toProto(const RunOutcome& o) {
+  pb::Outcome m;
+  m.set_status(toString(o.status));
+  m.set_reason(validUtf8(o.reason));
+  m.set_goal_kind(o.goal_kind);
+  m.set_take_over_s(o.take_over_s);
+  m.set_plan_ms(o.plan_ms);
+  m.set_length_m(o.length_m);
+  m.set_cusps(o.cusps);
+  m.set_maneuver_s(o.maneuver_s);
+  m.set_final_pos_err_m(o.final_pos_err_m);
+  m.set_final_heading_err_deg(o.final_heading_err_deg);
+  m.set_min_clearance_m(o.min_clearance_m);
+  m.set_collisions_hypark(o.collisions_hypark);
+  m.set_collisions_sumo(o.collisions_sumo);
+  m.set_yield_s(o.yield_s);
+  m.set_replans(o.replans);
+  m.set_lane_blocked_s(o.lane_blocked_s);
+  m.set_steps(o.steps);
+  m.set_max_command_err_m(o.max_command_err_m);
+  return m;
+}
+
+RunOutcome fromProto(const pb::Outcome& m) {
+  RunOutcome o;
+  o.status = runStatusFromString(m.status());
+  o.reason = m.reason();
+  o.goal_kind = m.goal_kind();
+  o.take_over_s = m.take_over_s();
+  o.plan_ms = m.plan_ms();
+  o.length_m = m.length_m();
+  o.cusps = m.cusps();
+  o.maneuver_s = m.maneuver_s();
+  o.final_pos_err_m = m.final_pos_err_m();
+  o.final_heading_err_deg = m.final_heading_err_deg();
+  o.min_clearance_m = m.min_clearance_m();
+  o.collisions_hypark = m.collisions_hypark();
+  o.collisions_sumo = m.collisions_sumo();
+  o.yield_s = m.yield_s();
+  o.replans = m.replans();
+  o.lane_blocked_s = m.lane_blocked_s();
+  o.steps = m.steps();
+  o.max_command_err_m = m.max_command_err_m();
+  return o;
+}
+
 }  // namespace hypark

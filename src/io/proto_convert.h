@@ -28,6 +28,9 @@
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
 #include "proto/hypark.pb.h"
+#include "scenario/run_observer.h"
+#include "scenario/run_outcome.h"
+#include "scenario/scenario_spec.h"
 
 namespace hypark {
 
@@ -86,5 +89,24 @@ pb::PlannerConfig toProto(const HybridConfig& c);
 /// A single C-PRM run: written as a HybridConfig with k = 1 and threads = 1.
 pb::PlannerConfig toProto(const CprmConfig& c);
 HybridConfig fromProto(const pb::PlannerConfig& m);
+
+/// The scenario of `hypark run`; toProto writes every execution setting (the
+/// defaults filled in) so a log states what was used.
+pb::Scenario toProto(const ScenarioSpec& s);
+ScenarioSpec fromProto(const pb::Scenario& m);
+
+pb::SumoPose toProto(const SumoPose& p);
+SumoPose fromProto(const pb::SumoPose& m);
+pb::TakeOver toProto(const TakeOver& t);
+TakeOver fromProto(const pb::TakeOver& m);
+/// `t_s`: the simulation time the trajectory starts at.
+pb::Trajectory toProto(const Trajectory& t, double t_s);
+Trajectory fromProto(const pb::Trajectory& m);
+pb::Step toProto(const RunStep& s);
+RunStep fromProto(const pb::Step& m);
+/// "parked", "exited", ... (scenario/run_outcome.h toString) and back.
+RunStatus runStatusFromString(const std::string& s);
+pb::Outcome toProto(const RunOutcome& o);
+RunOutcome fromProto(const pb::Outcome& m);
 
 }  // namespace hypark

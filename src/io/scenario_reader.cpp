@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/input_error.h"
+#include "io/proto_convert.h"
 #include "io/problem_reader.h"
 #include "io/text_format_errors.h"
 #include "plan/cost_model.h"
@@ -16,114 +17,6 @@
 namespace hypark {
 
 namespace {
-
-template <typename T, typename P>
-void copyIf(std::optional<T>& to, bool has, const P& value) {
-  if (has) to = static_cast<T>(value);
-}
-
-ScenarioSpec fromProto(const pb::Scenario& m) {
-  ScenarioSpec s;
-  s.name = m.name();
-  s.sumocfg = m.sumocfg();
-  s.ego = m.ego();
-  switch (m.goal_case()) {
-    case pb::Scenario::kParkIn: s.goal = ParkInGoal{m.park_in().parking_area(), m.park_in().space_index()}; break;
-    case pb::Scenario::kGoalPose:
-      s.goal = GoalPose{m.goal_pose().x(), m.goal_pose().y(), m.goal_pose().angle_deg()};
-      break;
-    case pb::Scenario::kExitTo: s.goal = ExitToLane{m.exit_to().lane(), m.exit_to().pos_m()}; break;
-    case pb::Scenario::GOAL_NOT_SET: break;
-  }
-  if (m.has_take_over_at_s()) s.take_over_at_s = m.take_over_at_s();
-  if (m.has_seed()) s.seed = m.seed();
-  const pb::PlannerSettings& p = m.planner();
-  copyIf(s.planner.k, p.has_k(), p.k());
-  copyIf(s.planner.objective, p.has_objective(), p.objective());
-  copyIf(s.planner.time_budget_ms, p.has_time_budget_ms(), p.time_budget_ms());
-  copyIf(s.planner.threads, p.has_threads(), p.threads());
-  copyIf(s.planner.w_length, p.has_w_length(), p.w_length());
-  copyIf(s.planner.w_cusp, p.has_w_cusp(), p.w_cusp());
-  copyIf(s.planner.w_reverse, p.has_w_reverse(), p.w_reverse());
-  copyIf(s.planner.w_smooth, p.has_w_smooth(), p.w_smooth());
-  copyIf(s.planner.w_clearance, p.has_w_clearance(), p.w_clearance());
-  copyIf(s.planner.safe_distance_m, p.has_safe_distance_m(), p.safe_distance_m());
-  const pb::ExecutionSettings& e = m.execution();
-  ExecutionSettings& x = s.execution;
-  if (e.has_forward_speed_mps()) x.limits.forward_speed_mps = e.forward_speed_mps();
-  if (e.has_reverse_speed_mps()) x.limits.reverse_speed_mps = e.reverse_speed_mps();
-  if (e.has_accel_mps2()) x.limits.accel_mps2 = e.accel_mps2();
-  if (e.has_cusp_dwell_s()) x.limits.cusp_dwell_s = e.cusp_dwell_s();
-  if (e.has_yield_horizon_s()) x.yield_horizon_s = e.yield_horizon_s();
-  if (e.has_yield_margin_m()) x.yield_margin_m = e.yield_margin_m();
-  if (e.has_replan_after_s()) x.replan_after_s = e.replan_after_s();
-  if (e.has_max_replans()) x.max_replans = e.max_replans();
-  if (e.has_max_maneuver_s()) x.max_maneuver_s = e.max_maneuver_s();
-  if (e.has_settle_s()) x.settle_s = e.settle_s();
-  if (e.has_parked_wait_s()) x.parked_wait_s = e.parked_wait_s();
-  s.ignore_polygon_types.assign(m.ignore_polygon_types().begin(), m.ignore_polygon_types().end());
-  for (const pb::Point2& q : m.boundary()) s.boundary.push_back({q.x(), q.y()});
-  s.sumo_args.assign(m.sumo_args().begin(), m.sumo_args().end());
-  return s;
-}
-
-template <typename T, typename Set>
-void setIf(const std::optional<T>& v, Set set) {
-  if (v) set(*v);
-}
-
-pb::Scenario toProto(const ScenarioSpec& s) {
-  pb::Scenario m;
-  m.set_name(s.name);
-  m.set_sumocfg(s.sumocfg);
-  m.set_ego(s.ego);
-  if (const auto* g = std::get_if<ParkInGoal>(&s.goal)) {
-    m.mutable_park_in()->set_parking_area(g->parking_area);
-    m.mutable_park_in()->set_space_index(g->space_index);
-  } else if (const auto* g = std::get_if<GoalPose>(&s.goal)) {
-    m.mutable_goal_pose()->set_x(g->x);
-    m.mutable_goal_pose()->set_y(g->y);
-    m.mutable_goal_pose()->set_angle_deg(g->angle_deg);
-  } else if (const auto* g = std::get_if<ExitToLane>(&s.goal)) {
-    m.mutable_exit_to()->set_lane(g->lane);
-    m.mutable_exit_to()->set_pos_m(g->pos_m);
-  }
-  if (s.take_over_at_s) m.set_take_over_at_s(*s.take_over_at_s);
-  m.set_seed(s.seed);
-  pb::PlannerSettings* p = m.mutable_planner();
-  setIf(s.planner.k, [&](int v) { p->set_k(v); });
-  setIf(s.planner.objective, [&](const std::string& v) { p->set_objective(v); });
-  setIf(s.planner.time_budget_ms, [&](double v) { p->set_time_budget_ms(v); });
-  setIf(s.planner.threads, [&](int v) { p->set_threads(v); });
-  setIf(s.planner.w_length, [&](double v) { p->set_w_length(v); });
-  setIf(s.planner.w_cusp, [&](double v) { p->set_w_cusp(v); });
-  setIf(s.planner.w_reverse, [&](double v) { p->set_w_reverse(v); });
-  setIf(s.planner.w_smooth, [&](double v) { p->set_w_smooth(v); });
-  setIf(s.planner.w_clearance, [&](double v) { p->set_w_clearance(v); });
-  setIf(s.planner.safe_distance_m, [&](double v) { p->set_safe_distance_m(v); });
-  // The execution settings are written in full so a log states what was used.
-  const ExecutionSettings& x = s.execution;
-  pb::ExecutionSettings* e = m.mutable_execution();
-  e->set_forward_speed_mps(x.limits.forward_speed_mps);
-  e->set_reverse_speed_mps(x.limits.reverse_speed_mps);
-  e->set_accel_mps2(x.limits.accel_mps2);
-  e->set_cusp_dwell_s(x.limits.cusp_dwell_s);
-  e->set_yield_horizon_s(x.yield_horizon_s);
-  e->set_yield_margin_m(x.yield_margin_m);
-  e->set_replan_after_s(x.replan_after_s);
-  e->set_max_replans(x.max_replans);
-  e->set_max_maneuver_s(x.max_maneuver_s);
-  e->set_settle_s(x.settle_s);
-  e->set_parked_wait_s(x.parked_wait_s);
-  for (const std::string& t : s.ignore_polygon_types) m.add_ignore_polygon_types(t);
-  for (const Point2& q : s.boundary) {
-    pb::Point2* o = m.add_boundary();
-    o->set_x(q.x);
-    o->set_y(q.y);
-  }
-  for (const std::string& a : s.sumo_args) m.add_sumo_args(a);
-  return m;
-}
 
 std::string num(double v) {
   std::ostringstream s;

@@ -8,6 +8,7 @@
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
 #include "plan/trajectory.h"
+#include "scenario/navigation_pose.h"
 #include "scenario/run_outcome.h"
 
 namespace hypark {
@@ -25,6 +26,15 @@ struct RunStep {
   double t_s{0.0};  ///< simulation time after the step
   Pose2 commanded;
   Pose2 reported;
+  /// The same in SUMO's terms, exactly as sent and as read back.
+  SumoPose commanded_sumo;
+  SumoPose reported_sumo;
+  /// The length SUMO was given for the ego this step (its extent along the lane).
+  double sumo_length_m{0.0};
+  /// SUMO's driver had the ego (after a hand-back): nothing was commanded.
+  bool sumo_driven{false};
+  /// The ego has left the simulation (it arrived): no reported pose.
+  bool arrived{false};
   double speed_mps{0.0};  ///< commanded |v| (SUMO's speed is never negative)
   Gear gear{Gear::Forward};
   bool holding{false};    ///< held or braking for another vehicle
@@ -32,12 +42,29 @@ struct RunStep {
   std::vector<std::string> events;  ///< "yield <id>", "replan", "collision <id>", "sumo_collision <id>", ...
 };
 
-/// What a run reports as it goes, in order: the world and the plan (again
-/// after each replan), the trajectory, every step, then the outcome. The log
+/// The moment hypark takes the ego over.
+struct TakeOver {
+  double t_s{0.0};
+  CarModel car;          ///< from the ego's vType
+  Pose2 start;           ///< rear axle
+  SumoPose start_sumo;
+  double speed_mps{0.0};
+  bool was_parked{false};
+  Pose2 goal;            ///< rear axle
+  SumoPose goal_sumo;
+  std::string goal_description;
+};
+
+/// What a run reports as it goes, in order: SUMO's start, the take-over, the
+/// world and the plan (again after each replan), the trajectory (again after
+/// each replan or re-timing), every step, then the outcome. The log
 /// writer is one; tests use others. Callbacks run on the simulation thread.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
+  /// The exact SUMO options the run started SUMO with.
+  virtual void onSumoStart(const std::vector<std::string>& /*sumo_args*/) {}
+  virtual void onTakeOver(const TakeOver& /*take_over*/) {}
   virtual void onWorld(double /*t_s*/, const WorldSpec& /*world*/) {}
   virtual void onPlan(double /*t_s*/, const PlanProblem& /*problem*/, const HybridConfig& /*config*/,
                       const PlanResult& /*result*/) {}

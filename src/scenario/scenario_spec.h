@@ -8,6 +8,7 @@
 
 #include "core/pose2.h"
 #include "plan/trajectory.h"
+#include "scenario/navigation_pose.h"
 #include "scenario/planner_settings.h"
 
 namespace hypark {
@@ -19,13 +20,8 @@ struct ParkInGoal {
   int space_index{0};
 };
 
-/// An explicit goal in SUMO's convention: front-bumper centre in network
-/// coordinates, navigation degrees (0 = north, clockwise).
-struct GoalPose {
-  double x{0.0};
-  double y{0.0};
-  double angle_deg{0.0};
-};
+/// An explicit goal in SUMO's convention (front bumper, navigation degrees).
+using GoalPose = SumoPose;
 
 /// Park out: the ego starts parked, leaves its space and is handed back to
 /// SUMO's driver with its front bumper at `pos_m` on `lane`.

@@ -13,6 +13,7 @@
 #include "collision/collision_world.h"
 #include "plan/maneuver_planner.h"
 #include "sumo/ego_car.h"
+#include "sumo/ego_commands.h"
 #include "sumo/goal_resolution.h"
 #include "sumo/parking_area_xml.h"
 #include "sumo/scenario_files.h"
@@ -331,31 +332,23 @@ void Run::command(const TrajectoryPoint& p, RunStep& step) {
   if (!std::isfinite(p.pose.x) || !std::isfinite(p.pose.y) || !std::isfinite(p.pose.theta))
     throw SumoError("refusing to send a non-finite pose to SUMO (it would remove the vehicle)");
   const SumoPose cmd = sumoFromRearAxle(p.pose, car_);
-  try {
-    if (ego_was_parked_ && !resumed_) {
-      libsumo::Vehicle::resume(spec_.ego);  // a parked car ignores moveToXY until it resumes
-      resumed_ = true;
-    }
-    if (const double length = sumoBodyLength(cmd, p.pose); std::abs(length - sumo_length_) > 0.01) {
-      libsumo::Vehicle::setLength(spec_.ego, length);
-      sumo_length_ = length;
-    }
-    libsumo::Vehicle::setSpeedMode(spec_.ego, 0);
-    libsumo::Vehicle::moveToXY(spec_.ego, "", -1, cmd.x, cmd.y, cmd.angle_deg, 2);
-    libsumo::Vehicle::setSpeed(spec_.ego, p.speed_mps);
-  } catch (const libsumo::TraCIException& e) {
-    throw SumoError("SUMO refused to move \"" + spec_.ego + "\": " + e.what());
-  }
+  const EgoCommand c{cmd, p.speed_mps, sumoBodyLength(cmd, p.pose), ego_was_parked_ && !resumed_};
+  sendEgoCommand(spec_.ego, c, sumo_length_);
+  resumed_ = resumed_ || c.resume;
   step.commanded = p.pose;
+  step.commanded_sumo = cmd;
+  step.sumo_length_m = c.length_m;
   step.speed_mps = p.speed_mps;
   step.gear = p.gear;
+  if (c.resume) step.events.push_back("resume");
 }
 
 void Run::afterStep(RunStep& step, bool maneuvering) {
   step.t_s = sumo_->time_s();
   if (!present(spec_.ego))
     throw SumoError("SUMO removed the ego \"" + spec_.ego + "\" at t = " + std::to_string(step.t_s) + " s");
-  step.reported = rearAxleFromSumo(sumoPoseOf(spec_.ego), car_);
+  step.reported_sumo = sumoPoseOf(spec_.ego);
+  step.reported = rearAxleFromSumo(step.reported_sumo, car_);
   ++outcome_.steps;
   outcome_.max_command_err_m = std::max(
       outcome_.max_command_err_m, std::hypot(step.reported.x - step.commanded.x, step.reported.y - step.commanded.y));
@@ -477,6 +470,7 @@ RunOutcome Run::drive() {
         const Path rest = pathFrom(path_, timed_.pathS());
         if (here.speed_mps > 0) {
           timed_ = {brakeAlong(rest, here.speed_mps, kYieldBrakeFactor * x.limits.accel_mps2, dt_), timed_.pathS(), 0};
+          observer_.onTrajectory(t, timed_.trajectory);
           mode = Mode::Braking;
         } else {
           mode = Mode::Holding;
@@ -510,6 +504,7 @@ RunOutcome Run::drive() {
         try {
           timed_ = {timeParameterize(rest, x.limits, dt_, here.speed_mps), timed_.pathS(), 0};
           mode = Mode::Following;
+          observer_.onTrajectory(t, timed_.trajectory);
         } catch (const std::invalid_argument&) {
           // Too fast to stop where the stretch ends: keep braking, resume from rest.
         }
@@ -556,28 +551,37 @@ RunOutcome Run::handBack() {
   const Pose2 last = rearAxleFromSumo(sumoPoseOf(spec_.ego), car_);
   outcome_.final_pos_err_m = std::hypot(last.x - goal_.rear_axle.x, last.y - goal_.rear_axle.y);
   outcome_.final_heading_err_deg = headingErrorDeg(last.theta, goal_.rear_axle.theta);
-  try {
-    // moveToXY may have replaced the route by the edge the ego was put on:
-    // give it back the rest of the route it came with.
-    const std::string edge = libsumo::Vehicle::getRoadID(spec_.ego);
-    const auto at = std::find(ego_route_.begin(), ego_route_.end(), edge);
-    if (at != ego_route_.end()) libsumo::Vehicle::setRoute(spec_.ego, std::vector<std::string>(at, ego_route_.end()));
-    libsumo::Vehicle::setLength(spec_.ego, car_.length_m());
-    libsumo::Vehicle::setSpeed(spec_.ego, -1);
-    libsumo::Vehicle::setSpeedMode(spec_.ego, 31);
-  } catch (const libsumo::TraCIException& e) {
-    return finish(RunStatus::Error, std::string("SUMO refused to take the ego back: ") + e.what());
-  }
+  handEgoBack(spec_.ego, ego_route_, car_.length_m());
   const double until = sumo_->time_s() + spec_.execution.max_maneuver_s;
+  bool first = true;
   while (sumo_->time_s() < until) {
     sumo_->step();
+    // SUMO's driver has the ego: steps are recorded, nothing is commanded.
+    RunStep step;
+    step.t_s = sumo_->time_s();
+    step.sumo_driven = true;
+    if (first) step.events.push_back("hand_back");
+    first = false;
     const auto arrived = libsumo::Simulation::getArrivedIDList();
-    if (std::find(arrived.begin(), arrived.end(), spec_.ego) != arrived.end()) return finish(RunStatus::Exited, "");
+    if (std::find(arrived.begin(), arrived.end(), spec_.ego) != arrived.end()) {
+      step.arrived = true;
+      step.events.push_back("arrived");
+      observer_.onStep(step);
+      return finish(RunStatus::Exited, "");
+    }
     if (!present(spec_.ego)) return finish(RunStatus::Error, "SUMO removed the ego after the hand-back without it arriving");
+    step.reported_sumo = sumoPoseOf(spec_.ego);
+    step.reported = rearAxleFromSumo(step.reported_sumo, car_);
+    step.commanded = step.reported;
+    step.commanded_sumo = step.reported_sumo;
+    step.speed_mps = libsumo::Vehicle::getSpeed(spec_.ego);
     for (const libsumo::TraCICollision& c : libsumo::Simulation::getCollisions())
       if ((c.collider == spec_.ego || c.victim == spec_.ego) &&
-          sumo_hits_.insert(c.collider == spec_.ego ? c.victim : c.collider).second)
+          sumo_hits_.insert(c.collider == spec_.ego ? c.victim : c.collider).second) {
         ++outcome_.collisions_sumo;
+        step.events.push_back("sumo_collision " + (c.collider == spec_.ego ? c.victim : c.collider));
+      }
+    observer_.onStep(step);
   }
   return finish(RunStatus::Blocked, "the ego did not complete its route within " +
                                         std::to_string(spec_.execution.max_maneuver_s) + " s after the hand-back");
@@ -585,7 +589,9 @@ RunOutcome Run::handBack() {
 
 RunOutcome Run::execute() {
   prepareInputs();
-  sumo_ = std::make_unique<SumoSession>(sumoArgs());
+  const std::vector<std::string> args = sumoArgs();
+  observer_.onSumoStart(args);
+  sumo_ = std::make_unique<SumoSession>(args);
   outcome_.goal_kind = goalKind(spec_.goal);
   try {
     dt_ = sumo_->stepLength_s();
@@ -601,6 +607,8 @@ RunOutcome Run::execute() {
     last_driven_ = start;
     const double speed = ego_was_parked_ ? 0.0 : libsumo::Vehicle::getSpeed(spec_.ego);
     lanes_ = std::make_unique<LaneStrips>(Point2{start.x, start.y}, kNearbyRadius_m);
+    observer_.onTakeOver({outcome_.take_over_s, car_, start, sumoPoseOf(spec_.ego), speed, ego_was_parked_,
+                          goal_.rear_axle, goal_.front, goal_.description});
     if (!plan(start, speed)) return finish(RunStatus::NoPlan, "");
     return drive();
   } catch (const SumoError& e) {

@@ -2,17 +2,9 @@
 
 #include "core/car_model.h"
 #include "core/pose2.h"
+#include "scenario/navigation_pose.h"
 
 namespace hypark {
-
-/// A vehicle pose as SUMO reports and takes it: the front-bumper centre in
-/// network coordinates and the navigation angle in degrees (0 = north,
-/// clockwise).
-struct SumoPose {
-  double x{0.0};
-  double y{0.0};
-  double angle_deg{0.0};
-};
 
 /// Navigation degrees (0 = north, clockwise) to a math heading in radians
 /// (counter-clockwise from +x, in (-π, π]): θ = 90° − angle.

@@ -1,0 +1,14 @@
+#pragma once
+
+#include <string>
+
+#include "scenario/run_record.h"
+
+namespace hypark {
+
+/// Reads a log (see readLog for what is an error) and converts its records.
+/// Throws InputError "FILE: record N (KIND): ..." for a record whose values
+/// have no meaning (an unknown status, an unspecified gear in a path, ...).
+RunRecord readRunLog(const std::string& path);
+
+}  // namespace hypark
