@@ -63,9 +63,9 @@ std::string firstErrorLine(const std::string& text, const std::string& fallback)
 
 }  // namespace
 
-SumoSession::SumoSession(const std::vector<std::string>& args) {
+SumoSession::SumoSession(const std::vector<std::string>& args, bool gui) {
   if (g_session_active.exchange(true)) throw SumoError("a SUMO simulation is already running in this process");
-  std::vector<std::string> cmd{"sumo"};
+  std::vector<std::string> cmd{gui ? "sumo-gui" : "sumo"};
   cmd.insert(cmd.end(), args.begin(), args.end());
   try {
     withCapturedStderr([&] { libsumo::Simulation::start(cmd); });

@@ -20,7 +20,8 @@ class SumoSession {
   /// Starts SUMO with `args` (what follows `sumo` on a command line). A bad
   /// file makes libsumo throw "Process Error" and print the reason on stderr:
   /// that reason is captured and becomes the SumoError's message.
-  explicit SumoSession(const std::vector<std::string>& args);
+  /// `gui`: Debian's libsumo opens sumo-gui in this process (only with a display).
+  explicit SumoSession(const std::vector<std::string>& args, bool gui = false);
   ~SumoSession();
   SumoSession(const SumoSession&) = delete;
   SumoSession& operator=(const SumoSession&) = delete;
