@@ -9,10 +9,16 @@ namespace hypark {
 
 namespace {
 
+/// printf's "-0.00" for a tiny negative value reads as a sign that is not there.
+std::string dropNegativeZero(std::string s) {
+  if (!s.empty() && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
 std::string fixed(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return dropNegativeZero(buf);
 }
 
 std::string orDash(const std::string& s) { return s.empty() ? "-" : s; }
@@ -33,50 +39,144 @@ std::string recordToJson(const pb::LogRecord& record, bool pretty) {
   return json;
 }
 
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// "(x, y, heading deg)" of a rear-axle pose.
+std::string pose(const pb::Pose2& p) {
+  // Appended piece by piece: `"(" + std::string` trips GCC 12's -Wrestrict false positive.
+  std::string out = "(";
+  out += fixed(p.x(), 2);
+  out += ", ";
+  out += fixed(p.y(), 2);
+  out += ", ";
+  out += fixed(p.theta() * 180.0 / kPi, 1);
+  out += " deg)";
+  return out;
+}
+
+std::string joined(const google::protobuf::RepeatedPtrField<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
+/// Step events are listed with their times up to this many; the rest are counted.
+constexpr int kMaxEventsListed = 20;
+
+}  // namespace
+
 std::string summarizeLog(const LogReadResult& log) {
   std::string out;
-  int headers = 0;
-  int worlds = 0;
-  int plans = 0;
-  std::string plan_lines;
+  // The header lines come first, the per-record lines after the counts, in file order.
+  std::string details;
+  int counts[16] = {};  // by LogRecord::RecordCase
+  bool run_log = false;
+  std::string events;
+  int events_listed = 0, events_more = 0;
+  double first_step_t = 0.0, last_step_t = 0.0;
+  int steps = 0, sumo_driven = 0;
+  auto flushSteps = [&] {
+    if (steps == 0) return;
+    details += "  steps: " + std::to_string(steps) + ", t " + fixed(first_step_t, 2) + " to " +
+               fixed(last_step_t, 2) + " s" +
+               (sumo_driven > 0 ? " (" + std::to_string(sumo_driven) + " driven by SUMO after the hand-back)" : "") +
+               "\n";
+    if (!events.empty() || events_more > 0)
+      details += "  events: " + events + (events_more > 0 ? ", and " + std::to_string(events_more) + " more" : "") +
+                 "\n";
+    steps = sumo_driven = events_listed = events_more = 0;
+    events.clear();
+  };
   for (const pb::LogRecord& r : log.records) {
+    const int kind = static_cast<int>(r.record_case());
+    if (kind >= 0 && kind < 16) ++counts[kind];
+    // One steps line per run, just before its outcome (or the next run's header).
+    if (r.has_header() || r.has_outcome()) flushSteps();
     switch (r.record_case()) {
       case pb::LogRecord::kHeader: {
-        ++headers;
         const pb::Header& h = r.header();
-        std::string cmd;
-        for (const std::string& a : h.command_line()) cmd += (cmd.empty() ? "" : " ") + a;
         out += "header: format " + std::to_string(h.format_version()) + ", hypark " + orDash(h.hypark_version()) +
                ", protobuf " + orDash(h.protobuf_version()) + ", sumo " + orDash(h.sumo_version()) + ", created " +
                orDash(h.created_utc()) + "\n";
-        out += "  command line: " + orDash(cmd) + "\n";
+        out += "  command line: " + orDash(joined(h.command_line())) + "\n";
+        run_log = run_log || h.has_scenario();
+        if (h.has_scenario() || h.seed() != 0) {
+          out += "  scenario: " + (h.has_scenario() ? orDash(h.scenario().name()) : std::string("-")) + ", seed " +
+                 std::to_string(h.seed()) + "\n";
+        }
+        if (h.sumo_args_size() > 0) out += "  sumo options: " + joined(h.sumo_args()) + "\n";
         break;
       }
       case pb::LogRecord::kWorld:
-        ++worlds;
         break;
       case pb::LogRecord::kPlan: {
-        ++plans;
         const pb::PlanResult& res = r.plan().result();
-        plan_lines += "  plan " + orDash(r.plan().request().name()) + ": " + orDash(res.status());
+        details += "  plan " + orDash(r.plan().request().name());
+        if (run_log) details += " at t " + fixed(r.plan().t_s(), 2) + " s";
+        details += ": " + orDash(res.status());
         // An unsolved query has no path: a length of 0 would read as a result.
         if (res.solved())
-          plan_lines +=
+          details +=
               ", length " + fixed(res.metrics().length_m(), 2) + " m, cusps " + std::to_string(res.metrics().cusps());
         else
-          plan_lines += ", length -, cusps -";
-        plan_lines += ", plan " + fixed(res.plan_ms(), 1) + " ms";
-        if (!res.solved() && !res.reason().empty()) plan_lines += " (" + res.reason() + ")";
-        plan_lines += "\n";
+          details += ", length -, cusps -";
+        details += ", plan " + fixed(res.plan_ms(), 1) + " ms";
+        if (!res.solved() && !res.reason().empty()) details += " (" + res.reason() + ")";
+        details += "\n";
+        break;
+      }
+      case pb::LogRecord::kTakeOver: {
+        const pb::TakeOver& t = r.take_over();
+        details += "  take_over at t " + fixed(t.t_s(), 2) + " s: start " + pose(t.start()) + ", " +
+                   fixed(t.speed_mps(), 2) + " m/s" + (t.was_parked() ? ", parked" : "") + "; goal " +
+                   pose(t.goal()) + " " + orDash(t.goal_description()) + "\n";
+        break;
+      }
+      case pb::LogRecord::kTrajectory:
+        break;
+      case pb::LogRecord::kStep: {
+        const pb::Step& s = r.step();
+        if (steps == 0) first_step_t = s.t_s();
+        last_step_t = s.t_s();
+        ++steps;
+        if (s.sumo_driven()) ++sumo_driven;
+        for (const std::string& e : s.events()) {
+          if (events_listed >= kMaxEventsListed) {
+            ++events_more;
+            continue;
+          }
+          events += (events.empty() ? "" : ", ") + fixed(s.t_s(), 2) + " " + e;
+          ++events_listed;
+        }
+        break;
+      }
+      case pb::LogRecord::kOutcome: {
+        const pb::Outcome& o = r.outcome();
+        details += "  outcome: " + orDash(o.status()) + ", length " + fixed(o.length_m(), 2) + " m, cusps " +
+                   std::to_string(o.cusps()) + ", maneuver " + fixed(o.maneuver_s(), 2) + " s, yield " +
+                   fixed(o.yield_s(), 2) + " s, replans " + std::to_string(o.replans()) + ", collisions " +
+                   std::to_string(o.collisions_hypark()) + " hypark / " + std::to_string(o.collisions_sumo()) +
+                   " sumo, final error " + fixed(o.final_pos_err_m(), 2) + " m / " +
+                   fixed(o.final_heading_err_deg(), 1) + " deg";
+        if (!o.reason().empty()) details += " (" + o.reason() + ")";
+        details += "\n";
         break;
       }
       case pb::LogRecord::RECORD_NOT_SET:
         break;
     }
   }
-  out += "records: " + std::to_string(log.records.size()) + " (" + std::to_string(headers) + " header, " +
-         std::to_string(worlds) + " world, " + std::to_string(plans) + " plan)\n";
-  out += plan_lines;
+  flushSteps();
+  using R = pb::LogRecord;
+  out += "records: " + std::to_string(log.records.size()) + " (" + std::to_string(counts[R::kHeader]) + " header, " +
+         std::to_string(counts[R::kWorld]) + " world, " + std::to_string(counts[R::kPlan]) + " plan, " +
+         std::to_string(counts[R::kTakeOver]) + " take_over, " + std::to_string(counts[R::kTrajectory]) +
+         " trajectory, " + std::to_string(counts[R::kStep]) + " step, " + std::to_string(counts[R::kOutcome]) +
+         " outcome)\n";
+  out += details;
+  if (run_log && counts[R::kOutcome] == 0) out += "  outcome: - (the log ends before the run's outcome)\n";
   if (log.truncated_tail) out += "warning: " + log.warning + "\n";
   return out;
 }

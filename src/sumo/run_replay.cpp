@@ -77,6 +77,7 @@ class Replay {
       return r;
     }
     if (!compare(take.t_s, take.start_sumo, r)) return r;
+    r.steps_compared = 0;  // the take-over pose is not a step
     const std::vector<std::string> route = libsumo::Vehicle::getRoute(ego_);
     double length = take.car.length_m();
     int sumo_collisions = 0;

@@ -4,6 +4,7 @@
 // and every planned path passing the independent path checker.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -55,7 +56,9 @@ void expectSuccessfulRun(const ScenarioSpec& spec, RunStatus expected, Recorder&
   EXPECT_EQ(rec.worlds, rec.plans);
   EXPECT_TRUE(rec.path_failures.empty()) << rec.path_failures.front();
   ASSERT_FALSE(rec.steps.empty());
-  EXPECT_EQ(static_cast<int>(rec.steps.size()), out.steps);
+  // Steps after a hand-back are SUMO's driver's and are recorded, not commanded.
+  EXPECT_EQ(std::count_if(rec.steps.begin(), rec.steps.end(), [](const RunStep& s) { return !s.sumo_driven; }),
+            out.steps);
   for (const RunStep& s : rec.steps) {
     ASSERT_NEAR(s.reported.x, s.commanded.x, 1e-6) << "t = " << s.t_s;
     ASSERT_NEAR(s.reported.y, s.commanded.y, 1e-6) << "t = " << s.t_s;
@@ -63,6 +66,7 @@ void expectSuccessfulRun(const ScenarioSpec& spec, RunStatus expected, Recorder&
   }
   // Consecutive commands never jump: at most one step of the speed limit apart.
   for (std::size_t i = 1; i < rec.steps.size(); ++i) {
+    if (rec.steps[i].sumo_driven) continue;
     const double d = std::hypot(rec.steps[i].commanded.x - rec.steps[i - 1].commanded.x,
                                 rec.steps[i].commanded.y - rec.steps[i - 1].commanded.y);
     ASSERT_LE(d, spec.execution.limits.forward_speed_mps * 0.1 + 1e-6) << "t = " << rec.steps[i].t_s;
