@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sumo/ego_commands.h"
+
 namespace hypark {
 
 std::vector<ExecutedStep> driveTrajectory(SumoSession& sumo, const std::string& ego, const Trajectory& trajectory,
@@ -16,18 +18,11 @@ std::vector<ExecutedStep> driveTrajectory(SumoSession& sumo, const std::string& 
       throw SumoError("trajectory step " + std::to_string(pts[i].t_s - pts[i - 1].t_s) +
                       " s differs from the simulation's step length " + std::to_string(dt) + " s");
   std::vector<ExecutedStep> out;
+  double length = car.length_m();  // the vType's: this executor leaves it alone
   for (std::size_t i = 1; i < pts.size(); ++i) {
     const TrajectoryPoint& p = pts[i];
-    if (!std::isfinite(p.pose.x) || !std::isfinite(p.pose.y) || !std::isfinite(p.pose.theta))
-      throw SumoError("refusing to send a non-finite pose to SUMO (it would remove the vehicle)");
     const SumoPose cmd = sumoFromRearAxle(p.pose, car);
-    try {
-      libsumo::Vehicle::setSpeedMode(ego, 0);
-      libsumo::Vehicle::moveToXY(ego, "", -1, cmd.x, cmd.y, cmd.angle_deg, 2);
-      libsumo::Vehicle::setSpeed(ego, p.speed_mps);
-    } catch (const libsumo::TraCIException& e) {
-      throw SumoError("SUMO refused to move '" + ego + "': " + e.what());
-    }
+    sendEgoCommand(ego, {cmd, p.speed_mps, length, false}, length);
     sumo.step();
     const auto ids = libsumo::Vehicle::getIDList();
     if (std::find(ids.begin(), ids.end(), ego) == ids.end())
