@@ -10,8 +10,11 @@
 #include <fstream>
 #include <string>
 
+#include "app/tpcap_scenario.h"
 #include "io/log_reader.h"
+#include "io/tpcap_reader.h"
 #include "support/hypark_command.h"
+#include "support/tpcap_dir.h"
 
 namespace hypark {
 namespace {
@@ -49,6 +52,17 @@ INSTANTIATE_TEST_SUITE_P(SumoScenarios, ShippedScenarioReplay,
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+TEST(Replay, AConvertedTpcapCaseReproduces) {
+  const std::string dir = tempPath("replay_tpcap"), log = tempPath("replay_tpcap.log");
+  writeTpcapScenario(readTpcapFile(test::tpcapCase(4)), dir);
+  const auto run = runHypark("run " + dir + " --log " + log + " --json");
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  const auto r = runHypark("replay " + log + " --replan");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  fs::remove_all(dir);
+  fs::remove(log);
+}
 
 TEST(Replay, ATamperedStepIsTheFirstDivergence) {
   const std::string log = tempPath("tamper.log"), bad = tempPath("tampered.log");
