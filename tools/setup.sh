@@ -4,7 +4,8 @@
 set -euo pipefail
 
 HYPARK_PACKAGES=(cmake make g++ pkg-config sumo libeigen3-dev libfcl-dev libprotobuf-dev protobuf-compiler
-                 libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev python3-protobuf)
+                 libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev python3-protobuf
+                 librsvg2-bin)  # rsvg-convert: hypark render --png
 
 hypark_missing_packages() {
   local p missing=()

@@ -13,7 +13,9 @@ struct InspectOptions {
 
 CLI::App* addInspectCommand(CLI::App& app, InspectOptions& options);
 
-/// Prints what a log holds; returns the exit code (1 for an unreadable or corrupt log).
+/// Prints what a log holds (summarizeLog, or with --json every record as one
+/// line of protobuf's JSON); a truncated tail is also a warning on stderr.
+/// Returns the exit code (1 for an unreadable or corrupt log, one line on stderr).
 int runInspectCommand(const InspectOptions& options);
 
 }  // namespace hypark

@@ -7,6 +7,7 @@
 #include "app/exit_codes.h"
 #include "app/inspect_command.h"
 #include "app/plan_command.h"
+#include "app/render_command.h"
 #include "app/replay_command.h"
 #include "app/run_command.h"
 #include "app/version.h"
@@ -20,10 +21,12 @@ int main(int argc, char** argv) {
   hypark::InspectOptions inspect;
   hypark::RunOptions run;
   hypark::ReplayOptions replay;
+  hypark::RenderOptions render;
   CLI::App* plan_cmd = hypark::addPlanCommand(app, plan);
   CLI::App* inspect_cmd = hypark::addInspectCommand(app, inspect);
   CLI::App* run_cmd = hypark::addRunCommand(app, run);
   CLI::App* replay_cmd = hypark::addReplayCommand(app, replay);
+  CLI::App* render_cmd = hypark::addRenderCommand(app, render);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
   if (plan_cmd->parsed()) return hypark::runPlanCommand(plan, command_line);
   if (run_cmd->parsed()) return hypark::runRunCommand(run, command_line);
   if (replay_cmd->parsed()) return hypark::runReplayCommand(replay);
+  if (render_cmd->parsed()) return hypark::runRenderCommand(render);
   if (inspect_cmd->parsed()) return hypark::runInspectCommand(inspect);
   return hypark::kExitBadInput;
 }

@@ -121,6 +121,7 @@ std::string svgToPng(const std::string& svg, const std::string& converter, const
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   std::vector<std::string> args{converter, "--format=png", input.path()};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
@@ -129,8 +130,8 @@ std::string svgToPng(const std::string& svg, const std::string& converter, const
   ::close(out[1]);
   if (spawned != 0) {
     ::close(out[0]);
-    throw MissingTool("cannot run " + converter + " (" + std::strerror(spawned) +
-                      ") to write " + png_file + ": install Debian's librsvg2-bin");
+    throw MissingTool("cannot run " + converter + " (" + std::strerror(spawned) + ") to write " + png_file +
+                      ": install Debian's librsvg2-bin");
   }
   std::string png;
   try {
@@ -157,13 +158,12 @@ std::string frameName(std::size_t index) {
 
 // Frames a longer earlier render left behind would run on past this run's end.
 void removeStaleFrames(const std::filesystem::path& dir, std::size_t count) {
-  static const std::regex kFrame("frame_([0-9]+)\\.svg");
+  const std::regex frame("frame_([0-9]{4,9})\\.svg");  // at most 9 digits: stoull cannot overflow
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     std::smatch m;
     const std::string name = entry.path().filename().string();
-    if (std::regex_match(name, m, kFrame) && std::stoull(m[1].str()) >= count)
-      std::filesystem::remove(entry.path(), ec);
+    if (std::regex_match(name, m, frame) && std::stoull(m[1].str()) >= count) std::filesystem::remove(entry.path(), ec);
   }
 }
 

@@ -14,7 +14,7 @@ struct RenderOptions {
   std::string frames_dir;
   std::optional<double> at_s;  ///< default: the end of the run
   bool animate{false};
-  double frame_interval_s{0.5};  ///< simulation time between two frames of --frames
+  double frame_interval_s{0.5};              ///< simulation time between two frames of --frames
   std::string rsvg_convert{"rsvg-convert"};  ///< the SVG-to-PNG converter, looked up on PATH
 };
 

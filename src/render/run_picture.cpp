@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "render/svg_draw.h"
@@ -20,7 +21,7 @@ constexpr double kTimeEps = 1e-6;  // logged times carry rounding (see RunSpan::
 constexpr const char* kExecuted = "#0b7a75";
 constexpr const char* kVehicleFill = "#e8c3e0";
 constexpr const char* kVehicleStroke = "#8e2c76";
-constexpr double kLegendPx = 100.0;  // four legend lines below the scene
+constexpr double kLegendPx = 115.0;  // five legend lines below the scene
 
 // ---- what is in force at a time ------------------------------------------------
 
@@ -125,7 +126,8 @@ Executed executedUntil(const RunRecord& run, double t_s, double spacing_m) {
     if (s.sumo_driven && e.sumo_driven.empty() && !e.hypark_driven.empty())
       e.sumo_driven.push_back(e.hypark_driven.back());
     (s.sumo_driven ? e.sumo_driven : e.hypark_driven).push_back({p->x, p->y});
-    if (!last_trail || distance(*last_trail, *p) >= spacing_m) {
+    // A hair's tolerance: steps of 0.2 m should give an outline every 1 m, not every 1.2 m.
+    if (!last_trail || distance(*last_trail, *p) >= spacing_m - 1e-9) {
       e.trail.push_back(*p);
       last_trail = p;
     }
@@ -155,10 +157,11 @@ std::string fixed(double v, int decimals) {
   return o.str();
 }
 
-void drawPlan(std::ostringstream& o, const Canvas& cv, const PlanResult& result) {
-  o << "<g id='input-paths'>\n";
+// `suffix` keeps the ids unique when several plans are drawn (the animation).
+void drawPlan(std::ostringstream& o, const Canvas& cv, const PlanResult& result, const std::string& suffix = "") {
+  o << "<g id='input-paths" << suffix << "'>\n";
   svg::drawInputPaths(o, cv, result.input_paths);
-  o << "</g>\n<g id='hybrid-path'>\n";
+  o << "</g>\n<g id='hybrid-path" << suffix << "'>\n";
   if (!result.path.empty()) {
     svg::drawGearPath(o, cv, result.path, 3.5);
     svg::drawCusps(o, cv, result.path);
@@ -166,18 +169,17 @@ void drawPlan(std::ostringstream& o, const Canvas& cv, const PlanResult& result)
   o << "</g>\n";
 }
 
-void drawStartGoal(std::ostringstream& o, const Canvas& cv, const RunRecord& run) {
+void drawStartGoalGroup(std::ostringstream& o, const Canvas& cv, const RunRecord& run) {
   const auto [start, goal] = startGoal(run);
   o << "<g id='start-goal'>\n";
   svg::drawStartGoal(o, cv, egoCar(run), start, goal);
   o << "</g>\n";
 }
 
-void drawLine(std::ostringstream& o, const Canvas& cv, const char* id, const std::vector<Point2>& pts,
-              const char* dash, double opacity) {
+void drawLine(std::ostringstream& o, const Canvas& cv, const char* id, const std::vector<Point2>& pts, const char* dash,
+              double opacity) {
   o << "<polyline id='" << id << "' fill='none' stroke='" << kExecuted << "' stroke-width='2' stroke-opacity='"
-    << opacity << "' stroke-dasharray='" << dash << "' stroke-linejoin='round' points='" << cv.points(pts)
-    << "'/>\n";
+    << opacity << "' stroke-dasharray='" << dash << "' stroke-linejoin='round' points='" << cv.points(pts) << "'/>\n";
 }
 
 void drawExecutedPath(std::ostringstream& o, const Canvas& cv, const Executed& e, double opacity) {
@@ -208,22 +210,27 @@ void drawVehicle(std::ostringstream& o, const Canvas& cv, const NearbyVehicle& v
 
 // ---- the legend ----------------------------------------------------------------------
 
+// "TITLE — STATUS (REASON)": how the run ended.
 std::string outcomeText(const RunRecord& run, const std::string& title) {
+  std::string t = title + " — ";
+  if (run.outcome) {
+    t += toString(run.outcome->status);
+    if (!run.outcome->reason.empty()) t += " (" + run.outcome->reason + ")";
+  } else if (run.steps.empty() && !run.plans.empty()) {
+    t += "plan log, no simulation";
+  } else {
+    t += run.truncated_tail ? "no outcome recorded (the log's tail is truncated)" : "no outcome recorded";
+  }
+  return svg::escape(t);
+}
+
+std::string metricsText(const RunOutcome& r) {
   std::ostringstream t;
   t.precision(2);
-  t << std::fixed << title << " — ";
-  if (run.outcome) {
-    const RunOutcome& r = *run.outcome;
-    t << toString(r.status) << ": length " << r.length_m << " m, " << r.cusps << " cusps, maneuver " << r.maneuver_s
-      << " s, yield " << r.yield_s << " s, " << r.replans << " replans, collisions " << r.collisions_hypark
-      << " hypark / " << r.collisions_sumo << " SUMO";
-    if (!r.reason.empty()) t << " (" << r.reason << ")";
-  } else if (run.steps.empty() && !run.plans.empty()) {
-    t << "plan log, no simulation";
-  } else {
-    t << "no outcome recorded" << (run.truncated_tail ? " (the log's tail is truncated)" : "");
-  }
-  return svg::escape(t.str());
+  t << std::fixed << "length " << r.length_m << " m, " << r.cusps << " cusps, maneuver " << r.maneuver_s << " s, yield "
+    << r.yield_s << " s, " << r.replans << " replans, collisions " << r.collisions_hypark << " hypark / "
+    << r.collisions_sumo << " SUMO";
+  return t.str();
 }
 
 std::string planText(const RunRecord& run, const LoggedPlan* plan) {
@@ -232,8 +239,10 @@ std::string planText(const RunRecord& run, const LoggedPlan* plan) {
   std::ostringstream t;
   t.precision(2);
   t << std::fixed << "plan " << index << " of " << run.plans.size() << ": " << toString(plan->result.status);
-  if (plan->result.solved()) t << ", length " << plan->result.metrics.length_m << " m, " << plan->result.metrics.cusps << " cusps";
-  else t << " (" << plan->result.reason << ")";
+  if (plan->result.solved())
+    t << ", length " << plan->result.metrics.length_m << " m, " << plan->result.metrics.cusps << " cusps";
+  else
+    t << " (" << plan->result.reason << ")";
   return svg::escape(t.str());
 }
 
@@ -246,23 +255,21 @@ std::string timeText(const RunRecord& run, double t_s) {
   return text;
 }
 
-// A legend writer: one text line after the other below the scene.
+// Where the next legend line goes: one text line after the other below the scene.
 class Legend {
  public:
-  Legend(std::ostringstream& o, const View& view)
-      : o_(o), x_(view.canvas.x(view.scene.min_x) + 10), y_(view.canvas.y(view.scene.min_y) + 22) {}
+  explicit Legend(const View& view)
+      : x_(view.canvas.x(view.scene.min_x) + 10), y_(view.canvas.y(view.scene.min_y) + 22) {}
   double x() const { return x_; }
   double y() const { return y_; }
-  void line(const std::string& text, const char* id = nullptr) {
-    o_ << "<text";
-    if (id) o_ << " id='" << id << "'";
-    o_ << " x='" << x_ << "' y='" << y_ << "' font-size='14'>" << text << "</text>\n";
+  /// A line of (escaped) text.
+  void line(std::ostringstream& o, const std::string& text, const char* id) {
+    o << "<text id='" << id << "' x='" << x_ << "' y='" << y_ << "' font-size='14'>" << text << "</text>\n";
     next();
   }
   void next() { y_ += 19; }
 
  private:
-  std::ostringstream& o_;
   double x_;
   double y_;
 };
@@ -280,12 +287,11 @@ void drawRunKeyLine(std::ostringstream& o, Legend& legend) {
   o << "<line x1='" << x << "' y1='" << y - 5 << "' x2='" << x + 30 << "' y2='" << y - 5 << "' stroke='" << kExecuted
     << "' stroke-width='2'/><text x='" << x + 36 << "' y='" << y
     << "' font-size='13'>executed (dashed: SUMO's driver)</text>\n";
-  o << "<rect x='" << x + 250 << "' y='" << y - 11 << "' width='24' height='12' fill='" << kExecuted
-    << "' fill-opacity='0.55' stroke='#063d3a'/><text x='" << x + 280 << "' y='" << y
+  o << "<rect x='" << x + 285 << "' y='" << y - 11 << "' width='24' height='12' fill='" << kExecuted
+    << "' fill-opacity='0.55' stroke='#063d3a'/><text x='" << x + 315 << "' y='" << y
     << "' font-size='13'>ego</text>\n";
-  o << "<rect x='" << x + 320 << "' y='" << y - 11 << "' width='24' height='12' fill='" << kVehicleFill
-    << "' stroke='" << kVehicleStroke << "'/><text x='" << x + 350 << "' y='" << y
-    << "' font-size='13'>other vehicles</text>\n";
+  o << "<rect x='" << x + 355 << "' y='" << y - 11 << "' width='24' height='12' fill='" << kVehicleFill << "' stroke='"
+    << kVehicleStroke << "'/><text x='" << x + 385 << "' y='" << y << "' font-size='13'>other vehicles</text>\n";
   legend.next();
 }
 
@@ -320,8 +326,10 @@ void appendKeyframe(std::string& values, std::string& times, std::string_view va
 std::string visibilityAnimation(const std::vector<Interval>& shown, double dur_s) {
   std::vector<std::pair<double, const char*>> changes{{0.0, "hidden"}};
   auto change = [&](double at_s, const char* value) {
-    if (at_s <= changes.back().first + kTimeEps) changes.back().second = value;  // same instant: the later wins
-    else changes.emplace_back(at_s, value);
+    if (at_s <= changes.back().first + kTimeEps)
+      changes.back().second = value;  // same instant: the later wins
+    else
+      changes.emplace_back(at_s, value);
   };
   for (const Interval& i : shown) {
     change(i.from_s, "visible");
@@ -331,6 +339,12 @@ std::string visibilityAnimation(const std::vector<Interval>& shown, double dur_s
   for (const auto& [at_s, value] : changes) appendKeyframe(values, times, value, keyTime(at_s, dur_s));
   return "<animate attributeName='visibility' calcMode='discrete' dur='" + fixed(dur_s, 3) +
          "s' fill='freeze' values='" + values + "' keyTimes='" + times + "'/>";
+}
+
+// The `visibility` attribute an element needs before its animation runs (and
+// in viewers without SMIL, such as rsvg-convert): its state at time 0.
+std::string initialVisibility(const std::vector<Interval>& shown) {
+  return !shown.empty() && shown.front().from_s <= kTimeEps ? "" : " visibility='hidden'";
 }
 
 // Keyframes of one attribute: its value from each time on.
@@ -368,8 +382,9 @@ void animateWorlds(std::ostringstream& o, const Canvas& cv, const RunRecord& run
     return;
   }
   for (std::size_t i = 0; i < run.worlds.size(); ++i) {
-    o << "<g id='world-" << i << "' class='world'>" << visibilityAnimation({inForce(run.worlds, i, span)}, span.duration_s())
-      << "\n";
+    const std::vector<Interval> shown{inForce(run.worlds, i, span)};
+    o << "<g id='world-" << i << "' class='world'" << initialVisibility(shown) << ">"
+      << visibilityAnimation(shown, span.duration_s()) << "\n";
     svg::drawWorld(o, cv, run.worlds[i].world);
     o << "</g>\n";
   }
@@ -377,10 +392,13 @@ void animateWorlds(std::ostringstream& o, const Canvas& cv, const RunRecord& run
 
 void animatePlans(std::ostringstream& o, const Canvas& cv, const RunRecord& run, const RunSpan& span) {
   for (std::size_t i = 0; i < run.plans.size(); ++i) {
-    Interval shown = inForce(run.plans, i, span);
-    if (i == 0) shown.from_s = std::max(0.0, run.plans[0].t_s - span.begin_s);  // no plan before the first
-    o << "<g id='plan-" << i << "' class='plan'>" << visibilityAnimation({shown}, span.duration_s()) << "\n";
-    drawPlan(o, cv, run.plans[i].result);
+    std::vector<Interval> shown{inForce(run.plans, i, span)};
+    if (i == 0) shown[0].from_s = std::max(0.0, run.plans[0].t_s - span.begin_s);  // no plan before the first
+    o << "<g id='plan-" << i << "' class='plan'" << initialVisibility(shown) << ">"
+      << visibilityAnimation(shown, span.duration_s()) << "\n";
+    std::string suffix = "-";
+    suffix += std::to_string(i);
+    drawPlan(o, cv, run.plans[i].result, suffix);
     o << "</g>\n";
   }
 }
@@ -392,8 +410,10 @@ Interval stepInterval(const RunRecord& run, std::size_t k, const RunSpan& span) 
 }
 
 void addShown(std::vector<Interval>& shown, const Interval& i) {
-  if (!shown.empty() && i.from_s <= shown.back().to_s + kTimeEps) shown.back().to_s = i.to_s;
-  else shown.push_back(i);
+  if (!shown.empty() && i.from_s <= shown.back().to_s + kTimeEps)
+    shown.back().to_s = i.to_s;
+  else
+    shown.push_back(i);
 }
 
 void animateEgo(std::ostringstream& o, const Canvas& cv, const RunRecord& run, const RunSpan& span) {
@@ -444,11 +464,11 @@ void animateVehicles(std::ostringstream& o, const Canvas& cv, const RunRecord& r
   const double dur = span.duration_s();
   o << "<g id='vehicles'>\n";
   for (const VehicleTrack& t : vehicleTracks(cv, run, span)) {
-    o << "<g class='vehicle' id='" << idFrom("vehicle-", t.id) << "'><title>" << svg::escape(t.id) << "</title>"
-      << visibilityAnimation(t.shown, dur) << "\n<polygon fill='" << kVehicleFill << "' stroke='" << kVehicleStroke
-      << "' stroke-width='1.5' points='" << t.points.front().value << "'>" << stepAnimation("points", t.points, dur)
-      << "</polygon>\n<text x='" << t.label_x.front().value << "' y='" << t.label_y.front().value
-      << "' dy='4' font-size='11' text-anchor='middle' fill='" << kVehicleStroke << "'>"
+    o << "<g class='vehicle' id='" << idFrom("vehicle-", t.id) << "'" << initialVisibility(t.shown) << "><title>"
+      << svg::escape(t.id) << "</title>" << visibilityAnimation(t.shown, dur) << "\n<polygon fill='" << kVehicleFill
+      << "' stroke='" << kVehicleStroke << "' stroke-width='1.5' points='" << t.points.front().value << "'>"
+      << stepAnimation("points", t.points, dur) << "</polygon>\n<text x='" << t.label_x.front().value << "' y='"
+      << t.label_y.front().value << "' dy='4' font-size='11' text-anchor='middle' fill='" << kVehicleStroke << "'>"
       << stepAnimation("x", t.label_x, dur) << stepAnimation("y", t.label_y, dur) << svg::escape(t.id)
       << "</text></g>\n";
   }
@@ -460,14 +480,16 @@ void animateClock(std::ostringstream& o, Legend& legend, const RunSpan& span) {
   const double dur = span.duration_s(), x = legend.x(), y = legend.y(), w = 300.0;
   o << "<g id='clock'>\n<rect x='" << x << "' y='" << y - 11 << "' width='" << w
     << "' height='12' fill='none' stroke='#999'/>\n<rect x='" << x << "' y='" << y - 11
-    << "' width='0' height='12' fill='" << kExecuted << "' fill-opacity='0.5'><animate attributeName='width' from='0' to='"
-    << w << "' dur='" << fixed(dur, 3) << "s' fill='freeze'/></rect>\n";
+    << "' width='0' height='12' fill='" << kExecuted
+    << "' fill-opacity='0.5'><animate attributeName='width' from='0' to='" << w << "' dur='" << fixed(dur, 3)
+    << "s' fill='freeze'/></rect>\n";
   const std::vector<double> ticks = frameTimes(span, 1.0);
   for (std::size_t i = 0; i < ticks.size(); ++i) {
     const double from = ticks[i] - span.begin_s;
     const double to = i + 1 < ticks.size() ? ticks[i + 1] - span.begin_s : dur;
-    o << "<text x='" << x + w + 10 << "' y='" << y << "' font-size='14'>"
-      << visibilityAnimation({{from, to}}, dur) << "t = " << fixed(ticks[i], 1) << " s</text>\n";
+    const std::vector<Interval> shown{{from, to}};
+    o << "<text x='" << x + w + 10 << "' y='" << y << "' font-size='14'" << initialVisibility(shown) << ">"
+      << visibilityAnimation(shown, dur) << "t = " << fixed(ticks[i], 1) << " s</text>\n";
   }
   o << "</g>\n";
   legend.next();
@@ -513,7 +535,7 @@ std::string renderRunSvg(const RunRecord& run, double t_s, const RunPictureOptio
   o << "</g>\n<g id='plan'>\n";
   if (plan) drawPlan(o, cv, plan->result);
   o << "</g>\n";
-  drawStartGoal(o, cv, run);
+  drawStartGoalGroup(o, cv, run);
   const Executed executed = executedUntil(run, t_s, options.trail_spacing_m);
   drawTrail(o, cv, car, executed.trail);
   drawExecutedPath(o, cv, executed, 1.0);
@@ -526,11 +548,13 @@ std::string renderRunSvg(const RunRecord& run, double t_s, const RunPictureOptio
     o << "<title>ego at t = " << fixed(t_s, 2) << " s</title></polygon>\n";
   }
   o << "<g id='legend'>\n";
-  Legend legend(o, view);
-  legend.line(outcomeText(run, titleOf(run, options)), "outcome");
-  legend.line(timeText(run, t_s) + " · " + planText(run, plan), "time");
+  Legend legend(view);
+  legend.line(o, outcomeText(run, titleOf(run, options)), "outcome");
+  if (run.outcome) legend.line(o, metricsText(*run.outcome), "metrics");
+  // A plan log has no time to speak of, nor an executed path or vehicles.
+  legend.line(o, run.steps.empty() ? planText(run, plan) : timeText(run, t_s) + " · " + planText(run, plan), "time");
   drawGearKeyLine(o, legend, plan);
-  drawRunKeyLine(o, legend);
+  if (!run.steps.empty()) drawRunKeyLine(o, legend);
   o << "</g>\n</svg>\n";
   return o.str();
 }
@@ -545,13 +569,14 @@ std::string renderRunAnimation(const RunRecord& run, const RunPictureOptions& op
   svg::openSvg(o, cv);
   animateWorlds(o, cv, run, span);
   animatePlans(o, cv, run, span);
-  drawStartGoal(o, cv, run);
+  drawStartGoalGroup(o, cv, run);
   drawExecutedPath(o, cv, executedUntil(run, span.end_s, options.trail_spacing_m), 0.35);
   animateVehicles(o, cv, run, span);
   animateEgo(o, cv, run, span);
   o << "<g id='legend'>\n";
-  Legend legend(o, view);
-  legend.line(outcomeText(run, titleOf(run, options)), "outcome");
+  Legend legend(view);
+  legend.line(o, outcomeText(run, titleOf(run, options)), "outcome");
+  if (run.outcome) legend.line(o, metricsText(*run.outcome), "metrics");
   animateClock(o, legend, span);
   drawGearKeyLine(o, legend, run.plans.empty() ? nullptr : &run.plans.back());
   drawRunKeyLine(o, legend);

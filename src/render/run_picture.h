@@ -37,10 +37,11 @@ RunSpan runSpan(const RunRecord& run);
 /// ego outline every `trail_spacing_m` and the ego at t_s highlighted, start
 /// and goal, and a legend with the outcome and t_s. The view is the same at
 /// every t_s (all worlds' bounds with start and goal), so frames line up.
-/// Element ids: world, plan, input-paths, hybrid-path, executed-path,
-/// sumo-driven-path, ego-trail, ego, vehicles (a `vehicle-ID` group each),
-/// start, goal, legend. Throws std::invalid_argument for a t_s outside
-/// runSpan or a record with nothing to draw.
+/// Element ids: world, plan, input-paths, hybrid-path, start-goal,
+/// ego-trail, executed-path, sumo-driven-path, vehicles (a group of class
+/// `vehicle` and id `vehicle-ID` each), ego, legend (outcome, metrics, time).
+/// Throws std::invalid_argument for a t_s outside runSpan or a record with
+/// nothing to draw.
 std::string renderRunSvg(const RunRecord& run, double t_s, const RunPictureOptions& options = {});
 
 /// The times of a frame sequence: every `interval_s` from the span's begin,
@@ -53,8 +54,11 @@ std::vector<double> frameTimes(const RunSpan& span, double interval_s = 0.5);
 /// when the picture opens, play once and hold the last state (fill=freeze),
 /// so the picture ends where the static one at the end does. The ego and the
 /// other vehicles jump from step to step (calcMode discrete: what SUMO
-/// simulated, no interpolation between its steps); worlds and plans are
-/// shown while in force; a bar and a seconds counter show the time.
+/// simulated, no interpolation between its steps); worlds (`world-N`) and
+/// plans (`plan-N`) are shown while in force, the executed path faintly
+/// throughout; a bar and a seconds counter (`clock`) show the time. Real time
+/// rather than sped up because yielding and cusp dwells are part of what the
+/// picture shows; a viewer can play it faster.
 /// Throws std::invalid_argument for a record without steps.
 std::string renderRunAnimation(const RunRecord& run, const RunPictureOptions& options = {});
 

@@ -71,8 +71,7 @@ void drawGearPath(std::ostringstream& o, const Canvas& cv, const Path& path, dou
 void drawCusps(std::ostringstream& o, const Canvas& cv, const Path& path);
 
 /// Start (green) and goal (red) footprints.
-void drawStartGoal(std::ostringstream& o, const Canvas& cv, const CarModel& car, const Pose2& start,
-                   const Pose2& goal);
+void drawStartGoal(std::ostringstream& o, const Canvas& cv, const CarModel& car, const Pose2& start, const Pose2& goal);
 
 /// The legend's key of the gear colours and the cusp mark, on the text line
 /// whose baseline is at `y` (pixels), starting at `x`.

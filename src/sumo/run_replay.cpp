@@ -67,6 +67,14 @@ class Replay {
     return false;
   }
 
+  // The drivers the run held behind the ego and let go, as it did.
+  static void applyDriverHolds(const std::vector<std::string>& events) {
+    for (const std::string& e : events) {
+      if (e.rfind("hold_driver ", 0) == 0) libsumo::Vehicle::setSpeed(e.substr(12), 0.0);
+      if (e.rfind("release_driver ", 0) == 0) libsumo::Vehicle::setSpeed(e.substr(15), -1);
+    }
+  }
+
   ReplayReport run(bool gui) {
     ReplayReport r;
     SumoSession sumo(replayArgs(log_.header.sumo_args), gui);
@@ -84,6 +92,7 @@ class Replay {
     std::vector<std::string> hits;
     std::optional<SumoPose> last_commanded_report;
     for (const RunStep& s : log_.steps) {
+      applyDriverHolds(s.events);
       if (!s.sumo_driven) {
         sendEgoCommand(ego_, {s.commanded_sumo, s.speed_mps, s.sumo_length_m, has(s.events, "resume")}, length);
       } else if (has(s.events, "hand_back")) {

@@ -40,6 +40,8 @@ constexpr double kStandingSpeed_mps = 0.05;
 constexpr double kResumeAfterClear_s = 1.0;
 /// Yielding brakes this many times harder than the maneuver's acceleration limit.
 constexpr double kYieldBrakeFactor = 2.0;
+/// Backing up farther than this along the lane holds the drivers behind.
+constexpr double kBackingHold_m = 0.05;
 
 bool present(const std::string& id) {
   const auto ids = libsumo::Vehicle::getIDList();
@@ -111,6 +113,8 @@ class Run {
   bool plan(const Pose2& start, double speed_mps);
   void command(const TrajectoryPoint& p, RunStep& step);
   double sumoBodyLength(const SumoPose& front, const Pose2& rear_axle);
+  void holdFollowers(std::vector<MovingVehicle>& around, bool needed, const Pose2& ego, RunStep& step);
+  void releaseFollowers(RunStep* step = nullptr);
   std::optional<double> laneHeading(const SumoPose& front);
   void afterStep(RunStep& step, bool maneuvering);
   RunOutcome finish(RunStatus status, const std::string& reason);
@@ -149,6 +153,9 @@ class Run {
   Gear driven_gear_{Gear::Forward};
   bool driven_moved_{false};
   std::map<std::string, LaneGeometry> lane_cache_;
+  std::set<std::string> held_;                 // drivers hypark holds behind the ego
+  std::string committed_to_;                   // the vehicle the ego is clearing the way for
+  std::vector<std::string> pending_events_;    // for the next commanded step
 };
 
 void Run::prepareInputs() {
@@ -261,10 +268,15 @@ WorldSpec Run::worldNow(const Pose2& start) const {
 bool Run::plan(const Pose2& start, double speed_mps) {
   const double t = sumo_->time_s();
   world_ = worldNow(start);
-  checker_ = std::make_unique<CollisionWorld>(world_, car_, CollisionConfig{.margin_m = 0.001});
+  // The plan avoids every vehicle standing now, but only parked ones stay
+  // put: the others are watched (and checked) as traffic, and the static
+  // checker holds only what cannot move.
   static_ids_.clear();
-  for (const Obstacle& o : world_.obstacles)
+  WorldSpec fixed = world_;
+  std::erase_if(fixed.obstacles, [](const Obstacle& o) { return o.kind == ObstacleKind::Car && !parked(o.id); });
+  for (const Obstacle& o : fixed.obstacles)
     if (o.kind == ObstacleKind::Car) static_ids_.insert(o.id);
+  checker_ = std::make_unique<CollisionWorld>(fixed, car_, CollisionConfig{.margin_m = 0.001});
   observer_.onWorld(t, world_);
 
   // A moving ego first brakes straight ahead; the maneuver starts where it
@@ -341,6 +353,49 @@ void Run::command(const TrajectoryPoint& p, RunStep& step) {
   step.speed_mps = p.speed_mps;
   step.gear = p.gear;
   if (c.resume) step.events.push_back("resume");
+  step.events.insert(step.events.begin(), pending_events_.begin(), pending_events_.end());
+  pending_events_.clear();
+}
+
+// A driver right behind the ego sees it only while SUMO maps it to the lane,
+// and keeps its gap to it as if it could only go forward. When the ego is
+// about to turn off the lane with its body still across it, or to back up,
+// that driver would drive into it or leave it no room: hypark holds such
+// drivers where they are (as a real one would wait) until the ego is visible
+// again or off the lanes, and records it in the step's events.
+void Run::holdFollowers(std::vector<MovingVehicle>& around, bool needed, const Pose2& ego, RunStep& step) {
+  if (needed)
+    for (const MovingVehicle& v : around) {
+      if (held_.count(v.id) || libsumo::Vehicle::getLeader(v.id, kNearbyRadius_m).first != spec_.ego) continue;
+      libsumo::Vehicle::setSpeed(v.id, 0.0);
+      held_.insert(v.id);
+      step.events.push_back("hold_driver " + v.id);
+    }
+  const SumoPose front = sumoFromRearAxle(ego, car_);
+  // Let go only once the ego is off the lanes, or visible with no reversing left.
+  bool reversing_left = false;
+  const Path rest = pathFrom(path_, timed_.pathS());
+  for (const Segment& seg : rest.segments()) reversing_left |= seg.gear == Gear::Reverse;
+  if (!held_.empty() && !needed &&
+      (!lanes_->covers(car_.footprint(ego)) || (lanes_->contains({front.x, front.y}) && !reversing_left))) {
+    releaseFollowers(&step);
+    return;
+  }
+  for (MovingVehicle& v : around)
+    if (held_.count(v.id)) {
+      v.accel_mps2 = 0.0;  // it only brakes now
+      const double speed = std::hypot(v.vx_mps, v.vy_mps);
+      v.max_travel_m = speed * speed / (2 * libsumo::Vehicle::getDecel(v.id));
+    }
+}
+
+void Run::releaseFollowers(RunStep* step) {
+  for (const std::string& id : held_) {
+    if (!present(id)) continue;
+    libsumo::Vehicle::setSpeed(id, -1);
+    (step ? step->events : pending_events_).push_back("release_driver " + id);
+  }
+  held_.clear();
 }
 
 void Run::afterStep(RunStep& step, bool maneuvering) {
@@ -435,29 +490,44 @@ RunOutcome Run::drive() {
       const SumoPose front = sumoFromRearAxle(pose, car_);
       leaves_sumo_view = leaves_sumo_view || (!lanes_->contains({front.x, front.y}) && lanes_->covers(upcoming.back()));
     }
-    const auto around =
-        vehiclesNear({here.pose.x, here.pose.y}, kNearbyRadius_m, spec_.ego, static_ids_, !leaves_sumo_view);
+    // How far the ego's rear is about to move backwards along its lane: SUMO's
+    // drivers behind keep their gap to it and cannot back off.
+    double backing_m = 0.0;
+    const std::optional<double> lane_theta = laneHeading(sumoFromRearAxle(here.pose, car_));
+    if (lane_theta && !upcoming.empty()) {
+      const double ux = std::cos(*lane_theta), uy = std::sin(*lane_theta);
+      auto rearMost = [&](const Footprint& f) {
+        double r = std::numeric_limits<double>::infinity();
+        for (const Point2& c : f) r = std::min(r, c.x * ux + c.y * uy);
+        return r;
+      };
+      const double now_rear = rearMost(car_.footprint(here.pose));
+      for (const Footprint& f : upcoming) backing_m = std::max(backing_m, now_rear - rearMost(f));
+    }
+    auto around = vehiclesNear({here.pose.x, here.pose.y}, kNearbyRadius_m, spec_.ego, static_ids_, !leaves_sumo_view);
+    holdFollowers(around, leaves_sumo_view || backing_m > kBackingHold_m, here.pose, step);
     std::optional<std::string> conflict =
         firstConflict(upcoming, around, x.yield_horizon_s, kPredictionSample_s, x.yield_margin_m);
+    // Already standing in that vehicle's way: a driver that does not see the
+    // ego will not stop, so stopping here is the one sure collision. The ego
+    // goes on and clears its way ("don't stop in the junction").
+    if (conflict && firstConflict({car_.footprint(here.pose)}, around, x.yield_horizon_s, kPredictionSample_s, 0.0)) {
+      if (committed_to_ != *conflict) step.events.push_back("commit " + *conflict);
+      committed_to_ = *conflict;
+      conflict.reset();
+    }
+    std::string conflict_kind = conflict ? (leaves_sumo_view ? "reach, leaving SUMO's view" : "reach") : "";
     // In SUMO's view a follower keeps its gap to the ego's rear along the
     // lane; backing into that gap is a collision to SUMO even where the
     // footprints stay apart.
-    if (!conflict && !upcoming.empty())
-      if (const std::optional<double> theta = laneHeading(sumoFromRearAxle(here.pose, car_))) {
-        const double ux = std::cos(*theta), uy = std::sin(*theta);
-        auto rearMost = [&](const Footprint& f) {
-          double r = std::numeric_limits<double>::infinity();
-          for (const Point2& c : f) r = std::min(r, c.x * ux + c.y * uy);
-          return r;
-        };
-        double lowest = rearMost(car_.footprint(here.pose));
-        const double now_rear = lowest;
-        for (const Footprint& f : upcoming) lowest = std::min(lowest, rearMost(f));
-        for (const MovingVehicle& v : around)
-          if (std::isfinite(v.max_travel_m) && now_rear - lowest > v.max_travel_m - x.yield_margin_m) {
-            conflict = v.id;
-            break;
-          }
+    if (!conflict)
+      for (const MovingVehicle& v : around) {
+        const std::pair<std::string, double> leader = libsumo::Vehicle::getLeader(v.id, kNearbyRadius_m);
+        if (leader.first == spec_.ego && backing_m > leader.second - x.yield_margin_m) {
+          conflict = v.id;
+          conflict_kind = "lane gap";
+          break;
+        }
       }
     // Resume only after the way has been clear for a while, not the first
     // step a prediction flickers off.
@@ -466,7 +536,7 @@ RunOutcome Run::drive() {
 
     if (conflict) {
       if (mode == Mode::Following) {
-        step.events.push_back("yield " + *conflict);
+        step.events.push_back("yield " + *conflict + " (" + conflict_kind + ")");
         const Path rest = pathFrom(path_, timed_.pathS());
         if (here.speed_mps > 0) {
           timed_ = {brakeAlong(rest, here.speed_mps, kYieldBrakeFactor * x.limits.accel_mps2, dt_), timed_.pathS(), 0};
@@ -486,6 +556,8 @@ RunOutcome Run::drive() {
                                                 std::to_string(outcome_.replans) + " replans");
         ++outcome_.replans;
         step.events.push_back("replan");
+        // The next step carries what this one did (it ends here).
+        pending_events_.insert(pending_events_.end(), step.events.begin(), step.events.end());
         // From where it stands, with the vehicles standing around it now as obstacles.
         const Path old_path = path_;
         const Timed old_timed = timed_;
@@ -526,6 +598,7 @@ RunOutcome Run::drive() {
     afterStep(step, true);
   }
   outcome_.maneuver_s = sumo_->time_s() - start_t;
+  releaseFollowers();
   return std::holds_alternative<ExitToLane>(spec_.goal) ? handBack() : holdAtGoal();
 }
 
@@ -560,7 +633,11 @@ RunOutcome Run::handBack() {
     RunStep step;
     step.t_s = sumo_->time_s();
     step.sumo_driven = true;
-    if (first) step.events.push_back("hand_back");
+    if (first) {
+      step.events = pending_events_;
+      pending_events_.clear();
+      step.events.push_back("hand_back");
+    }
     first = false;
     const auto arrived = libsumo::Simulation::getArrivedIDList();
     if (std::find(arrived.begin(), arrived.end(), spec_.ego) != arrived.end()) {

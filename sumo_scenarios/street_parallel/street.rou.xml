@@ -17,7 +17,7 @@
     <route id="westbound" edges="westbound"/>
 
     <!-- Passing traffic on the other lane, all the time. -->
-    <flow id="westbound_traffic" type="traffic_car" route="westbound" begin="0" end="300" period="25" departSpeed="max"/>
+    <flow id="westbound_traffic" type="traffic_car" route="westbound" begin="0" end="300" period="10" departSpeed="max"/>
 
     <!-- Parked cars. SUMO always gives a car the first free lot, so the cars
          take lots 0, 1, 2 in departure order; gap_keeper holds lot 1 only

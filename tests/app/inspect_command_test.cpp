@@ -31,7 +31,9 @@ std::string fixed(double v, int decimals) {
 }
 
 std::string pose(const pb::Pose2& p) {
-  return "(" + fixed(p.x(), 2) + ", " + fixed(p.y(), 2) + ", " + fixed(p.theta() * 180.0 / M_PI, 1) + " deg)";
+  std::string out = "(";  // not `"(" + std::string`: GCC 12's -Wrestrict false positive
+  out += fixed(p.x(), 2) + ", " + fixed(p.y(), 2) + ", " + fixed(p.theta() * 180.0 / M_PI, 1) + " deg)";
+  return out;
 }
 
 std::vector<std::string> lines(const std::string& text) {

@@ -4,6 +4,7 @@ what `hypark inspect --json` prints for the same log."""
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -64,6 +65,10 @@ class PlanLogTest(unittest.TestCase):
         assert r.returncode == 0, r.stderr
         with open(cls.log, "rb") as f:
             cls.data = f.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
 
     def write(self, name, data):
         path = os.path.join(self.dir, name)
@@ -139,6 +144,10 @@ class RunLogTest(unittest.TestCase):
         r = hypark("inspect", "--json", cls.log)
         assert r.returncode == 0, r.stderr
         cls.json_lines = [json.loads(line) for line in r.stdout.splitlines()]
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
 
     def write(self, name, data):
         path = os.path.join(self.dir, name)

@@ -100,21 +100,39 @@ INSTANTIATE_TEST_SUITE_P(SumoScenarios, ShippedScenarioRun,
                            return n;
                          });
 
-TEST(ScenarioRun, TheEgoYieldsToTheCarInTheAisleAndStillParks) {
-  // In the perpendicular lot a second car enters the aisle behind the ego
-  // and comes by while the ego maneuvers.
-  const ScenarioSpec spec = readScenarioFile(scenarioPath("perpendicular_lot"));
+TEST(ScenarioRun, TheEgoYieldsToOncomingTrafficAndStillParks) {
+  // On the street the parallel maneuver swings into the westbound lane,
+  // where a car comes every 10 s and does not see the ego.
+  const ScenarioSpec spec = readScenarioFile(scenarioPath("street_parallel"));
   Recorder rec;
   RunOutcome out;
   expectSuccessfulRun(spec, RunStatus::Parked, rec, out);
   EXPECT_GT(out.yield_s, 0.0);
-  bool yielded = false, saw_traffic = false;
+  bool yielded = false, oncoming = false;
   for (const RunStep& s : rec.steps) {
     yielded = yielded || s.holding;
-    for (const NearbyVehicle& v : s.nearby) saw_traffic = saw_traffic || (v.id == "through_1" && v.speed_mps > 0.5);
+    for (const NearbyVehicle& v : s.nearby)
+      oncoming = oncoming || (v.id.rfind("westbound_traffic", 0) == 0 && v.speed_mps > 5.0);
   }
   EXPECT_TRUE(yielded);
-  EXPECT_TRUE(saw_traffic);
+  EXPECT_TRUE(oncoming);
+}
+
+TEST(ScenarioRun, ADriverBehindTheEgoIsHeldWhileTheEgoTurnsOffItsLane) {
+  // In the perpendicular lot a car comes down the aisle behind the ego; SUMO's
+  // driver would run into the ego once it is off the lane, so hypark holds it.
+  const ScenarioSpec spec = readScenarioFile(scenarioPath("perpendicular_lot"));
+  Recorder rec;
+  RunOutcome out;
+  expectSuccessfulRun(spec, RunStatus::Parked, rec, out);
+  bool held = false, released = false;
+  for (const RunStep& s : rec.steps)
+    for (const std::string& e : s.events) {
+      held = held || e == "hold_driver through_1";
+      released = released || e == "release_driver through_1";
+    }
+  EXPECT_TRUE(held);
+  EXPECT_TRUE(released);
 }
 
 TEST(ScenarioRun, ConvertedTpcapCaseRunsInSumo) {
