@@ -1,5 +1,10 @@
 #!/usr/bin/env bash
-# Regenerates the README's picture: the reverse-in example, k = 6, seed 1.
+# Regenerates the README's pictures: the reverse-in example (k = 6, seed 1) and a run.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/build/hypark" plan --example reverse-in --k 6 --seed 1 --svg "$root/tools/pictures/reverse-in.svg"
+# The run picture: the default SUMO scenario at t = 15 s.
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$root/build/hypark" run "$root/sumo_scenarios/perpendicular_lot" --log "$log" > /dev/null
+"$root/build/hypark" render "$log" --svg "$root/tools/pictures/perpendicular_lot.svg" --at 15 > /dev/null
