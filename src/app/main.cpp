@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "app/batch_command.h"
 #include "app/exit_codes.h"
 #include "app/inspect_command.h"
 #include "app/plan_command.h"
@@ -22,11 +23,14 @@ int main(int argc, char** argv) {
   hypark::RunOptions run;
   hypark::ReplayOptions replay;
   hypark::RenderOptions render;
+  hypark::BatchCommandOptions batch;
   CLI::App* plan_cmd = hypark::addPlanCommand(app, plan);
   CLI::App* inspect_cmd = hypark::addInspectCommand(app, inspect);
   CLI::App* run_cmd = hypark::addRunCommand(app, run);
   CLI::App* replay_cmd = hypark::addReplayCommand(app, replay);
   CLI::App* render_cmd = hypark::addRenderCommand(app, render);
+  CLI::App* batch_cmd = hypark::addBatchCommand(app, batch);
+  CLI::App* merge_cmd = hypark::addMergeCommand(app, batch);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -42,6 +46,8 @@ int main(int argc, char** argv) {
   if (run_cmd->parsed()) return hypark::runRunCommand(run, command_line);
   if (replay_cmd->parsed()) return hypark::runReplayCommand(replay);
   if (render_cmd->parsed()) return hypark::runRenderCommand(render);
+  if (batch_cmd->parsed()) return hypark::runBatchCommand(batch);
+  if (merge_cmd->parsed()) return hypark::runMergeCommand(batch);
   if (inspect_cmd->parsed()) return hypark::runInspectCommand(inspect);
   return hypark::kExitBadInput;
 }

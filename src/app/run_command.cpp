@@ -1,6 +1,9 @@
 #include "app/run_command.h"
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <thread>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -38,6 +41,9 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& o) {
   cmd->add_option("--svg", o.svg_file, "write an SVG picture of the planned maneuver here");
   cmd->add_option("--fcd", o.fcd_file, "write SUMO's FCD output (every vehicle, every step) here");
   cmd->add_flag("--json", o.json, "print one JSON line with the outcome on stdout");
+  // Hidden: how the batch tests make a run crash or overrun its time limit.
+  cmd->add_flag("--test-crash", o.test_crash)->group("");
+  cmd->add_option("--test-sleep-s", o.test_sleep_s)->group("");
   return cmd;
 }
 
@@ -190,6 +196,8 @@ class RunRecorder : public RunObserver {
 }  // namespace
 
 int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_line) {
+  if (o.test_crash) std::raise(SIGSEGV);
+  if (o.test_sleep_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(o.test_sleep_s));
   ScenarioSpec spec;
   try {
     spec = specFrom(o);

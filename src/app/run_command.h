@@ -25,6 +25,9 @@ struct RunOptions {
   std::string svg_file;
   std::string fcd_file;
   bool json{false};
+  /// Test hooks of the batch (hidden flags): die of SIGSEGV, or sleep, before running.
+  bool test_crash{false};
+  double test_sleep_s{0.0};
 };
 
 /// Registers `run` and its flags on the application.

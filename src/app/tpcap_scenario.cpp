@@ -1,20 +1,14 @@
 #include "app/tpcap_scenario.h"
 
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <numbers>
-#include <pugixml.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <vector>
 
 #include "app/output_file.h"
+#include "app/sumo_files_writer.h"
 #include "io/input_error.h"
 #include "sumo/sumo_pose.h"
 
@@ -27,51 +21,7 @@ namespace fs = std::filesystem;
 constexpr double kRoadSpeed_mps = 5.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-/// Shortest text that reads back as the same double ("-0" becomes "0").
-std::string num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v + 0.0);
-  return std::string(buf, r.ptr);
-}
-
-/// A string literal of the protobuf text format.
-std::string textFormatString(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\%03o", static_cast<unsigned char>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) {
-    if (c == '\'')
-      out += "'\\''";
-    else
-      out += c;
-  }
-  return out + "'";
-}
-
-std::string firstLine(const std::string& text) {
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("Error:", 0) == 0) return line;
-  std::istringstream again(text);
-  for (std::string line; std::getline(again, line);)
-    if (!line.empty() && line.rfind("Warning:", 0) != 0) return line;
-  return "no output";
-}
+std::string num(double v) { return shortestNumber(v); }
 
 void validate(const PlanProblem& p, const std::string& what) {
   auto finite = [&](double v, const std::string& field) {
@@ -108,67 +58,12 @@ void validate(const PlanProblem& p, const std::string& what) {
 }
 
 /// Runs netconvert; throws naming it and its first error line when it fails.
-void runNetconvert(const fs::path& nod, const fs::path& edg, const fs::path& net) {
-  const std::string cmd = "netconvert --precision 8 --no-warnings --no-turnarounds --offset.disable-normalization"
-                          " --xml-validation never -n " +
-                          shellQuote(nod.string()) + " -e " + shellQuote(edg.string()) + " -o " +
-                          shellQuote(net.string()) + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("cannot start netconvert (Debian package sumo)");
-  std::string output;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
-  const int status = ::pclose(pipe);
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-      throw std::runtime_error("netconvert not found (install the Debian package sumo)");
-    throw std::runtime_error("netconvert failed on " + edg.string() + ": " + firstLine(output));
-  }
-}
-
-/// The lane position (SUMO's, i.e. scaled to the lane's length attribute) of
-/// the point of the lane's shape nearest to `p`; throws when `p` is farther
-/// than `tolerance_m` from it.
-double lanePosition(const fs::path& net, const std::string& lane_id, const Point2& p, double tolerance_m) {
-  const std::string where = net.string() + ": lane " + lane_id;
-  pugi::xml_document doc;
-  if (const auto r = doc.load_file(net.c_str()); !r)
-    throw std::runtime_error("cannot read " + net.string() + ": " + r.description());
-  pugi::xml_node lane;
-  for (const pugi::xml_node edge : doc.child("net").children("edge"))
-    for (const pugi::xml_node l : edge.children("lane"))
-      if (lane_id == l.attribute("id").value()) lane = l;
-  if (!lane) throw std::runtime_error(where + " is missing");
-  std::vector<Point2> shape;
-  std::istringstream in(lane.attribute("shape").value());
-  for (std::string token; in >> token;) {
-    Point2 q;
-    const auto comma = token.find(',');
-    if (comma == std::string::npos) throw std::runtime_error(where + ": bad shape point '" + token + "'");
-    const char* begin = token.data();
-    const auto rx = std::from_chars(begin, begin + comma, q.x);
-    const auto ry = std::from_chars(begin + comma + 1, begin + token.size(), q.y);
-    if (rx.ec != std::errc{} || ry.ec != std::errc{}) throw std::runtime_error(where + ": bad shape point '" + token + "'");
-    shape.push_back(q);
-  }
-  if (shape.size() < 2) throw std::runtime_error(where + " has no shape");
-  double best_dist = std::numeric_limits<double>::infinity(), best_pos = 0.0, along = 0.0;
-  for (std::size_t i = 0; i + 1 < shape.size(); ++i) {
-    const double dx = shape[i + 1].x - shape[i].x, dy = shape[i + 1].y - shape[i].y;
-    const double len = std::hypot(dx, dy);
-    double t = len > 0.0 ? ((p.x - shape[i].x) * dx + (p.y - shape[i].y) * dy) / (len * len) : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    const double d = std::hypot(shape[i].x + t * dx - p.x, shape[i].y + t * dy - p.y);
-    if (d < best_dist) {
-      best_dist = d;
-      best_pos = along + t * len;
-    }
-    along += len;
-  }
-  if (best_dist > tolerance_m)
-    throw std::runtime_error(where + " misses the start's front bumper by " + num(best_dist) + " m");
-  const double length = lane.attribute("length").as_double(along);
-  return along > 0.0 ? best_pos * length / along : best_pos;
+void runTpcapNetconvert(const fs::path& nod, const fs::path& edg, const fs::path& net) {
+  hypark::runNetconvert("--precision 8 --no-warnings --no-turnarounds --offset.disable-normalization"
+                        " --xml-validation never -n " +
+                            shellQuote(nod.string()) + " -e " + shellQuote(edg.string()) + " -o " +
+                            shellQuote(net.string()),
+                        edg.string());
 }
 
 }  // namespace
@@ -213,8 +108,8 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
   const fs::path nod_file = dir / "tpcap.nod.xml", edg_file = dir / "tpcap.edg.xml";
   writeOutputFile(nod_file.string(), nod.str());
   writeOutputFile(edg_file.string(), edg.str());
-  runNetconvert(nod_file, edg_file, files.net_file);
-  files.depart_pos_m = lanePosition(files.net_file, files.lane_id, {front.x, front.y}, 1e-4);
+  runTpcapNetconvert(nod_file, edg_file, files.net_file);
+  files.depart_pos_m = lanePosition(files.net_file, files.lane_id, {front.x, front.y}, 1e-4, "the start's front bumper");
 
   // ---- obstacles ----
   std::ostringstream add;

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/batch_row.h"
+
+/// results.csv of `hypark batch`: one BatchRow a line, RFC 4180 quoting.
+///
+/// Columns, in order: index, run_id, scenario, family; the family parameters
+/// (LotFamilyParams) layout, rows, spaces_per_row, space_width_m,
+/// space_length_m, aisle_width_m, occupancy, goal_space, maneuver,
+/// traffic_per_hour, family_seed (LotFamilyParams::seed, renamed so it cannot
+/// be confused with the run's seed), all empty for a listed scenario;
+/// expected_solvable, seed, config, status, reason; the outcome fields
+/// plan_ms, length_m, cusps, maneuver_s, final_pos_err_m,
+/// final_heading_err_deg, min_clearance_m, collisions_hypark,
+/// collisions_sumo, yield_s, replans, lane_blocked_s; wall_s, log_file.
+///
+/// Booleans are `true`/`false`; doubles are written in the shortest form that
+/// reads back to the same value (std::to_chars), so a file round-trips exactly.
+namespace hypark {
+
+/// The header line, '\n'-terminated.
+std::string csvHeader();
+
+/// The names of the columns, in order (what csvHeader joins).
+const std::vector<std::string>& csvColumns();
+
+/// One row as a line, '\n'-terminated. A field holding a comma, a quote, CR
+/// or LF is quoted, its quotes doubled.
+std::string csvRow(const BatchRow& row);
+
+/// The rows of a results.csv text (header first). Rows are appended whole, so
+/// a last record without its terminating newline is an interrupted write and
+/// is ignored. A malformed record, a wrong header, a wrong column count or a
+/// value that does not parse throws InputError "SOURCE:LINE: ..." (LINE: the
+/// 1-based line the record starts on). The family parameters are absent when
+/// all their columns are empty.
+std::vector<BatchRow> parseCsv(const std::string& text, const std::string& source);
+
+/// parseCsv of the file at `path`; an unreadable file throws InputError.
+std::vector<BatchRow> readCsvFile(const std::string& path);
+
+}  // namespace hypark

@@ -1,0 +1,235 @@
+#include "io/batch_spec_reader.h"
+
+#include <glob.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+#include <google/protobuf/text_format.h>
+#include <google/protobuf/util/delimited_message_util.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "io/input_error.h"
+#include "io/proto_convert.h"
+#include "io/text_format_errors.h"
+#include "proto/hypark.pb.h"
+
+namespace hypark {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+PlannerSettings fromProto(const pb::PlannerSettings& p) {
+  PlannerSettings s;
+  if (p.has_k()) s.k = p.k();
+  if (p.has_objective()) s.objective = p.objective();
+  if (p.has_time_budget_ms()) s.time_budget_ms = p.time_budget_ms();
+  if (p.has_threads()) s.threads = p.threads();
+  if (p.has_w_length()) s.w_length = p.w_length();
+  if (p.has_w_cusp()) s.w_cusp = p.w_cusp();
+  if (p.has_w_reverse()) s.w_reverse = p.w_reverse();
+  if (p.has_w_smooth()) s.w_smooth = p.w_smooth();
+  if (p.has_w_clearance()) s.w_clearance = p.w_clearance();
+  if (p.has_safe_distance_m()) s.safe_distance_m = p.safe_distance_m();
+  return s;
+}
+
+bool isGlob(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
+
+std::vector<std::string> expandGlob(const std::string& pattern) {
+  glob_t g{};
+  std::vector<std::string> out;
+  if (::glob(pattern.c_str(), 0, nullptr, &g) == 0)
+    for (std::size_t i = 0; i < g.gl_pathc; ++i) out.emplace_back(g.gl_pathv[i]);
+  ::globfree(&g);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+BatchSpec readBatchSpec(const std::string& path) {
+  const std::string text = readInputFile(path, "batch spec");
+  pb::BatchSpec m;
+  FirstErrorCollector errors;
+  google::protobuf::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(text, &m))
+    throw InputError(path + ":" + (errors.message().empty() ? std::string("1:1: cannot parse") : errors.message()));
+  auto fail = [&](const std::string& what) { return InputError(path + ": " + what); };
+  const fs::path folder = fs::path(path).parent_path();
+  auto resolve = [&](const std::string& p) {
+    return (fs::path(p).is_relative() && !folder.empty() ? folder / p : fs::path(p)).lexically_normal().string();
+  };
+  BatchSpec s;
+  for (int i = 0; i < m.scenarios_size(); ++i) {
+    const std::string entry = resolve(m.scenarios(i));
+    if (isGlob(entry)) {
+      const auto found = expandGlob(entry);
+      if (found.empty()) throw fail("scenarios[" + std::to_string(i) + "] \"" + m.scenarios(i) + "\" matches nothing");
+      s.scenarios.insert(s.scenarios.end(), found.begin(), found.end());
+    } else {
+      std::error_code ec;
+      if (!fs::exists(entry, ec))
+        throw fail("scenarios[" + std::to_string(i) + "] \"" + m.scenarios(i) + "\" does not exist");
+      s.scenarios.push_back(entry);
+    }
+  }
+  std::set<std::string> family_names;
+  for (int i = 0; i < m.families_size(); ++i) {
+    const pb::LotFamily& f = m.families(i);
+    if (f.name().empty()) throw fail("families[" + std::to_string(i) + "] has no name");
+    if (!family_names.insert(f.name()).second) throw fail("two families are named \"" + f.name() + "\"");
+    LotFamilyGrid g;
+    g.name = f.name();
+    g.layout.assign(f.layout().begin(), f.layout().end());
+    g.rows.assign(f.rows().begin(), f.rows().end());
+    g.spaces_per_row.assign(f.spaces_per_row().begin(), f.spaces_per_row().end());
+    g.space_width_m.assign(f.space_width_m().begin(), f.space_width_m().end());
+    g.space_length_m.assign(f.space_length_m().begin(), f.space_length_m().end());
+    g.aisle_width_m.assign(f.aisle_width_m().begin(), f.aisle_width_m().end());
+    g.occupancy.assign(f.occupancy().begin(), f.occupancy().end());
+    g.goal_space.assign(f.goal_space().begin(), f.goal_space().end());
+    g.maneuver.assign(f.maneuver().begin(), f.maneuver().end());
+    g.traffic_per_hour.assign(f.traffic_per_hour().begin(), f.traffic_per_hour().end());
+    s.families.push_back(std::move(g));
+  }
+  if (m.seeds_size() > 0) s.seeds.assign(m.seeds().begin(), m.seeds().end());
+  if (m.configs_size() > 0) {
+    s.configs.clear();
+    std::set<std::string> names;
+    for (int i = 0; i < m.configs_size(); ++i) {
+      const pb::BatchConfig& c = m.configs(i);
+      if (c.name().empty()) throw fail("configs[" + std::to_string(i) + "] has no name");
+      if (c.name().find_first_of(",\"\n|/") != std::string::npos)
+        throw fail("configs[" + std::to_string(i) + "] name \"" + c.name() + "\" may not hold , \" | / or a newline");
+      if (!names.insert(c.name()).second) throw fail("two configs are named \"" + c.name() + "\"");
+      s.configs.push_back({c.name(), fromProto(c.planner()), {c.extra_args().begin(), c.extra_args().end()}});
+    }
+  }
+  if (m.jobs() < 0 || m.jobs() > 256) throw fail("jobs must be in 1..256, got " + std::to_string(m.jobs()));
+  if (m.jobs() > 0) s.jobs = m.jobs();
+  if (!std::isfinite(m.time_limit_s()) || m.time_limit_s() < 0)
+    throw fail("time_limit_s must be > 0, got " + std::to_string(m.time_limit_s()));
+  if (m.time_limit_s() > 0) s.time_limit_s = m.time_limit_s();
+  if (!m.output().empty()) s.output = resolve(m.output());
+  if (s.scenarios.empty() && s.families.empty()) throw fail("nothing to run: no scenarios and no families");
+  return s;
+}
+
+namespace {
+
+pb::BatchResultRow toProto(const BatchRow& r) {
+  pb::BatchResultRow m;
+  m.set_index(r.index);
+  m.set_run_id(validUtf8(r.run_id));
+  m.set_scenario(validUtf8(r.scenario));
+  m.set_family(validUtf8(r.family));
+  m.set_generated(r.params.has_value());
+  if (r.params) {
+    const LotFamilyParams& p = *r.params;
+    m.set_layout(p.layout);
+    m.set_rows(p.rows);
+    m.set_spaces_per_row(p.spaces_per_row);
+    m.set_space_width_m(p.space_width_m);
+    m.set_space_length_m(p.space_length_m);
+    m.set_aisle_width_m(p.aisle_width_m);
+    m.set_occupancy(p.occupancy);
+    m.set_goal_space(p.goal_space);
+    m.set_maneuver(p.maneuver);
+    m.set_traffic_per_hour(p.traffic_per_hour);
+  }
+  m.set_expected_solvable(r.expected_solvable);
+  m.set_seed(r.seed);
+  m.set_config(validUtf8(r.config));
+  m.set_status(validUtf8(r.status));
+  m.set_reason(validUtf8(r.reason));
+  m.set_plan_ms(r.plan_ms);
+  m.set_length_m(r.length_m);
+  m.set_cusps(r.cusps);
+  m.set_maneuver_s(r.maneuver_s);
+  m.set_final_pos_err_m(r.final_pos_err_m);
+  m.set_final_heading_err_deg(r.final_heading_err_deg);
+  m.set_min_clearance_m(r.min_clearance_m);
+  m.set_collisions_hypark(r.collisions_hypark);
+  m.set_collisions_sumo(r.collisions_sumo);
+  m.set_yield_s(r.yield_s);
+  m.set_replans(r.replans);
+  m.set_lane_blocked_s(r.lane_blocked_s);
+  m.set_wall_s(r.wall_s);
+  m.set_log_file(validUtf8(r.log_file));
+  return m;
+}
+
+BatchRow fromProto(const pb::BatchResultRow& m) {
+  BatchRow r;
+  r.index = m.index();
+  r.run_id = m.run_id();
+  r.scenario = m.scenario();
+  r.family = m.family();
+  if (m.generated())
+    r.params = LotFamilyParams{m.layout(),    m.rows(),      m.spaces_per_row(), m.space_width_m(),
+                               m.space_length_m(), m.aisle_width_m(), m.occupancy(), m.goal_space(),
+                               m.maneuver(),  m.traffic_per_hour(), m.seed()};
+  r.expected_solvable = m.expected_solvable();
+  r.seed = m.seed();
+  r.config = m.config();
+  r.status = m.status();
+  r.reason = m.reason();
+  r.plan_ms = m.plan_ms();
+  r.length_m = m.length_m();
+  r.cusps = m.cusps();
+  r.maneuver_s = m.maneuver_s();
+  r.final_pos_err_m = m.final_pos_err_m();
+  r.final_heading_err_deg = m.final_heading_err_deg();
+  r.min_clearance_m = m.min_clearance_m();
+  r.collisions_hypark = m.collisions_hypark();
+  r.collisions_sumo = m.collisions_sumo();
+  r.yield_s = m.yield_s();
+  r.replans = m.replans();
+  r.lane_blocked_s = m.lane_blocked_s();
+  r.wall_s = m.wall_s();
+  r.log_file = m.log_file();
+  return r;
+}
+
+}  // namespace
+
+void writeBatchResultsPb(const std::string& path, const std::vector<BatchRow>& rows) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError("cannot write " + path + ": cannot create " + tmp);
+    for (const BatchRow& r : rows)
+      if (!google::protobuf::util::SerializeDelimitedToOstream(toProto(r), &out))
+        throw InputError("cannot write " + path + ": serialization failed");
+    out.flush();
+    if (!out) throw InputError("cannot write " + path + ": write failed (disk full?)");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError("cannot write " + path + ": rename failed");
+  }
+}
+
+std::vector<BatchRow> readBatchResultsPb(const std::string& path) {
+  const std::string data = readInputFile(path, "batch results");
+  google::protobuf::io::ArrayInputStream in(data.data(), static_cast<int>(data.size()));
+  std::vector<BatchRow> rows;
+  for (;;) {
+    pb::BatchResultRow m;
+    bool clean_eof = false;
+    if (!google::protobuf::util::ParseDelimitedFromZeroCopyStream(&m, &in, &clean_eof)) {
+      if (clean_eof) break;
+      throw InputError(path + ": corrupt row after row " + std::to_string(rows.size()));
+    }
+    rows.push_back(fromProto(m));
+  }
+  return rows;
+}
+
+}  // namespace hypark
