@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   app.add_option("--aisle-width", p.aisle_width_m, "free width between the rows' space ends, m (parallel: the street)")
       ->capture_default_str();
   app.add_option("--occupancy", p.occupancy, "fraction of the other spaces taken, in [0, 1]")->capture_default_str();
-  app.add_option("--goal-space", p.goal_space, "the goal: row * spaces_per_row + k (k from the west); -1: from the seed")
+  app.add_option("--goal-space", p.goal_space,
+                 "the goal: row * spaces_per_row + k (k from the west); -1: from the seed")
       ->capture_default_str();
   app.add_option("--maneuver", p.maneuver, "park_in (drive into the goal) or park_out (start parked in it)")
       ->capture_default_str();

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "app/batch_row.h"
+#include "scenario/batch_row.h"
 
 /// results.csv of `hypark batch`: one BatchRow a line, RFC 4180 quoting.
 ///

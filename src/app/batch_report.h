@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "app/batch_row.h"
+#include "scenario/batch_row.h"
 
 /// The report of a `hypark batch`: summary.md and SVG plots, computed from the
 /// rows alone (pure functions: no processes, no SUMO). Every output is

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 
 #include "app/output_file.h"
 #include "app/sumo_files_writer.h"
+#include "collision/moving_vehicle.h"
 #include "io/input_error.h"
 #include "plan/random.h"
 
@@ -31,18 +33,16 @@ constexpr double kKerbBehindPerp_m = 0.35;   // perpendicular: space end to kerb
 constexpr double kKerbBehindAngled_m = 0.3;  // angled: far corner to kerb line (as angled_lot)
 constexpr double kKerbWidth_m = 0.2;
 constexpr double kStreetKerbWidth_m = 0.15;
-constexpr double kAisleAfterLots_m = 25.0;   // aisle beyond the last space, then the exit edge
+constexpr double kAisleAfterLots_m = 25.0;  // aisle beyond the last space, then the exit edge
 constexpr double kExitEdgeLength_m = 30.0;
-constexpr double kStreetMargin_m = 40.0;     // parallel: street before and after the strip
-constexpr double kEgoBeforeSpace_m = 9.0;    // park_in: ego front bumper before the goal (aisle layouts)
-constexpr double kEgoBeforeLot_m = 13.0;     // park_in: the same on the street
-constexpr double kExitPastGoal_m = 12.0;     // park_out: exit_to this far past the goal
-constexpr double kKeeperArrivalPast_m = 5.0; // keepers arrive this far past the strip
-constexpr double kPerpKerbMinAisle_m = 4.0;
-constexpr double kAngledMinAisle_m = 3.0;
+constexpr double kStreetMargin_m = 40.0;      // parallel: street before and after the strip
+constexpr double kEgoBeforeSpace_m = 9.0;     // park_in: ego front bumper before the goal (aisle layouts)
+constexpr double kEgoBeforeLot_m = 13.0;      // park_in: the same on the street
+constexpr double kExitPastGoal_m = 12.0;      // park_out: exit_to this far past the goal
+constexpr double kKeeperArrivalPast_m = 3.0;  // keepers arrive this far past their lot
 constexpr double kAisleSpeed_mps = 5.56;
 constexpr double kStreetSpeed_mps = 13.89;
-constexpr long kSimEnd_s = 1000;
+constexpr long kSimEnd_s = 1000;  // at least; and 700 s after the take-over
 constexpr double kParkedForever_s = 100000;
 
 // ---- text helpers ----
@@ -109,8 +109,44 @@ struct Lot {
   long take_over{-1};         // tenths, park_out
   std::string traffic_route;  // edges
   Box boundary{};
-  std::string description;
+  double lot_length{0.0};  // parallel: the lot length used (space_width_m on a 1/64 m grid)
+  // What stands still once the ego is taken over: kerbs and parked cars, by name.
+  std::vector<std::pair<std::string, Footprint>> obstacles;
+  Footprint ego_start{}, ego_goal{}, ego_exit{};
 };
+
+/// The rectangle of a car (or the ego) whose front bumper centre is `front`,
+/// heading `theta` (math, rad), `length` behind it, `width` across.
+Footprint carBox(Point2 front, double theta, double length, double width) {
+  const double ux = std::cos(theta), uy = std::sin(theta), nx = -uy * 0.5 * width, ny = ux * 0.5 * width;
+  const double rx = front.x - ux * length, ry = front.y - uy * length;
+  return {Point2{rx - nx, ry - ny}, Point2{front.x - nx, front.y - ny}, Point2{front.x + nx, front.y + ny},
+          Point2{rx + nx, ry + ny}};
+}
+
+/// A straight kerb from (x0, y) to (x1, y), `width` thick.
+Footprint kerbBox(double x0, double x1, double y, double width) {
+  return {Point2{x0, y - 0.5 * width}, Point2{x1, y - 0.5 * width}, Point2{x1, y + 0.5 * width},
+          Point2{x0, y + 0.5 * width}};
+}
+
+double parkedLength(const Space& s) { return s.large ? 4.8 : 4.5; }
+double parkedWidth(const Space& s) { return s.large ? 1.9 : 1.8; }
+
+/// Why the ego cannot do its maneuver for sure: its start, goal or exit
+/// footprint overlaps a kerb or a parked car. "" when none does.
+std::string whyUnsolvable(const Lot& lot, bool park_out) {
+  const std::vector<std::pair<const char*, const Footprint*>> poses =
+      park_out ? std::vector<std::pair<const char*, const Footprint*>>{{"the ego's parked pose (the goal space)",
+                                                                        &lot.ego_goal},
+                                                                       {"the exit_to pose", &lot.ego_exit}}
+               : std::vector<std::pair<const char*, const Footprint*>>{{"the goal pose", &lot.ego_goal},
+                                                                       {"the ego's start", &lot.ego_start}};
+  for (const auto& [what, box] : poses)
+    for (const auto& [name, obstacle] : lot.obstacles)
+      if (footprintsOverlap(*box, obstacle)) return std::string(what) + " overlaps " + name;
+  return "";
+}
 
 void grow(Box& b, double x, double y) {
   b = {std::min(b.min_x, x), std::min(b.min_y, y), std::max(b.max_x, x), std::max(b.max_y, y)};
@@ -140,31 +176,6 @@ void requireSize(double v, const char* name) {
   if (v <= 0.0) throw InputError(std::string(name) + ": " + shortestNumber(v) + " m is not positive");
   if (v > kMaxSize_m)
     throw InputError(std::string(name) + ": " + shortestNumber(v) + " m is more than " + f(kMaxSize_m) + " m");
-}
-
-/// Why the ego cannot reach the goal by the generator's rules; "" when it can.
-std::string whyUnsolvable(const LotFamilyParams& p, bool goal_faces_aisle) {
-  const double w = p.space_width_m, L = p.space_length_m, a = p.aisle_width_m;
-  if (a < kLotEgoWidth_m + 0.2)
-    return "the aisle (" + f(a) + " m) is narrower than the car's width + 0.2 m (" + f(kLotEgoWidth_m + 0.2) + " m)";
-  if (p.layout == "perpendicular" && a < kPerpKerbMinAisle_m)
-    return "the aisle (" + f(a) + " m) is narrower than " + f(kPerpKerbMinAisle_m) +
-           " m: no room to turn into a perpendicular space";
-  if (p.layout == "angled" && a < kAngledMinAisle_m)
-    return "the aisle (" + f(a) + " m) is narrower than " + f(kAngledMinAisle_m) +
-           " m: no room to turn into a 45 degree space";
-  if (p.layout != "parallel" && w < kLotEgoWidth_m + 0.2)
-    return "the space (" + f(w) + " m wide) is narrower than the car's width + 0.2 m (" + f(kLotEgoWidth_m + 0.2) + " m)";
-  if (p.layout == "perpendicular" && goal_faces_aisle && L + kKerbBehindPerp_m - 0.5 * kKerbWidth_m < kLotEgoLength_m)
-    return "the goal faces the aisle and its space (" + f(L) + " m) plus the " +
-           f(kKerbBehindPerp_m - 0.5 * kKerbWidth_m) + " m to the kerb is shorter than the car (" + f(kLotEgoLength_m) +
-           " m)";
-  if (p.layout == "parallel" && w < kLotEgoLength_m + 0.5)
-    return "the lot (" + f(w) + " m) is shorter than the car + 0.5 m (" + f(kLotEgoLength_m + 0.5) + " m)";
-  if (p.layout == "parallel" && L < kLotEgoWidth_m + 0.2)
-    return "the parking strip (" + f(L) + " m deep) is shallower than the car's width + 0.2 m (" +
-           f(kLotEgoWidth_m + 0.2) + " m)";
-  return "";
 }
 
 // ---- the seeded choices ----
@@ -243,8 +254,8 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
                    "    <node id=\"exit_e\" x=\"" + f(exit_end) + "\" y=\"0\"/>"};
   lot.edg_comment = "The aisle: one-way eastbound, a single " + f(lot.lane_width) +
                     " m lane centred on y = 0 (spreadType center); the exit road goes on east.";
-  lot.edg_lines = {"    <edge id=\"aisle\" from=\"aisle_w\" to=\"aisle_e\" numLanes=\"1\" width=\"" + f(lot.lane_width) +
-                       "\" speed=\"" + f(kAisleSpeed_mps) + "\" spreadType=\"center\"/>",
+  lot.edg_lines = {"    <edge id=\"aisle\" from=\"aisle_w\" to=\"aisle_e\" numLanes=\"1\" width=\"" +
+                       f(lot.lane_width) + "\" speed=\"" + f(kAisleSpeed_mps) + "\" spreadType=\"center\"/>",
                    "    <edge id=\"exit\" from=\"aisle_e\" to=\"exit_e\" numLanes=\"1\" width=\"" +
                        f(std::min(lot.lane_width, 3.5)) + "\" speed=\"" + f(kAisleSpeed_mps) +
                        "\" spreadType=\"center\"/>"};
@@ -276,9 +287,11 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   lot.add_lines.push_back("");
   lot.add_lines.push_back("    <!-- Kerbs (unfilled poly = a wall of lineWidth): behind each row" +
                           std::string(p.rows == 1 ? ", and facing the row across the aisle." : ".") + " -->");
-  lot.add_lines.push_back(polyLine("kerb_south", "kerb", "gray", kKerbWidth_m, {{kerb_x0, -kerb_y}, {kerb_x1, -kerb_y}}, false));
+  lot.add_lines.push_back(
+      polyLine("kerb_south", "kerb", "gray", kKerbWidth_m, {{kerb_x0, -kerb_y}, {kerb_x1, -kerb_y}}, false));
   if (p.rows == 2)
-    lot.add_lines.push_back(polyLine("kerb_north", "kerb", "gray", kKerbWidth_m, {{kerb_x0, kerb_y}, {kerb_x1, kerb_y}}, false));
+    lot.add_lines.push_back(
+        polyLine("kerb_north", "kerb", "gray", kKerbWidth_m, {{kerb_x0, kerb_y}, {kerb_x1, kerb_y}}, false));
   else
     lot.add_lines.push_back(polyLine("kerb_north", "kerb", "gray", kKerbWidth_m,
                                      {{kerb_x0, h + 0.5 * kKerbWidth_m}, {kerb_x1, h + 0.5 * kKerbWidth_m}}, false));
@@ -312,13 +325,14 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     }
   }
   lot.add_comment =
-      std::string(p.rows == 2 ? "Two rows" : "One row") + " of " + std::to_string(n) + (angled ? " 45 degree" : " perpendicular") +
-      " spaces (" + f(w) + " m x " + f(L) + " m), " + (p.rows == 2 ? "on either side of" : "south of") +
-      " the aisle, from x = " + f(kFirstSpaceX_m) + " to " + f(x_end) + "; " + f(a) +
-      " m stay free between the spaces' aisle-side ends" + (p.rows == 2 ? "" : " and the kerb across") +
+      std::string(p.rows == 2 ? "Two rows" : "One row") + " of " + std::to_string(n) +
+      (angled ? " 45 degree" : " perpendicular") + " spaces (" + f(w) + " m x " + f(L) + " m), " +
+      (p.rows == 2 ? "on either side of" : "south of") + " the aisle, from x = " + f(kFirstSpaceX_m) + " to " +
+      f(x_end) + "; " + f(a) + " m stay free between the spaces' aisle-side ends" +
+      (p.rows == 2 ? "" : " and the kerb across") +
       ".\n     A <space> puts a parked car's front bumper at (x, y) with navigation heading 180 - angle" +
-      (angled ? ": angle 45 = nose south-east (row s), 135 = nose north-east (row n), both nose in." :
-                ": angle 0 = nose south, 180 = nose north.") +
+      (angled ? ": angle 45 = nose south-east (row s), 135 = nose north-east (row n), both nose in."
+              : ": angle 0 = nose south, 180 = nose north.") +
       "\n     SUMO fills the lots in the order they are listed, first free lot first: " +
       (p.maneuver == "park_out" ? "the ego's space (the ego departs first), then " : "") +
       "the occupied spaces (one parked car each, see lot.rou.xml), then the free ones.\n     Comments give each lot's "
@@ -334,8 +348,8 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     std::sort(order.begin(), order.end(), [](const Space* x, const Space* y) { return x->lot < y->lot; });
     for (const Space* s : order) {
       lot.vehicles.push_back({t, "    <vehicle id=\"parked_" + spaceName(*s) + "\" type=\"" +
-                                     (s->large ? "parked_car_large" : "parked_car") +
-                                     "\" route=\"aisle\" depart=\"" + tenths(t) + "\" departPos=\"stop\">\n" +
+                                     (s->large ? "parked_car_large" : "parked_car") + "\" route=\"aisle\" depart=\"" +
+                                     tenths(t) + "\" departPos=\"stop\">\n" +
                                      parkedStop(rowArea(row), kParkedForever_s) + "    </vehicle>\n"});
       ++t;
     }
@@ -349,6 +363,20 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     lot.ego_depart = std::max<long>(20, t + 10);
     lot.ego_front = {std::max(goal.min_x - kEgoBeforeSpace_m, kLotEgoLength_m + 1.0), 0.0};
   }
+
+  // What stands still: the kerbs and the parked cars.
+  lot.obstacles.push_back({"kerb_south", kerbBox(kerb_x0, kerb_x1, -kerb_y, kKerbWidth_m)});
+  lot.obstacles.push_back({"kerb_north", p.rows == 2
+                                             ? kerbBox(kerb_x0, kerb_x1, kerb_y, kKerbWidth_m)
+                                             : kerbBox(kerb_x0, kerb_x1, h + 0.5 * kKerbWidth_m, kKerbWidth_m)});
+  const double deg = std::numbers::pi / 180.0;
+  for (const Space& s : lot.spaces)
+    if (s.role == Role::Occupied)
+      lot.obstacles.push_back({"the parked car in space " + spaceName(s),
+                               carBox({s.x, s.y}, (s.angle - 90.0) * deg, parkedLength(s), parkedWidth(s))});
+  lot.ego_goal = carBox({goal.x, goal.y}, (goal.angle - 90.0) * deg, kLotEgoLength_m, kLotEgoWidth_m);
+  lot.ego_start = carBox(lot.ego_front, 0.0, kLotEgoLength_m, kLotEgoWidth_m);
+  lot.ego_exit = carBox(lot.exit_front, 0.0, kLotEgoLength_m, kLotEgoWidth_m);
 
   // The area the ego may use.
   lot.boundary = {kFirstSpaceX_m - 6.0, -(kerb_y + 1.6), x_end + 8.0,
@@ -364,9 +392,14 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
 void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   lot.parallel = true;
   const int n = p.spaces_per_row;
-  const double len = p.space_width_m, depth = p.space_length_m, a = p.aisle_width_m;
+  // SUMO 1.15 puts roadside lot i at startPos + (i+1)*(endPos-startPos)/capacity
+  // and skips a lot when that sum does not come out exactly where the car was
+  // inserted: on a 1/64 m grid every such position is an exact binary number.
+  const double len = std::max(1.0 / 64, std::round(p.space_width_m * 64) / 64);
+  const double depth = p.space_length_m, a = p.aisle_width_m;
   const double h = 0.5 * a;
   const double S = kStreetMargin_m, strip_end = S + n * len, street_end = strip_end + kStreetMargin_m;
+  lot.lot_length = len;
   lot.lane_width = h;
   for (Space& s : lot.spaces) {
     s.min_x = S + s.k * len;
@@ -379,7 +412,8 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
                    "    <node id=\"street_e\" x=\"" + f(street_end) + "\" y=\"0\"/>"};
   lot.edg_comment = "A two-way street, one " + f(h) +
                     " m lane per direction. With an opposite edge netconvert puts each lane right of the centre "
-                    "line: the eastbound lane is centred on y = " + f(-0.5 * h) + ", the westbound one on y = " + f(0.5 * h) + ".";
+                    "line: the eastbound lane is centred on y = " +
+                    f(-0.5 * h) + ", the westbound one on y = " + f(0.5 * h) + ".";
   lot.edg_lines = {"    <edge id=\"eastbound\" from=\"street_w\" to=\"street_e\" numLanes=\"1\" width=\"" + f(h) +
                        "\" speed=\"" + f(kStreetSpeed_mps) + "\"/>",
                    "    <edge id=\"westbound\" from=\"street_e\" to=\"street_w\" numLanes=\"1\" width=\"" + f(h) +
@@ -388,41 +422,48 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   lot.ego_lane = south ? "eastbound_0" : "westbound_0";
   lot.ego_route = south ? "eastbound" : "westbound";
   lot.traffic_route = south ? "westbound" : "eastbound";
-  lot.route_lines = {"    <route id=\"eastbound\" edges=\"eastbound\"/>", "    <route id=\"westbound\" edges=\"westbound\"/>"};
+  lot.route_lines = {"    <route id=\"eastbound\" edges=\"eastbound\"/>",
+                     "    <route id=\"westbound\" edges=\"westbound\"/>"};
 
   // Both strips span lane positions S..S+n*len of their lane (the street is
   // symmetric), lot i's front bumper at S + (i+1)*len.
   for (int row = 0; row < p.rows; ++row) {
     std::ostringstream add;
     add << "    <parkingArea id=\"" << rowArea(row) << "\" lane=\"" << (row == 0 ? "eastbound_0" : "westbound_0")
-        << "\" startPos=\"" << f(S) << "\" endPos=\"" << f(strip_end) << "\" roadsideCapacity=\"" << n << "\" width=\""
-        << f(depth) << "\"/>";
+        << "\" startPos=\"" << shortestNumber(S) << "\" endPos=\"" << shortestNumber(strip_end)
+        << "\" roadsideCapacity=\"" << n << "\" width=\"" << f(depth) << "\"/>";
     lot.add_lines.push_back(add.str());
     std::vector<const Space*> order;
     for (const Space& s : lot.spaces)
       if (s.row == row) order.push_back(&s);
     std::sort(order.begin(), order.end(), [](const Space* x, const Space* y) { return x->lot < y->lot; });
     for (const Space* s : order)
-      lot.add_lines.push_back("    <!-- " + rowArea(row) + " lot " + std::to_string(s->lot) + ": space " + spaceName(*s) +
-                              " (goal_space " + std::to_string(s->index) + "), x = " + f(s->min_x) + ".." + f(s->max_x) +
-                              ", " + roleText(s->role) +
+      lot.add_lines.push_back("    <!-- " + rowArea(row) + " lot " + std::to_string(s->lot) + ": space " +
+                              spaceName(*s) + " (goal_space " + std::to_string(s->index) + "), x = " + f(s->min_x) +
+                              ".." + f(s->max_x) + ", " + roleText(s->role) +
                               (s->index == goal.index && s->role != Role::Ego ? ", the goal" : "") + " -->");
   }
   const double kerb_y = h + depth + 0.5 * kStreetKerbWidth_m;
   lot.add_lines.push_back("");
-  lot.add_lines.push_back("    <!-- The kerb along the outer edge of each strip (unfilled poly = a wall of lineWidth). -->");
-  lot.add_lines.push_back(polyLine("kerb_south", "kerb", "gray", kStreetKerbWidth_m, {{0.0, -kerb_y}, {street_end, -kerb_y}}, false));
+  lot.add_lines.push_back(
+      "    <!-- The kerb along the outer edge of each strip (unfilled poly = a wall of lineWidth). -->");
+  lot.add_lines.push_back(
+      polyLine("kerb_south", "kerb", "gray", kStreetKerbWidth_m, {{0.0, -kerb_y}, {street_end, -kerb_y}}, false));
   if (p.rows == 2)
-    lot.add_lines.push_back(polyLine("kerb_north", "kerb", "gray", kStreetKerbWidth_m, {{0.0, kerb_y}, {street_end, kerb_y}}, false));
+    lot.add_lines.push_back(
+        polyLine("kerb_north", "kerb", "gray", kStreetKerbWidth_m, {{0.0, kerb_y}, {street_end, kerb_y}}, false));
   lot.add_comment =
       std::string(p.rows == 2 ? "Parallel parking strips" : "A parallel parking strip") + " (" + f(depth) +
       " m deep) right of " + (p.rows == 2 ? "each lane" : "the eastbound lane") + ": " + std::to_string(n) +
-      " roadside lots of " + f(len) + " m from lane position " + f(S) + " to " + f(strip_end) +
-      ". Lot i holds a car with its front bumper at lane position " + f(S) + " + " + f(len) +
-      "*(i+1), half the lane plus half the strip right of the lane centre." +
-      (p.rows == 2 ? " The westbound lane runs from x = " + f(street_end) + ", so its lot i is the (n-1-i)-th space from the west." : "") +
-      "\n     SUMO gives each parking car the first free lot: cars depart in lot order, and each free lot before the last "
-      "taken one is held by a keeper car that leaves once every car is in (see lot.rou.xml).";
+      " roadside lots of " + shortestNumber(len) + " m from lane position " + shortestNumber(S) + " to " +
+      shortestNumber(strip_end) + ". Lot i holds a car with its front bumper at lane position " + shortestNumber(S) +
+      " + " + shortestNumber(len) + "*(i+1), half the lane plus half the strip right of the lane centre." +
+      (p.rows == 2 ? " The westbound lane runs from x = " + f(street_end) +
+                         ", so its lot i is the (n-1-i)-th space from the west."
+                   : "") +
+      "\n     SUMO gives each parking car the first free lot: cars depart in lot order, and each free lot before the "
+      "last "
+      "taken one is held by a keeper car that leaves once every car is in and arrives 3 m on (see lot.rou.xml).";
 
   // Departures in lot order: a parked car, the ego (park_out) or a keeper per lot up to the last taken one.
   long t = 0;
@@ -455,17 +496,30 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
       ++t;
     }
   }
-  // Keepers hold their lots until every car is in, then leave and arrive just past the strip.
-  const long keeper_stop = t + 10;
-  for (const Keeper& k : keepers) {
-    Vehicle& v = lot.vehicles[k.vehicle];
-    const std::string route = k.space->row == 0 ? "eastbound" : "westbound";
-    v.xml = "    <vehicle id=\"keeper_" + spaceName(*k.space) + "\" type=\"traffic_car\" route=\"" + route + "\" depart=\"" +
-            tenths(v.depart) + "\" departPos=\"stop\" arrivalPos=\"" + f(strip_end + kKeeperArrivalPast_m) + "\">\n" +
-            parkedStop(rowArea(k.space->row), keeper_stop / 10.0) + "    </vehicle>\n";
+  // Keepers hold their lots until every car is in, then leave one per second,
+  // the one farthest along its lane first (a keeper pulling out must not
+  // wait for one behind it), and arrive 3 m past their lot.
+  const long release = t + 10;
+  long ready = std::max<long>(20, t + 10);
+  for (int row = 0; row < p.rows; ++row) {
+    std::vector<const Keeper*> row_keepers;
+    for (const Keeper& k : keepers)
+      if (k.space->row == row) row_keepers.push_back(&k);
+    std::sort(row_keepers.begin(), row_keepers.end(),
+              [](const Keeper* x, const Keeper* y) { return x->space->lot > y->space->lot; });
+    for (std::size_t rank = 0; rank < row_keepers.size(); ++rank) {
+      const Keeper& k = *row_keepers[rank];
+      Vehicle& v = lot.vehicles[k.vehicle];
+      const long until = release + 10 * static_cast<long>(rank);
+      v.xml = "    <vehicle id=\"keeper_" + spaceName(*k.space) + "\" type=\"traffic_car\" route=\"" +
+              (row == 0 ? "eastbound" : "westbound") + "\" depart=\"" + tenths(v.depart) +
+              "\" departPos=\"stop\" arrivalPos=\"" + f(S + (k.space->lot + 1) * len + kKeeperArrivalPast_m) + "\">\n" +
+              "        <stop parkingArea=\"" + rowArea(row) + "\" parking=\"true\" until=\"" + tenths(until) +
+              "\"/>\n" + "    </vehicle>\n";
+      ready = std::max(ready, until + 30);
+    }
   }
   // The ego starts (park_in) or is taken over (park_out) once the keepers are gone.
-  const long ready = keepers.empty() ? std::max<long>(20, t + 10) : 2 * t + 12 + 40;
   if (goal.role == Role::Ego) {
     lot.ego_depart = lot.vehicles[ego_slot.front()].depart;
     lot.take_over = std::max<long>(30, ready);
@@ -474,6 +528,21 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     lot.ego_depart = ready;
     lot.ego_front = {south ? goal.min_x - kEgoBeforeLot_m : goal.max_x + kEgoBeforeLot_m, south ? -0.5 * h : 0.5 * h};
   }
+  lot.obstacles.push_back({"kerb_south", kerbBox(0.0, street_end, -kerb_y, kStreetKerbWidth_m)});
+  if (p.rows == 2) lot.obstacles.push_back({"kerb_north", kerbBox(0.0, street_end, kerb_y, kStreetKerbWidth_m)});
+  auto lotFront = [&](const Space& s) {
+    return s.row == 0 ? Point2{S + (s.lot + 1) * len, -h - 0.5 * depth} : Point2{S + s.k * len, h + 0.5 * depth};
+  };
+  for (const Space& s : lot.spaces)
+    if (s.role == Role::Occupied)
+      lot.obstacles.push_back(
+          {"the parked car in space " + spaceName(s),
+           carBox(lotFront(s), s.row == 0 ? 0.0 : std::numbers::pi, parkedLength(s), parkedWidth(s))});
+  const double heading = south ? 0.0 : std::numbers::pi;
+  lot.ego_goal = carBox(lotFront(goal), heading, kLotEgoLength_m, kLotEgoWidth_m);
+  lot.ego_start = carBox(lot.ego_front, heading, kLotEgoLength_m, kLotEgoWidth_m);
+  lot.ego_exit = carBox(lot.exit_front, heading, kLotEgoLength_m, kLotEgoWidth_m);
+
   lot.boundary = {S - 15.0, -(kerb_y + 1.8), strip_end + 15.0, p.rows == 2 ? kerb_y + 1.8 : h + 0.8};
   const double dir = south ? 1.0 : -1.0;
   if (goal.role == Role::Ego)
@@ -510,8 +579,7 @@ void validateLotFamilyParams(const LotFamilyParams& p) {
   if (p.layout != "perpendicular" && p.layout != "angled" && p.layout != "parallel")
     throw InputError("layout: \"" + p.layout + "\" is not one of perpendicular, angled, parallel");
   if (p.rows != 1 && p.rows != 2) throw InputError("rows: " + std::to_string(p.rows) + " is not 1 or 2");
-  if (p.spaces_per_row < 2)
-    throw InputError("spaces_per_row: " + std::to_string(p.spaces_per_row) + " is less than 2");
+  if (p.spaces_per_row < 2) throw InputError("spaces_per_row: " + std::to_string(p.spaces_per_row) + " is less than 2");
   if (p.spaces_per_row > kMaxSpacesPerRow)
     throw InputError("spaces_per_row: " + std::to_string(p.spaces_per_row) + " is more than " +
                      std::to_string(kMaxSpacesPerRow));
@@ -522,8 +590,8 @@ void validateLotFamilyParams(const LotFamilyParams& p) {
     throw InputError("occupancy: " + shortestNumber(p.occupancy) + " is not in [0, 1]");
   const int total = p.rows * p.spaces_per_row;
   if (p.goal_space < -1 || p.goal_space >= total)
-    throw InputError("goal_space: " + std::to_string(p.goal_space) + " is not -1 (chosen from the seed) or a space 0.." +
-                     std::to_string(total - 1));
+    throw InputError("goal_space: " + std::to_string(p.goal_space) +
+                     " is not -1 (chosen from the seed) or a space 0.." + std::to_string(total - 1));
   if (p.maneuver != "park_in" && p.maneuver != "park_out")
     throw InputError("maneuver: \"" + p.maneuver + "\" is not park_in or park_out");
   if (!std::isfinite(p.traffic_per_hour))
@@ -555,7 +623,8 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create scenario folder " + out_dir + ": " + ec.message());
-  if (!fs::is_directory(dir, ec)) throw std::runtime_error("cannot create scenario folder " + out_dir + ": not a directory");
+  if (!fs::is_directory(dir, ec))
+    throw std::runtime_error("cannot create scenario folder " + out_dir + ": not a directory");
 
   Rng rng(p.seed);
   Lot lot;
@@ -570,7 +639,7 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   GeneratedScenario out;
   out.dir = dir.string();
   out.name = name;
-  out.why_unsolvable = whyUnsolvable(p, p.layout == "perpendicular" && goal.faces_aisle);
+  out.why_unsolvable = whyUnsolvable(lot, goal.role == Role::Ego);
   out.expected_solvable = out.why_unsolvable.empty();
 
   // ---- network ----
@@ -631,24 +700,33 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   const std::string stop_area = rowArea(goal.row);
   std::string ego_xml;
   if (goal.role == Role::Ego) {
-    ego_xml = "    <!-- The ego starts parked in space " + spaceName(goal) + " (goal_space " + std::to_string(goal.index) +
-              "). Its stop would end after " + f(lot.take_over / 10.0 + 17.0) + " s; hypark takes over at " +
-              tenths(lot.take_over) + " s. Its route goes on " + (lot.parallel ? "to the street's end" : "to the exit road") +
+    ego_xml = "    <!-- The ego starts parked in space " + spaceName(goal) + " (goal_space " +
+              std::to_string(goal.index) + "). Its stop would end after " + tenths(lot.take_over + 170) +
+              " s; hypark takes over at " + tenths(lot.take_over) + " s. Its route goes on " +
+              (lot.parallel ? "to the street's end" : "to the exit road") +
               ", so once handed back SUMO's driver takes it to the end. -->\n"
-              "    <vehicle id=\"ego\" type=\"ego_car\" depart=\"" + tenths(lot.ego_depart) + "\" departPos=\"stop\">\n"
-              "        <route edges=\"" + lot.ego_route + "\"/>\n" +
-              parkedStop(stop_area, lot.take_over / 10.0 + 17.0) + "    </vehicle>\n";
+              "    <vehicle id=\"ego\" type=\"ego_car\" depart=\"" +
+              tenths(lot.ego_depart) +
+              "\" departPos=\"stop\">\n"
+              "        <route edges=\"" +
+              lot.ego_route + "\"/>\n" + parkedStop(stop_area, static_cast<double>(lot.take_over + 170) / 10.0) +
+              "    </vehicle>\n";
   } else {
-    ego_xml = "    <!-- The ego, standing on " + lot.ego_lane + " with its front bumper at lane position " + f(keep_ego) +
-              ", before the goal space " + spaceName(goal) + " (goal_space " + std::to_string(goal.index) + ", x = " +
-              f(goal.min_x) + ".." + f(goal.max_x) + "). -->\n"
-              "    <vehicle id=\"ego\" type=\"ego_car\" depart=\"" + tenths(lot.ego_depart) + "\" departPos=\"" +
-              f(keep_ego) + "\" departSpeed=\"0\">\n"
-              "        <route edges=\"" + lot.ego_route + "\"/>\n"
+    ego_xml = "    <!-- The ego, standing on " + lot.ego_lane + " with its front bumper at lane position " +
+              f(keep_ego) + ", before the goal space " + spaceName(goal) + " (goal_space " +
+              std::to_string(goal.index) + ", x = " + f(goal.min_x) + ".." + f(goal.max_x) +
+              "). -->\n"
+              "    <vehicle id=\"ego\" type=\"ego_car\" depart=\"" +
+              tenths(lot.ego_depart) + "\" departPos=\"" + f(keep_ego) +
+              "\" departSpeed=\"0\">\n"
+              "        <route edges=\"" +
+              lot.ego_route +
+              "\"/>\n"
               "    </vehicle>\n";
   }
   // Merge the ego into the time-ordered departures (a park_out ego departs with the parked cars).
-  std::stable_sort(lot.vehicles.begin(), lot.vehicles.end(), [](const Vehicle& x, const Vehicle& y) { return x.depart < y.depart; });
+  std::stable_sort(lot.vehicles.begin(), lot.vehicles.end(),
+                   [](const Vehicle& x, const Vehicle& y) { return x.depart < y.depart; });
   bool ego_written = false;
   rou << "\n    <!-- Parked cars: one is inserted per step, each takes the next free lot of its parkingArea"
       << (lot.parallel ? "; keepers hold a free lot until every car is in, then leave" : "") << ". -->\n";
@@ -662,12 +740,14 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   }
   if (!ego_written) rou << "\n" << ego_xml;
   const long start = goal.role == Role::Ego ? lot.take_over : lot.ego_depart;
+  // Room for the longest run hypark allows: 300 s of maneuver, 300 s after a hand-back.
+  const long sim_end = std::max<long>(kSimEnd_s, start / 10 + 700);
   if (p.traffic_per_hour > 0.0)
     rou << "\n    <!-- Traffic: " << shortestNumber(p.traffic_per_hour) << " vehicles per hour "
         << (lot.parallel ? "on the other lane" : "coming down the aisle behind the ego") << ", from "
         << tenths(start + traffic_offset) << " s. -->\n"
         << "    <flow id=\"traffic\" type=\"traffic_car\" begin=\"" << tenths(start + traffic_offset) << "\" end=\""
-        << kSimEnd_s << "\" vehsPerHour=\"" << shortestNumber(p.traffic_per_hour) << "\" departSpeed=\"max\">\n"
+        << sim_end << "\" vehsPerHour=\"" << shortestNumber(p.traffic_per_hour) << "\" departSpeed=\"max\">\n"
         << "        <route edges=\"" << lot.traffic_route << "\"/>\n"
         << "    </flow>\n";
   rou << "</routes>\n";
@@ -683,13 +763,15 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
                   "    </input>\n"
                   "    <time>\n"
                   "        <begin value=\"0\"/>\n"
-                  "        <end value=\"" + std::to_string(kSimEnd_s) + "\"/>\n"
-                  "        <step-length value=\"0.1\"/>\n"
-                  "    </time>\n"
-                  "    <report>\n"
-                  "        <no-step-log value=\"true\"/>\n"
-                  "    </report>\n"
-                  "</configuration>\n");
+                  "        <end value=\"" +
+                      std::to_string(sim_end) +
+                      "\"/>\n"
+                      "        <step-length value=\"0.1\"/>\n"
+                      "    </time>\n"
+                      "    <report>\n"
+                      "        <no-step-log value=\"true\"/>\n"
+                      "    </report>\n"
+                      "</configuration>\n");
 
   // ---- scenario.pbtxt ----
   int occupied = 0;
@@ -699,9 +781,10 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
       ++occupied;
       occupied_list += (occupied_list.empty() ? "" : " ") + std::to_string(s.index);
     }
-  const std::string facing = p.layout == "perpendicular" ? (goal.faces_aisle ? "facing the aisle" : "facing away from the aisle")
-                             : p.layout == "angled"      ? "nose in"
-                                                         : "along the kerb";
+  const std::string facing = p.layout == "perpendicular"
+                                 ? (goal.faces_aisle ? "facing the aisle" : "facing away from the aisle")
+                             : p.layout == "angled" ? "nose in"
+                                                    : "along the kerb";
   std::ostringstream sc;
   sc << "# Generated by hypark's lot generator (tools/generate_lot); every parameter,\n"
      << "# what the seed chose and the expectation are in family.txt.\n"
@@ -721,11 +804,11 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   sc << "seed: " << p.seed << "\n";
   if (!lot.parallel) sc << "ignore_polygon_types: \"parking_marking\"\n";
   const Box& b = lot.boundary;
-  sc << "# The area the ego may use: the " << (lot.parallel ? "street and the strips" : "aisle, the rows and their kerbs")
-     << ".\n"
-     << "boundary { x: " << f(b.min_x) << " y: " << f(b.min_y) << " } boundary { x: " << f(b.max_x) << " y: " << f(b.min_y)
-     << " } boundary { x: " << f(b.max_x) << " y: " << f(b.max_y) << " } boundary { x: " << f(b.min_x) << " y: "
-     << f(b.max_y) << " }\n";
+  sc << "# The area the ego may use: the "
+     << (lot.parallel ? "street and the strips" : "aisle, the rows and their kerbs") << ".\n"
+     << "boundary { x: " << f(b.min_x) << " y: " << f(b.min_y) << " } boundary { x: " << f(b.max_x)
+     << " y: " << f(b.min_y) << " } boundary { x: " << f(b.max_x) << " y: " << f(b.max_y)
+     << " } boundary { x: " << f(b.min_x) << " y: " << f(b.max_y) << " }\n";
   writeOutputFile((dir / "scenario.pbtxt").string(), sc.str());
 
   // ---- family.txt ----
@@ -744,6 +827,7 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
       << "traffic_per_hour: " << shortestNumber(p.traffic_per_hour) << "\n"
       << "seed: " << p.seed << "\n"
       << "chosen_goal_space: " << goal.index << "\n"
+      << (lot.parallel ? "lot_length_m_used: " + shortestNumber(lot.lot_length) + "\n" : std::string())
       << "goal_parking_area: " << stop_area << "\n"
       << "goal_space_index: " << goal.lot << "\n"
       << "goal_facing: " << facing << "\n"

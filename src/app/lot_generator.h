@@ -48,11 +48,14 @@ std::string lotScenarioName(const LotFamilyParams& p);
 /// - parallel: a two-way street (two lanes of aisle_width_m/2) with roadside
 ///   lots (roadsideCapacity = spaces_per_row): space_width_m is the lot length
 ///   along the kerb, space_length_m the depth of the strip (the parkingArea's
-///   width) up to the kerb. Row 0 lies right of the eastbound lane, row 1 right
+///   width) up to the kerb. The lot length is rounded to 1/64 m (family.txt
+///   gives the value used): SUMO 1.15 skips a roadside lot whose position
+///   sum is not exact in binary. Row 0 lies right of the eastbound lane, row 1 right
 ///   of the westbound one; the ego uses the lane of its goal's row and traffic
 ///   the other one. SUMO fills roadside lots in order, so every free lot
 ///   before the last taken one gets a "keeper" car that parks until all cars
-///   are in and then leaves (it arrives 5 m past the strip).
+///   are in, then leaves (farthest along its lane first, one per second) and
+///   arrives 3 m past its lot.
 /// Occupancy: round(occupancy * (spaces - 1)) of the other spaces are taken
 /// (SplitMix64 from the seed); goal_space -1: the goal is chosen from the seed.
 /// `<space>` lots are listed as in the hand-written scenarios: (park_out) the
@@ -64,13 +67,16 @@ std::string lotScenarioName(const LotFamilyParams& p);
 /// traffic_per_hour > 0: a flow from the aisle's start (parallel: on the
 /// other lane) from a seeded 2-6 s after the ego's start.
 ///
-/// expected_solvable is false (with the reason) when the ego cannot fit by
-/// the generator's rules: aisle narrower than the car's width + 0.2 m;
-/// perpendicular aisle under 4 m, angled aisle under 3 m; perpendicular or
-/// angled space narrower than the car's width + 0.2 m; a perpendicular goal
-/// facing the aisle whose space is too short to keep the car off the kerb;
-/// parallel lot shorter than the car + 0.5 m or strip shallower than the car's
-/// width + 0.2 m.
+/// expected_solvable is false (with the reason) only when the maneuver is
+/// impossible for sure: the ego's goal footprint (park_out: its parked pose),
+/// its start on the aisle (park_in) or its exit_to pose overlaps a kerb or a
+/// parked car (rectangles: parked_car 4.5 x 1.8 m, parked_car_large 4.8 x 1.9 m).
+/// E.g. a space narrower than (car width + parked car width) / 2 next to a
+/// taken one, a parallel lot shorter than the car after a taken lot, a strip
+/// shallower than the car, a perpendicular space that puts a goal facing the
+/// aisle over the kerb, an aisle narrower than the car between cars that face
+/// it. Tight but not provably impossible lots (narrow aisles, spaces barely
+/// wider than the car) stay expected_solvable: hypark often solves them.
 ///
 /// Throws InputError (validateLotFamilyParams) for bad parameters and
 /// std::runtime_error naming the folder, file or tool when the folder cannot

@@ -59,8 +59,8 @@ std::string firstErrorLine(const std::string& output) {
 }
 
 void runNetconvert(const std::string& args, const std::string& what, const std::string& work_dir) {
-  const std::string cmd = (work_dir.empty() ? std::string() : "cd " + shellQuote(work_dir) + " && ") +
-                          "netconvert " + args + " 2>&1";
+  const std::string cmd =
+      (work_dir.empty() ? std::string() : "cd " + shellQuote(work_dir) + " && ") + "netconvert " + args + " 2>&1";
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("cannot start netconvert (Debian package sumo)");
   std::string output;
@@ -78,7 +78,8 @@ double lanePosition(const std::string& net, const std::string& lane_id, const Po
                     const std::string& what) {
   const std::string where = net + ": lane " + lane_id;
   pugi::xml_document doc;
-  if (const auto r = doc.load_file(net.c_str()); !r) throw std::runtime_error("cannot read " + net + ": " + r.description());
+  if (const auto r = doc.load_file(net.c_str()); !r)
+    throw std::runtime_error("cannot read " + net + ": " + r.description());
   pugi::xml_node lane;
   for (const pugi::xml_node edge : doc.child("net").children("edge"))
     for (const pugi::xml_node l : edge.children("lane"))
@@ -93,7 +94,8 @@ double lanePosition(const std::string& net, const std::string& lane_id, const Po
     const char* begin = token.data();
     const auto rx = std::from_chars(begin, begin + comma, q.x);
     const auto ry = std::from_chars(begin + comma + 1, begin + token.size(), q.y);
-    if (rx.ec != std::errc{} || ry.ec != std::errc{}) throw std::runtime_error(where + ": bad shape point '" + token + "'");
+    if (rx.ec != std::errc{} || ry.ec != std::errc{})
+      throw std::runtime_error(where + ": bad shape point '" + token + "'");
     shape.push_back(q);
   }
   if (shape.size() < 2) throw std::runtime_error(where + " has no shape");
@@ -110,7 +112,8 @@ double lanePosition(const std::string& net, const std::string& lane_id, const Po
     }
     along += len;
   }
-  if (best_dist > tolerance_m) throw std::runtime_error(where + " misses " + what + " by " + shortestNumber(best_dist) + " m");
+  if (best_dist > tolerance_m)
+    throw std::runtime_error(where + " misses " + what + " by " + shortestNumber(best_dist) + " m");
   const double length = lane.attribute("length").as_double(along);
   return along > 0.0 ? best_pos * length / along : best_pos;
 }
