@@ -85,6 +85,43 @@ void setArea(WorldSpec& world, const std::vector<Point2>& boundary, const std::v
 
 double headingErrorDeg(double a, double b) { return std::abs(normalizeAngle(a - b)) * 180.0 / std::numbers::pi; }
 
+/// The lane SUMO maps the ego to, around where it is: SUMO's drivers see
+/// only the part of the ego on that lane, as a stretch of it.
+struct LaneFrame {
+  Point2 origin;
+  double theta{0.0};
+  double half_width_m{1.6};
+
+  double along(const Point2& p) const { return (p.x - origin.x) * std::cos(theta) + (p.y - origin.y) * std::sin(theta); }
+  double across(const Point2& p) const { return -(p.x - origin.x) * std::sin(theta) + (p.y - origin.y) * std::cos(theta); }
+
+  /// The rear-most point, along the lane, of the part of `f` on the lane
+  /// strip (the footprint clipped to |across| <= half width); infinity when
+  /// none of it is on the lane.
+  double rearMost(const Footprint& f) const {
+    std::vector<std::pair<double, double>> poly;  // (along, across)
+    for (const Point2& c : f) poly.push_back({along(c), across(c)});
+    for (const double side : {half_width_m, -half_width_m}) {  // across <= hw, then across >= -hw
+      std::vector<std::pair<double, double>> kept;
+      auto inside = [&](const std::pair<double, double>& q) { return side > 0 ? q.second <= side : q.second >= side; };
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const auto& a = poly[i];
+        const auto& b = poly[(i + 1) % poly.size()];
+        if (inside(a)) kept.push_back(a);
+        if (inside(a) != inside(b)) {
+          const double t = (side - a.second) / (b.second - a.second);
+          kept.push_back({a.first + t * (b.first - a.first), side});
+        }
+      }
+      poly = std::move(kept);
+      if (poly.empty()) return std::numeric_limits<double>::infinity();
+    }
+    double r = std::numeric_limits<double>::infinity();
+    for (const auto& q : poly) r = std::min(r, q.first);
+    return r;
+  }
+};
+
 /// One timed stretch of driving: a trajectory over (what is left of) the
 /// current path, `s_offset` metres into it, and how far it has been driven.
 struct Timed {
@@ -115,7 +152,7 @@ class Run {
   double sumoBodyLength(const SumoPose& front, const Pose2& rear_axle);
   void holdFollowers(std::vector<MovingVehicle>& around, bool needed, const Pose2& ego, RunStep& step);
   void releaseFollowers(RunStep* step = nullptr);
-  std::optional<double> laneHeading(const SumoPose& front);
+  std::optional<LaneFrame> laneFrame(const SumoPose& front);
   void afterStep(RunStep& step, bool maneuvering);
   RunOutcome finish(RunStatus status, const std::string& reason);
   RunOutcome drive();
@@ -268,12 +305,31 @@ WorldSpec Run::worldNow(const Pose2& start) const {
 bool Run::plan(const Pose2& start, double speed_mps) {
   const double t = sumo_->time_s();
   world_ = worldNow(start);
+  // A SUMO driver following the ego keeps its gap along the lane and cannot
+  // back off: the lane across its whole width, from behind it to a margin
+  // ahead of its bumper, is closed to the ego (the lane-gap check would
+  // hold any plan that went there).
+  for (const MovingVehicle& v : vehiclesNear({start.x, start.y}, kNearbyRadius_m, spec_.ego, {})) {
+    if (parked(v.id) || libsumo::Vehicle::getLeader(v.id, kNearbyRadius_m).first != spec_.ego) continue;
+    const libsumo::TraCIPosition f = libsumo::Vehicle::getPosition(v.id);
+    const std::optional<LaneFrame> lane = laneFrame({f.x, f.y, libsumo::Vehicle::getAngle(v.id)});
+    if (!lane) continue;
+    const double front = lane->along({f.x, f.y}) + spec_.execution.yield_margin_m;
+    const double back = front - spec_.execution.yield_margin_m - libsumo::Vehicle::getLength(v.id);
+    Obstacle gap{.kind = ObstacleKind::Polygon, .id = "sumo_gap " + v.id, .points = {}, .width_m = 0.0};
+    const double c = std::cos(lane->theta), sn = std::sin(lane->theta), hw = lane->half_width_m;
+    for (const auto& [a, l] : {std::pair{back, -hw}, {front, -hw}, {front, hw}, {back, hw}})
+      gap.points.push_back({lane->origin.x + c * a - sn * l, lane->origin.y + sn * a + c * l});
+    world_.obstacles.push_back(std::move(gap));
+  }
   // The plan avoids every vehicle standing now, but only parked ones stay
   // put: the others are watched (and checked) as traffic, and the static
   // checker holds only what cannot move.
   static_ids_.clear();
   WorldSpec fixed = world_;
-  std::erase_if(fixed.obstacles, [](const Obstacle& o) { return o.kind == ObstacleKind::Car && !parked(o.id); });
+  std::erase_if(fixed.obstacles, [](const Obstacle& o) {
+    return (o.kind == ObstacleKind::Car && !parked(o.id)) || o.id.rfind("sumo_gap ", 0) == 0;
+  });
   for (const Obstacle& o : fixed.obstacles)
     if (o.kind == ObstacleKind::Car) static_ids_.insert(o.id);
   checker_ = std::make_unique<CollisionWorld>(fixed, car_, CollisionConfig{.margin_m = 0.001});
@@ -322,22 +378,22 @@ bool Run::plan(const Pose2& start, double speed_mps) {
 // thinks is its rear would "collide" the moment the ego reverses, metres
 // away in truth. So SUMO is told the length the ego really covers behind its
 // bumper along the lane it is mapped to.
-std::optional<double> Run::laneHeading(const SumoPose& front) {
+std::optional<LaneFrame> Run::laneFrame(const SumoPose& front) {
   const libsumo::TraCIRoadPosition road = libsumo::Simulation::convertRoad(front.x, front.y);
   if (road.edgeID.empty() || road.laneIndex < 0) return std::nullopt;
   const std::string lane = road.edgeID + "_" + std::to_string(road.laneIndex);
   auto it = lane_cache_.find(lane);
   if (it == lane_cache_.end()) it = lane_cache_.emplace(lane, laneGeometry(lane)).first;
-  return it->second.at(road.pos).theta;
+  const LanePoint at = it->second.at(road.pos);
+  return LaneFrame{at.point, at.theta, 0.5 * it->second.width_m};
 }
 
 double Run::sumoBodyLength(const SumoPose& front, const Pose2& rear_axle) {
-  const std::optional<double> theta = laneHeading(front);
-  if (!theta) return car_.length_m();
-  const double ux = std::cos(*theta), uy = std::sin(*theta);
-  double rear_most = front.x * ux + front.y * uy;
-  for (const Point2& c : car_.footprint(rear_axle)) rear_most = std::min(rear_most, c.x * ux + c.y * uy);
-  return std::clamp(front.x * ux + front.y * uy - rear_most, 0.1, car_.length_m());
+  const std::optional<LaneFrame> lane = laneFrame(front);
+  if (!lane) return car_.length_m();
+  const double rear = lane->rearMost(car_.footprint(rear_axle));
+  if (!std::isfinite(rear)) return 0.1;
+  return std::clamp(lane->along({front.x, front.y}) - rear, 0.1, car_.length_m());
 }
 
 void Run::command(const TrajectoryPoint& p, RunStep& step) {
@@ -372,6 +428,20 @@ void Run::holdFollowers(std::vector<MovingVehicle>& around, bool needed, const P
       step.events.push_back("hold_driver " + v.id);
     }
   const SumoPose front = sumoFromRearAxle(ego, car_);
+  // Backing out across a lane with its bumper off it, the ego is invisible to
+  // SUMO's drivers although its body is in their way: a real driver coming
+  // there would see it and stop, so one that can reach it is held.
+  const Footprint body = car_.footprint(ego);
+  if (!lanes_->contains({front.x, front.y}) && lanes_->covers(body))
+    for (const MovingVehicle& v : around) {
+      if (held_.count(v.id) || !firstConflict({body}, {v}, spec_.execution.yield_horizon_s, kPredictionSample_s,
+                                              spec_.execution.yield_margin_m))
+        continue;
+      libsumo::Vehicle::setSpeed(v.id, 0.0);
+      held_.insert(v.id);
+      needed = true;
+      step.events.push_back("hold_driver " + v.id);
+    }
   // Let go only once the ego is off the lanes, or visible with no reversing left.
   bool reversing_left = false;
   const Path rest = pathFrom(path_, timed_.pathS());
@@ -493,16 +563,11 @@ RunOutcome Run::drive() {
     // How far the ego's rear is about to move backwards along its lane: SUMO's
     // drivers behind keep their gap to it and cannot back off.
     double backing_m = 0.0;
-    const std::optional<double> lane_theta = laneHeading(sumoFromRearAxle(here.pose, car_));
-    if (lane_theta && !upcoming.empty()) {
-      const double ux = std::cos(*lane_theta), uy = std::sin(*lane_theta);
-      auto rearMost = [&](const Footprint& f) {
-        double r = std::numeric_limits<double>::infinity();
-        for (const Point2& c : f) r = std::min(r, c.x * ux + c.y * uy);
-        return r;
-      };
-      const double now_rear = rearMost(car_.footprint(here.pose));
-      for (const Footprint& f : upcoming) backing_m = std::max(backing_m, now_rear - rearMost(f));
+    if (const std::optional<LaneFrame> lane = laneFrame(sumoFromRearAxle(here.pose, car_))) {
+      const double now_rear = lane->rearMost(car_.footprint(here.pose));
+      if (std::isfinite(now_rear))
+        for (const Footprint& f : upcoming)
+          if (const double r = lane->rearMost(f); std::isfinite(r)) backing_m = std::max(backing_m, now_rear - r);
     }
     auto around = vehiclesNear({here.pose.x, here.pose.y}, kNearbyRadius_m, spec_.ego, static_ids_, !leaves_sumo_view);
     holdFollowers(around, leaves_sumo_view || backing_m > kBackingHold_m, here.pose, step);
@@ -523,7 +588,10 @@ RunOutcome Run::drive() {
     if (!conflict)
       for (const MovingVehicle& v : around) {
         const std::pair<std::string, double> leader = libsumo::Vehicle::getLeader(v.id, kNearbyRadius_m);
-        if (leader.first == spec_.ego && backing_m > leader.second - x.yield_margin_m) {
+        // getLeader's gap leaves out the follower's minGap; a collision is
+        // the bumpers meeting (--collision.mingap-factor 0).
+        if (leader.first == spec_.ego &&
+            backing_m > leader.second + libsumo::Vehicle::getMinGap(v.id) - x.yield_margin_m) {
           conflict = v.id;
           conflict_kind = "lane gap";
           break;
@@ -556,14 +624,14 @@ RunOutcome Run::drive() {
                                                 std::to_string(outcome_.replans) + " replans");
         ++outcome_.replans;
         step.events.push_back("replan");
-        // The next step carries what this one did (it ends here).
-        pending_events_.insert(pending_events_.end(), step.events.begin(), step.events.end());
         // From where it stands, with the vehicles standing around it now as obstacles.
         const Path old_path = path_;
         const Timed old_timed = timed_;
         if (plan(here.pose, 0.0)) {
           mode = Mode::Following;
           blocker.clear();
+          // This iteration ends here: the next step carries what it did.
+          pending_events_.insert(pending_events_.end(), step.events.begin(), step.events.end());
           continue;
         }
         path_ = old_path;  // no way around: keep waiting on the old plan
