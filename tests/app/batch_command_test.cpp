@@ -23,9 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::runHypark;
+using test::shippedScenario;
 using test::tempPath;
 
-std::string shipped(const std::string& name) { return std::string(HYPARK_SOURCE_DIR) + "/sumo_scenarios/" + name; }
 
 struct BatchDir {
   std::string dir;
@@ -117,7 +117,7 @@ time_limit_s: 3
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const auto rows = byRunId(readCsvFile(d.out() + "/results.csv"));
   ASSERT_EQ(rows.size(), 3u);
-  const std::string base = shipped("angled_lot");
+  const std::string base = shippedScenario("angled_lot");
   EXPECT_EQ(rows.at(base + "|fine|seed=1").status, "parked");
   EXPECT_EQ(rows.at(base + "|crash|seed=1").status, "crashed");
   EXPECT_NE(rows.at(base + "|crash|seed=1").reason.find("SIGSEGV"), std::string::npos);

@@ -69,7 +69,7 @@ class InspectRunLog : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     log_ = new std::string(tempPath("inspect_garage.log"));
-    const CommandRun r = runHypark("run " + std::string(HYPARK_SOURCE_DIR) + "/sumo_scenarios/garage --log " + *log_);
+    const CommandRun r = runHypark("run " + test::shippedScenario("garage") + " --log " + *log_);
     ASSERT_EQ(r.status, 0) << r.out << r.err;
   }
   static void TearDownTestSuite() {

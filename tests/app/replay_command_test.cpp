@@ -21,9 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::runHypark;
+using test::shippedScenario;
 using test::tempPath;
 
-std::string shipped(const std::string& name) { return std::string(HYPARK_SOURCE_DIR) + "/sumo_scenarios/" + name; }
 
 void writeLog(const std::string& path, const std::vector<pb::LogRecord>& records) {
   std::ofstream out(path, std::ios::binary);
@@ -34,7 +34,7 @@ class ShippedScenarioReplay : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScenarioReplay, ReproducesBitForBitAndReplansIdentically) {
   const std::string log = tempPath("replay.log");
-  const auto run = runHypark("run " + shipped(GetParam()) + " --log " + log);
+  const auto run = runHypark("run " + shippedScenario(GetParam()) + " --log " + log);
   ASSERT_EQ(run.status, 0) << run.err;
   const auto r = runHypark("replay " + log + " --replan");
   EXPECT_EQ(r.status, 0) << r.out << r.err;
@@ -66,7 +66,7 @@ TEST(Replay, AConvertedTpcapCaseReproduces) {
 
 TEST(Replay, ATamperedStepIsTheFirstDivergence) {
   const std::string log = tempPath("tamper.log"), bad = tempPath("tampered.log");
-  ASSERT_EQ(runHypark("run " + shipped("angled_lot") + " --log " + log).status, 0);
+  ASSERT_EQ(runHypark("run " + shippedScenario("angled_lot") + " --log " + log).status, 0);
   std::vector<pb::LogRecord> records = readLog(log).records;
   int steps = 0;
   double t = 0;
@@ -89,7 +89,7 @@ TEST(Replay, ATamperedStepIsTheFirstDivergence) {
 
 TEST(Replay, ATamperedPlanIsFoundByReplan) {
   const std::string log = tempPath("tamper_plan.log"), bad = tempPath("tampered_plan.log");
-  ASSERT_EQ(runHypark("run " + shipped("garage") + " --log " + log).status, 0);
+  ASSERT_EQ(runHypark("run " + shippedScenario("garage") + " --log " + log).status, 0);
   std::vector<pb::LogRecord> records = readLog(log).records;
   for (pb::LogRecord& r : records)
     if (r.has_plan()) {
@@ -118,7 +118,7 @@ TEST(Replay, LogsThatCannotBeReplayedAreOneLineErrors) {
 
 TEST(Replay, GuiWithoutADisplaySaysSo) {
   const std::string log = tempPath("gui.log");
-  ASSERT_EQ(runHypark("run " + shipped("angled_lot") + " --log " + log).status, 0);
+  ASSERT_EQ(runHypark("run " + shippedScenario("angled_lot") + " --log " + log).status, 0);
   const auto r = runHypark("replay " + log + " --gui");  // the test environment has no display
   if (std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
     EXPECT_EQ(r.status, 1);
@@ -144,14 +144,14 @@ std::string withoutWallClock(std::vector<pb::LogRecord> records) {
 
 TEST(Replay, SameInputsAndSeedGiveTheSameLog) {
   const std::string log = tempPath("same.log"), first = tempPath("same_first.log");
-  ASSERT_EQ(runHypark("run " + shipped("perpendicular_lot") + " --seed 4 --log " + log).status, 0);
+  ASSERT_EQ(runHypark("run " + shippedScenario("perpendicular_lot") + " --seed 4 --log " + log).status, 0);
   fs::rename(log, first);
-  ASSERT_EQ(runHypark("run " + shipped("perpendicular_lot") + " --seed 4 --log " + log).status, 0);
+  ASSERT_EQ(runHypark("run " + shippedScenario("perpendicular_lot") + " --seed 4 --log " + log).status, 0);
   const auto a = readLog(first).records, b = readLog(log).records;
   EXPECT_EQ(a.size(), b.size());
   EXPECT_TRUE(withoutWallClock(a) == withoutWallClock(b));
   // And a different seed gives a different plan.
-  ASSERT_EQ(runHypark("run " + shipped("perpendicular_lot") + " --seed 5 --log " + log).status, 0);
+  ASSERT_EQ(runHypark("run " + shippedScenario("perpendicular_lot") + " --seed 5 --log " + log).status, 0);
   EXPECT_FALSE(withoutWallClock(a) == withoutWallClock(readLog(log).records));
   fs::remove(log);
   fs::remove(first);

@@ -17,16 +17,16 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::runHypark;
+using test::shippedScenario;
 using test::tempPath;
 
-std::string shipped(const std::string& name) { return std::string(HYPARK_SOURCE_DIR) + "/sumo_scenarios/" + name; }
 
 /// A scratch copy of a shipped scenario folder, removed afterwards.
 struct ScenarioCopy {
   std::string dir;
   explicit ScenarioCopy(const std::string& name) : dir(tempPath("hypark_run_" + name)) {
     fs::remove_all(dir);
-    fs::copy(shipped(name), dir, fs::copy_options::recursive);
+    fs::copy(shippedScenario(name), dir, fs::copy_options::recursive);
   }
   ~ScenarioCopy() { fs::remove_all(dir); }
   std::string file(const std::string& f) const { return dir + "/" + f; }
@@ -46,7 +46,7 @@ bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size
 
 TEST(RunCommand, ScenarioFolderWithJsonLogSvgAndFcd) {
   const std::string log = tempPath("run.log"), svg = tempPath("run.svg"), fcd = tempPath("run.fcd.xml");
-  const auto r = runHypark("run " + shipped("angled_lot") + " --json --log " + log + " --svg " + svg + " --fcd " + fcd);
+  const auto r = runHypark("run " + shippedScenario("angled_lot") + " --json --log " + log + " --svg " + svg + " --fcd " + fcd);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "parked");
@@ -68,11 +68,11 @@ TEST(RunCommand, ScenarioFolderWithJsonLogSvgAndFcd) {
 
 TEST(RunCommand, FlagsOverrideTheScenarioFile) {
   // The same lot, a different goal given as a flag: the other free space.
-  const auto r = runHypark("run " + shipped("perpendicular_lot") + " --goal south_row:8 --k 2 --json");
+  const auto r = runHypark("run " + shippedScenario("perpendicular_lot") + " --goal south_row:8 --k 2 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "parked");
   // No space index: the first free lot of the area.
-  const auto any = runHypark("run " + shipped("perpendicular_lot") + " --goal north_row --k 2 --json");
+  const auto any = runHypark("run " + shippedScenario("perpendicular_lot") + " --goal north_row --k 2 --json");
   ASSERT_EQ(any.status, 0) << any.err;
   EXPECT_EQ(nlohmann::json::parse(any.out)["status"], "parked");
 }
@@ -107,7 +107,7 @@ TEST(RunCommand, SumosOwnErrorTextIsShown) {
 }
 
 TEST(RunCommand, UnknownIdsAndBadGoalsAreOneLineErrors) {
-  const std::string cfg = shipped("perpendicular_lot/lot.sumocfg");
+  const std::string cfg = shippedScenario("perpendicular_lot/lot.sumocfg");
   for (const char* args :
        {"--ego nobody --goal north_row:7", "--ego ego --goal no_area:1", "--ego ego --goal north_row:42",
         "--ego ego --goal-pose 1,2", "--ego ego --goal-pose 1,2,north", "--ego ego --exit-to nolane_0:3",
@@ -119,7 +119,7 @@ TEST(RunCommand, UnknownIdsAndBadGoalsAreOneLineErrors) {
 }
 
 TEST(RunCommand, AnOccupiedGoalOrAStartInCollisionIsNoPlan) {
-  auto r = runHypark("run " + shipped("perpendicular_lot") + " --goal north_row:0 --json");
+  auto r = runHypark("run " + shippedScenario("perpendicular_lot") + " --goal north_row:0 --json");
   EXPECT_EQ(r.status, 2) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "no_plan");

@@ -15,6 +15,7 @@
 #include "io/tpcap_reader.h"
 #include "sumo/parking_area_xml.h"
 #include "sumo/scenario_run.h"
+#include "support/hypark_command.h"
 #include "support/path_checker.h"
 #include "support/tpcap_dir.h"
 
@@ -39,7 +40,7 @@ struct Recorder : RunObserver {
   void onOutcome(const RunOutcome&) override { outcome_seen = true; }
 };
 
-std::string scenarioPath(const std::string& name) { return std::string(HYPARK_SOURCE_DIR) + "/sumo_scenarios/" + name; }
+std::string scenarioPath(const std::string& name) { return test::shippedScenario(name); }
 
 void expectSuccessfulRun(const ScenarioSpec& spec, RunStatus expected, Recorder& rec, RunOutcome& out) {
   out = runScenario(spec, {}, rec);
