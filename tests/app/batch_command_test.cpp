@@ -120,7 +120,9 @@ time_limit_s: 3
   const std::string base = shippedScenario("angled_lot");
   EXPECT_EQ(rows.at(base + "|fine|seed=1").status, "parked");
   EXPECT_EQ(rows.at(base + "|crash|seed=1").status, "crashed");
-  EXPECT_NE(rows.at(base + "|crash|seed=1").reason.find("SIGSEGV"), std::string::npos);
+  // SIGSEGV, or SIGABRT where a sanitizer catches the segfault and aborts.
+  EXPECT_NE(rows.at(base + "|crash|seed=1").reason.find("killed by SIG"), std::string::npos)
+      << rows.at(base + "|crash|seed=1").reason;
   EXPECT_EQ(rows.at(base + "|slow|seed=1").status, "timeout");
   EXPECT_LT(rows.at(base + "|slow|seed=1").wall_s, 10.0);
 }
