@@ -23,21 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-PlannerSettings fromProto(const pb::PlannerSettings& p) {
-  PlannerSettings s;
-  if (p.has_k()) s.k = p.k();
-  if (p.has_objective()) s.objective = p.objective();
-  if (p.has_time_budget_ms()) s.time_budget_ms = p.time_budget_ms();
-  if (p.has_threads()) s.threads = p.threads();
-  if (p.has_w_length()) s.w_length = p.w_length();
-  if (p.has_w_cusp()) s.w_cusp = p.w_cusp();
-  if (p.has_w_reverse()) s.w_reverse = p.w_reverse();
-  if (p.has_w_smooth()) s.w_smooth = p.w_smooth();
-  if (p.has_w_clearance()) s.w_clearance = p.w_clearance();
-  if (p.has_safe_distance_m()) s.safe_distance_m = p.safe_distance_m();
-  return s;
-}
-
 bool isGlob(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
 std::vector<std::string> expandGlob(const std::string& pattern) {

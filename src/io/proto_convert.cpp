@@ -404,6 +404,21 @@ void copyIf(std::optional<T>& to, bool has, const P& value) {
 
 }  // namespace
 
+PlannerSettings fromProto(const pb::PlannerSettings& p) {
+  PlannerSettings s;
+  copyIf(s.k, p.has_k(), p.k());
+  copyIf(s.objective, p.has_objective(), p.objective());
+  copyIf(s.time_budget_ms, p.has_time_budget_ms(), p.time_budget_ms());
+  copyIf(s.threads, p.has_threads(), p.threads());
+  copyIf(s.w_length, p.has_w_length(), p.w_length());
+  copyIf(s.w_cusp, p.has_w_cusp(), p.w_cusp());
+  copyIf(s.w_reverse, p.has_w_reverse(), p.w_reverse());
+  copyIf(s.w_smooth, p.has_w_smooth(), p.w_smooth());
+  copyIf(s.w_clearance, p.has_w_clearance(), p.w_clearance());
+  copyIf(s.safe_distance_m, p.has_safe_distance_m(), p.safe_distance_m());
+  return s;
+}
+
 ScenarioSpec fromProto(const pb::Scenario& m) {
   ScenarioSpec s;
   s.name = m.name();
@@ -419,17 +434,7 @@ ScenarioSpec fromProto(const pb::Scenario& m) {
   }
   if (m.has_take_over_at_s()) s.take_over_at_s = m.take_over_at_s();
   if (m.has_seed()) s.seed = m.seed();
-  const pb::PlannerSettings& p = m.planner();
-  copyIf(s.planner.k, p.has_k(), p.k());
-  copyIf(s.planner.objective, p.has_objective(), p.objective());
-  copyIf(s.planner.time_budget_ms, p.has_time_budget_ms(), p.time_budget_ms());
-  copyIf(s.planner.threads, p.has_threads(), p.threads());
-  copyIf(s.planner.w_length, p.has_w_length(), p.w_length());
-  copyIf(s.planner.w_cusp, p.has_w_cusp(), p.w_cusp());
-  copyIf(s.planner.w_reverse, p.has_w_reverse(), p.w_reverse());
-  copyIf(s.planner.w_smooth, p.has_w_smooth(), p.w_smooth());
-  copyIf(s.planner.w_clearance, p.has_w_clearance(), p.w_clearance());
-  copyIf(s.planner.safe_distance_m, p.has_safe_distance_m(), p.safe_distance_m());
+  s.planner = fromProto(m.planner());
   const pb::ExecutionSettings& e = m.execution();
   ExecutionSettings& x = s.execution;
   if (e.has_forward_speed_mps()) x.limits.forward_speed_mps = e.forward_speed_mps();
@@ -458,6 +463,21 @@ void setIf(const std::optional<T>& v, Set set) {
 
 }  // namespace
 
+pb::PlannerSettings toProto(const PlannerSettings& s) {
+  pb::PlannerSettings p;
+  setIf(s.k, [&](int v) { p.set_k(v); });
+  setIf(s.objective, [&](const std::string& v) { p.set_objective(v); });
+  setIf(s.time_budget_ms, [&](double v) { p.set_time_budget_ms(v); });
+  setIf(s.threads, [&](int v) { p.set_threads(v); });
+  setIf(s.w_length, [&](double v) { p.set_w_length(v); });
+  setIf(s.w_cusp, [&](double v) { p.set_w_cusp(v); });
+  setIf(s.w_reverse, [&](double v) { p.set_w_reverse(v); });
+  setIf(s.w_smooth, [&](double v) { p.set_w_smooth(v); });
+  setIf(s.w_clearance, [&](double v) { p.set_w_clearance(v); });
+  setIf(s.safe_distance_m, [&](double v) { p.set_safe_distance_m(v); });
+  return p;
+}
+
 pb::Scenario toProto(const ScenarioSpec& s) {
   pb::Scenario m;
   m.set_name(s.name);
@@ -476,17 +496,7 @@ pb::Scenario toProto(const ScenarioSpec& s) {
   }
   if (s.take_over_at_s) m.set_take_over_at_s(*s.take_over_at_s);
   m.set_seed(s.seed);
-  pb::PlannerSettings* p = m.mutable_planner();
-  setIf(s.planner.k, [&](int v) { p->set_k(v); });
-  setIf(s.planner.objective, [&](const std::string& v) { p->set_objective(v); });
-  setIf(s.planner.time_budget_ms, [&](double v) { p->set_time_budget_ms(v); });
-  setIf(s.planner.threads, [&](int v) { p->set_threads(v); });
-  setIf(s.planner.w_length, [&](double v) { p->set_w_length(v); });
-  setIf(s.planner.w_cusp, [&](double v) { p->set_w_cusp(v); });
-  setIf(s.planner.w_reverse, [&](double v) { p->set_w_reverse(v); });
-  setIf(s.planner.w_smooth, [&](double v) { p->set_w_smooth(v); });
-  setIf(s.planner.w_clearance, [&](double v) { p->set_w_clearance(v); });
-  setIf(s.planner.safe_distance_m, [&](double v) { p->set_safe_distance_m(v); });
+  *m.mutable_planner() = toProto(s.planner);
   // The execution settings are written in full so a log states what was used.
   const ExecutionSettings& x = s.execution;
   pb::ExecutionSettings* e = m.mutable_execution();

@@ -90,6 +90,10 @@ pb::PlannerConfig toProto(const HybridConfig& c);
 pb::PlannerConfig toProto(const CprmConfig& c);
 HybridConfig fromProto(const pb::PlannerConfig& m);
 
+/// Planner flags of a scenario or a batch configuration: unset stays unset.
+pb::PlannerSettings toProto(const PlannerSettings& s);
+PlannerSettings fromProto(const pb::PlannerSettings& m);
+
 /// The scenario of `hypark run`; toProto writes every execution setting (the
 /// defaults filled in) so a log states what was used.
 pb::Scenario toProto(const ScenarioSpec& s);
