@@ -411,6 +411,37 @@ std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string
   return md.str();
 }
 
+namespace {
+
+/// The frame of a plot with one column per configuration: axes, column
+/// labels and the legend, shared by the plan-time and the cusps plot.
+struct CategoryPlot {
+  double column_w, plot_w, legend_x;
+  std::vector<LegendEntry> legend;
+  std::string note;
+  std::ostringstream svg;
+
+  CategoryPlot(const std::vector<std::string>& configs, const Axis& y, const std::string& title,
+               const std::string& y_label, const std::string& x_label, std::string legend_note)
+      : column_w(std::max(90.0, 420.0 / std::max<double>(1, configs.size()))),
+        plot_w(column_w * std::max<double>(1, configs.size())),
+        legend_x(kLeft + plot_w + 30),
+        note(std::move(legend_note)) {
+    for (std::size_t i = 0; i < configs.size(); ++i) legend.push_back({configs[i], colour(i), ""});
+    svg = startSvg(legend_x + legendWidth(legend, note), kTop + kPlotH + 80, title);
+    drawYAxis(svg, y, kLeft, kLeft + plot_w, y_label);
+    drawXAxisLine(svg, kLeft, kLeft + plot_w, y.p0, x_label);
+    drawCategoryLabels(svg, configs, column_w, y.p0);
+  }
+  std::string finish() {
+    drawLegend(svg, legend_x, legend, note);
+    svg << "</svg>\n";
+    return svg.str();
+  }
+};
+
+}  // namespace
+
 std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
   const auto data = byConfig(rows, hasOutcome, [](const BatchRow& r) { return r.plan_ms; });
   const std::vector<std::string> configs = keys(data);
@@ -429,17 +460,10 @@ std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
   }
   y.p0 = kTop + kPlotH, y.p1 = kTop;
 
-  const double cw = std::max(90.0, 420.0 / std::max<double>(1, configs.size()));
-  const double plot_w = cw * std::max<double>(1, configs.size());
-  std::vector<LegendEntry> legend;
-  for (std::size_t i = 0; i < configs.size(); ++i) legend.push_back({configs[i], colour(i), ""});
-  const std::string note = "box: quartiles, whiskers: min to max";
-  const double legend_x = kLeft + plot_w + 30;
-  const double width = legend_x + legendWidth(legend, note), height = kTop + kPlotH + 80;
-  std::ostringstream o = startSvg(width, height, "Plan time per configuration");
-  drawYAxis(o, y, kLeft, kLeft + plot_w, y.log ? "plan time [ms] (log scale)" : "plan time [ms]");
-  drawXAxisLine(o, kLeft, kLeft + plot_w, y.p0, "configuration (runs with an outcome)");
-  drawCategoryLabels(o, configs, cw, y.p0);
+  CategoryPlot frame(configs, y, "Plan time per configuration", y.log ? "plan time [ms] (log scale)" : "plan time [ms]",
+                     "configuration (runs with an outcome)", "box: quartiles, whiskers: min to max");
+  std::ostringstream& o = frame.svg;
+  const double cw = frame.column_w, plot_w = frame.plot_w;
   if (!any)
     o << "<text x='" << kLeft + plot_w / 2 << "' y='" << kTop + kPlotH / 2
       << "' text-anchor='middle' fill='#555'>no run reported a plan time</text>\n";
@@ -469,9 +493,7 @@ std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
     }
     o << "</g>\n";
   }
-  drawLegend(o, legend_x, legend, note);
-  o << "</svg>\n";
-  return o.str();
+  return frame.finish();
 }
 
 std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
@@ -483,17 +505,10 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
   Axis y = linearAxis(0, std::max(hi, 1.0), true);
   y.p0 = kTop + kPlotH, y.p1 = kTop;
 
-  const double cw = std::max(90.0, 420.0 / std::max<double>(1, configs.size()));
-  const double plot_w = cw * std::max<double>(1, configs.size());
-  std::vector<LegendEntry> legend;
-  for (std::size_t i = 0; i < configs.size(); ++i) legend.push_back({configs[i], colour(i), ""});
-  const std::string note = "bar: mean, whisker: min to max, black: median";
-  const double legend_x = kLeft + plot_w + 30;
-  const double width = legend_x + legendWidth(legend, note), height = kTop + kPlotH + 80;
-  std::ostringstream o = startSvg(width, height, "Cusps per configuration");
-  drawYAxis(o, y, kLeft, kLeft + plot_w, "cusps (gear changes) per run");
-  drawXAxisLine(o, kLeft, kLeft + plot_w, y.p0, "configuration (successful runs)");
-  drawCategoryLabels(o, configs, cw, y.p0);
+  CategoryPlot frame(configs, y, "Cusps per configuration", "cusps (gear changes) per run",
+                     "configuration (successful runs)", "bar: mean, whisker: min to max, black: median");
+  std::ostringstream& o = frame.svg;
+  const double cw = frame.column_w;
   for (std::size_t i = 0; i < configs.size(); ++i) {
     const std::vector<double>& v = data.at(configs[i]);
     const double cx = kLeft + cw * (static_cast<double>(i) + 0.5), bw = std::min(48.0, cw * 0.5);
@@ -523,9 +538,7 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
     o << "<text x='" << cx << "' y='" << std::min(top, y.map(v.back())) - 6 << "' text-anchor='middle'>"
       << fixed(mean, 2) << " (n=" << v.size() << ")</text>\n</g>\n";
   }
-  drawLegend(o, legend_x, legend, note);
-  o << "</svg>\n";
-  return o.str();
+  return frame.finish();
 }
 
 std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
