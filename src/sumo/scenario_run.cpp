@@ -420,13 +420,14 @@ void Run::command(const TrajectoryPoint& p, RunStep& step) {
 // drivers where they are (as a real one would wait) until the ego is visible
 // again or off the lanes, and records it in the step's events.
 void Run::holdFollowers(std::vector<MovingVehicle>& around, bool needed, const Pose2& ego, RunStep& step) {
+  auto hold = [&](const std::string& id) {
+    libsumo::Vehicle::setSpeed(id, 0.0);
+    held_.insert(id);
+    step.events.push_back("hold_driver " + id);
+  };
   if (needed)
-    for (const MovingVehicle& v : around) {
-      if (held_.count(v.id) || libsumo::Vehicle::getLeader(v.id, kNearbyRadius_m).first != spec_.ego) continue;
-      libsumo::Vehicle::setSpeed(v.id, 0.0);
-      held_.insert(v.id);
-      step.events.push_back("hold_driver " + v.id);
-    }
+    for (const MovingVehicle& v : around)
+      if (!held_.count(v.id) && libsumo::Vehicle::getLeader(v.id, kNearbyRadius_m).first == spec_.ego) hold(v.id);
   const SumoPose front = sumoFromRearAxle(ego, car_);
   // Backing out across a lane with its bumper off it, the ego is invisible to
   // SUMO's drivers although its body is in their way: a real driver coming
@@ -437,10 +438,8 @@ void Run::holdFollowers(std::vector<MovingVehicle>& around, bool needed, const P
       if (held_.count(v.id) || !firstConflict({body}, {v}, spec_.execution.yield_horizon_s, kPredictionSample_s,
                                               spec_.execution.yield_margin_m))
         continue;
-      libsumo::Vehicle::setSpeed(v.id, 0.0);
-      held_.insert(v.id);
+      hold(v.id);
       needed = true;
-      step.events.push_back("hold_driver " + v.id);
     }
   // Let go only once the ego is off the lanes, or visible with no reversing left.
   bool reversing_left = false;
