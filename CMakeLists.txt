@@ -136,3 +136,8 @@ endforeach()
 add_test(NAME python_log_reader COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/test_hypark_log.py)
 set_tests_properties(python_log_reader PROPERTIES ENVIRONMENT
   "HYPARK_BINARY=$<TARGET_FILE:hypark>;HYPARK_PROTO_PY=${PROTO_OUT}/python;PYTHONDONTWRITEBYTECODE=1")
+
+# libFuzzer targets (clang, -DHYPARK_FUZZ=ON) and their regression inputs, which every build runs.
+include(${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz.cmake)
+# The side-by-side benchmark against OMPL: built only when Debian's libompl-dev is installed.
+include(${CMAKE_SOURCE_DIR}/tools/ompl_bench/ompl_bench.cmake)
