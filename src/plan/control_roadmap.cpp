@@ -40,8 +40,10 @@ ControlRoadmap ControlRoadmap::build(const CollisionWorld& world, const CprmConf
       // from the higher one only when the lower did not list it as a neighbour.
       if (j < i) {
         const auto& inc = rm.incident_[static_cast<std::size_t>(i)];
-        const bool have =
-            std::any_of(inc.begin(), inc.end(), [&](int e) { return rm.edges_[static_cast<std::size_t>(e)].u == j; });
+        // A named copy: clang 14 (Debian's, used for fuzzing) cannot capture a structured binding.
+        const int lower = j;
+        const bool have = std::any_of(inc.begin(), inc.end(),
+                                      [&](int e) { return rm.edges_[static_cast<std::size_t>(e)].u == lower; });
         if (have) continue;
       }
       if (world.discSweepCollides(rm.nodes_[i], rm.nodes_[j], radius)) continue;

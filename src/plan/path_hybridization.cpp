@@ -201,9 +201,11 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
         const Pose2& pb = g.state(b).pose;
         // Not probed up front: over thousands of candidates the probes cost
         // more than the few searches that lazy rejections take.
+        // A named copy: clang 14 (Debian's, used for fuzzing) cannot capture a structured binding.
+        const int to = b;
         auto add = [&](Path m) {
           const double c = pathCost(m, w);  // clearance is added once the crossover is checked
-          g.addEdge({a, b, std::move(m), c, EdgeStatus::Unknown});
+          g.addEdge({a, to, std::move(m), c, EdgeStatus::Unknown});
         };
         bool any = false;
         for (const Gear gear : {Gear::Forward, Gear::Reverse})
