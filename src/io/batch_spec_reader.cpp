@@ -37,8 +37,9 @@ std::vector<std::string> expandGlob(const std::string& pattern) {
 
 }  // namespace
 
-BatchSpec readBatchSpec(const std::string& path) {
-  const std::string text = readInputFile(path, "batch spec");
+BatchSpec readBatchSpec(const std::string& path) { return parseBatchSpec(readInputFile(path, "batch spec"), path); }
+
+BatchSpec parseBatchSpec(const std::string& text, const std::string& path) {
   pb::BatchSpec m;
   FirstErrorCollector errors;
   google::protobuf::TextFormat::Parser parser;

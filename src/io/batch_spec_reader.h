@@ -17,6 +17,10 @@ namespace hypark {
 /// a family without a name), or nothing to run at all.
 BatchSpec readBatchSpec(const std::string& path);
 
+/// readBatchSpec for the text of a spec already in memory: `path` names it in
+/// messages, and relative entries are taken relative to its folder.
+BatchSpec parseBatchSpec(const std::string& text, const std::string& path);
+
 /// Writes `rows` as results.pb: length-delimited hypark.pb.BatchResultRow
 /// messages, atomically (a temporary file renamed over `path`). Throws
 /// InputError "cannot write PATH: <reason>".

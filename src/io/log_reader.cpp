@@ -34,7 +34,10 @@ Varint decodeSize(const std::string& data, std::size_t at, std::uint64_t* value,
 
 LogReadResult readLog(const std::string& path) {
   // Logs are a few MB at most; reading them whole keeps offsets simple.
-  const std::string data = readInputFile(path, "log");
+  return parseLog(readInputFile(path, "log"), path);
+}
+
+LogReadResult parseLog(const std::string& data, const std::string& path) {
   if (data.empty()) throw InputError(path + ": log is empty");
   auto corrupt = [&path](std::size_t at, const std::string& why) {
     return InputError(path + ": corrupt record at byte " + std::to_string(at) + " (" + why + ")");

@@ -30,4 +30,8 @@ inline constexpr std::size_t kMaxLogRecordBytes = 64u << 20;
 /// supports (1)"). A truncated last record is not an error (see LogReadResult).
 LogReadResult readLog(const std::string& path);
 
+/// readLog for log bytes already in memory (what readLog does after reading the
+/// file); `source` stands for the file name in messages.
+LogReadResult parseLog(const std::string& data, const std::string& source);
+
 }  // namespace hypark

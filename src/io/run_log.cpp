@@ -6,8 +6,9 @@
 
 namespace hypark {
 
-RunRecord readRunLog(const std::string& path) {
-  const LogReadResult raw = readLog(path);
+RunRecord readRunLog(const std::string& path) { return toRunRecord(readLog(path), path); }
+
+RunRecord toRunRecord(const LogReadResult& raw, const std::string& path) {
   RunRecord log;
   log.truncated_tail = raw.truncated_tail;
   log.warning = raw.warning;

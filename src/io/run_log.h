@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "io/log_reader.h"
 #include "scenario/run_record.h"
 
 namespace hypark {
@@ -10,5 +11,9 @@ namespace hypark {
 /// Throws InputError "FILE: record N (KIND): ..." for a record whose values
 /// have no meaning (an unknown status, an unspecified gear in a path, ...).
 RunRecord readRunLog(const std::string& path);
+
+/// The conversion step of readRunLog, for records already read (`source`
+/// stands for the file name in messages).
+RunRecord toRunRecord(const LogReadResult& raw, const std::string& source);
 
 }  // namespace hypark

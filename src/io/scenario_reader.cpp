@@ -101,7 +101,12 @@ ScenarioSpec readScenarioFile(const std::string& path) {
   std::string file = path;
   std::error_code ec;
   if (fs::is_directory(path, ec)) file = (fs::path(path) / "scenario.pbtxt").string();
-  const std::string text = readInputFile(file, "scenario file");
+  return parseScenario(readInputFile(file, "scenario file"), file);
+}
+
+ScenarioSpec parseScenario(const std::string& text, const std::string& file) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
   pb::Scenario msg;
   FirstErrorCollector errors;
   google::protobuf::TextFormat::Parser parser;

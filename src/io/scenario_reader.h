@@ -14,6 +14,10 @@ namespace hypark {
 /// validateScenario).
 ScenarioSpec readScenarioFile(const std::string& path);
 
+/// readScenarioFile for the text of a scenario file already in memory: `file`
+/// names it in messages, and relative paths are taken relative to its folder.
+ScenarioSpec parseScenario(const std::string& text, const std::string& file);
+
 /// Checks the spec before anything reaches SUMO and throws InputError
 /// "SOURCE: FIELD ..." naming the first bad field: no sumocfg, ego or goal; a
 /// negative space index; an empty lane; a non-finite number; a non-positive
