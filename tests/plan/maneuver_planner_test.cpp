@@ -141,6 +141,45 @@ TEST(ManeuverPlanner, FarFromTheOriginPlansExactlyAsNearIt) {
   EXPECT_EQ(a.cost, b.cost);
 }
 
+// A TPCAP case moved 1e10 m away in x and y, where neighbouring doubles are
+// ~2e-6 m apart, so the moved inputs are rounded and not exactly the same
+// problem: the plan (in its local frame) must still be the same plan to
+// rounding: same status and cusps, the same length to 1e-6 relative, and a
+// path the independent checker accepts in the far frame.
+TEST(ManeuverPlanner, ATpcapCaseMovedTo1e10PlansAsItDoesNearTheOrigin) {
+  const PlanProblem near = readTpcapFile(test::tpcapCase(2));
+  constexpr double kFar = 1e10;
+  PlanProblem far = near;
+  far.start = {near.start.x + kFar, near.start.y + kFar, near.start.theta};
+  far.goal = {near.goal.x + kFar, near.goal.y + kFar, near.goal.theta};
+  for (Obstacle& o : far.world.obstacles)
+    for (Point2& pt : o.points) pt = {pt.x + kFar, pt.y + kFar};
+  const Bounds& nb = near.world.bounds;
+  far.world.bounds = {nb.min_x + kFar, nb.min_y + kFar, nb.max_x + kFar, nb.max_y + kFar};
+  ASSERT_NE(far.start.x - kFar, near.start.x) << "the move must round the inputs, or this is the exact test above";
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const std::string label = "seed " + std::to_string(seed);
+    HybridConfig cfg = cprmOnly(seed);
+    cfg.k = 3;
+    const PlanResult a = planManeuver(near, cfg);
+    const PlanResult b = planManeuver(far, cfg);
+    ASSERT_EQ(a.status, b.status) << label << ": " << b.reason;
+    expectValid(near, a, "near, " + label);
+    expectValid(far, b, "far, " + label);
+    EXPECT_EQ(a.metrics.cusps, b.metrics.cusps) << label;
+    EXPECT_NEAR(b.metrics.length_m, a.metrics.length_m, 1e-6 * a.metrics.length_m) << label;
+    EXPECT_NEAR(b.cost, a.cost, 1e-6 * a.cost) << label;
+    ASSERT_EQ(a.path.size(), b.path.size()) << label;
+    // The far path, brought back, lies on the near one.
+    for (std::size_t i = 0; i < a.path.size(); ++i) {
+      const Pose2 pa = a.path.segments()[i].start, pb = b.path.segments()[i].start;
+      EXPECT_NEAR(pb.x - kFar, pa.x, 1e-5) << label << " segment " << i;
+      EXPECT_NEAR(pb.y - kFar, pa.y, 1e-5) << label << " segment " << i;
+      EXPECT_EQ(a.path.segments()[i].gear, b.path.segments()[i].gear) << label << " segment " << i;
+    }
+  }
+}
+
 // The public TPCAP cases (data from outside this project, read from
 // ../shared/benchmarks/tpcap or $HYPARK_TPCAP_DIR), several seeds each.
 class TpcapCase : public ::testing::TestWithParam<int> {};

@@ -91,8 +91,18 @@ std::string str(const Pose2& p) {
   return o.str();
 }
 
+// 1e-6 m, or a few steps of the double grid where the coordinates are too
+// large for that: around 1e10 m neighbouring doubles are ~2e-6 m apart, so
+// two computations of one joint cannot agree to 1e-6 m there. Headings are
+// small numbers and keep the plain tolerance.
+double positionTolerance(const Pose2& a, const Pose2& b, double tol) {
+  const double mag = std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
+  return std::max(tol, 4.0 * (std::nextafter(mag, INFINITY) - mag));
+}
+
 bool posesMeet(const Pose2& a, const Pose2& b, double tol) {
-  return std::hypot(a.x - b.x, a.y - b.y) <= tol && std::abs(normalizeAngle(a.theta - b.theta)) <= tol;
+  return std::hypot(a.x - b.x, a.y - b.y) <= positionTolerance(a, b, tol) &&
+         std::abs(normalizeAngle(a.theta - b.theta)) <= tol;
 }
 
 }  // namespace
