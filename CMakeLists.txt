@@ -114,10 +114,16 @@ endforeach()
 # ---- tests ---------------------------------------------------------------------
 enable_testing()
 include(GoogleTest)
+# The independent path checker (geometry of its own, nothing shared with the
+# planner's collision code): the tests and the OMPL benchmark judge every path with it.
+add_library(hypark_path_checker STATIC ${CMAKE_SOURCE_DIR}/tests/support/path_checker.cpp)
+target_include_directories(hypark_path_checker PUBLIC ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(hypark_path_checker PUBLIC hypark_plan)
 file(GLOB SUPPORT_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
+list(FILTER SUPPORT_SRCS EXCLUDE REGEX ".*/path_checker\\.cpp$")
 add_library(hypark_test_support STATIC ${SUPPORT_SRCS})
 target_include_directories(hypark_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(hypark_test_support PUBLIC hypark_app GTest::gtest)
+target_link_libraries(hypark_test_support PUBLIC hypark_app hypark_path_checker GTest::gtest)
 target_compile_definitions(hypark_test_support PUBLIC
   HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}"
   HYPARK_BINARY="$<TARGET_FILE:hypark>"

@@ -1,0 +1,82 @@
+#include "ompl_bench/bench_rows.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace hypark::bench {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+std::vector<PlannerSummary> summarize(const std::vector<RunRow>& rows) {
+  std::vector<PlannerSummary> out;
+  std::map<std::pair<std::string, std::string>, std::vector<const RunRow*>> groups;
+  for (const RunRow& r : rows) {
+    auto& g = groups[{r.problem, r.planner}];
+    if (g.empty()) {
+      PlannerSummary s;
+      s.problem = r.problem, s.family = r.family, s.planner = r.planner, s.rs_bound_m = r.rs_bound_m;
+      out.push_back(s);
+    }
+    g.push_back(&r);
+  }
+  for (PlannerSummary& s : out) {
+    std::vector<double> ms, len, cusps, rev, clr, ratio;
+    for (const RunRow* r : groups[{s.problem, s.planner}]) {
+      ++s.runs;
+      s.solved += r->solved;
+      s.checker_failures += r->solved && !r->checker_ok;
+      if (!r->success()) continue;
+      ++s.successes;
+      ms.push_back(r->wall_ms), len.push_back(r->length_m), cusps.push_back(r->cusps);
+      rev.push_back(r->reverse_length_m), clr.push_back(r->min_clearance_m);
+      ratio.push_back(r->rs_bound_m > 0 ? r->length_m / r->rs_bound_m : std::nan(""));
+    }
+    s.median_ms = quantile(ms, 0.5), s.p95_ms = quantile(ms, 0.95);
+    s.median_length_m = quantile(len, 0.5), s.median_cusps = quantile(cusps, 0.5);
+    s.median_reverse_m = quantile(rev, 0.5), s.median_clearance_m = quantile(clr, 0.5);
+    s.median_length_ratio = quantile(ratio, 0.5);
+    s.best_length_m = len.empty() ? std::nan("") : *std::min_element(len.begin(), len.end());
+  }
+  return out;
+}
+
+std::string csvHeader() {
+  return "problem,family,planner,seed,budget_ms,solved,checker_ok,wall_ms,length_m,cusps,reverse_length_m,"
+         "min_clearance_m,rs_bound_m,length_over_rs,checker_failure,note";
+}
+
+namespace {
+std::string quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
+std::string csvLine(const RunRow& r) {
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  o << std::setprecision(10) << quoted(r.problem) << ',' << r.family << ',' << r.planner << ',' << r.seed << ','
+    << r.budget_ms << ',' << r.solved << ',' << r.checker_ok << ',' << r.wall_ms << ',';
+  if (r.solved)
+    o << r.length_m << ',' << r.cusps << ',' << r.reverse_length_m << ',' << r.min_clearance_m << ',';
+  else
+    o << ",,,,";
+  o << r.rs_bound_m << ',';
+  if (r.solved && r.rs_bound_m > 0) o << r.length_m / r.rs_bound_m;
+  o << ',' << quoted(r.checker_failure) << ',' << quoted(r.note);
+  return o.str();
+}
+
+}  // namespace hypark::bench
