@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "app/batch_csv.h"
+#include "app/exit_codes.h"
 #include "app/batch_report.h"
 #include "app/lot_generator.h"
 #include "app/output_file.h"
@@ -220,6 +221,13 @@ void finishRow(Child& c, int status, double limit_s, bool timed_out) {
     return;
   }
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  // A run stopped by a signal from outside (it exits 128 + the signal) is no
+  // result either, as if the signal had killed it.
+  if (code == kExitSignalBase + SIGINT || code == kExitSignalBase + SIGTERM) {
+    c.row.status = "crashed";
+    c.row.reason = "killed by " + signalName(code - kExitSignalBase);
+    return;
+  }
   const std::string json_line = lastNonEmptyLine(readFile(c.out_file));
   if ((code == 0 || code == 2) && !json_line.empty()) {
     try {

@@ -10,4 +10,8 @@ enum ExitCode : int {
   kExitOutputError = 3,  ///< an output (log, picture) could not be written
 };
 
+/// Stopped by a signal (SIGINT, SIGTERM): `hypark run` and `hypark batch`
+/// exit with 128 + the signal's number, as a shell reports a killed process.
+inline constexpr int kExitSignalBase = 128;
+
 }  // namespace hypark

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <thread>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -44,10 +45,54 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& o) {
   // Hidden: how the batch tests make a run crash or overrun its time limit.
   cmd->add_flag("--test-crash", o.test_crash)->group("");
   cmd->add_option("--test-sleep-s", o.test_sleep_s)->group("");
+  cmd->add_option("--test-step-delay-ms", o.test_step_delay_ms)->group("");
   return cmd;
 }
 
 namespace {
+
+volatile std::sig_atomic_t g_run_stop_signal = 0;
+
+// The first SIGINT or SIGTERM asks the run to stop at its next step boundary;
+// both go back to their default action at once, so a second one kills the
+// process (the log still ends with its last whole record).
+extern "C" void onRunStopSignal(int sig) {
+  g_run_stop_signal = sig;
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  ::sigaction(SIGINT, &dfl, nullptr);
+  ::sigaction(SIGTERM, &dfl, nullptr);
+}
+
+/// SIGINT and SIGTERM handling for the length of a run; the old handlers come back after it.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_run_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = onRunStopSignal;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, &old_int_);
+    ::sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  int signal() const { return g_run_stop_signal; }
+  /// "SIGTERM" once a stop signal came, "" before.
+  static std::string stopReason() {
+    const int sig = g_run_stop_signal;
+    if (sig == 0) return "";
+    const char* name = ::sigabbrev_np(sig);
+    return name ? std::string("SIG") + name : "signal " + std::to_string(sig);
+  }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
 
 // "A:B" split at the last colon (ids may contain colons, numbers do not).
 std::pair<std::string, std::string> splitLast(const std::string& s) {
@@ -146,8 +191,9 @@ nlohmann::json outcomeJson(const ScenarioSpec& spec, const RunOutcome& r) {
 /// error is reported after the run (the simulation is not cut short by it).
 class RunRecorder : public RunObserver {
  public:
-  RunRecorder(LogWriter* log, const ScenarioSpec& spec, const std::vector<std::string>& command_line)
-      : log_(log), spec_(spec), command_line_(command_line) {}
+  RunRecorder(LogWriter* log, const ScenarioSpec& spec, const std::vector<std::string>& command_line,
+              double step_delay_ms = 0.0)
+      : log_(log), spec_(spec), command_line_(command_line), step_delay_ms_(step_delay_ms) {}
   void onSumoStart(const std::vector<std::string>& args) override {
     guard([&] { log_->writeRunHeader(command_line_, hyparkVersion(), sumoVersion(), spec_, args); });
   }
@@ -167,6 +213,7 @@ class RunRecorder : public RunObserver {
   }
   void onStep(const RunStep& step) override {
     guard([&] { log_->writeStep(step); });
+    if (step_delay_ms_ > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(step_delay_ms_));
   }
   void onOutcome(const RunOutcome& outcome) override {
     guard([&] { log_->writeOutcome(outcome); });
@@ -188,6 +235,7 @@ class RunRecorder : public RunObserver {
   LogWriter* log_;
   const ScenarioSpec& spec_;
   const std::vector<std::string>& command_line_;
+  double step_delay_ms_;
   std::optional<PlanProblem> last_problem_;
   PlanResult last_result_;
   std::string error_;
@@ -213,10 +261,11 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitOutputError;
   }
-  RunRecorder recorder(log ? &*log : nullptr, spec, command_line);
+  RunRecorder recorder(log ? &*log : nullptr, spec, command_line, o.test_step_delay_ms);
   RunOutcome outcome;
+  const StopSignals stop_signals;
   try {
-    outcome = runScenario(spec, RunOutputs{o.fcd_file}, recorder);
+    outcome = runScenario(spec, RunOutputs{o.fcd_file}, recorder, &StopSignals::stopReason);
   } catch (const SumoInputError& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitBadInput;
@@ -240,6 +289,9 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     if (!outcome.reason.empty()) std::cout << " (" << outcome.reason << ")";
     std::cout << "\n";
   }
+  // Stopped before its end: say why on stderr too, in one line.
+  if (outcome.status == RunStatus::Interrupted)
+    std::cerr << "hypark run: " << spec.name << ": " << toString(outcome.status) << ": " << outcome.reason << "\n";
   try {
     if (!recorder.error().empty()) throw std::runtime_error(recorder.error());
     if (!o.svg_file.empty() && recorder.lastProblem())
@@ -253,6 +305,7 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     if (!o.svg_file.empty()) std::cout << "svg: " << o.svg_file << "\n";
     if (!o.fcd_file.empty()) std::cout << "fcd: " << o.fcd_file << "\n";
   }
+  if (outcome.status == RunStatus::Interrupted && stop_signals.signal() != 0) return kExitSignalBase + stop_signals.signal();
   return succeeded(outcome.status) ? kExitOk : kExitNotSolved;
 }
 

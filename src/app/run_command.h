@@ -28,6 +28,9 @@ struct RunOptions {
   /// Test hooks of the batch (hidden flags): die of SIGSEGV, or sleep, before running.
   bool test_crash{false};
   double test_sleep_s{0.0};
+  /// Test hook of the signal tests (hidden flag): wall time to wait after each
+  /// simulation step, so a run lasts long enough to be stopped mid-maneuver.
+  double test_step_delay_ms{0.0};
 };
 
 /// Registers `run` and its flags on the application.

@@ -621,7 +621,7 @@ RunStep fromProto(const pb::Step& m) {
 
 RunStatus runStatusFromString(const std::string& s) {
   for (RunStatus r : {RunStatus::Parked, RunStatus::Exited, RunStatus::NoPlan, RunStatus::Blocked,
-                      RunStatus::Collision, RunStatus::Error})
+                      RunStatus::Collision, RunStatus::Error, RunStatus::Interrupted})
     if (s == toString(r)) return r;
   throw InputError("outcome status \"" + s + "\" is unknown");
 }

@@ -386,9 +386,19 @@ void validate(const char* fn, const Pose2& from, const Pose2& to, double radius)
   finite("to.x", to.x);
   finite("to.y", to.y);
   finite("to.theta", to.theta);
-  if (!(std::isfinite(radius) && radius > 0.0)) {
-    throw std::invalid_argument(std::string(fn) + ": turning_radius_m must be finite and > 0, got " + format(radius));
+  // A subnormal radius is > 0, but its curvature 1/r is infinite.
+  if (!(std::isfinite(radius) && radius > 0.0 && std::isfinite(1.0 / radius))) {
+    throw std::invalid_argument(std::string(fn) + ": turning_radius_m must be finite and > 0 with a finite 1/r, got " +
+                                format(radius));
   }
+  // Not a NaN test: an overflowing difference is +inf and fails it too.
+  const double radii = std::hypot(to.x - from.x, to.y - from.y) / radius;
+  if (!(radii <= kReedsSheppMaxRadii))
+    throw std::invalid_argument(std::string(fn) + ": the poses are " + format(radii) + " turning radii apart, more than " +
+                                format(kReedsSheppMaxRadii));
+  if (!std::isfinite((radii + kReedsSheppTurnsRadii) * radius))
+    throw std::invalid_argument(std::string(fn) + ": turning_radius_m " + format(radius) +
+                                " is so large that the path's length in metres overflows");
 }
 
 Goal normalisedGoal(const Pose2& from, const Pose2& to, double radius) {

@@ -7,6 +7,16 @@
 
 namespace hypark {
 
+/// The farthest apart, in turning radii, two poses may be. The word formulas
+/// square distances in radii; beyond ~1e154 those overflow, every word is
+/// rejected and there would be no path at all (far below that a maneuver
+/// makes no sense anyway).
+inline constexpr double kReedsSheppMaxRadii = 1e150;
+/// A bound on what the arcs of a word add to the distance, in turning radii
+/// (at most five pieces, each arc under 2π): a path is shorter than
+/// (distance + this) radii, and that must be finite in metres.
+inline constexpr double kReedsSheppTurnsRadii = 32.0;
+
 /// Shortest Reeds–Shepp path (J. A. Reeds and L. A. Shepp, "Optimal paths for a
 /// car that goes both forwards and backwards", Pacific J. Math. 145(2), 1990)
 /// from `from` to `to` for a car whose rear axle turns with radius >=
@@ -25,8 +35,10 @@ namespace hypark {
 /// gear, so that dθ/ds = gear·κ as everywhere in hypark (the convention of the
 /// paper too: L− is a left steer driven backwards, turning clockwise).
 ///
-/// Throws std::invalid_argument for non-finite poses or a radius that is not
-/// finite and > 0.
+/// Throws std::invalid_argument for non-finite poses, a radius that is not
+/// finite and > 0 (or so small that 1/r overflows, or so large that the
+/// path's length in metres would), or poses more than kReedsSheppMaxRadii
+/// turning radii apart.
 Path reedsSheppShortest(const Pose2& from, const Pose2& to, double turning_radius_m);
 
 /// Length of reedsSheppShortest(from, to, turning_radius_m) without building

@@ -11,7 +11,8 @@ enum class RunStatus {
   NoPlan,     ///< the planner found no maneuver (or the goal is occupied)
   Blocked,    ///< traffic kept the ego from finishing (replans used up, or out of time)
   Collision,  ///< the maneuver finished but a checker saw a collision
-  Error,      ///< SUMO failed or lost the ego mid-run
+  Error,      ///< SUMO failed or lost the ego mid-run, or the simulation ended first
+  Interrupted,  ///< stopped from outside (SIGINT, SIGTERM) before it finished
 };
 
 inline const char* toString(RunStatus s) {
@@ -22,6 +23,7 @@ inline const char* toString(RunStatus s) {
     case RunStatus::Blocked: return "blocked";
     case RunStatus::Collision: return "collision";
     case RunStatus::Error: return "error";
+    case RunStatus::Interrupted: return "interrupted";
   }
   return "error";
 }

@@ -133,10 +133,16 @@ struct Timed {
   bool finished() const { return index + 1 >= trajectory.points.size(); }
 };
 
+/// Thrown at a step boundary when the run was asked to stop; ends the run
+/// with status interrupted.
+struct StopRequested {
+  std::string reason;
+};
+
 class Run {
  public:
-  Run(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer)
-      : spec_(spec), outputs_(outputs), observer_(observer) {}
+  Run(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer, const StopCheck& stop)
+      : spec_(spec), outputs_(outputs), observer_(observer), stop_(stop) {}
 
   RunOutcome execute();
 
@@ -154,6 +160,8 @@ class Run {
   void releaseFollowers(RunStep* step = nullptr);
   std::optional<LaneFrame> laneFrame(const SumoPose& front);
   void afterStep(RunStep& step, bool maneuvering);
+  void checkStop() const;
+  void stepSumo();
   RunOutcome finish(RunStatus status, const std::string& reason);
   RunOutcome drive();
   RunOutcome holdAtGoal();
@@ -162,6 +170,7 @@ class Run {
   const ScenarioSpec& spec_;
   const RunOutputs& outputs_;
   RunObserver& observer_;
+  const StopCheck& stop_;
 
   SumoConfigFiles files_;
   std::vector<ParkingAreaXml> areas_;
@@ -209,6 +218,7 @@ void Run::prepareInputs() {
                          (list.empty() ? std::string("the routes (none listed in ") + spec_.sumocfg + ")" : list));
   }
   if (const auto* g = std::get_if<ParkInGoal>(&spec_.goal); g && g->space_index >= 0) findParkingLot(*g, areas_);
+  checkSumoInputs(files_, spec_.ego);  // before SUMO: it crashes on some of these, or says only "Process Error"
 }
 
 ScenarioGoal Run::chooseGoal() const {
@@ -255,7 +265,7 @@ std::optional<std::string> Run::waitForTakeOver() {
     if (sumo_->time_s() > deadline)
       return "the ego \"" + spec_.ego + "\" did not appear in the simulation by t = " +
              std::to_string(sumo_->time_s()) + " s";
-    sumo_->step();
+    stepSumo();
   }
   return std::nullopt;
 }
@@ -278,7 +288,7 @@ std::optional<std::string> Run::waitForParkedCars() {
              " s: " + list;
     }
     // The ego waits with the rest: hypark has not taken it over yet.
-    sumo_->step();
+    stepSumo();
     if (!present(spec_.ego)) return "SUMO removed the ego \"" + spec_.ego + "\" before the take-over";
   }
 }
@@ -465,6 +475,17 @@ void Run::releaseFollowers(RunStep* step) {
     (step ? step->events : pending_events_).push_back("release_driver " + id);
   }
   held_.clear();
+}
+
+void Run::checkStop() const {
+  if (!stop_) return;
+  if (std::string why = stop_(); !why.empty())
+    throw StopRequested{why + " at t = " + std::to_string(sumo_->time_s()) + " s"};
+}
+
+void Run::stepSumo() {
+  checkStop();
+  sumo_->step();
 }
 
 void Run::afterStep(RunStep& step, bool maneuvering) {
@@ -661,7 +682,7 @@ RunOutcome Run::drive() {
       step.holding = mode == Mode::Braking;
     }
     command(next, step);
-    sumo_->step();
+    stepSumo();
     afterStep(step, true);
   }
   outcome_.maneuver_s = sumo_->time_s() - start_t;
@@ -678,7 +699,7 @@ RunOutcome Run::holdAtGoal() {
   while (sumo_->time_s() < until - 1e-9 && !(files_.end_s && *files_.end_s > 0 && sumo_->time_s() + dt_ > *files_.end_s + 1e-9)) {
     RunStep step;
     command(at, step);
-    sumo_->step();
+    stepSumo();
     afterStep(step, false);
     last = step.reported;
   }
@@ -695,7 +716,7 @@ RunOutcome Run::handBack() {
   const double until = sumo_->time_s() + spec_.execution.max_maneuver_s;
   bool first = true;
   while (sumo_->time_s() < until) {
-    sumo_->step();
+    stepSumo();
     // SUMO's driver has the ego: steps are recorded, nothing is commanded.
     RunStep step;
     step.t_s = sumo_->time_s();
@@ -753,8 +774,13 @@ RunOutcome Run::execute() {
     lanes_ = std::make_unique<LaneStrips>(Point2{start.x, start.y}, kNearbyRadius_m);
     observer_.onTakeOver({outcome_.take_over_s, car_, start, sumoPoseOf(spec_.ego), speed, ego_was_parked_,
                           goal_.rear_axle, goal_.front, goal_.description});
-    if (!plan(start, speed)) return finish(RunStatus::NoPlan, "");
+    if (!plan(start, speed)) {
+      checkStop();  // a plan cut short by the stop is not a missing maneuver
+      return finish(RunStatus::NoPlan, "");
+    }
     return drive();
+  } catch (const StopRequested& e) {
+    return finish(RunStatus::Interrupted, e.reason);
   } catch (const SumoError& e) {
     return finish(RunStatus::Error, e.what());
   } catch (const libsumo::TraCIException& e) {
@@ -764,8 +790,9 @@ RunOutcome Run::execute() {
 
 }  // namespace
 
-RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer) {
-  Run run(spec, outputs, observer);
+RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer,
+                       const StopCheck& stop) {
+  Run run(spec, outputs, observer, stop);
   return run.execute();
 }
 

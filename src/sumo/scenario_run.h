@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "scenario/run_observer.h"
@@ -13,6 +14,12 @@ struct RunOutputs {
   std::string fcd_file;  ///< SUMO's FCD output (--fcd-output), "" for none
 };
 
+/// Asks a running scenario to stop: returns why (e.g. "SIGTERM"), or "" to go
+/// on. It is asked before every simulation step and after every plan, so a
+/// run stops at the next step boundary (a plan in progress runs to its end or
+/// its time budget first).
+using StopCheck = std::function<std::string()>;
+
 /// Runs one scenario in SUMO: starts the simulation (with collision reports
 /// on), waits for the ego and the parked cars, takes the ego over, extracts
 /// the obstacles, plans, and drives the trajectory step by step, yielding to
@@ -22,7 +29,12 @@ struct RunOutputs {
 ///
 /// Throws SumoInputError (a file, id, lot, lane or vType param is wrong) and
 /// SumoError (SUMO refused to start) before the run begins; what goes wrong
-/// once the simulation runs is an outcome (status error, with SUMO's message).
-RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer);
+/// once the simulation runs is an outcome (status error, with SUMO's message:
+/// SUMO failing in a step, the ego leaving the simulation, the simulation's
+/// end time coming before the maneuver is done). When `stop` asks to stop,
+/// the run ends with status interrupted and SUMO is closed; the outcome is
+/// reported as always.
+RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer,
+                       const StopCheck& stop = {});
 
 }  // namespace hypark

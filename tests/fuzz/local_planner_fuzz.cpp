@@ -113,7 +113,8 @@ void checkReedsShepp(const Pose2& from, const Pose2& to, double radius_m) {
   }
 }
 
-void checkLineArcLine(const Pose2& p1, const Pose2& p2, Gear gear, double radius_m) {
+/// `compare_reeds_shepp`: whether Reeds–Shepp is defined for these inputs.
+void checkLineArcLine(const Pose2& p1, const Pose2& p2, Gear gear, double radius_m, bool compare_reeds_shepp) {
   const std::string ctx =
       context(gear == Gear::Forward ? "lineArcLine(forward)" : "lineArcLine(reverse)", p1, p2, radius_m);
   const std::optional<Path> path = lineArcLine(p1, p2, gear, radius_m);
@@ -127,7 +128,7 @@ void checkLineArcLine(const Pose2& p1, const Pose2& p2, Gear gear, double radius
     if (s.gear != gear) fuzz::violated(ctx + "a segment is driven in the other gear");
   if (std::abs(*length - path->length()) > tol.pos_m) fuzz::violated(ctx + "lineArcLineLength differs from the path");
   // Reeds–Shepp is the shortest of all paths with this turning radius.
-  if (path->length() < reedsSheppLength(p1, p2, radius_m) - tol.pos_m)
+  if (compare_reeds_shepp && path->length() < reedsSheppLength(p1, p2, radius_m) - tol.pos_m)
     fuzz::violated(ctx + "shorter than the Reeds–Shepp distance");
   // The same curve driven the other way: same length.
   if (const auto back = lineArcLineLength(p2, p1, opposite(gear), radius_m))
@@ -151,26 +152,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;  // not a car: the planners are not meant for it
   }
   const double radius = car.minTurningRadius_m();
-  if (!finite(from) || !finite(to)) {
-    // Documented: non-finite poses are refused with std::invalid_argument.
+  // Where Reeds–Shepp must refuse the input, and where it may (documented in
+  // reeds_shepp.h); everything else must give a path.
+  const double radii = std::hypot(to.x - from.x, to.y - from.y) / radius;
+  const bool must_refuse = !finite(from) || !finite(to) || !(radii <= kReedsSheppMaxRadii);
+  const bool may_refuse = must_refuse || !std::isfinite((radii + kReedsSheppTurnsRadii) * radius);
+  if (must_refuse) {
     try {
       (void)reedsSheppShortest(from, to, radius);
     } catch (const std::invalid_argument&) {
-      return 0;
+      return 0;  // line–arc–line promises nothing for such poses either
     }
-    fuzz::violated(context("reedsSheppShortest", from, to, radius) + "accepted a non-finite pose");
+    fuzz::violated(context("reedsSheppShortest", from, to, radius) + "accepted out-of-range poses");
   }
-  if (!(std::hypot(to.x - from.x, to.y - from.y) / radius <= kReedsSheppMaxRadii)) {
-    // Documented: poses this far apart are refused too.
-    try {
-      (void)reedsSheppShortest(from, to, radius);
-    } catch (const std::invalid_argument&) {
-      return 0;
-    }
-    fuzz::violated(context("reedsSheppShortest", from, to, radius) + "accepted poses beyond kReedsSheppMaxRadii");
+  bool reeds_shepp_refused = false;
+  try {
+    checkReedsShepp(from, to, radius);
+  } catch (const std::invalid_argument& e) {
+    if (!may_refuse) fuzz::violated(context("reedsShepp", from, to, radius) + "refused: " + e.what());
+    reeds_shepp_refused = true;
   }
-  checkReedsShepp(from, to, radius);
-  checkLineArcLine(from, to, Gear::Forward, radius);
-  checkLineArcLine(from, to, Gear::Reverse, radius);
+  checkLineArcLine(from, to, Gear::Forward, radius, !reeds_shepp_refused);
+  checkLineArcLine(from, to, Gear::Reverse, radius, !reeds_shepp_refused);
   return 0;
 }

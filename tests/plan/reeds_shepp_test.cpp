@@ -354,6 +354,11 @@ TEST(ReedsShepp, RejectsBadInput) {
   EXPECT_THROW(reedsSheppShortest(ok, {5.0, 1.0, nan}, 3.0), std::invalid_argument);
   EXPECT_THROW(reedsSheppCandidates(ok, goal, 0.0), std::invalid_argument);
   EXPECT_THROW(reedsSheppLength(ok, {inf, 0.0, 0.0}, 3.0), std::invalid_argument);
+  // Finite, but the squared distance in radii overflows: there was no word
+  // left and the "shortest path" came back empty (found by fuzzing).
+  EXPECT_THROW(reedsSheppShortest({1.7e242, 0.0, 0.0}, goal, 3.0), std::invalid_argument);
+  // A subnormal radius is > 0, but 1/r is infinite.
+  EXPECT_THROW(reedsSheppShortest(ok, goal, 5e-321), std::invalid_argument);
   try {
     reedsSheppShortest(ok, goal, -2.5);
     FAIL() << "no throw";

@@ -1,0 +1,84 @@
+// runScenario when things go wrong under it: a stop request at a step
+// boundary, and the log of such runs read back to its last record.
+#include <gtest/gtest.h>
+#include <libsumo/libsumo.h>
+
+#include <filesystem>
+#include <string>
+
+#include "io/log_writer.h"
+#include "io/run_log.h"
+#include "io/scenario_reader.h"
+#include "sumo/scenario_run.h"
+#include "support/hypark_command.h"
+
+namespace hypark {
+namespace {
+
+/// Writes the run's log like `hypark run --log`, and at the first step at or
+/// after `remove_at_s` has SUMO remove the ego.
+struct RemovingLogger : RunObserver {
+  LogWriter log;
+  const ScenarioSpec& spec;
+  double remove_at_s;
+  int steps{0};
+  bool removed{false};
+  RemovingLogger(const std::string& path, const ScenarioSpec& s, double at) : log(path), spec(s), remove_at_s(at) {}
+  void onSumoStart(const std::vector<std::string>& args) override { log.writeRunHeader({"test"}, "test", "", spec, args); }
+  void onTakeOver(const TakeOver& t) override { log.writeTakeOver(t); }
+  void onWorld(double t, const WorldSpec& w) override { log.writeWorld(w, t); }
+  void onPlan(double t, const PlanProblem& p, const HybridConfig& c, const PlanResult& r) override {
+    log.writePlan(p, c, r, t);
+  }
+  void onTrajectory(double t, const Trajectory& tr) override { log.writeTrajectory(tr, t); }
+  void onStep(const RunStep& s) override {
+    log.writeStep(s);
+    ++steps;
+    if (!removed && remove_at_s >= 0 && s.t_s >= remove_at_s - 1e-9) {
+      libsumo::Vehicle::remove(spec.ego, libsumo::REMOVE_VAPORIZED);
+      removed = true;
+    }
+  }
+  void onOutcome(const RunOutcome& o) override { log.writeOutcome(o); }
+};
+
+TEST(ScenarioRunFaults, AStopRequestEndsTheRunAtTheNextStepBoundary) {
+  const ScenarioSpec spec = readScenarioFile(test::shippedScenario("angled_lot"));
+  const std::string path = test::tempPath("hypark_stopped.log");
+  RunOutcome out;
+  int steps_seen = 0;
+  {
+    RemovingLogger logger(path, spec, -1.0);
+    // Asked before every step: stop once 30 steps have been driven.
+    out = runScenario(spec, {}, logger, [&] { return logger.steps >= 30 ? std::string("SIGTERM") : std::string(); });
+    steps_seen = logger.steps;
+  }
+  EXPECT_EQ(out.status, RunStatus::Interrupted);
+  EXPECT_EQ(steps_seen, 30);  // not one step more
+  EXPECT_EQ(out.steps, 30);
+  EXPECT_EQ(out.reason.rfind("SIGTERM at t = 5.1", 0), 0u) << out.reason;  // take-over 2.1 s + 30 steps of 0.1 s
+  const RunRecord run = readRunLog(path);
+  ASSERT_TRUE(run.outcome.has_value());
+  EXPECT_EQ(run.outcome->status, RunStatus::Interrupted);
+  EXPECT_EQ(run.steps.size(), 30u);
+  std::filesystem::remove(path);
+}
+
+TEST(ScenarioRunFaults, AStopRequestBeforeTheTakeOverStillLeavesAnOutcome) {
+  const ScenarioSpec spec = readScenarioFile(test::shippedScenario("angled_lot"));
+  const std::string path = test::tempPath("hypark_stopped_early.log");
+  {
+    RemovingLogger logger(path, spec, -1.0);
+    const RunOutcome out = runScenario(spec, {}, logger, [] { return std::string("SIGINT"); });
+    EXPECT_EQ(out.status, RunStatus::Interrupted);
+    EXPECT_EQ(out.reason, "SIGINT at t = 0.000000 s");
+  }
+  const RunRecord run = readRunLog(path);
+  EXPECT_FALSE(run.take_over.has_value());
+  ASSERT_TRUE(run.outcome.has_value());
+  EXPECT_EQ(run.outcome->status, RunStatus::Interrupted);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace hypark
