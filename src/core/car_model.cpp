@@ -36,6 +36,14 @@ void CarModel::validate() const {
                                 std::to_string(rear_overhang_m));
   if (!std::isfinite(max_steer_rad) || max_steer_rad <= 0.0 || max_steer_rad >= 0.5 * std::numbers::pi)
     throw std::invalid_argument("vehicle.max_steer_rad must lie in (0, pi/2), got " + std::to_string(max_steer_rad));
+  // Each value can be fine on its own and still leave no usable turning
+  // radius: a huge wheelbase over a tiny steering angle overflows, a tiny one
+  // underflows to 0 or to a subnormal whose curvature 1/r is infinite. The
+  // local planners refuse such a radius.
+  const double radius = minTurningRadius_m();
+  if (!std::isfinite(radius) || radius <= 0.0 || !std::isfinite(maxCurvature()) || !std::isfinite(1.0 / radius))
+    throw std::invalid_argument("vehicle: the minimum turning radius wheelbase_m / tan(max_steer_rad) = " +
+                                std::to_string(radius) + " m is not a finite number > 0 with a finite curvature");
 }
 
 }  // namespace hypark

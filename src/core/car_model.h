@@ -29,7 +29,8 @@ struct CarModel {
   std::array<Point2, 4> footprint(const Pose2& pose) const;
 
   /// Throws std::invalid_argument naming the field when a value is not
-  /// finite, not positive, or the steering angle is not in (0, 90°).
+  /// finite, not positive, or the steering angle is not in (0, 90°), and when
+  /// the minimum turning radius they give or its curvature is not finite and > 0.
   void validate() const;
 };
 

@@ -48,6 +48,18 @@ TEST(CarModel, ValidateNamesTheField) {
   EXPECT_NO_THROW(CarModel{}.validate());
 }
 
+TEST(CarModel, ValidateRefusesATurningRadiusThatOverflowsOrUnderflows) {
+  // Every field is in range, yet wheelbase / tan(steer) is inf, or a subnormal
+  // whose curvature 1/r is inf (found by the local-planner fuzz target).
+  CarModel car;
+  car.wheelbase_m = 1e308;
+  car.max_steer_rad = 1e-10;
+  EXPECT_THROW(car.validate(), std::invalid_argument);
+  car = CarModel{};
+  car.wheelbase_m = 1e-310;
+  EXPECT_THROW(car.validate(), std::invalid_argument);
+}
+
 TEST(PathMetrics, CountsCuspsReverseLengthAndCurvatureJumps) {
   Path p;
   p.append(Segment{.start = {0, 0, 0}, .length_m = 2.0, .curvature = 0.0, .gear = Gear::Forward});
