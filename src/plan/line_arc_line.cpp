@@ -19,6 +19,7 @@ struct Geometry {
   double radius{0};
   bool straight{false};
   double length{0};
+  double line_m{0};  // the straight part, ||a| − |b||
 };
 
 std::optional<Geometry> solve(const Pose2& p1, const Pose2& p2, Gear gear, double min_radius_m) {
@@ -35,14 +36,26 @@ std::optional<Geometry> solve(const Pose2& p1, const Pose2& p2, Gear gear, doubl
     if (std::abs(lateral) > kCollinear_m || g * along <= 0.0) return std::nullopt;
     return Geometry{.straight = true, .length = std::abs(along)};
   }
-  // Solve a·u1 − b·u2 = p2 − p1 by Cramer's rule.
-  const double a = (dx * s2 - dy * c2) / det;
-  const double b = (dx * s1 - dy * c1) / det;
+  // Solve a·u1 − b·u2 = p2 − p1, through a + b and a − b rather than by
+  // Cramer's rule: for nearly opposite headings a and b are huge (the corner
+  // is far away) and the straight part ||a| − |b|| = |a + b| would be lost to
+  // cancellation (a U-turn then missed p2 by ~1e-7 m). With θ1,2 = m ∓ Δ/2
+  // the factor cos(Δ/2) of sin(Δ) cancels exactly:
+  //   a + b = (dx·sin m − dy·cos m) / sin(Δ/2),  a − b = (dx·cos m + dy·sin m) / cos(Δ/2).
+  const double half = 0.5 * delta;
+  const double m = p1.theta + half;
+  const double cm = std::cos(m), sm = std::sin(m);
+  const double sum = (dx * sm - dy * cm) / std::sin(half);
+  const double diff = (dx * cm + dy * sm) / std::cos(half);
+  const double a = 0.5 * (sum + diff);
+  const double b = 0.5 * (sum - diff);
   if (g * a <= 0.0 || g * b >= 0.0) return std::nullopt;
   const double d = std::min(std::abs(a), std::abs(b));
   const double radius = d / std::tan(0.5 * std::abs(delta));
   if (radius < min_radius_m) return std::nullopt;
-  return Geometry{a, b, delta, radius, false, std::abs(std::abs(a) - std::abs(b)) + radius * std::abs(delta)};
+  // a and b have opposite signs here, so ||a| − |b|| = |a + b|.
+  const double line = std::abs(sum);
+  return Geometry{a, b, delta, radius, false, line + radius * std::abs(delta), line};
 }
 
 }  // namespace
@@ -64,7 +77,7 @@ std::optional<Path> lineArcLine(const Pose2& p1, const Pose2& p2, Gear gear, dou
   // dθ/ds = g·κ and the arc turns by Δ over R·|Δ|, so κ = g·sign(Δ)/R.
   const double kappa = sign(gear) * (geo->delta > 0 ? 1.0 : -1.0) / geo->radius;
   const double arc = geo->radius * std::abs(geo->delta);
-  const double straight = std::abs(std::abs(geo->a) - std::abs(geo->b));
+  const double straight = geo->line_m;
   if (std::abs(geo->a) > std::abs(geo->b)) {
     path.append(Segment{.start = p1, .length_m = straight, .curvature = 0.0, .gear = gear});
     path.append(Segment{.start = path.empty() ? p1 : path.end(), .length_m = arc, .curvature = kappa, .gear = gear});

@@ -86,5 +86,17 @@ TEST(LineArcLine, CornerBehindTheStartIsInfeasibleForward) {
   EXPECT_FALSE(lineArcLine({0, 0, 0}, {10, -6, kPi / 2}, Gear::Forward, kRmin));
 }
 
+TEST(LineArcLine, UTurnWithNearlyOppositeHeadingsEndsAtTheGoal) {
+  // The corner of the heading lines is ~1e9 m away, so a and b are huge and
+  // nearly cancel: computed as ||a| − |b|| the straight part was 1.7e-7 m off
+  // (found by the local-planner fuzz target).
+  const Pose2 p1{0, 0, 0}, p2{3, 10, kPi - 1e-8};
+  const auto path = lineArcLine(p1, p2, Gear::Forward, kRmin);
+  ASSERT_TRUE(path);
+  expectReaches(*path, p1, p2);
+  // The arc is a half circle of radius ~5 and the line the 3 m in between.
+  EXPECT_NEAR(path->length(), 3.0 + 5.0 * kPi, 1e-6);
+}
+
 }  // namespace
 }  // namespace hypark
