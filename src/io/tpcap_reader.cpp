@@ -154,6 +154,14 @@ PlanProblem parseTpcap(std::string_view text, const std::string& src) {
   p.goal = {v[3], v[4], normalizeAngle(v[5])};
   p.world.bounds = {std::min(p.start.x, p.goal.x) - kBoundsMargin_m, std::min(p.start.y, p.goal.y) - kBoundsMargin_m,
                     std::max(p.start.x, p.goal.x) + kBoundsMargin_m, std::max(p.start.y, p.goal.y) + kBoundsMargin_m};
+  // Far from the origin (|coordinate| ≳ 1e17 m) adding the margin rounds back
+  // to the coordinate itself, and the workspace would be a line or a point
+  // that every pose lies on the edge of.
+  const Bounds& b = p.world.bounds;
+  if (!(b.min_x < std::min(p.start.x, p.goal.x) && b.max_x > std::max(p.start.x, p.goal.x) &&
+        b.min_y < std::min(p.start.y, p.goal.y) && b.max_y > std::max(p.start.y, p.goal.y)))
+    throw InputError(src + ": " + pos(1) + ".." + pos(5) + " (the start and goal positions) are too far from the origin: " +
+                     "the " + count(kBoundsMargin_m) + " m workspace margin around them is lost to rounding");
   std::size_t at = first_coord - 1;  // 0-based cursor
   for (std::size_t i = 0; i < m; ++i) {
     Obstacle o;

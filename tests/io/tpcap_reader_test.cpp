@@ -160,6 +160,8 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"second obstacle bad",
                   "0,0,0,5,0,0,2,4,3,1,1,2,1,2,2,1,2,0,0,1,1,2,2",
                   {"obstacle_2", "V[18..23]", "zero area"}},
+        // Found by fuzzing: 1e200 ± 10 is 1e200, so the workspace was a line.
+        Malformed{"too far from the origin for the margin", "1e200,0,0,1e200,5,0,0", {"V[1]..V[5]", "margin"}},
         Malformed{"empty", "", {"empty"}}, Malformed{"whitespace only", " \n\t\n", {"empty"}}),
     [](const testing::TestParamInfo<Malformed>& info) {
       std::string name;
