@@ -229,7 +229,7 @@ void finishRow(Child& c, int status, double limit_s, bool timed_out) {
     return;
   }
   const std::string json_line = lastNonEmptyLine(readFile(c.out_file));
-  if ((code == 0 || code == 2) && !json_line.empty()) {
+  if ((code == kExitOk || code == kExitNotSolved || code == kExitSimulationError) && !json_line.empty()) {
     try {
       fillFromOutcome(c.row, nlohmann::json::parse(json_line));
       return;

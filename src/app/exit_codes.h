@@ -8,6 +8,10 @@ enum ExitCode : int {
   kExitBadInput = 1,     ///< a file, field or flag value is broken (one-line message on stderr)
   kExitNotSolved = 2,    ///< the input was fine but no maneuver was found
   kExitOutputError = 3,  ///< an output (log, picture) could not be written
+  /// `hypark run`: the simulation failed under the run (status error: SUMO
+  /// failed in a step, the ego left the simulation, the simulation ended
+  /// before the maneuver finished); the outcome is in the log.
+  kExitSimulationError = 4,
 };
 
 /// Stopped by a signal (SIGINT, SIGTERM): `hypark run` and `hypark batch`

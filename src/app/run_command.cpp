@@ -289,8 +289,8 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     if (!outcome.reason.empty()) std::cout << " (" << outcome.reason << ")";
     std::cout << "\n";
   }
-  // Stopped before its end: say why on stderr too, in one line.
-  if (outcome.status == RunStatus::Interrupted)
+  // The run did not get to its end: say why on stderr too, in one line.
+  if (outcome.status == RunStatus::Error || outcome.status == RunStatus::Interrupted)
     std::cerr << "hypark run: " << spec.name << ": " << toString(outcome.status) << ": " << outcome.reason << "\n";
   try {
     if (!recorder.error().empty()) throw std::runtime_error(recorder.error());
@@ -306,6 +306,7 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     if (!o.fcd_file.empty()) std::cout << "fcd: " << o.fcd_file << "\n";
   }
   if (outcome.status == RunStatus::Interrupted && stop_signals.signal() != 0) return kExitSignalBase + stop_signals.signal();
+  if (outcome.status == RunStatus::Error) return kExitSimulationError;
   return succeeded(outcome.status) ? kExitOk : kExitNotSolved;
 }
 

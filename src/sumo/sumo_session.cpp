@@ -61,6 +61,19 @@ std::string firstErrorLine(const std::string& text, const std::string& fallback)
   return fallback;
 }
 
+// SUMO's message on one line (its errors may continue on a second line).
+std::string oneLine(const std::string& text) {
+  std::string s;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    const auto last = line.find_last_not_of(" \t\r");
+    s += (s.empty() ? "" : " ") + line.substr(first, last - first + 1);
+  }
+  return s;
+}
+
 }  // namespace
 
 SumoSession::SumoSession(const std::vector<std::string>& args, bool gui) {
@@ -85,10 +98,13 @@ SumoSession::~SumoSession() {
 }
 
 void SumoSession::step() {
+  const double t = time_s();
   try {
     libsumo::Simulation::step();
-  } catch (const libsumo::TraCIException& e) {
-    throw SumoError(std::string("SUMO failed during the simulation: ") + e.what());
+  } catch (const std::exception& e) {
+    // libsumo's own TraCIException, and SUMO's ProcessError (a route file
+    // loaded mid-run naming an unknown edge, ...), which libsumo lets through.
+    throw SumoError("SUMO failed in the step from t = " + std::to_string(t) + " s: " + oneLine(e.what()));
   }
 }
 

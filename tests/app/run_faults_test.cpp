@@ -1,6 +1,8 @@
 // Faults under `hypark run`, end to end with the real binary and real SUMO:
-// SIGINT and SIGTERM in the middle of a maneuver must end the run with a
-// clear outcome in the log and its own exit status, never a crash or a hang.
+// SIGINT and SIGTERM in the middle of a maneuver, SUMO failing in the middle
+// of a run. Each must end the run with a clear outcome
+// in the log, one line on stderr and its own exit status, never a crash or
+// a hang.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -10,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -23,6 +26,7 @@ namespace hypark {
 namespace {
 
 namespace fs = std::filesystem;
+using test::runHypark;
 using test::shippedScenario;
 using test::tempPath;
 
@@ -32,6 +36,28 @@ std::string readText(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
+
+/// A scratch copy of a shipped scenario folder, removed afterwards.
+struct ScenarioCopy {
+  std::string dir;
+  explicit ScenarioCopy(const std::string& name, const std::string& tag)
+      : dir(tempPath("hypark_faults_" + tag)) {
+    fs::remove_all(dir);
+    fs::copy(shippedScenario(name), dir, fs::copy_options::recursive);
+  }
+  ~ScenarioCopy() { fs::remove_all(dir); }
+  std::string file(const std::string& f) const { return dir + "/" + f; }
+  void replace(const std::string& f, const std::string& from, const std::string& to) const {
+    std::string s = readText(file(f));
+    const auto at = s.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    s.replace(at, from.size(), to);
+    std::ofstream(file(f)) << s;
+  }
+  void append(const std::string& f, const std::string& text) const { std::ofstream(file(f), std::ios::app) << text; }
+};
+
+bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 /// The log's last record, read with hypark's own reader: it must be a whole
 /// outcome record (no truncated tail).
@@ -120,6 +146,41 @@ TEST_P(RunSignal, StopsAtAStepBoundaryWithAnInterruptedOutcome) {
 
 INSTANTIATE_TEST_SUITE_P(Faults, RunSignal, ::testing::Values(SIGTERM, SIGINT),
                          [](const auto& info) { return std::string(info.param == SIGINT ? "SIGINT" : "SIGTERM"); });
+
+// --- SUMO failing mid-run --------------------------------------------------
+
+TEST(RunFaults, ASumoErrorMidRunIsAnErrorOutcomeWithSumosMessage) {
+  // A car due at 10 s whose route names an edge the network does not have.
+  // SUMO reads routes 1 s ahead (--route-steps 1), so it finds the broken
+  // route only once the ego is being driven, and fails in that step.
+  ScenarioCopy sc("angled_lot", "sumo_error");
+  sc.replace("angled.rou.xml", "</routes>",
+             "    <vehicle id=\"lost\" type=\"traffic_car\" depart=\"10.0\"><route edges=\"no_such_edge\"/></vehicle>\n"
+             "</routes>");
+  sc.append("scenario.pbtxt", "sumo_args: \"--route-steps\" sumo_args: \"1\"\n");
+  const std::string log = tempPath("hypark_faults_sumo_error.log");
+  const auto r = runHypark("run " + sc.dir + " --json --log " + log);
+  EXPECT_EQ(r.status, kExitSimulationError) << r.out << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "error");
+  const std::string reason = j["reason"];
+  EXPECT_NE(reason.find("SUMO failed in the step from t = "), std::string::npos) << reason;
+  EXPECT_NE(reason.find("The edge 'no_such_edge' within the route for vehicle 'lost' is not known."), std::string::npos)
+      << reason;
+  EXPECT_EQ(reason.find('\n'), std::string::npos);
+  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_NE(r.err.find("no_such_edge"), std::string::npos) << r.err;
+
+  const RunRecord run = readRunLog(log);
+  ASSERT_TRUE(run.outcome.has_value());
+  EXPECT_EQ(run.outcome->status, RunStatus::Error);
+  EXPECT_EQ(run.outcome->reason, reason);
+  ASSERT_TRUE(run.take_over.has_value());  // mid-run: the ego was taken over and driven
+  ASSERT_FALSE(run.steps.empty());
+  EXPECT_GT(run.steps.back().t_s, run.take_over->t_s);
+  expectLogEndsWithOutcome(log, "error");
+  fs::remove(log);
+}
 
 }  // namespace
 }  // namespace hypark
