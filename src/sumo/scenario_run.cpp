@@ -161,7 +161,9 @@ class Run {
   std::optional<LaneFrame> laneFrame(const SumoPose& front);
   void afterStep(RunStep& step, bool maneuvering);
   void checkStop() const;
+  std::string egoLeft(const std::string& when) const;
   void stepSumo();
+  bool simulationEndsBefore(double t_s) const;
   RunOutcome finish(RunStatus status, const std::string& reason);
   RunOutcome drive();
   RunOutcome holdAtGoal();
@@ -177,6 +179,7 @@ class Run {
   std::vector<RouteVehicle> vehicles_;
   std::unique_ptr<SumoSession> sumo_;
   double dt_{0.1};
+  double end_s_{-1.0};  // SUMO's end time (sumocfg <end> or --end), < 0 for none
 
   CarModel car_;
   ResolvedGoal goal_;
@@ -407,6 +410,9 @@ double Run::sumoBodyLength(const SumoPose& front, const Pose2& rear_axle) {
 }
 
 void Run::command(const TrajectoryPoint& p, RunStep& step) {
+  // Removed between two steps (by another libsumo client, say): a command
+  // would only raise SUMO's "not known".
+  if (!present(spec_.ego)) throw SumoError(egoLeft("(SUMO removed it between two steps)"));
   if (!std::isfinite(p.pose.x) || !std::isfinite(p.pose.y) || !std::isfinite(p.pose.theta))
     throw SumoError("refusing to send a non-finite pose to SUMO (it would remove the vehicle)");
   const SumoPose cmd = sumoFromRearAxle(p.pose, car_);
@@ -477,6 +483,12 @@ void Run::releaseFollowers(RunStep* step) {
   held_.clear();
 }
 
+// SUMO removes vehicles on its own (a vaporizer, a teleport that gives up,
+// an arrival at a route's end, a libsumo client's remove): said in one line.
+std::string Run::egoLeft(const std::string& when) const {
+  return "the ego \"" + spec_.ego + "\" left the simulation at t = " + std::to_string(sumo_->time_s()) + " s " + when;
+}
+
 void Run::checkStop() const {
   if (!stop_) return;
   if (std::string why = stop_(); !why.empty())
@@ -488,10 +500,11 @@ void Run::stepSumo() {
   sumo_->step();
 }
 
+bool Run::simulationEndsBefore(double t_s) const { return end_s_ > 0 && t_s > end_s_ + 1e-9; }
+
 void Run::afterStep(RunStep& step, bool maneuvering) {
   step.t_s = sumo_->time_s();
-  if (!present(spec_.ego))
-    throw SumoError("SUMO removed the ego \"" + spec_.ego + "\" at t = " + std::to_string(step.t_s) + " s");
+  if (!present(spec_.ego)) throw SumoError(egoLeft(maneuvering ? "(SUMO removed it mid-maneuver)" : "(SUMO removed it)"));
   step.reported_sumo = sumoPoseOf(spec_.ego);
   step.reported = rearAxleFromSumo(step.reported_sumo, car_);
   ++outcome_.steps;
@@ -563,9 +576,9 @@ RunOutcome Run::drive() {
     if (t - start_t > x.max_maneuver_s)
       return finish(RunStatus::Blocked, "the maneuver did not finish within " + std::to_string(x.max_maneuver_s) +
                                             " s of simulation time" + (blocker.empty() ? "" : " (held by \"" + blocker + "\")"));
-    if (files_.end_s && *files_.end_s > 0 && t + dt_ > *files_.end_s + 1e-9)
-      return finish(RunStatus::Error, "the simulation ends at " + std::to_string(*files_.end_s) +
-                                          " s (the sumocfg's <end>) before the maneuver finished");
+    if (simulationEndsBefore(t + dt_))
+      return finish(RunStatus::Error, "the simulation ends at t = " + std::to_string(end_s_) +
+                                          " s (SUMO's end time) before the maneuver finished");
     if (mode == Mode::Following && timed_.finished()) break;
 
     RunStep step;
@@ -696,7 +709,7 @@ RunOutcome Run::holdAtGoal() {
   const TrajectoryPoint at{0.0, goal_.rear_axle, 0.0, timed_.now().gear, 0.0};
   Pose2 last = rearAxleFromSumo(sumoPoseOf(spec_.ego), car_);
   const double until = sumo_->time_s() + spec_.execution.settle_s;
-  while (sumo_->time_s() < until - 1e-9 && !(files_.end_s && *files_.end_s > 0 && sumo_->time_s() + dt_ > *files_.end_s + 1e-9)) {
+  while (sumo_->time_s() < until - 1e-9 && !simulationEndsBefore(sumo_->time_s() + dt_)) {
     RunStep step;
     command(at, step);
     stepSumo();
@@ -715,6 +728,11 @@ RunOutcome Run::handBack() {
   handEgoBack(spec_.ego, ego_route_, car_.length_m());
   const double until = sumo_->time_s() + spec_.execution.max_maneuver_s;
   bool first = true;
+  // Where the ego was last seen on its route. SUMO lists a vehicle it
+  // vaporized or removed among the arrived ones too; only one that was at
+  // (or one step from) the end of its route has really arrived.
+  bool near_route_end = false;
+  std::string last_edge = libsumo::Vehicle::getRoadID(spec_.ego);
   while (sumo_->time_s() < until) {
     stepSumo();
     // SUMO's driver has the ego: steps are recorded, nothing is commanded.
@@ -729,17 +747,29 @@ RunOutcome Run::handBack() {
     first = false;
     const auto arrived = libsumo::Simulation::getArrivedIDList();
     if (std::find(arrived.begin(), arrived.end(), spec_.ego) != arrived.end()) {
+      if (!near_route_end)
+        return finish(RunStatus::Error, egoLeft("on edge \"" + last_edge +
+                                                "\", short of the end of its route (SUMO removed it after the hand-back)"));
       step.arrived = true;
       step.events.push_back("arrived");
       observer_.onStep(step);
       return finish(RunStatus::Exited, "");
     }
-    if (!present(spec_.ego)) return finish(RunStatus::Error, "SUMO removed the ego after the hand-back without it arriving");
+    if (!present(spec_.ego)) return finish(RunStatus::Error, egoLeft("without arriving (SUMO removed it after the hand-back)"));
     step.reported_sumo = sumoPoseOf(spec_.ego);
     step.reported = rearAxleFromSumo(step.reported_sumo, car_);
     step.commanded = step.reported;
     step.commanded_sumo = step.reported_sumo;
     step.speed_mps = libsumo::Vehicle::getSpeed(spec_.ego);
+    {
+      const std::vector<std::string> route = libsumo::Vehicle::getRoute(spec_.ego);
+      const int index = libsumo::Vehicle::getRouteIndex(spec_.ego);
+      const std::string lane = libsumo::Vehicle::getLaneID(spec_.ego);
+      const double left_on_lane = lane.empty() ? 0.0 : libsumo::Lane::getLength(lane) - libsumo::Vehicle::getLanePosition(spec_.ego);
+      const int last = static_cast<int>(route.size()) - 1;
+      near_route_end = index == last || (index == last - 1 && left_on_lane <= step.speed_mps * dt_ + 1.0);
+      if (index >= 0 && index <= last) last_edge = route[static_cast<std::size_t>(index)];
+    }
     for (const libsumo::TraCICollision& c : libsumo::Simulation::getCollisions())
       if ((c.collider == spec_.ego || c.victim == spec_.ego) &&
           sumo_hits_.insert(c.collider == spec_.ego ? c.victim : c.collider).second) {
@@ -760,6 +790,7 @@ RunOutcome Run::execute() {
   outcome_.goal_kind = goalKind(spec_.goal);
   try {
     dt_ = sumo_->stepLength_s();
+    end_s_ = libsumo::Simulation::getEndTime();
     if (auto problem = waitForTakeOver()) return finish(RunStatus::Error, *problem);
     if (auto problem = waitForParkedCars()) return finish(RunStatus::Error, *problem);
     outcome_.take_over_s = sumo_->time_s();

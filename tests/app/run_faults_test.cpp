@@ -1,6 +1,7 @@
 // Faults under `hypark run`, end to end with the real binary and real SUMO:
 // SIGINT and SIGTERM in the middle of a maneuver, SUMO failing in the middle
-// of a run. Each must end the run with a clear outcome
+// of a run, the simulation ending before the maneuver does, and SUMO
+// removing the ego mid-maneuver. Each must end the run with a clear outcome
 // in the log, one line on stderr and its own exit status, never a crash or
 // a hang.
 #include <gtest/gtest.h>
@@ -180,6 +181,59 @@ TEST(RunFaults, ASumoErrorMidRunIsAnErrorOutcomeWithSumosMessage) {
   EXPECT_GT(run.steps.back().t_s, run.take_over->t_s);
   expectLogEndsWithOutcome(log, "error");
   fs::remove(log);
+}
+
+// --- The simulation ends first ---------------------------------------------
+
+TEST(RunFaults, TheSimulationEndingBeforeTheManeuverIsAnErrorOutcome) {
+  // The ego is taken over at 2.1 s; its maneuver takes about 15 s more.
+  ScenarioCopy cfg_end("angled_lot", "end_cfg");
+  cfg_end.replace("angled.sumocfg", "<end value=\"120\"/>", "<end value=\"8\"/>");
+  ScenarioCopy flag_end("angled_lot", "end_flag");
+  flag_end.append("scenario.pbtxt", "sumo_args: \"--end\" sumo_args: \"8\"\n");
+  for (const ScenarioCopy* sc : {&cfg_end, &flag_end}) {
+    const std::string log = tempPath("hypark_faults_end.log");
+    const auto r = runHypark("run " + sc->dir + " --json --log " + log);
+    EXPECT_EQ(r.status, kExitSimulationError) << sc->dir << ": " << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "error");
+    EXPECT_EQ(j["reason"], "the simulation ends at t = 8.000000 s (SUMO's end time) before the maneuver finished");
+    EXPECT_TRUE(oneLine(r.err)) << r.err;
+    const RunRecord run = readRunLog(log);
+    ASSERT_TRUE(run.outcome.has_value());
+    EXPECT_EQ(run.outcome->reason, j["reason"]);
+    ASSERT_FALSE(run.steps.empty());
+    EXPECT_LE(run.steps.back().t_s, 8.0 + 1e-9);  // no step past SUMO's end
+    expectLogEndsWithOutcome(log, "error");
+    fs::remove(log);
+  }
+}
+
+// --- SUMO removing the ego --------------------------------------------------
+
+TEST(RunFaults, AnEgoVaporizedAfterTheHandBackIsAnErrorNotAnArrival) {
+  // Park out of the garage: SUMO's driver takes the ego to the door, where a
+  // vaporizer on the exit edge removes it. SUMO lists it as arrived; it did
+  // not get to the end of its route.
+  ScenarioCopy sc("garage", "vaporized");
+  sc.replace("garage.add.xml", "</additional>", "    <vaporizer id=\"garage_exit\" begin=\"0\" end=\"1000\"/>\n</additional>");
+  const std::string log = tempPath("hypark_faults_vaporized.log");
+  const auto r = runHypark("run " + sc.dir + " --json --log " + log);
+  EXPECT_EQ(r.status, kExitSimulationError) << r.out << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "error");
+  const std::string reason = j["reason"];
+  EXPECT_EQ(reason.rfind("the ego \"ego\" left the simulation at t = ", 0), 0u) << reason;
+  EXPECT_NE(reason.find("on edge \"garage_aisle\", short of the end of its route"), std::string::npos) << reason;
+  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  const RunRecord run = readRunLog(log);
+  ASSERT_TRUE(run.outcome.has_value());
+  EXPECT_EQ(run.outcome->reason, reason);
+  for (const RunStep& s : run.steps) EXPECT_FALSE(s.arrived) << "t = " << s.t_s;
+  expectLogEndsWithOutcome(log, "error");
+  fs::remove(log);
+  // The same garage without the vaporizer exits.
+  EXPECT_EQ(runHypark("run " + shippedScenario("garage") + " --json").status, kExitOk);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
-// runScenario when things go wrong under it: a stop request at a step
-// boundary, and the log of such runs read back to its last record.
+// runScenario when things go wrong under it: SUMO removing the ego in the
+// middle of its maneuver (through libsumo's own Vehicle::remove, as another
+// client of the simulation would), a stop request at a step boundary, and the
+// log of such runs read back to its last record.
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
 
@@ -41,6 +43,32 @@ struct RemovingLogger : RunObserver {
   }
   void onOutcome(const RunOutcome& o) override { log.writeOutcome(o); }
 };
+
+TEST(ScenarioRunFaults, TheEgoRemovedBySumoMidManeuverIsAnErrorOutcomeInTheLog) {
+  const ScenarioSpec spec = readScenarioFile(test::shippedScenario("angled_lot"));
+  const std::string path = test::tempPath("hypark_removed_ego.log");
+  RunOutcome out;
+  {
+    RemovingLogger logger(path, spec, 6.0);  // taken over at 2.1 s, parked at about 12 s
+    out = runScenario(spec, {}, logger);
+    EXPECT_TRUE(logger.removed);
+  }
+  EXPECT_EQ(out.status, RunStatus::Error);
+  EXPECT_EQ(out.reason.rfind("the ego \"ego\" left the simulation at t = 6.", 0), 0u) << out.reason;
+  EXPECT_NE(out.reason.find("SUMO removed it"), std::string::npos) << out.reason;
+  const RunRecord run = readRunLog(path);
+  EXPECT_FALSE(run.truncated_tail);
+  ASSERT_TRUE(run.outcome.has_value());
+  EXPECT_EQ(run.outcome->status, RunStatus::Error);
+  EXPECT_EQ(run.outcome->reason, out.reason);
+  ASSERT_FALSE(run.steps.empty());
+  EXPECT_NEAR(run.steps.back().t_s, 6.0, 1e-9);  // the last step is the one the ego was removed after
+  std::filesystem::remove(path);
+  // SUMO was closed: the next run starts and finishes normally.
+  RemovingLogger again(path, spec, -1.0);
+  EXPECT_EQ(runScenario(spec, {}, again).status, RunStatus::Parked);
+  std::filesystem::remove(path);
+}
 
 TEST(ScenarioRunFaults, AStopRequestEndsTheRunAtTheNextStepBoundary) {
   const ScenarioSpec spec = readScenarioFile(test::shippedScenario("angled_lot"));
