@@ -7,17 +7,25 @@ HYPARK_PACKAGES=(cmake make g++ pkg-config sumo libeigen3-dev libfcl-dev libprot
                  libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev python3-protobuf
                  librsvg2-bin)  # rsvg-convert: hypark render --png
 
+# Not needed by hypark itself: the peer tools/ompl_bench measures against
+# (installed by tools/test.sh, so that CI builds and tests the benchmark).
+HYPARK_BENCH_PACKAGES=(libompl-dev)
+
+# Prints the packages of "$@" (default: HYPARK_PACKAGES) that are not installed.
 hypark_missing_packages() {
   local p missing=()
-  for p in "${HYPARK_PACKAGES[@]}"; do
+  local wanted=("$@")
+  [ ${#wanted[@]} -eq 0 ] && wanted=("${HYPARK_PACKAGES[@]}")
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   echo "${missing[@]:-}"
 }
 
+# Installs what is missing of "$@" (default: HYPARK_PACKAGES).
 hypark_install_dependencies() {
   local missing
-  missing=$(hypark_missing_packages)
+  missing=$(hypark_missing_packages "$@")
   [ -z "$missing" ] && return 0
   local sudo=""
   if [ "$(id -u)" -ne 0 ]; then

@@ -5,7 +5,7 @@
 #   tools/test.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/
 set -euo pipefail
 source "$(dirname "$0")/setup.sh"
-hypark_install_dependencies
+hypark_install_dependencies "${HYPARK_PACKAGES[@]}" "${HYPARK_BENCH_PACKAGES[@]}"
 build="$HYPARK_ROOT/build"
 if [ "${1:-}" = "--sanitize" ]; then
   build="$HYPARK_ROOT/build-sanitize"

@@ -95,6 +95,9 @@ ob::ScopedState<ob::ReedsSheppStateSpace> OmplCarSpace::state(const Pose2& pose)
   ob::ScopedState<ob::ReedsSheppStateSpace> s(space_);
   s->setXY(pose.x, pose.y);
   s->setYaw(pose.theta);
+  // OMPL's SO(2) range is [-π, π), hypark's (-π, π]: a heading of exactly π
+  // (a car facing west) would otherwise be "out of bounds" for OMPL.
+  space_->enforceBounds(s.get());
   return s;
 }
 

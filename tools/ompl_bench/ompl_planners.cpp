@@ -38,12 +38,14 @@ ob::ProblemDefinitionPtr problemDefinition(const OmplCarSpace& space, const Plan
 // One RRTConnect query; the exact solution (RRTConnect joins its two trees
 // exactly, so it never returns an approximate one that reaches the goal).
 std::shared_ptr<og::PathGeometric> rrtConnect(const OmplCarSpace& space, const PlanProblem& problem,
-                                              const ob::PlannerTerminationCondition& ptc) {
+                                              const ob::PlannerTerminationCondition& ptc, std::string& status) {
   og::RRTConnect planner(space.spaceInformation());
   auto pdef = problemDefinition(space, problem);
   planner.setProblemDefinition(pdef);
   planner.setup();
-  if (planner.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) return nullptr;
+  const ob::PlannerStatus result = planner.solve(ptc);
+  status = result.asString();
+  if (result != ob::PlannerStatus::EXACT_SOLUTION) return nullptr;
   return std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());
 }
 
@@ -51,7 +53,7 @@ std::shared_ptr<og::PathGeometric> rrtConnect(const OmplCarSpace& space, const P
 // no "good enough" threshold, so it uses its whole budget.
 template <class Planner>
 std::shared_ptr<og::PathGeometric> optimise(const OmplCarSpace& space, const PlanProblem& problem,
-                                            const ob::PlannerTerminationCondition& ptc) {
+                                            const ob::PlannerTerminationCondition& ptc, std::string& status) {
   Planner planner(space.spaceInformation());
   auto pdef = problemDefinition(space, problem);
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(space.spaceInformation());
@@ -59,7 +61,7 @@ std::shared_ptr<og::PathGeometric> optimise(const OmplCarSpace& space, const Pla
   pdef->setOptimizationObjective(objective);
   planner.setProblemDefinition(pdef);
   planner.setup();
-  planner.solve(ptc);
+  status = planner.solve(ptc).asString();
   if (!pdef->hasExactSolution()) return nullptr;
   return std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());
 }
@@ -74,16 +76,17 @@ PlannerRun runOmplPlanner(const PlanProblem& problem, OmplPlanner which, double 
   OmplCarSpace space(problem);
   const auto deadline = ob::timedPlannerTerminationCondition(budget_ms / 1000.0);
   std::shared_ptr<og::PathGeometric> path;
+  std::string status;  // OMPL's PlannerStatus of the (last) solve
   switch (which) {
     case OmplPlanner::RrtConnectSimplified:
-      path = rrtConnect(space, problem, deadline);
+      path = rrtConnect(space, problem, deadline, status);
       if (path) og::PathSimplifier(space.spaceInformation()).simplifyMax(*path);
       break;
     case OmplPlanner::RrtStar:
-      path = optimise<og::RRTstar>(space, problem, deadline);
+      path = optimise<og::RRTstar>(space, problem, deadline, status);
       break;
     case OmplPlanner::BitStar:
-      path = optimise<og::BITstar>(space, problem, deadline);
+      path = optimise<og::BITstar>(space, problem, deadline, status);
       break;
     case OmplPlanner::RrtConnectHybridized: {
       og::PathHybridization hybridization(space.spaceInformation());
@@ -91,7 +94,7 @@ PlannerRun runOmplPlanner(const PlanProblem& problem, OmplPlanner which, double 
       int inputs = 0;
       // The six runs share one budget, as hypark's k runs share its one.
       for (int i = 0; i < 6 && !deadline(); ++i) {
-        auto input = rrtConnect(space, problem, deadline);
+        auto input = rrtConnect(space, problem, deadline, status);
         if (!input) continue;
         simplifier.simplifyMax(*input);
         hybridization.recordPath(input, true);
@@ -110,7 +113,7 @@ PlannerRun runOmplPlanner(const PlanProblem& problem, OmplPlanner which, double 
     run.path = space.toPath(*path);
     run.solved = true;
   } else if (run.note.empty()) {
-    run.note = "no exact solution within " + std::to_string(static_cast<int>(budget_ms)) + " ms";
+    run.note = "OMPL: " + status + " (budget " + std::to_string(static_cast<int>(budget_ms)) + " ms)";
   }
   return run;
 }

@@ -1,0 +1,173 @@
+// The OMPL benchmark's own pieces: OMPL sees exactly hypark's collision
+// world, its Reeds–Shepp motions convert to hypark segments that OMPL's
+// interpolation agrees with, isolated runs repeat per seed and survive
+// crashes, and bench_ompl writes every output for a small real run.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "io/problem_reader.h"
+#include "io/tpcap_reader.h"
+#include "ompl_bench/bench_rows.h"
+#include "ompl_bench/isolated_run.h"
+#include "ompl_bench/ompl_car_space.h"
+#include "ompl_bench/ompl_planners.h"
+#include "support/path_checker.h"
+#include "support/tpcap_dir.h"
+
+namespace hypark::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+PlanProblem case1() { return readTpcapFile(test::tpcapCase(1)); }
+
+TEST(OmplCarSpace, ValidityIsHyparksCollisionWorldIncludingHeadingPi) {
+  const PlanProblem p = case1();
+  const OmplCarSpace space(p);
+  std::mt19937 rng(7);
+  const Bounds& b = p.world.bounds;
+  std::uniform_real_distribution<double> x(b.min_x, b.max_x), y(b.min_y, b.max_y), th(-3.14159, 3.14159);
+  int valid = 0, invalid = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // Every tenth pose faces exactly west: hypark's θ = π is OMPL's −π.
+    const Pose2 pose{x(rng), y(rng), i % 10 == 0 ? std::numbers::pi : th(rng)};
+    const auto s = space.state(pose);
+    const bool ompl_valid = space.spaceInformation()->isValid(s.get()) && space.spaceInformation()->satisfiesBounds(s.get());
+    ASSERT_EQ(ompl_valid, !space.world().collides(pose)) << pose.x << ", " << pose.y << ", " << pose.theta;
+    (ompl_valid ? valid : invalid) += 1;
+  }
+  EXPECT_GT(valid, 100);
+  EXPECT_GT(invalid, 100);
+}
+
+TEST(OmplCarSpace, MotionSegmentsFollowOmplsInterpolation) {
+  const PlanProblem p = case1();
+  const OmplCarSpace space(p);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-12, 12), th(-3.14159, 3.14159);
+  auto tmp = space.state(p.start);
+  for (int i = 0; i < 300; ++i) {
+    const Pose2 a{p.start.x + d(rng), p.start.y + d(rng), th(rng)};
+    const Pose2 b{p.start.x + d(rng), p.start.y + d(rng), th(rng)};
+    const auto sa = space.state(a), sb = space.state(b);
+    const Path path(space.motion(sa.get(), sb.get()));
+    ASSERT_NEAR(path.length(), space.stateSpace().distance(sa.get(), sb.get()), 1e-9);
+    for (const double t : {0.0, 0.3, 0.5, 0.8, 1.0}) {
+      space.stateSpace().interpolate(sa.get(), sb.get(), t, tmp.get());
+      const Pose2 ompl_pose = poseOf(tmp.get());
+      const auto samples = path.sample(0.001);
+      // The sample nearest to arc length t·L is at most 0.5 mm away along the path.
+      const PathSample* nearest = &samples.front();
+      for (const PathSample& s : samples)
+        if (std::abs(s.s_m - t * path.length()) < std::abs(nearest->s_m - t * path.length())) nearest = &s;
+      EXPECT_NEAR(nearest->pose.x, ompl_pose.x, 2e-3);
+      EXPECT_NEAR(nearest->pose.y, ompl_pose.y, 2e-3);
+      EXPECT_NEAR(std::abs(normalizeAngle(nearest->pose.theta - ompl_pose.theta)), 0.0, 2e-3);
+    }
+    for (const Segment& s : path.segments()) EXPECT_LE(std::abs(s.curvature), p.car.maxCurvature() + 1e-9);
+  }
+}
+
+TEST(OmplPlanners, RrtConnectOnCase1IsCheckedAndRepeatsPerSeed) {
+  const PlanProblem p = case1();
+  auto run = [&](std::uint32_t seed) {
+    return runIsolated([&] { return runOmplPlanner(p, OmplPlanner::RrtConnectSimplified, 5000, seed); }, 60);
+  };
+  const PlannerRun a = run(1), b = run(1), c = run(2);
+  ASSERT_TRUE(a.solved) << a.note;
+  const test::PathCheck check = test::checkPath(a.path, p, 0.005);
+  EXPECT_TRUE(check.ok) << check.failure;
+  EXPECT_EQ(a.path.segments(), b.path.segments()) << "same seed, same OMPL path";
+  ASSERT_TRUE(c.solved) << c.note;
+  EXPECT_NE(a.path.segments(), c.path.segments()) << "another seed, another path";
+}
+
+// An open 40 m × 24 m yard with a 4 m × 4 m block between start and goal:
+// easy enough that every configuration solves it within its budget.
+PlanProblem yard() {
+  PlanProblem p;
+  p.name = "yard";
+  p.start = {5.0, 12.0, 0.0};
+  p.goal = {33.0, 12.0, std::numbers::pi};
+  p.world.bounds = {0.0, 0.0, 40.0, 24.0};
+  p.world.obstacles.push_back({ObstacleKind::Polygon, "block", {{18, 10}, {22, 10}, {22, 14}, {18, 14}}, 0.0});
+  return p;
+}
+
+TEST(OmplPlanners, EveryConfigurationReturnsACheckedPath) {
+  const PlanProblem p = yard();
+  for (const OmplPlanner which : {OmplPlanner::RrtConnectSimplified, OmplPlanner::RrtConnectHybridized,
+                                  OmplPlanner::RrtStar, OmplPlanner::BitStar}) {
+    const PlannerRun r = runIsolated([&] { return runOmplPlanner(p, which, 1000, 4); }, 60);
+    ASSERT_TRUE(r.solved) << static_cast<int>(which) << ": " << r.note;
+    const test::PathCheck check = test::checkPath(r.path, p, 0.005);
+    EXPECT_TRUE(check.ok) << static_cast<int>(which) << ": " << check.failure;
+  }
+}
+
+TEST(IsolatedRun, ReportsACrashAndAnOverrunInsteadOfDying) {
+  const PlannerRun crashed = runIsolated([]() -> PlannerRun { std::raise(SIGSEGV); return {}; }, 10);
+  EXPECT_FALSE(crashed.solved);
+  EXPECT_NE(crashed.note.find("crashed"), std::string::npos) << crashed.note;
+  const PlannerRun slow = runIsolated([]() -> PlannerRun { ::sleep(30); return {}; }, 0.5);
+  EXPECT_FALSE(slow.solved);
+  EXPECT_NE(slow.note.find("killed"), std::string::npos) << slow.note;
+}
+
+TEST(BenchRows, SummaryCountsCheckerFailuresApartAndTakesMediansOverSuccesses) {
+  std::vector<RunRow> rows;
+  for (int i = 0; i < 4; ++i) {
+    RunRow r;
+    r.problem = "P", r.planner = "X", r.seed = i, r.solved = i != 3, r.checker_ok = i < 2;
+    r.wall_ms = 10.0 * (i + 1), r.length_m = 5.0 + i, r.cusps = i, r.rs_bound_m = 5.0;
+    rows.push_back(r);
+  }
+  const auto s = summarize(rows);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].runs, 4);
+  EXPECT_EQ(s[0].solved, 3);
+  EXPECT_EQ(s[0].checker_failures, 1);
+  EXPECT_EQ(s[0].successes, 2);
+  EXPECT_DOUBLE_EQ(s[0].median_ms, 15.0);
+  EXPECT_DOUBLE_EQ(s[0].median_length_m, 5.5);
+  EXPECT_DOUBLE_EQ(s[0].median_length_ratio, 1.1);
+}
+
+TEST(BenchOmpl, SmallRunWritesEveryOutput) {
+  const fs::path out = fs::temp_directory_path() / ("bench_ompl_test_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string cmd = std::string(BENCH_OMPL_BINARY) + " --family tpcap --only Case1 --seeds 2 --budget-ms 3000" +
+                          " --reference-ms 400 --output " + out.string() + " 2>/dev/null >/dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  std::ifstream csv(out / "runs.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, csvHeader());
+  std::map<std::string, int> per_planner;
+  while (std::getline(csv, line)) per_planner[line.substr(6, line.find(',', 13) - 6)]++;
+  ASSERT_EQ(per_planner.size(), 7u);
+  for (const auto& [planner, n] : per_planner) EXPECT_EQ(n, 2) << planner;
+  std::stringstream md;
+  md << std::ifstream(out / "results.md").rdbuf();
+  EXPECT_NE(md.str().find("## Targets"), std::string::npos);
+  EXPECT_NE(md.str().find("| Case1 | OMPL RRTConnect + simplifyMax | "), std::string::npos);
+  for (const char* f : {"length.svg", "cusps.svg", "pictures/Case1.svg"}) {
+    std::stringstream svg;
+    svg << std::ifstream(out / f).rdbuf();
+    EXPECT_EQ(svg.str().rfind("<svg", 0), 0u) << f;
+  }
+  const PlanProblem snapshot = readProblemFile((out / "problems/Case1.pbtxt").string());
+  EXPECT_EQ(snapshot.start, case1().start);
+  EXPECT_EQ(snapshot.world.obstacles.size(), case1().world.obstacles.size());
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace hypark::bench
