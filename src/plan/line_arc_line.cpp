@@ -20,6 +20,7 @@ struct Geometry {
   bool straight{false};
   double length{0};
   double line_m{0};  // the straight part, ||a| − |b||
+  bool line_first{false};  // |a| > |b|: the straight part comes before the arc
 };
 
 std::optional<Geometry> solve(const Pose2& p1, const Pose2& p2, Gear gear, double min_radius_m) {
@@ -53,9 +54,11 @@ std::optional<Geometry> solve(const Pose2& p1, const Pose2& p2, Gear gear, doubl
   const double d = std::min(std::abs(a), std::abs(b));
   const double radius = d / std::tan(0.5 * std::abs(delta));
   if (radius < min_radius_m) return std::nullopt;
-  // a and b have opposite signs here, so ||a| − |b|| = |a + b|.
+  // a and b have opposite signs here, so ||a| − |b|| = |a + b|, and |a| > |b|
+  // iff a + b has the sign of a (g): decided on the sum, since a and b can be
+  // so large that the sum is below their rounding.
   const double line = std::abs(sum);
-  return Geometry{a, b, delta, radius, false, line + radius * std::abs(delta), line};
+  return Geometry{a, b, delta, radius, false, line + radius * std::abs(delta), line, g * sum > 0.0};
 }
 
 }  // namespace
@@ -78,7 +81,7 @@ std::optional<Path> lineArcLine(const Pose2& p1, const Pose2& p2, Gear gear, dou
   const double kappa = sign(gear) * (geo->delta > 0 ? 1.0 : -1.0) / geo->radius;
   const double arc = geo->radius * std::abs(geo->delta);
   const double straight = geo->line_m;
-  if (std::abs(geo->a) > std::abs(geo->b)) {
+  if (geo->line_first) {
     path.append(Segment{.start = p1, .length_m = straight, .curvature = 0.0, .gear = gear});
     path.append(Segment{.start = path.empty() ? p1 : path.end(), .length_m = arc, .curvature = kappa, .gear = gear});
   } else {

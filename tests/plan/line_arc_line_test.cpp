@@ -98,5 +98,16 @@ TEST(LineArcLine, UTurnWithNearlyOppositeHeadingsEndsAtTheGoal) {
   EXPECT_NEAR(path->length(), 3.0 + 5.0 * kPi, 1e-6);
 }
 
+TEST(LineArcLine, UTurnWithAStraightPartBelowTheRoundingOfAAndB) {
+  // a and b are ~5e9 m, the straight part 5e-9 m: the order of line and arc
+  // must come from a + b, not from comparing |a| and |b| (found by fuzzing).
+  const Pose2 p1{0, 0, 0}, p2{1.5e-8, 10, kPi - 2e-9};
+  const auto path = lineArcLine(p1, p2, Gear::Forward, kRmin);
+  ASSERT_TRUE(path);
+  ASSERT_EQ(path->size(), 2u);
+  EXPECT_TRUE(path->segments()[0].isLine());
+  expectReaches(*path, p1, p2);
+}
+
 }  // namespace
 }  // namespace hypark
