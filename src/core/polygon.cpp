@@ -14,6 +14,35 @@ bool onSegment(const Point2& p, const Point2& a, const Point2& b) {
 
 }  // namespace
 
+std::vector<Point2> outlineOf(const std::vector<Point2>& points) {
+  std::vector<Point2> out;
+  for (const Point2& p : points)
+    if (out.empty() || !(out.back() == p)) out.push_back(p);
+  while (out.size() > 1 && out.back() == out.front()) out.pop_back();
+  return out;
+}
+
+std::vector<Point2> relativeTo(const std::vector<Point2>& points, const Point2& origin) {
+  std::vector<Point2> out;
+  out.reserve(points.size());
+  for (const Point2& p : points) out.push_back({p.x - origin.x, p.y - origin.y});
+  return out;
+}
+
+bool hasZeroArea(const std::vector<Point2>& poly) {
+  if (poly.size() < 3) return true;
+  // All points on one line, not a signed area of 0: the two lobes of a
+  // symmetric bow-tie cancel to 0 as well, and that shape is no line.
+  const std::vector<Point2> local = relativeTo(poly, poly.front());
+  const Point2* far = &local.front();
+  for (const Point2& p : local)
+    if (std::hypot(p.x, p.y) > std::hypot(far->x, far->y)) far = &p;
+  const double extent = std::hypot(far->x, far->y);
+  for (const Point2& p : local)
+    if (std::abs(orientation(local.front(), *far, p)) > 1e-12 * extent * extent) return false;
+  return true;
+}
+
 double signedArea(const std::vector<Point2>& poly) {
   double a = 0.0;
   for (std::size_t i = 0, n = poly.size(); i < n; ++i) {

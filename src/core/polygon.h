@@ -21,6 +21,21 @@ bool isSimplePolygon(const std::vector<Point2>& poly);
 /// True when the closed polygon is convex (collinear vertices allowed).
 bool isConvexPolygon(const std::vector<Point2>& poly);
 
+/// The closed outline of `points` as sources write it: consecutive repeats
+/// dropped, and a last point equal to the first (SUMO closes filled shapes
+/// that way) dropped too.
+std::vector<Point2> outlineOf(const std::vector<Point2>& points);
+
+/// `points` minus `origin`: the geometry tests above multiply coordinates,
+/// and at ~1e9 m those products lose every digit that matters.
+std::vector<Point2> relativeTo(const std::vector<Point2>& points, const Point2& origin);
+
+/// True when the closed polygon encloses no area: fewer than 3 points, or all
+/// on one line to rounding (a symmetric bow-tie, whose signed area is 0 too,
+/// does enclose area). Judged relative to its first vertex so a shape
+/// far from the origin is judged like the same one near 0.
+bool hasZeroArea(const std::vector<Point2>& poly);
+
 /// Whether segments [a,b] and [c,d] intersect (touching counts).
 bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 

@@ -11,36 +11,57 @@
 
 namespace hypark {
 
-CarModel egoCarModel(const std::string& vehicle_id, const EgoCarDefaults& d) {
-  const std::string type = libsumo::Vehicle::getTypeID(vehicle_id);
-  const std::string where = "vType \"" + type + "\" of the ego \"" + vehicle_id + "\"";
+CarModel carModelFromVType(double length, double width, const std::function<std::string(const char*)>& lookup,
+                           const std::string& where, const EgoCarDefaults& d) {
+  auto fail = [&](const std::string& what) { return SumoInputError(where + ": " + what); };
   auto param = [&](const char* key, double fallback) {
-    const std::string text = libsumo::VehicleType::getParameter(type, key);
+    const std::string text = lookup(key);
     if (text.empty()) return fallback;
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (end == text.c_str() || *end != '\0' || !std::isfinite(v))
-      throw SumoInputError(where + ": <param key=\"" + key + "\" value=\"" + text + "\"> is not a finite number");
+      throw fail(std::string("<param key=\"") + key + "\" value=\"" + text + "\"> is not a finite number");
     return v;
   };
-  const double length = libsumo::VehicleType::getLength(type);
+  // Each named on its own first: a negative wheelbase would otherwise show
+  // only as lengths that do not add up.
+  auto check = [&](const char* key, double v, bool ok, const char* must) {
+    if (!ok) throw fail(std::string("<param key=\"") + key + "\" value=\"" + lookup(key) + "\"> " + must);
+    return v;
+  };
   CarModel car;
-  car.width_m = libsumo::VehicleType::getWidth(type);
-  car.wheelbase_m = param(kParamWheelbase, d.wheelbase_per_length * length);
-  car.front_overhang_m = param(kParamFrontOverhang, d.front_overhang_per_length * length);
-  car.rear_overhang_m = param(kParamRearOverhang, length - car.wheelbase_m - car.front_overhang_m);
-  car.max_steer_rad = param(kParamMaxSteerAngle, d.max_steer_deg) * std::numbers::pi / 180.0;
+  car.width_m = width;
+  const double wheelbase = param(kParamWheelbase, d.wheelbase_per_length * length);
+  car.wheelbase_m = check(kParamWheelbase, wheelbase, wheelbase > 0.0, "must be > 0 (metres)");
+  const double front = param(kParamFrontOverhang, d.front_overhang_per_length * length);
+  car.front_overhang_m = check(kParamFrontOverhang, front, front >= 0.0, "must be >= 0 (metres)");
+  const double rear = param(kParamRearOverhang, length - car.wheelbase_m - car.front_overhang_m);
+  if (!lookup(kParamRearOverhang).empty()) check(kParamRearOverhang, rear, rear >= 0.0, "must be >= 0 (metres)");
+  car.rear_overhang_m = rear;
+  const double steer_deg = param(kParamMaxSteerAngle, d.max_steer_deg);
+  if (!(steer_deg > 0.0 && steer_deg < 90.0))
+    throw fail(std::string("<param key=\"") + kParamMaxSteerAngle + "\" value=\"" +
+               (lookup(kParamMaxSteerAngle).empty() ? std::to_string(steer_deg) : lookup(kParamMaxSteerAngle)) +
+               "\">: the maximum steering angle must be in (0, 90) degrees");
+  car.max_steer_rad = steer_deg * std::numbers::pi / 180.0;
   if (std::abs(car.length_m() - length) > 0.01)
-    throw SumoInputError(where + ": rear overhang " + std::to_string(car.rear_overhang_m) + " + wheelbase " +
-                         std::to_string(car.wheelbase_m) + " + front overhang " +
-                         std::to_string(car.front_overhang_m) + " m do not add up to the length " +
-                         std::to_string(length) + " m");
+    throw fail("rear overhang " + std::to_string(car.rear_overhang_m) + " + wheelbase " +
+               std::to_string(car.wheelbase_m) + " + front overhang " + std::to_string(car.front_overhang_m) +
+               " m do not add up to the length " + std::to_string(length) + " m");
   try {
     car.validate();
   } catch (const std::invalid_argument& e) {
-    throw SumoInputError(where + ": " + e.what());
+    throw fail(e.what());
   }
   return car;
+}
+
+CarModel egoCarModel(const std::string& vehicle_id, const EgoCarDefaults& d) {
+  const std::string type = libsumo::Vehicle::getTypeID(vehicle_id);
+  return carModelFromVType(
+      libsumo::VehicleType::getLength(type), libsumo::VehicleType::getWidth(type),
+      [&](const char* key) { return libsumo::VehicleType::getParameter(type, key); },
+      "vType \"" + type + "\" of the ego \"" + vehicle_id + "\"", d);
 }
 
 }  // namespace hypark

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "core/car_model.h"
@@ -18,6 +19,16 @@ struct EgoCarDefaults {
   double front_overhang_per_length{0.2};
   double max_steer_deg{40.0};
 };
+
+/// The car model of a vType from its `length` and `width` and a lookup of its
+/// `<param>` values ("" when a key is not set). `where` starts every message
+/// (e.g. `FILE: <vType id="ego_car">`). Throws SumoInputError naming the key
+/// and value for a param that is not a finite number, a wheelbase that is not
+/// > 0, an overhang < 0, a maximum steering angle not in (0, 90) degrees,
+/// lengths that do not add up to the vType's length (within 1 cm), or a
+/// geometry that CarModel::validate refuses.
+CarModel carModelFromVType(double length_m, double width_m, const std::function<std::string(const char*)>& param,
+                           const std::string& where, const EgoCarDefaults& defaults = {});
 
 /// The ego's car model from its SUMO vType (a simulation must be running and
 /// the vehicle inserted): length and width from the vType, wheelbase,

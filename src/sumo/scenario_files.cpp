@@ -1,11 +1,17 @@
 #include "sumo/scenario_files.h"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <pugixml.hpp>
 #include <sstream>
 
+#include "core/polygon.h"
+#include "sumo/ego_car.h"
 #include "sumo/parking_area_xml.h"
 #include "sumo/xml_attributes.h"
 
@@ -13,11 +19,24 @@ namespace hypark {
 
 namespace {
 
+// Why `file` cannot be read as a file, or "" when it can be opened.
+std::string unreadable(const std::string& file) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(st)) return ec ? ec.message() : "no such file";
+  if (std::filesystem::is_directory(st)) return "it is a directory";
+  if (!std::filesystem::is_regular_file(st)) return "not a regular file";
+  if (std::FILE* f = std::fopen(file.c_str(), "rb")) {
+    std::fclose(f);
+    return "";
+  }
+  return std::strerror(errno);
+}
+
 pugi::xml_document load(const std::string& file, const std::string& what) {
   pugi::xml_document doc;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw SumoInputError(file + ": cannot read " + what + ": no such file");
+  if (const std::string why = unreadable(file); !why.empty())
+    throw SumoInputError(file + ": cannot read " + what + ": " + why);
   const pugi::xml_parse_result parsed = doc.load_file(file.c_str());
   if (!parsed)
     throw SumoInputError(file + ": cannot read " + what + ": " + parsed.description() + " (at byte " +
@@ -73,7 +92,8 @@ SumoConfigFiles readSumoConfig(const std::string& sumocfg) {
   std::error_code ec;
   for (const std::vector<std::string>* list : std::initializer_list<const std::vector<std::string>*>{&nets, &c.route_files, &c.additional_files})
     for (const std::string& f : *list)
-      if (!std::filesystem::is_regular_file(f, ec)) throw SumoInputError(sumocfg + ": the listed file " + f + " does not exist");
+      if (const std::string why = unreadable(f); !why.empty())
+        throw SumoInputError(sumocfg + ": cannot read the listed file " + f + ": " + why);
   auto seconds = [&](const char* name) -> std::optional<double> {
     const pugi::xml_node n = root.find_node([name](const pugi::xml_node& x) { return std::string(x.name()) == name; });
     if (!n || !n.attribute("value")) return std::nullopt;
@@ -82,6 +102,100 @@ SumoConfigFiles readSumoConfig(const std::string& sumocfg) {
   c.step_length_s = seconds("step-length");
   c.end_s = seconds("end");
   return c;
+}
+
+namespace {
+
+bool xmlTrue(const char* v) {
+  std::string s(v);
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s == "1" || s == "true" || s == "yes" || s == "on" || s == "x" || s == "t";
+}
+
+std::string element(const pugi::xml_node& n) {
+  return "<" + std::string(n.name()) + " id=\"" + n.attribute("id").value() + "\">";
+}
+
+void checkVType(const pugi::xml_node& t, const std::string& file) {
+  for (const char* attr : {"length", "width"}) {
+    const double v = xmlNumber(t, attr, 1.0, file);
+    if (!(v > 0.0))
+      throw SumoInputError(file + ": " + element(t) + " attribute " + attr + "=\"" + t.attribute(attr).value() +
+                           "\" must be > 0");
+  }
+  for (const char* attr : {"minGap", "maxSpeed", "accel", "decel", "tau", "height"}) xmlNumber(t, attr, 0.0, file);
+}
+
+// The points of a SUMO shape ("x,y[,z] x,y[,z] ..."), z dropped.
+std::vector<Point2> shapePoints(const pugi::xml_node& poly, const std::string& file) {
+  std::vector<Point2> pts;
+  std::istringstream in(poly.attribute("shape").value());
+  for (std::string token; in >> token;) {
+    double xy[2] = {0.0, 0.0};
+    std::size_t at = 0;
+    for (int k = 0; k < 2; ++k) {
+      const std::size_t comma = token.find(',', at);
+      if (k == 0 && comma == std::string::npos) break;
+      const std::string part = token.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+      char* end = nullptr;
+      xy[k] = std::strtod(part.c_str(), &end);
+      if (part.empty() || *end != '\0' || !std::isfinite(xy[k]))
+        throw SumoInputError(file + ": " + element(poly) + " shape point \"" + token + "\" is not two finite numbers");
+      at = comma + 1;
+    }
+    pts.push_back({xy[0], xy[1]});
+  }
+  return pts;
+}
+
+void checkPoly(const pugi::xml_node& poly, const std::string& file) {
+  if (xmlTrue(poly.attribute("geo").value())) return;  // lon/lat: SUMO converts them first
+  std::vector<Point2> pts = outlineOf(shapePoints(poly, file));
+  if (!xmlTrue(poly.attribute("fill").value()) || pts.size() < 3 || hasZeroArea(pts)) return;
+  if (!isSimplePolygon(relativeTo(pts, pts.front())))
+    throw SumoInputError(file + ": " + element(poly) +
+                         " is filled but its shape crosses itself, so it has no inside (split it into simple "
+                         "polygons, or set fill=\"0\" for a wall along it)");
+}
+
+}  // namespace
+
+void checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id) {
+  {
+    const pugi::xml_document net = load(files.net_file, "network");
+    if (!net.child("net")) throw SumoInputError(files.net_file + ": not a SUMO network (no <net> element)");
+  }
+  std::string ego_type;
+  bool ego_seen = false;
+  std::vector<std::string> all = files.route_files;
+  all.insert(all.end(), files.additional_files.begin(), files.additional_files.end());
+  std::vector<std::pair<std::string, pugi::xml_document>> docs;
+  for (const std::string& file : all) {
+    docs.emplace_back(file, load(file, "SUMO file"));
+    const pugi::xml_node root = docs.back().second.document_element();
+    for (const pugi::xml_node v : root.children())
+      if (!ego_seen && (std::string(v.name()) == "vehicle" || std::string(v.name()) == "trip") &&
+          v.attribute("id").value() == ego_id) {
+        ego_seen = true;
+        ego_type = v.attribute("type").value();
+      }
+  }
+  for (const auto& [file, doc] : docs) {
+    for (const pugi::xpath_node x : doc.select_nodes("//vType")) {
+      const pugi::xml_node t = x.node();
+      checkVType(t, file);
+      if (ego_type.empty() || t.attribute("id").value() != ego_type || !t.attribute("length")) continue;
+      carModelFromVType(
+          xmlNumber(t, "length", 0.0, file), xmlNumber(t, "width", 1.8, file),
+          [&t](const char* key) -> std::string {
+            for (const pugi::xml_node p : t.children("param"))
+              if (std::string(p.attribute("key").value()) == key) return p.attribute("value").value();
+            return "";
+          },
+          file + ": " + element(t) + " (the ego's vType)");
+    }
+    for (const pugi::xpath_node x : doc.select_nodes("//poly")) checkPoly(x.node(), file);
+  }
 }
 
 std::vector<RouteVehicle> readRouteVehicles(const std::vector<std::string>& route_files) {

@@ -36,6 +36,23 @@ struct RouteVehicle {
   double parked_until_s{std::numeric_limits<double>::infinity()};
 };
 
+/// Checks, before SUMO reads them, what SUMO would refuse with an unclear
+/// message ("Process Error"), crash on (an assertion for a NaN vType length),
+/// or silently accept although hypark cannot use it. Throws SumoInputError
+/// naming the file, the element and the attribute or value for:
+/// - a network that is not well-formed XML or has no `<net>` element;
+/// - a `<vType>` (routes and additional files) whose length or width is not a
+///   finite number > 0, or another number (minGap, maxSpeed, accel, decel,
+///   tau, height) that is not finite;
+/// - the ego's vType params (see carModelFromVType; the length SUMO uses when
+///   the vType gives none is not known here, so then only the params are checked);
+/// - a `<poly>` of an additional file with a coordinate that is not a finite
+///   number, or a filled one whose outline crosses itself (SUMO draws such a
+///   shape, but it has no inside). Filled shapes of zero area (a line) are
+///   fine: they become walls (see extractWorld). Shapes in geo coordinates
+///   (geo="true") are checked after SUMO converts them.
+void checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id);
+
 /// Every <vehicle> and <trip> of the routes files, in file order. Throws
 /// SumoInputError naming the file for an unreadable or malformed file.
 std::vector<RouteVehicle> readRouteVehicles(const std::vector<std::string>& route_files);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/polygon.h"
+#include "sumo/parking_area_xml.h"
 #include "sumo/sumo_pose.h"
 
 namespace hypark {
@@ -40,10 +42,27 @@ WorldSpec extractWorld(const WorldExtractionOptions& o) {
     const std::string type = libsumo::Polygon::getType(id);
     if (std::find(o.ignore_polygon_types.begin(), o.ignore_polygon_types.end(), type) != o.ignore_polygon_types.end())
       continue;
-    const bool filled = libsumo::Polygon::getFilled(id);
+    bool filled = libsumo::Polygon::getFilled(id);
     std::vector<Point2> pts = planar(libsumo::Polygon::getShape(id), filled);
     if (pts.empty()) continue;
-    if (filled && pts.size() >= 3) {
+    // SUMO takes NaN in a shape and draws a filled outline that crosses
+    // itself; neither is an obstacle anyone can plan around. (checkSumoInputs
+    // names the file for shapes in x,y; these are the ones SUMO converted.)
+    for (const Point2& p : pts)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        throw SumoInputError("polygon \"" + id + "\": its shape has a coordinate that is not a finite number");
+    if (filled) {
+      pts = outlineOf(pts);
+      // A filled shape of zero area is a line (a kerb drawn as a polygon):
+      // it stays an obstacle, as a wall along its points.
+      if (hasZeroArea(pts)) {
+        filled = false;
+        if (pts.size() > 1) pts.push_back(pts.front());
+      } else if (!isSimplePolygon(relativeTo(pts, pts.front()))) {
+        throw SumoInputError("polygon \"" + id + "\" is filled but its shape crosses itself, so it has no inside");
+      }
+    }
+    if (filled) {
       world.obstacles.push_back({.kind = ObstacleKind::Polygon, .id = id, .points = std::move(pts), .width_m = 0.0});
     } else {
       world.obstacles.push_back({.kind = ObstacleKind::Wall,

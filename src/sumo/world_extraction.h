@@ -28,7 +28,10 @@ Footprint vehicleFootprint(const std::string& vehicle_id);
 /// open): filled polygons as solid obstacles, unfilled ones and lines as walls
 /// of their line width, and every parked or standing vehicle but the ego as
 /// its footprint rectangle (from its front-bumper pose, length and width).
-/// Obstacle ids are the SUMO ids. z is ignored.
+/// Obstacle ids are the SUMO ids. z is ignored. A filled polygon of zero area
+/// (two points, or all on one line) is a wall along its points; repeated
+/// points are dropped. Throws SumoInputError naming the polygon for a shape
+/// with a non-finite coordinate or a filled one that crosses itself.
 WorldSpec extractWorld(const WorldExtractionOptions& options);
 
 }  // namespace hypark

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "sumo/parking_area_xml.h"
 
@@ -68,6 +70,118 @@ TEST(SumoConfigFiles, BrokenFilesNameThemselves) {
   EXPECT_NE(message("<other/>").find("not a SUMO configuration"), std::string::npos);
   std::filesystem::remove_all(dir);
   EXPECT_THROW(readSumoConfig(cfg), SumoInputError);
+}
+
+TEST(SumoConfigFiles, ADirectoryWhereAFileShouldBeSaysSo) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hypark_cfgdir_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "x.sumocfg");
+  try {
+    readSumoConfig((dir / "x.sumocfg").string());
+    FAIL() << "no error";
+  } catch (const SumoInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+/// A copy of the shipped perpendicular lot with one file's text changed.
+struct BrokenLot {
+  std::filesystem::path dir;
+  BrokenLot(const std::string& file, const std::string& from, const std::string& to)
+      : dir(std::filesystem::temp_directory_path() / ("hypark_broken_lot_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(dir);
+    std::filesystem::copy(std::filesystem::path(kLot).parent_path(), dir);
+    std::ifstream in(dir / file);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string t = text.str();
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+    in.close();
+    std::ofstream(dir / file) << t;
+  }
+  ~BrokenLot() { std::filesystem::remove_all(dir); }
+  /// checkSumoInputs' message, or "no error".
+  std::string message() const {
+    try {
+      checkSumoInputs(readSumoConfig((dir / "lot.sumocfg").string()), "ego");
+    } catch (const SumoInputError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+};
+
+TEST(CheckSumoInputs, TheShippedLotPasses) {
+  EXPECT_NO_THROW(checkSumoInputs(readSumoConfig(kLot), "ego"));
+}
+
+struct BadSumoInput {
+  const char* what;
+  std::string file, from, to;
+  std::vector<std::string> must_contain;
+};
+
+class CheckSumoInputsRefuses : public testing::TestWithParam<BadSumoInput> {};
+
+TEST_P(CheckSumoInputsRefuses, NamingTheFileTheElementAndTheValue) {
+  const BadSumoInput& c = GetParam();
+  const BrokenLot lot(c.file, c.from, c.to);
+  const std::string msg = lot.message();
+  EXPECT_NE(msg.find((lot.dir / c.file).string()), std::string::npos) << msg;
+  for (const std::string& s : c.must_contain) EXPECT_NE(msg.find(s), std::string::npos) << msg << "\nlacks: " << s;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+const std::string kPillar = "<poly id=\"pillar\" type=\"pillar\" color=\"gray\" fill=\"1\" shape=\"";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CheckSumoInputsRefuses,
+    testing::Values(
+        BadSumoInput{"malformed network", "lot.net.xml", "<net ", "<!-- <net ", {"cannot read network"}},
+        BadSumoInput{"NaN vType length", "lot.rou.xml", "length=\"4.5\"", "length=\"nan\"",
+                     {"<vType id=\"parked_car\">", "length=\"nan\"", "not a finite number"}},
+        BadSumoInput{"zero vType width", "lot.rou.xml", "width=\"1.942\"", "width=\"0\"",
+                     {"<vType id=\"ego_car\">", "width=\"0\"", "> 0"}},
+        BadSumoInput{"negative vType length", "lot.rou.xml", "length=\"4.8\"", "length=\"-4.8\"",
+                     {"<vType id=\"parked_car_large\">", "length=\"-4.8\""}},
+        BadSumoInput{"infinite minGap", "lot.rou.xml", "minGap=\"1.0\"", "minGap=\"inf\"", {"minGap=\"inf\""}},
+        BadSumoInput{"steering 0", "lot.rou.xml", "value=\"43\"", "value=\"0\"",
+                     {"hypark.maxSteerAngle", "value=\"0\"", "(0, 90) degrees"}},
+        BadSumoInput{"steering 90", "lot.rou.xml", "value=\"43\"", "value=\"90\"",
+                     {"hypark.maxSteerAngle", "value=\"90\"", "(0, 90) degrees"}},
+        BadSumoInput{"steering 120", "lot.rou.xml", "value=\"43\"", "value=\"120\"", {"value=\"120\""}},
+        BadSumoInput{"NaN steering", "lot.rou.xml", "value=\"43\"", "value=\"nan\"",
+                     {"hypark.maxSteerAngle", "not a finite number"}},
+        BadSumoInput{"negative wheelbase", "lot.rou.xml", "value=\"2.8\"", "value=\"-2.8\"",
+                     {"hypark.wheelbase", "value=\"-2.8\"", "> 0"}},
+        BadSumoInput{"zero wheelbase", "lot.rou.xml", "value=\"2.8\"", "value=\"0\"", {"hypark.wheelbase", "> 0"}},
+        BadSumoInput{"negative overhang", "lot.rou.xml", "value=\"0.96\"", "value=\"-0.96\"",
+                     {"hypark.frontOverhang", ">= 0"}},
+        BadSumoInput{"lengths do not add up", "lot.rou.xml", "value=\"0.96\"", "value=\"1.96\"",
+                     {"<vType id=\"ego_car\">", "do not add up"}},
+        BadSumoInput{"NaN in a polygon", "lot.add.xml", "<additional>", "<additional>" + kPillar + "1,2 nan,2 2,3\"/>",
+                     {"<poly id=\"pillar\">", "nan,2"}},
+        BadSumoInput{"self-intersecting filled polygon", "lot.add.xml", "<additional>",
+                     "<additional>" + kPillar + "0,0 2,2 2,0 0,2\"/>", {"<poly id=\"pillar\">", "crosses itself"}}),
+    [](const testing::TestParamInfo<BadSumoInput>& info) {
+      std::string name;
+      for (const char ch : std::string(info.param.what))
+        name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      return name;
+    });
+
+TEST(CheckSumoInputs, AFilledLineAndAnUnfilledCrossingAreFine) {
+  // Zero area: a wall along the points (see extractWorld). Unfilled: a wall
+  // along the polyline, which may cross itself.
+  EXPECT_EQ(BrokenLot("lot.add.xml", "<additional>", "<additional>" + kPillar + "0,0 1,0 2,0\"/>").message(),
+            "no error");
+  EXPECT_EQ(BrokenLot("lot.add.xml", "<additional>",
+                      "<additional><poly id=\"x\" color=\"red\" fill=\"0\" shape=\"0,0 2,2 2,0 0,2\"/>")
+                .message(),
+            "no error");
 }
 
 }  // namespace

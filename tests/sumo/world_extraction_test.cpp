@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "core/polygon.h"
+#include "sumo/parking_area_xml.h"
 #include "sumo/sumo_session.h"
 #include "support/lot_scenario.h"
 
@@ -64,6 +65,47 @@ TEST(WorldExtraction, ParkedCarsAndPolygonsBecomeObstacles) {
   const WorldSpec boxed = extractWorld(options);
   EXPECT_DOUBLE_EQ(boxed.bounds.min_y, -40.0);
   EXPECT_DOUBLE_EQ(boxed.bounds.max_x, 210.0);
+}
+
+TEST(WorldExtraction, AFilledPolygonOfZeroAreaIsAWallAlongItsPoints) {
+  // A kerb drawn as a filled polygon (three points on a line, SUMO's closing
+  // point, a repeated point): no inside, but still in the way.
+  const test::LotScenario sc = test::makeLotScenario(
+      "  <poly id='line_kerb' type='kerb' color='gray' fill='1' lineWidth='0.25' "
+      "shape='10,-16 50,-16 50,-16 90,-16 10,-16'/>\n"
+      "  <poly id='post' type='pillar' color='gray' fill='1' shape='120,-20 121,-20 121,-19 121,-19 120,-19'/>\n");
+  SumoSession sumo(sc.sumoArgs());
+  ASSERT_TRUE(test::stepUntilParked(sumo, sc));
+  const WorldSpec w = extractWorld({});
+  const Obstacle* kerb = find(w, "line_kerb");
+  ASSERT_NE(kerb, nullptr);
+  EXPECT_EQ(kerb->kind, ObstacleKind::Wall);
+  EXPECT_DOUBLE_EQ(kerb->width_m, 0.25);
+  ASSERT_GE(kerb->points.size(), 2u);
+  for (const Point2& p : kerb->points) EXPECT_EQ(p.y, -16.0);
+  EXPECT_EQ(std::min_element(kerb->points.begin(), kerb->points.end(), [](auto& a, auto& b) { return a.x < b.x; })->x, 10.0);
+  EXPECT_EQ(std::max_element(kerb->points.begin(), kerb->points.end(), [](auto& a, auto& b) { return a.x < b.x; })->x, 90.0);
+  const Obstacle* post = find(w, "post");
+  ASSERT_NE(post, nullptr);
+  EXPECT_EQ(post->kind, ObstacleKind::Polygon);
+  EXPECT_EQ(post->points.size(), 4u) << "the repeated point is dropped";
+  EXPECT_NEAR(std::abs(signedArea(post->points)), 1.0, 1e-12);
+}
+
+TEST(WorldExtraction, AFilledPolygonThatCrossesItselfIsAnInputErrorNamingIt) {
+  // SUMO accepts and draws it; it has no inside to plan around. (In x,y the
+  // file check names the file first; this is the guard for converted shapes.)
+  const test::LotScenario sc = test::makeLotScenario(
+      "  <poly id='bow_tie' type='pillar' color='gray' fill='1' shape='120,-20 122,-18 122,-20 120,-18'/>\n");
+  SumoSession sumo(sc.sumoArgs());
+  ASSERT_TRUE(test::stepUntilParked(sumo, sc));
+  try {
+    extractWorld({});
+    FAIL() << "no error";
+  } catch (const SumoInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"bow_tie\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("crosses itself"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SumoSession, ABadFileGivesSumosOwnMessage) {
