@@ -1,6 +1,7 @@
 #include "io/log_writer.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/stubs/common.h>
 #include <unistd.h>
@@ -30,7 +31,10 @@ std::string utcNowIso8601() {
 }  // namespace
 
 LogWriter::LogWriter(const std::string& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // No O_TRUNC: an earlier log at this path is cut only when the first
+  // record is written, so a run refused before it (a broken scenario file)
+  // loses nothing. Opening now still finds an unwritable path up front.
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError("cannot write log " + path_ + ": " + std::strerror(errno));
 }
 
@@ -131,6 +135,13 @@ void LogWriter::writeRecord(const std::string& record_bytes) {
   buf.resize(google::protobuf::io::CodedOutputStream::VarintSize32(size));
   google::protobuf::io::CodedOutputStream::WriteVarint32ToArray(size, reinterpret_cast<std::uint8_t*>(buf.data()));
   buf += record_bytes;
+  if (!started_) {
+    // A device (/dev/stdout, /dev/full) or a pipe cannot be truncated, and need not be.
+    struct stat st {};
+    if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode) && ::ftruncate(fd_, 0) != 0)
+      throw InputError("cannot write log " + path_ + ": " + std::strerror(errno));
+    started_ = true;
+  }
   std::size_t done = 0;
   while (done < buf.size()) {
     const ssize_t n = ::write(fd_, buf.data() + done, buf.size() - done);

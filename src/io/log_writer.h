@@ -29,7 +29,9 @@ inline constexpr std::uint32_t kLogFormatVersion = 1;
 /// FILE: <reason>" (a full disk, /dev/full, a revoked permission).
 class LogWriter {
  public:
-  /// Creates or truncates `path`.
+  /// Opens `path` for writing, creating it if needed (an unwritable path
+  /// throws here). An existing file is truncated only when the first record
+  /// is written: a run that fails before it leaves an earlier log intact.
   explicit LogWriter(const std::string& path);
   ~LogWriter();
   LogWriter(const LogWriter&) = delete;
@@ -62,6 +64,7 @@ class LogWriter {
 
   std::string path_;
   int fd_{-1};
+  bool started_{false};  // the file has been truncated for this log
   bool header_written_{false};
 };
 

@@ -325,6 +325,27 @@ TEST_F(Log, WritingToAFullDeviceIsAnInputError) {
 
 TEST_F(Log, UnopenablePathIsAnInputError) { EXPECT_THROW(LogWriter(path("no/such/dir/run.hlog")), InputError); }
 
+TEST_F(Log, AnEarlierLogSurvivesAWriterThatWritesNothing) {
+  const std::string file = path("kept.hlog");
+  {
+    LogWriter w(file);
+    w.writeHeader({"hypark", "first"}, "0.1.0");
+    w.writePlan(problem_, HybridConfig{}, PlanResult{});
+  }
+  const auto size = fs::file_size(file);
+  { LogWriter opened_but_unused(file); }  // a run refused before its first record
+  EXPECT_EQ(fs::file_size(file), size);
+  EXPECT_EQ(readLog(file).records.size(), 2u);
+  {
+    LogWriter w(file);  // the first record replaces the old log entirely
+    w.writeHeader({"hypark", "second"}, "0.1.0");
+  }
+  const LogReadResult second = readLog(file);
+  ASSERT_EQ(second.records.size(), 1u);
+  EXPECT_EQ(second.records[0].header().command_line(1), "second");
+  EXPECT_FALSE(second.truncated_tail);
+}
+
 TEST_F(Log, RecordsBeforeTheHeaderAreAProgrammingError) {
   LogWriter w(path("run.hlog"));
   EXPECT_THROW(w.writeWorld(problem_.world), std::logic_error);
