@@ -120,7 +120,7 @@ class CsvAppender {
   explicit CsvAppender(const std::string& path) : path_(path) {
     const bool fresh = !fs::exists(path);
     fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw InputError("cannot write " + path + ": " + std::strerror(errno));
+    if (fd_ < 0) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
     if (fresh) append(csvHeader());
   }
   ~CsvAppender() {
@@ -134,7 +134,7 @@ class CsvAppender {
       const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
       if (n < 0) {
         if (errno == EINTR) continue;
-        throw InputError("cannot write " + path_ + ": " + std::strerror(errno));
+        throw OutputError("cannot write " + path_ + ": " + std::strerror(errno));
       }
       done += static_cast<std::size_t>(n);
     }
@@ -283,7 +283,7 @@ std::vector<BatchRow> runBatch(const BatchSpec& spec, const BatchOptions& o) {
   std::error_code ec;
   fs::create_directories(fs::path(o.output) / "logs", ec);
   fs::create_directories(fs::path(o.output) / "work", ec);
-  if (ec) throw InputError("cannot create the output folder " + o.output + ": " + ec.message());
+  if (ec) throw OutputError("cannot create the output folder " + o.output + ": " + ec.message());
 
   const std::vector<BatchRunPlan> all = planBatchRuns(spec);
   std::set<std::string> known;
@@ -426,7 +426,7 @@ std::vector<BatchRow> mergeBatches(const std::vector<std::string>& folders, cons
   std::set<std::string> seen;
   std::error_code ec;
   fs::create_directories(fs::path(output) / "logs", ec);
-  if (ec) throw InputError("cannot create the output folder " + output + ": " + ec.message());
+  if (ec) throw OutputError("cannot create the output folder " + output + ": " + ec.message());
   for (const std::string& folder : folders) {
     for (BatchRow& r : readCsvFile((fs::path(folder) / "results.csv").string())) {
       if (!seen.insert(r.run_id).second) continue;

@@ -5,8 +5,10 @@
 #include <google/protobuf/text_format.h>
 #include <google/protobuf/util/delimited_message_util.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -189,16 +191,17 @@ void writeBatchResultsPb(const std::string& path, const std::vector<BatchRow>& r
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write " + path + ": cannot create " + tmp);
+    if (!out) throw OutputError("cannot write " + path + ": cannot create " + tmp + ": " + std::strerror(errno));
     for (const BatchRow& r : rows)
       if (!google::protobuf::util::SerializeDelimitedToOstream(toProto(r), &out))
-        throw InputError("cannot write " + path + ": serialization failed");
+        throw OutputError("cannot write " + path + ": serialization failed");
     out.flush();
-    if (!out) throw InputError("cannot write " + path + ": write failed (disk full?)");
+    if (!out) throw OutputError("cannot write " + path + ": write failed (disk full?)");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
-    throw InputError("cannot write " + path + ": rename failed");
+    throw OutputError("cannot write " + path + ": cannot rename " + tmp + " over it: " + why);
   }
 }
 

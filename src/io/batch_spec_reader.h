@@ -23,7 +23,7 @@ BatchSpec parseBatchSpec(const std::string& text, const std::string& path);
 
 /// Writes `rows` as results.pb: length-delimited hypark.pb.BatchResultRow
 /// messages, atomically (a temporary file renamed over `path`). Throws
-/// InputError "cannot write PATH: <reason>".
+/// OutputError "cannot write PATH: <reason>"; an earlier file stays as it was.
 void writeBatchResultsPb(const std::string& path, const std::vector<BatchRow>& rows);
 
 /// Reads results.pb back (for tests and tools).

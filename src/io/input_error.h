@@ -21,6 +21,14 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// An output that cannot be written: a folder that cannot be created, a full
+/// disk (/dev/full), a path under a regular file. The message is one line and
+/// names the file or folder and the system's reason; the CLI exits 3.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Reads a whole user-supplied file. `what` names the kind of file for the
 /// message ("TPCAP file", "problem file", "log"): a missing, unreadable or
 /// directory path throws InputError "cannot read WHAT PATH: <reason>".

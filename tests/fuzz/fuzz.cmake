@@ -20,7 +20,8 @@ set(HYPARK_FUZZ_TARGETS
     tpcap hypark_io
     scenario hypark_io
     batch_spec hypark_io
-    local_planner hypark_plan)
+    local_planner hypark_plan
+    escape_maneuver hypark_plan)
 
 if(HYPARK_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "hypark: HYPARK_FUZZ needs clang (libFuzzer); configure with CXX=clang++")

@@ -48,6 +48,9 @@ class FuzzBytes {
     }
   }
 
+  /// In [-half_range, half_range): for values that must stay in a box.
+  double within(double half_range) { return unit() * half_range; }
+
   /// An angle in radians (not normalised).
   double angle() {
     constexpr double kQuarter = std::numbers::pi / 4;
