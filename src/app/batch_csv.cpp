@@ -105,6 +105,7 @@ const std::vector<Column>& columns() {
     c.push_back(rowColumn("replans", &BatchRow::replans));
     c.push_back(rowColumn("lane_blocked_s", &BatchRow::lane_blocked_s));
     c.push_back(rowColumn("wall_s", &BatchRow::wall_s));
+    c.push_back(rowColumn("max_rss_kb", &BatchRow::max_rss_kb));
     c.push_back(rowColumn("log_file", &BatchRow::log_file));
     return c;
   }();

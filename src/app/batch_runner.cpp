@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -208,8 +209,9 @@ pid_t spawn(const std::string& binary, const std::vector<std::string>& args, con
   return pid;
 }
 
-void finishRow(Child& c, int status, double limit_s, bool timed_out) {
+void finishRow(Child& c, int status, const struct rusage& usage, double limit_s, bool timed_out) {
   c.row.wall_s = std::chrono::duration<double>(Clock::now() - c.started).count();
+  c.row.max_rss_kb = usage.ru_maxrss;  // KiB on Linux
   if (timed_out) {
     c.row.status = "timeout";
     c.row.reason = "exceeded the time limit of " + num(limit_s) + " s";
@@ -389,14 +391,15 @@ std::vector<BatchRow> runBatch(const BatchSpec& spec, const BatchOptions& o) {
     bool reaped = false;
     for (auto it = running.begin(); it != running.end();) {
       int status = 0;
-      const pid_t got = ::waitpid(it->pid, &status, WNOHANG);
+      struct rusage usage {};
+      const pid_t got = ::wait4(it->pid, &status, WNOHANG, &usage);
       const double age = std::chrono::duration<double>(Clock::now() - it->started).count();
       if (got == it->pid) {
-        finishRow(*it, status, o.time_limit_s, false);
+        finishRow(*it, status, usage, o.time_limit_s, false);
       } else if (age > o.time_limit_s) {
         ::kill(-it->pid, SIGKILL);
-        ::waitpid(it->pid, &status, 0);
-        finishRow(*it, status, o.time_limit_s, true);
+        ::wait4(it->pid, &status, 0, &usage);
+        finishRow(*it, status, usage, o.time_limit_s, true);
       } else {
         ++it;
         continue;

@@ -149,6 +149,7 @@ pb::BatchResultRow toProto(const BatchRow& r) {
   m.set_replans(r.replans);
   m.set_lane_blocked_s(r.lane_blocked_s);
   m.set_wall_s(r.wall_s);
+  m.set_max_rss_kb(r.max_rss_kb);
   m.set_log_file(validUtf8(r.log_file));
   return m;
 }
@@ -181,6 +182,7 @@ BatchRow fromProto(const pb::BatchResultRow& m) {
   r.replans = m.replans();
   r.lane_blocked_s = m.lane_blocked_s();
   r.wall_s = m.wall_s();
+  r.max_rss_kb = m.max_rss_kb();
   r.log_file = m.log_file();
   return r;
 }

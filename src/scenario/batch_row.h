@@ -34,6 +34,7 @@ struct BatchRow {
   int replans{0};
   double lane_blocked_s{0.0};
   double wall_s{0.0};       ///< wall time of the child process
+  std::int64_t max_rss_kb{0};  ///< the child's peak resident memory in KiB (getrusage's ru_maxrss), 0 when unknown
   std::string log_file;     ///< relative to the output folder
 };
 

@@ -48,12 +48,14 @@ std::map<std::string, BatchRow> byRunId(const std::vector<BatchRow>& rows) {
   return m;
 }
 
-// The CSV without the wall-clock columns (plan_ms, wall_s), for comparing runs.
+// The CSV without the wall-clock columns (plan_ms, wall_s) and the memory
+// figure (max_rss_kb), for comparing runs.
 std::string withoutWallClock(std::vector<BatchRow> rows) {
   std::string s;
   for (BatchRow& r : rows) {
     r.plan_ms = 0;
     r.wall_s = 0;
+    r.max_rss_kb = 0;
     s += csvRow(r);
   }
   return s;

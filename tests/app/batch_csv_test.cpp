@@ -52,6 +52,7 @@ void expectSame(const BatchRow& a, const BatchRow& b) {
     EXPECT_TRUE(sameBits(a.*f, b.*f)) << a.*f << " vs " << b.*f;
   for (const auto f : {&BatchRow::cusps, &BatchRow::collisions_hypark, &BatchRow::collisions_sumo, &BatchRow::replans})
     EXPECT_EQ(a.*f, b.*f);
+  EXPECT_EQ(a.max_rss_kb, b.max_rss_kb);
   EXPECT_EQ(a.log_file, b.log_file);
 }
 
@@ -91,6 +92,7 @@ BatchRow awkwardRow() {
   r.replans = 4;
   r.lane_blocked_s = 0.30000000000000004;
   r.wall_s = 12.5;
+  r.max_rss_kb = std::numeric_limits<std::int64_t>::max();
   r.log_file = "logs/run \u00e9 1.pb";
   return r;
 }
@@ -114,13 +116,13 @@ TEST(BatchCsvTest, HeaderListsEveryColumnInOrder) {
             "index,run_id,scenario,family,layout,rows,spaces_per_row,space_width_m,space_length_m,aisle_width_m,"
             "occupancy,goal_space,maneuver,traffic_per_hour,family_seed,expected_solvable,seed,config,status,reason,"
             "plan_ms,length_m,cusps,maneuver_s,final_pos_err_m,final_heading_err_deg,min_clearance_m,"
-            "collisions_hypark,collisions_sumo,yield_s,replans,lane_blocked_s,wall_s,log_file\n");
-  EXPECT_EQ(csvColumns().size(), 34u);
+            "collisions_hypark,collisions_sumo,yield_s,replans,lane_blocked_s,wall_s,max_rss_kb,log_file\n");
+  EXPECT_EQ(csvColumns().size(), 35u);
 }
 
 TEST(BatchCsvTest, ListedRowHasEmptyParameterColumns) {
   EXPECT_EQ(csvRow(listedRow()),
-            "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,"
+            "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,0,"
             "logs/7.pb\n");
 }
 
@@ -212,7 +214,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   std::string short_row = ok;
   short_row.erase(short_row.rfind(','), std::string::npos);
   short_row += '\n';
-  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 33 columns, expected 34");
+  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 34 columns, expected 35");
 
   std::string bad_bool = ok;
   bad_bool.replace(bad_bool.find("true"), 4, "yes");
@@ -236,7 +238,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   overflow.replace(0, 1, "99999999999");
   EXPECT_EQ(errorOf(h + overflow), "out/results.csv:2: column index: '99999999999' is out of range");
 
-  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 34");
+  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 35");
 }
 
 TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
@@ -246,7 +248,7 @@ TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
   h.replace(h.find("seed,config"), 4, "sead");
   EXPECT_EQ(errorOf(h), "out/results.csv:1: not a results.csv header: column 17 is 'sead', expected 'seed'");
   EXPECT_EQ(errorOf(csvHeader().substr(0, csvHeader().size() - 1) + ",extra\n"),
-            "out/results.csv:1: not a results.csv header: 35 columns, expected 34");
+            "out/results.csv:1: not a results.csv header: 36 columns, expected 35");
 }
 
 TEST(BatchCsvTest, ReadsAFileAndNamesAMissingOne) {

@@ -89,6 +89,7 @@ TEST(BatchSignal, SigtermKeepsFinishedRowsDropsRunsInFlightAndTheBatchResumesExa
     EXPECT_TRUE(ids.insert(after[i].run_id).second) << "twice: " << after[i].run_id;
     EXPECT_EQ(after[i].status, "parked") << after[i].run_id << ": " << after[i].reason;
     EXPECT_EQ(after[i].seed, i + 1);
+    EXPECT_GT(after[i].max_rss_kb, 10 * 1024) << after[i].run_id;  // a run with SUMO takes tens of MiB
   }
   for (const BatchRow& b : before) {  // finished before the signal: kept, not run again
     ASSERT_LT(static_cast<std::size_t>(b.index), after.size());
