@@ -49,34 +49,50 @@ tpcap_dir="${HYPARK_TPCAP_DIR:-$HYPARK_ROOT/../shared/benchmarks/tpcap}"
 
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-failed=0
-summary=()
-for t in "${targets[@]}"; do
-  bin="$build/fuzz_$t"
-  [ -x "$bin" ] || { echo "fuzz: no target $t" >&2; exit 2; }
-  corpus="$out/corpus/$t"
-  artifacts="$out/$t"
+# Runs one target; its verdict goes to $out/<target>.result.
+fuzz_one() {
+  local t=$1 bin="$build/fuzz_$1" corpus="$out/corpus/$1" artifacts="$out/$1" rc=0 runs rate f extra=()
   mkdir -p "$corpus" "$artifacts"
   cp -r "$HYPARK_ROOT/tests/fuzz/corpus/$t/." "$corpus/"
-  [ -d "$HYPARK_ROOT/tests/fuzz/regressions/$t" ] && cp -r "$HYPARK_ROOT/tests/fuzz/regressions/$t/." "$corpus/"
+  if [ -d "$HYPARK_ROOT/tests/fuzz/regressions/$t" ]; then cp -r "$HYPARK_ROOT/tests/fuzz/regressions/$t/." "$corpus/"; fi
   # The public TPCAP cases seed the TPCAP reader at run time; they are never copied into the repository.
-  [ "$t" = tpcap ] && [ -d "$tpcap_dir" ] && cp "$tpcap_dir"/*.csv "$corpus/" 2>/dev/null || true
-  extra=()
+  if [ "$t" = tpcap ] && [ -d "$tpcap_dir" ]; then cp "$tpcap_dir"/*.csv "$corpus/" 2>/dev/null || true; fi
   case "$t" in scenario | batch_spec) extra=(-dict="$dict") ;; esac
-  echo "fuzz: $t for ${seconds}s" >&2
-  rc=0
   "$bin" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
     -artifact_prefix="$artifacts/" "${extra[@]}" >"$out/$t.log" 2>&1 || rc=$?
   runs=$(grep -oE 'stat::number_of_executed_units: [0-9]+' "$out/$t.log" | awk '{print $2}' || true)
   rate=$(grep -oE 'stat::average_exec_per_sec: +[0-9]+' "$out/$t.log" | awk '{print $2}' || true)
-  if [ "$rc" -ne 0 ]; then
-    failed=1
-    summary+=("$t: FAILED (exit $rc), log $out/$t.log")
-    for f in "$artifacts"/*; do [ -e "$f" ] && summary+=("  failing input: $f"); done
-    grep -m1 -E 'ERROR: |SUMMARY: |fuzz: |terminate called' "$out/$t.log" | sed 's/^/  /' >&2 || true
-  else
-    summary+=("$t: ok, ${runs:-?} runs, ${rate:-?} exec/s")
-  fi
+  {
+    if [ "$rc" -ne 0 ]; then
+      echo "$t: FAILED (exit $rc), log $out/$t.log"
+      grep -m1 -E 'ERROR: |fuzz: |terminate called|what\(\)' "$out/$t.log" | sed 's/^/  /' || true
+      for f in "$artifacts"/*; do [ -e "$f" ] && echo "  failing input: $f"; done
+    else
+      echo "$t: ok, ${runs:-?} runs in ${seconds}s, ${rate:-?} exec/s"
+    fi
+  } >"$out/$t.result"
+  return "$rc"
+}
+
+for t in "${targets[@]}"; do
+  [ -x "$build/fuzz_$t" ] || { echo "fuzz: no target $t" >&2; exit 2; }
 done
-printf 'fuzz: %s\n' "${summary[@]}"
+# One target per core at a time.
+parallel=$(nproc)
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "$parallel" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  echo "fuzz: $t for ${seconds}s" >&2
+  fuzz_one "$t" &
+  running=$((running + 1))
+done
+wait || true
+failed=0
+for t in "${targets[@]}"; do
+  sed 's/^/fuzz: /' "$out/$t.result"
+  grep -q FAILED "$out/$t.result" && failed=1
+done
 exit "$failed"

@@ -127,8 +127,11 @@ void checkLineArcLine(const Pose2& p1, const Pose2& p2, Gear gear, double radius
   for (const Segment& s : path->segments())
     if (s.gear != gear) fuzz::violated(ctx + "a segment is driven in the other gear");
   if (std::abs(*length - path->length()) > tol.pos_m) fuzz::violated(ctx + "lineArcLineLength differs from the path");
-  // Reeds–Shepp is the shortest of all paths with this turning radius.
-  if (compare_reeds_shepp && path->length() < reedsSheppLength(p1, p2, radius_m) - tol.pos_m)
+  // Reeds–Shepp is the shortest of all paths with this turning radius. To
+  // where the path really ends: near-collinear poses (1e-9 m apart sideways)
+  // are joined by a straight line, and the Reeds–Shepp distance to a pose a
+  // hair to the side is much longer (it grows like the square root).
+  if (compare_reeds_shepp && path->length() < reedsSheppLength(p1, path->end(), radius_m) - tol.pos_m)
     fuzz::violated(ctx + "shorter than the Reeds–Shepp distance");
   // The same curve driven the other way: same length.
   if (const auto back = lineArcLineLength(p2, p1, opposite(gear), radius_m))
