@@ -40,6 +40,14 @@ Tolerance tolerance(const Pose2& a, const Pose2& b, double radius_m, double path
   return {1e-11 * size};
 }
 
+/// Comparing Reeds–Shepp lengths is worse conditioned than reaching the goal:
+/// the formulas work in radii, and for poses D apart an angle of a word is
+/// only known to ~eps·r/D, i.e. ~eps·r²/D metres of length (0.1 m for a 1e9 m
+/// radius and 100 m; 1e-12 m for a car). Floored at D = 1e-6·r.
+double lengthCompareTolerance(const Tolerance& tol, const Pose2& a, const Pose2& b, double radius_m) {
+  return tol.pos_m + 1e-12 * radius_m * std::min(1e6, radius_m / std::max(distance(a, b), 1e-300));
+}
+
 std::string str(const Pose2& p) {
   std::ostringstream s;
   s.precision(17);
@@ -102,14 +110,16 @@ void checkReedsShepp(const Pose2& from, const Pose2& to, double radius_m) {
                    std::to_string(path.length()));
   if (path.length() < distance(from, to) - tol.pos_m) fuzz::violated(ctx + "shorter than the straight line");
   if (countCusps(path) > 2) fuzz::violated(ctx + "a shortest Reeds–Shepp path has more than 2 cusps");
+  const double compare_m = lengthCompareTolerance(tol, from, to, radius_m);
   // Driving a path backwards joins the same poses the other way round: the
   // distance is symmetric.
   const double back = reedsSheppLength(to, from, radius_m);
-  if (std::abs(back - length) > tol.pos_m)
+  if (std::abs(back - length) > compare_m)
     fuzz::violated(ctx + "not symmetric: back " + std::to_string(back) + " vs " + std::to_string(length));
   for (const Path& candidate : reedsSheppCandidates(from, to, radius_m)) {
     checkPath(candidate, from, to, radius_m, ctx + "candidate: ");
-    if (candidate.length() < path.length() - tol.pos_m) fuzz::violated(ctx + "a candidate is shorter than the shortest");
+    if (candidate.length() < path.length() - compare_m)
+      fuzz::violated(ctx + "a candidate is shorter than the shortest");
   }
 }
 
@@ -131,7 +141,8 @@ void checkLineArcLine(const Pose2& p1, const Pose2& p2, Gear gear, double radius
   // where the path really ends: near-collinear poses (1e-9 m apart sideways)
   // are joined by a straight line, and the Reeds–Shepp distance to a pose a
   // hair to the side is much longer (it grows like the square root).
-  if (compare_reeds_shepp && path->length() < reedsSheppLength(p1, path->end(), radius_m) - tol.pos_m)
+  if (compare_reeds_shepp && path->length() < reedsSheppLength(p1, path->end(), radius_m) -
+                                                  lengthCompareTolerance(tol, p1, path->end(), radius_m))
     fuzz::violated(ctx + "shorter than the Reeds–Shepp distance");
   // The same curve driven the other way: same length.
   if (const auto back = lineArcLineLength(p2, p1, opposite(gear), radius_m))
