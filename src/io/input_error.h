@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstddef>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -29,9 +30,14 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// No hypark input comes near this; a device like /dev/zero would otherwise
+/// be read until memory runs out.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{256} << 20;
+
 /// Reads a whole user-supplied file. `what` names the kind of file for the
 /// message ("TPCAP file", "problem file", "log"): a missing, unreadable or
-/// directory path throws InputError "cannot read WHAT PATH: <reason>".
+/// directory path throws InputError "cannot read WHAT PATH: <reason>", one
+/// longer than kMaxInputFileBytes (256 MiB) "cannot read WHAT PATH: larger than 256 MiB".
 /// POSIX calls rather than std::ifstream so the reason is the real errno
 /// (an ifstream "opens" a directory and then reads nothing).
 inline std::string readInputFile(const std::string& path, std::string_view what) {
@@ -57,6 +63,11 @@ inline std::string readInputFile(const std::string& path, std::string_view what)
       throw fail(err);
     }
     data.append(buf, static_cast<std::size_t>(n));
+    if (data.size() > kMaxInputFileBytes) {
+      ::close(fd);
+      throw InputError("cannot read " + std::string(what) + " " + path + ": larger than " +
+                       std::to_string(kMaxInputFileBytes >> 20) + " MiB (not a hypark input)");
+    }
   }
   ::close(fd);
   return data;
