@@ -144,16 +144,24 @@ void validateProblem(const PlanProblem& p, const std::string& source) {
     throw fail("start (" + num(p.start.x) + ", " + num(p.start.y) + ", " + num(p.start.theta) + ") is not finite");
   if (!finitePose(p.goal))
     throw fail("goal (" + num(p.goal.x) + ", " + num(p.goal.y) + ", " + num(p.goal.theta) + ") is not finite");
+  // Obstacles before the bounds: default bounds are grown around the
+  // obstacles, and an infinite vertex would show as "non-finite bounds".
+  for (std::size_t i = 0; i < p.world.obstacles.size(); ++i) {
+    const Obstacle& o = p.world.obstacles[i];
+    if (const std::string d = obstacleDefect(o); !d.empty()) throw fail(obstacleName(o, i) + ": " + d);
+  }
   const Bounds& b = p.world.bounds;
   if (!std::isfinite(b.min_x) || !std::isfinite(b.min_y) || !std::isfinite(b.max_x) || !std::isfinite(b.max_y))
     throw fail("world.bounds has a non-finite value");
   if (!(b.min_x < b.max_x) || !(b.min_y < b.max_y))
     throw fail("world.bounds is empty: [" + num(b.min_x) + ", " + num(b.max_x) + "] x [" + num(b.min_y) + ", " +
                num(b.max_y) + "]");
-  for (std::size_t i = 0; i < p.world.obstacles.size(); ++i) {
-    const Obstacle& o = p.world.obstacles[i];
-    if (const std::string d = obstacleDefect(o); !d.empty()) throw fail(obstacleName(o, i) + ": " + d);
-  }
+  // A footprint that pokes out of the bounds is a plan outcome (start or goal
+  // in collision); a reference point outside them is a file that contradicts itself.
+  for (const auto& [pose, field] : {std::pair{&p.start, "start"}, {&p.goal, "goal"}})
+    if (!b.contains({pose->x, pose->y}))
+      throw fail(std::string(field) + " (" + num(pose->x) + ", " + num(pose->y) + ") is outside world.bounds [" +
+                 num(b.min_x) + ", " + num(b.max_x) + "] x [" + num(b.min_y) + ", " + num(b.max_y) + "]");
 }
 
 PlanProblem readProblemFile(const std::string& path) {

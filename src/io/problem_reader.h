@@ -24,7 +24,8 @@ void writeProblemFile(const std::string& path, const PlanProblem& problem);
 
 /// Checks what the planner relies on and throws InputError "SOURCE: ..."
 /// naming the offending field: a valid car (CarModel::validate), finite start
-/// and goal, finite non-empty bounds, and obstacles that make sense for their
+/// and goal, finite non-empty bounds that hold the start and goal positions
+/// (their footprints may still leave them: that is a plan outcome), and obstacles that make sense for their
 /// kind (Polygon: ≥ 3 points, non-zero area, not self-intersecting; Wall: ≥ 2
 /// points and width > 0; Car: exactly 4 points that pass the polygon checks),
 /// every coordinate finite.
