@@ -43,6 +43,17 @@ bool hasZeroArea(const std::vector<Point2>& poly) {
   return true;
 }
 
+bool containsPoint(const std::vector<Point2>& poly, const Point2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Point2& a = poly[i];
+    const Point2& b = poly[j];
+    if (orientation(a, b, p) == 0.0 && onSegment(p, a, b)) return true;
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
 double signedArea(const std::vector<Point2>& poly) {
   double a = 0.0;
   for (std::size_t i = 0, n = poly.size(); i < n; ++i) {

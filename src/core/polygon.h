@@ -36,6 +36,9 @@ std::vector<Point2> relativeTo(const std::vector<Point2>& points, const Point2& 
 /// far from the origin is judged like the same one near 0.
 bool hasZeroArea(const std::vector<Point2>& poly);
 
+/// Whether `p` lies inside the closed simple polygon or on its outline.
+bool containsPoint(const std::vector<Point2>& poly, const Point2& p);
+
 /// Whether segments [a,b] and [c,d] intersect (touching counts).
 bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/polygon.h"
 #include "io/input_error.h"
 #include "io/proto_convert.h"
 #include "io/problem_reader.h"
@@ -92,8 +93,12 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
   positive(x.max_maneuver_s, "execution.max_maneuver_s");
   nonNegative(x.settle_s, "execution.settle_s");
   nonNegative(x.parked_wait_s, "execution.parked_wait_s");
-  if (!s.boundary.empty())
+  if (!s.boundary.empty()) {
     if (const std::string d = polygonDefect(s.boundary); !d.empty()) throw fail("boundary " + d);
+    if (const auto* g = std::get_if<GoalPose>(&s.goal); g && !containsPoint(s.boundary, {g->x, g->y}))
+      throw fail("goal_pose (" + num(g->x) + ", " + num(g->y) +
+                 ") lies outside the boundary polygon (the area the ego may use)");
+  }
 }
 
 ScenarioSpec readScenarioFile(const std::string& path) {

@@ -22,7 +22,7 @@ ScenarioSpec parseScenario(const std::string& text, const std::string& file);
 /// "SOURCE: FIELD ..." naming the first bad field: no sumocfg, ego or goal; a
 /// negative space index; an empty lane; a non-finite number; a non-positive
 /// limit or horizon; an unknown objective; a boundary that is not a simple
-/// polygon of non-zero area.
+/// polygon of non-zero area, or a goal_pose outside the boundary.
 void validateScenario(const ScenarioSpec& spec, const std::string& source);
 
 /// The spec in text format, as readScenarioFile reads it back (logs keep it).
