@@ -84,6 +84,15 @@ BatchSpec parseBatchSpec(const std::string& text, const std::string& path) {
     g.goal_space.assign(f.goal_space().begin(), f.goal_space().end());
     g.maneuver.assign(f.maneuver().begin(), f.maneuver().end());
     g.traffic_per_hour.assign(f.traffic_per_hour().begin(), f.traffic_per_hour().end());
+    // Out-of-range values make a row that says why (the batch goes on); a
+    // value that is no number at all is a broken spec.
+    for (const auto& [values, field] : {std::pair{&g.space_width_m, "space_width_m"}, {&g.space_length_m, "space_length_m"},
+                                        {&g.aisle_width_m, "aisle_width_m"}, {&g.occupancy, "occupancy"},
+                                        {&g.traffic_per_hour, "traffic_per_hour"}})
+      for (std::size_t k = 0; k < values->size(); ++k)
+        if (!std::isfinite((*values)[k]))
+          throw fail("families[" + std::to_string(i) + "] (\"" + f.name() + "\") " + field + "[" + std::to_string(k) +
+                     "] = " + std::to_string((*values)[k]) + " is not a finite number");
     s.families.push_back(std::move(g));
   }
   if (m.seeds_size() > 0) s.seeds.assign(m.seeds().begin(), m.seeds().end());
