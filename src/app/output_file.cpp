@@ -1,6 +1,8 @@
 #include "app/output_file.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -38,6 +40,15 @@ void writeOutputFile(const std::string& path, const std::string& content) {
     fail("write");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename into");
+}
+
+void checkOutputWritable(const std::string& path) {
+  struct stat st {};
+  const bool existed = ::stat(path.c_str(), &st) == 0;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  ::close(fd);
+  if (!existed) std::remove(path.c_str());
 }
 
 }  // namespace hypark

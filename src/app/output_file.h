@@ -10,4 +10,12 @@ namespace hypark {
 /// system's reason.
 void writeOutputFile(const std::string& path, const std::string& content);
 
+/// Checks that `path` can be written, before a long computation that ends in
+/// writing it (or hands it to SUMO, which only says "Process Error"): opens
+/// it for writing without truncating, and removes it again if it did not
+/// exist. Throws std::runtime_error "cannot write PATH: <reason>" (a missing
+/// folder, a path under a regular file, /proc). A full device (/dev/full)
+/// opens fine and is found only when written.
+void checkOutputWritable(const std::string& path);
+
 }  // namespace hypark

@@ -257,6 +257,10 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
   std::optional<LogWriter> log;
   try {
     if (!o.log_file.empty()) log.emplace(o.log_file);  // opened now: an unwritable log fails before SUMO starts
+    // SUMO would refuse an unwritable FCD file with only "Process Error"; a
+    // picture that cannot be written should not wait for the run's end.
+    for (const std::string* f : {&o.fcd_file, &o.svg_file})
+      if (!f->empty()) checkOutputWritable(*f);
   } catch (const std::exception& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitOutputError;

@@ -24,6 +24,10 @@ struct Geometry {
 };
 
 std::optional<Geometry> solve(const Pose2& p1, const Pose2& p2, Gear gear, double min_radius_m) {
+  // Also refuses NaN and infinities.
+  for (const double v : {p1.x, p1.y, p2.x, p2.y})
+    if (!(std::abs(v) <= kLocalPlannerMaxCoordinate_m)) return std::nullopt;
+  if (!std::isfinite(p1.theta) || !std::isfinite(p2.theta)) return std::nullopt;
   const double g = sign(gear);
   const double c1 = std::cos(p1.theta), s1 = std::sin(p1.theta);
   const double c2 = std::cos(p2.theta), s2 = std::sin(p2.theta);

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "core/path.h"
+#include "plan/local_planner_limits.h"
 
 namespace hypark {
 
@@ -16,7 +17,8 @@ namespace hypark {
 /// radius is R = d·cot(|Δ|/2) (the largest arc that fits) and the length
 /// ||a| − |b|| + R·|Δ|. Infeasible when R < min_radius_m, when the headings are
 /// opposite, or when they are parallel and p2 is not straight ahead (behind,
-/// for reverse) on p1's heading line.
+/// for reverse) on p1's heading line; and for poses that are not finite or
+/// have a coordinate beyond kLocalPlannerMaxCoordinate_m.
 std::optional<Path> lineArcLine(const Pose2& p1, const Pose2& p2, Gear gear, double min_radius_m);
 
 /// Length of lineArcLine(p1, p2, gear, r) without building it; nullopt when infeasible.

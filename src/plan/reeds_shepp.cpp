@@ -391,6 +391,10 @@ void validate(const char* fn, const Pose2& from, const Pose2& to, double radius)
     throw std::invalid_argument(std::string(fn) + ": turning_radius_m must be finite and > 0 with a finite 1/r, got " +
                                 format(radius));
   }
+  for (const double v : {from.x, from.y, to.x, to.y})
+    if (!(std::abs(v) <= kLocalPlannerMaxCoordinate_m))
+      throw std::invalid_argument(std::string(fn) + ": coordinate " + format(v) + " is beyond " +
+                                  format(kLocalPlannerMaxCoordinate_m) + " m");
   // Not a NaN test: an overflowing difference is +inf and fails it too.
   const double radii = std::hypot(to.x - from.x, to.y - from.y) / radius;
   if (!(radii <= kReedsSheppMaxRadii))

@@ -4,6 +4,7 @@
 
 #include "core/path.h"
 #include "core/pose2.h"
+#include "plan/local_planner_limits.h"
 
 namespace hypark {
 
@@ -37,7 +38,8 @@ inline constexpr double kReedsSheppTurnsRadii = 32.0;
 ///
 /// Throws std::invalid_argument for non-finite poses, a radius that is not
 /// finite and > 0 (or so small that 1/r overflows, or so large that the
-/// path's length in metres would), or poses more than kReedsSheppMaxRadii
+/// path's length in metres would), a coordinate beyond
+/// kLocalPlannerMaxCoordinate_m, or poses more than kReedsSheppMaxRadii
 /// turning radii apart.
 Path reedsSheppShortest(const Pose2& from, const Pose2& to, double turning_radius_m);
 

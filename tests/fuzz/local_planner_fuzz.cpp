@@ -169,13 +169,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Where Reeds–Shepp must refuse the input, and where it may (documented in
   // reeds_shepp.h); everything else must give a path.
   const double radii = std::hypot(to.x - from.x, to.y - from.y) / radius;
-  const bool must_refuse = !finite(from) || !finite(to) || !(radii <= kReedsSheppMaxRadii);
+  const bool in_range = std::max({std::abs(from.x), std::abs(from.y), std::abs(to.x), std::abs(to.y)}) <=
+                        kLocalPlannerMaxCoordinate_m;
+  const bool must_refuse = !finite(from) || !finite(to) || !in_range || !(radii <= kReedsSheppMaxRadii);
   const bool may_refuse = must_refuse || !std::isfinite((radii + kReedsSheppTurnsRadii) * radius);
+  if (!finite(from) || !finite(to) || !in_range)
+    for (const Gear gear : {Gear::Forward, Gear::Reverse})
+      if (lineArcLine(from, to, gear, radius) || lineArcLineLength(from, to, gear, radius))
+        fuzz::violated(context("lineArcLine", from, to, radius) + "accepted out-of-range poses");
   if (must_refuse) {
     try {
       (void)reedsSheppShortest(from, to, radius);
     } catch (const std::invalid_argument&) {
-      return 0;  // line–arc–line promises nothing for such poses either
+      return 0;
     }
     fuzz::violated(context("reedsSheppShortest", from, to, radius) + "accepted out-of-range poses");
   }

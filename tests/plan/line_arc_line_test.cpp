@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 namespace hypark {
@@ -107,6 +108,14 @@ TEST(LineArcLine, UTurnWithAStraightPartBelowTheRoundingOfAAndB) {
   ASSERT_EQ(path->size(), 2u);
   EXPECT_TRUE(path->segments()[0].isLine());
   expectReaches(*path, p1, p2);
+}
+
+TEST(LineArcLine, PosesNearTheLargestDoubleAreInfeasible) {
+  // The straight part ran past -1.8e308 and the path held -inf (found by fuzzing).
+  const Pose2 p1{0.26, -1.07e308, 0.074}, p2{0.23, -20, -3.11};
+  EXPECT_FALSE(lineArcLine(p1, p2, Gear::Forward, kRmin));
+  EXPECT_FALSE(lineArcLineLength(p1, p2, Gear::Forward, kRmin));
+  EXPECT_FALSE(lineArcLine({std::nan(""), 0, 0}, p2, Gear::Forward, kRmin));
 }
 
 }  // namespace

@@ -357,6 +357,7 @@ TEST(ReedsShepp, RejectsBadInput) {
   // Finite, but the squared distance in radii overflows: there was no word
   // left and the "shortest path" came back empty (found by fuzzing).
   EXPECT_THROW(reedsSheppShortest({1.7e242, 0.0, 0.0}, goal, 3.0), std::invalid_argument);
+  EXPECT_THROW(reedsSheppShortest({1e145, 0.0, 0.0}, goal, 1e-10), std::invalid_argument);
   // A subnormal radius is > 0, but 1/r is infinite.
   EXPECT_THROW(reedsSheppShortest(ok, goal, 5e-321), std::invalid_argument);
   try {
