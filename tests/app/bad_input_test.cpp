@@ -480,6 +480,21 @@ TEST(BadOutput, RunLogUnderARegularFileFailsBeforeSumoStarts) {
   EXPECT_EQ(r.out, "") << "no outcome: the run did not start";
 }
 
+TEST(BadOutput, RunFcdUnderARegularFileFailsBeforeSumoStarts) {
+  Scratch s("run_fcd_notdir");
+  const std::string file = s.write("file", "x");
+  const CommandRun r = runHypark("run " + shippedScenario("angled_lot") + " --fcd " + file + "/fcd.xml");
+  expectOneLineError(r, 3, {file + "/fcd.xml", "Not a directory"});
+  EXPECT_EQ(r.err.find("Process Error"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "") << "no outcome: the run did not start";
+}
+
+TEST(BadOutput, RunSvgInProcFailsBeforeSumoStarts) {
+  const CommandRun r = runHypark("run " + shippedScenario("angled_lot") + " --svg /proc/hypark.svg");
+  expectOneLineError(r, 3, {"/proc/hypark.svg"});
+  EXPECT_EQ(r.out, "") << "no outcome: the run did not start";
+}
+
 TEST(BadOutput, AnEarlierLogSurvivesARunRefusedAfterTheLogWasOpened) {
   // The log opens before the SUMO files are read; the missing network is
   // found after that, and the earlier log must still be there, whole.
