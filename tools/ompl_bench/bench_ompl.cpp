@@ -8,9 +8,11 @@
 //
 // Writes DIR/runs.csv (one row per run, appended as it goes), DIR/results.md
 // (targets and the full table), DIR/length.svg and DIR/cusps.svg, one picture
-// per problem in DIR/pictures/, and the problems themselves (snapshots of
+// per problem in DIR/pictures/ (their paths in DIR/best_paths.tsv), and the problems themselves (snapshots of
 // the SUMO scenarios included) as plan requests in DIR/problems/, which
 // `hypark plan --problem` and `bench_ompl --problem` read back.
+// `--planner ID --reuse OLD_DIR` runs only those planners and takes every other
+// planner's rows and paths from OLD_DIR (e.g. the 10 s reference).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -29,6 +31,7 @@
 #include "core/path_metrics.h"
 #include "io/problem_reader.h"
 #include "ompl_bench/bench_problems.h"
+#include "ompl_bench/best_paths.h"
 #include "ompl_bench/bench_report.h"
 #include "ompl_bench/bench_rows.h"
 #include "ompl_bench/isolated_run.h"
@@ -51,6 +54,8 @@ struct Options {
   std::vector<std::string> only;
   std::vector<std::string> problem_files;
   std::vector<std::string> planners;
+  std::string reuse;
+  int hypark_threads{1};
   int seeds{20};
   int first_seed{1};
   int reference_seeds{-1};
@@ -81,10 +86,10 @@ double medianWallMs(const std::vector<RunRow>& rows, const std::string& problem,
 }
 
 PlannerRun runHypark(const PlanProblem& problem, int k, const std::string& preset, double budget_ms,
-                     std::uint32_t seed) {
+                     std::uint32_t seed, int threads) {
   HybridConfig config;
   config.k = k;
-  config.threads = 1;  // OMPL's planners use one core; so does hypark here
+  config.threads = threads;  // 1 by default: OMPL's planners use one core
   config.cprm.seed = seed;
   config.cprm.time_budget_ms = budget_ms;
   config.cprm.weights = costPreset(preset);
@@ -103,7 +108,7 @@ PlannerRun runHypark(const PlanProblem& problem, int k, const std::string& prese
 int main(int argc, char** argv) {
   Options o;
   o.tpcap_dir = std::getenv("HYPARK_TPCAP_DIR") ? std::getenv("HYPARK_TPCAP_DIR") : HYPARK_DEFAULT_TPCAP_DIR;
-  const std::vector<PlannerLabel> all_planners{
+  std::vector<PlannerLabel> all_planners{
       {"hypark_cprm", "hypark C-PRM (k = 1)"},
       {"hypark_hybrid_fr", "hypark hybrid k = 6 fewest-reversals"},
       {"hypark_hybrid_short", "hypark hybrid k = 6 shortest"},
@@ -122,7 +127,10 @@ int main(int argc, char** argv) {
   app.add_option("--only", o.only, "only the problems with these names");
   std::vector<std::string> ids;
   for (const auto& p : all_planners) ids.push_back(p.id);
-  app.add_option("--planner", o.planners, "only these planners")->check(CLI::IsMember(ids));
+  app.add_option("--planner", o.planners, "run only these planners")->check(CLI::IsMember(ids));
+  app.add_option("--reuse", o.reuse, "take the other planners' runs and paths from this earlier results folder");
+  app.add_option("--hypark-threads", o.hypark_threads, "threads of hypark's k runs (OMPL's planners use one)")
+      ->check(CLI::Range(1, 64));
   app.add_option("--seeds", o.seeds, "seeds per planner and problem")->check(CLI::PositiveNumber);
   app.add_option("--first-seed", o.first_seed, "first seed");
   app.add_option("--reference-seeds", o.reference_seeds, "seeds of the long-budget reference (default --seeds)");
@@ -135,14 +143,13 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   if (o.reference_seeds < 0) o.reference_seeds = o.seeds;
-  std::vector<PlannerLabel> planners;
-  for (PlannerLabel p : all_planners) {
-    if (!o.planners.empty() && std::find(o.planners.begin(), o.planners.end(), p.id) == o.planners.end()) continue;
+  for (PlannerLabel& p : all_planners)
     if (p.id == "ompl_bitstar_10s")
       p.label = std::string("OMPL ") + (o.reference == "bitstar" ? "BIT*" : "RRT*") + " " +
                 std::to_string(static_cast<int>(o.reference_ms / 1000)) + " s (reference)";
-    planners.push_back(p);
-  }
+  auto runs = [&](const std::string& id) {
+    return o.planners.empty() || std::find(o.planners.begin(), o.planners.end(), id) != o.planners.end();
+  };
   auto wanted = [&](const std::string& family) {
     return std::find(o.families.begin(), o.families.end(), family) != o.families.end();
   };
@@ -171,18 +178,39 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  // Rows and pictures of planners not run now come from --reuse DIR.
+  std::vector<RunRow> reused;
+  BestPaths reused_best;
+  if (!o.reuse.empty()) {
+    try {
+      reused = readCsvRows((fs::path(o.reuse) / "runs.csv").string());
+      reused_best = readBestPaths((fs::path(o.reuse) / "best_paths.tsv").string());
+    } catch (const std::exception& e) {
+      std::cerr << "bench_ompl: --reuse: " << e.what() << "\n";
+      return 1;
+    }
+  }
   const std::string csv_path = (fs::path(o.output) / "runs.csv").string();
   std::ofstream csv(csv_path, std::ios::trunc);
   csv << csvHeader() << "\n";
   std::vector<RunRow> rows;
-  std::map<std::string, std::map<std::string, Path>> best_paths;
-  std::map<std::string, std::map<std::string, std::string>> captions;
+  BestPaths best;
   for (const BenchProblem& bp : problems) {
     const PlanProblem& problem = bp.problem;
     writeProblemFile((fs::path(o.output) / "problems" / (fileName(problem.name) + ".pbtxt")).string(), problem);
     const CollisionWorld metrics_world(problem.world, problem.car);
     const double rs_bound = reedsSheppLength(problem.start, problem.goal, problem.car.minTurningRadius_m());
-    for (const PlannerLabel& pl : planners) {
+    for (const PlannerLabel& pl : all_planners) {
+      if (!runs(pl.id)) {
+        int taken = 0;
+        for (const RunRow& r : reused)
+          if (r.problem == problem.name && r.planner == pl.id) csv << csvLine(r) << "\n", rows.push_back(r), ++taken;
+        if (taken > 0 && reused_best[problem.name].count(pl.id))
+          best[problem.name][pl.id] = reused_best[problem.name][pl.id];
+        if (taken > 0) std::fprintf(stderr, "%-28s %-22s %d rows from %s\n", problem.name.c_str(), pl.id.c_str(), taken,
+                                    o.reuse.c_str());
+        continue;
+      }
       const bool reference = pl.id == "ompl_bitstar_10s";
       double budget = o.budget_ms;
       if (pl.id == "ompl_rrtstar_eqtime") {
@@ -198,9 +226,9 @@ int main(int argc, char** argv) {
       for (int i = 0; i < seeds; ++i) {
         const auto seed = static_cast<std::uint32_t>(o.first_seed + i);
         PlannerRun run;
-        if (pl.id == "hypark_cprm") run = runHypark(problem, 1, "fewest-reversals", budget, seed);
-        else if (pl.id == "hypark_hybrid_fr") run = runHypark(problem, 6, "fewest-reversals", budget, seed);
-        else if (pl.id == "hypark_hybrid_short") run = runHypark(problem, 6, "shortest", budget, seed);
+        if (pl.id == "hypark_cprm") run = runHypark(problem, 1, "fewest-reversals", budget, seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_fr") run = runHypark(problem, 6, "fewest-reversals", budget, seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_short") run = runHypark(problem, 6, "shortest", budget, seed, o.hypark_threads);
         else {
           const OmplPlanner which = pl.id == "ompl_rrtc_simplify"    ? OmplPlanner::RrtConnectSimplified
                                     : pl.id == "ompl_rrtstar_eqtime" ? OmplPlanner::RrtStar
@@ -222,14 +250,13 @@ int main(int argc, char** argv) {
           r.min_clearance_m = m.min_clearance_m;
           if (r.checker_ok) {
             ++successes;
-            auto best = best_paths[problem.name].find(pl.id);
-            if (best == best_paths[problem.name].end() || r.length_m < best->second.length()) {
-              best_paths[problem.name][pl.id] = run.path;
+            const auto known = best[problem.name].find(pl.id);
+            if (known == best[problem.name].end() || r.length_m < known->second.path.length()) {
               std::ostringstream c;
               c.imbue(std::locale::classic());
               c.precision(2);
               c << std::fixed << r.length_m << " m, " << r.cusps << " cusps (seed " << seed << ")";
-              captions[problem.name][pl.id] = c.str();
+              best[problem.name][pl.id] = BestPath{c.str(), run.path};
             }
           }
         }
@@ -239,17 +266,24 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%-28s %-22s %2d/%2d  median %.0f ms\n", problem.name.c_str(), pl.id.c_str(), successes,
                    seeds, medianWallMs(rows, problem.name, pl.id));
     }
-    std::ofstream(fs::path(o.output) / "pictures" / (fileName(problem.name) + ".svg"))
-        << problemPictureSvg(problem, planners, best_paths[problem.name], captions[problem.name]);
   }
+  // The report's columns: every planner that has rows, in the fixed order.
+  std::vector<PlannerLabel> planners;
+  for (const PlannerLabel& pl : all_planners)
+    if (std::any_of(rows.begin(), rows.end(), [&](const RunRow& r) { return r.planner == pl.id; }))
+      planners.push_back(pl);
+  for (const BenchProblem& bp : problems)
+    std::ofstream(fs::path(o.output) / "pictures" / (fileName(bp.problem.name) + ".svg"))
+        << problemPictureSvg(bp.problem, planners, best[bp.problem.name]);
+  writeBestPaths((fs::path(o.output) / "best_paths.tsv").string(), best);
 
   std::ostringstream pre;
   const std::time_t now = std::time(nullptr);
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
   pre << "# hypark against OMPL\n\n"
-      << "- machine: " << cpuModel() << ", " << std::thread::hardware_concurrency() << " cores; one run at a time, "
-      << "one thread per planner\n"
+      << "- machine: " << cpuModel() << ", " << std::thread::hardware_concurrency() << " cores; one run at a time; "
+      << "OMPL single-threaded, hypark's k runs on " << o.hypark_threads << " thread(s)\n"
       << "- hypark " << hyparkVersion() << ", OMPL " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.' << OMPL_PATCH_VERSION
       << " (Debian libompl-dev), " << date << "\n"
       << "- seeds " << o.first_seed << "–" << o.first_seed + o.seeds - 1 << " per planner and problem (reference: "

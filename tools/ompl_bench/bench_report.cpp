@@ -203,8 +203,7 @@ std::string metricPlotSvg(const std::vector<RunRow>& rows, const std::vector<Pla
 }
 
 std::string problemPictureSvg(const PlanProblem& problem, const std::vector<PlannerLabel>& planners,
-                              const std::map<std::string, Path>& best_paths,
-                              const std::map<std::string, std::string>& captions) {
+                              const std::map<std::string, BestPath>& best) {
   std::vector<Pose2> poses{problem.start, problem.goal};
   Bounds b = svg::fitFootprints(problem.world.bounds, problem.car, poses);
   const double ppm = std::clamp(360.0 / std::max(b.width(), b.height()), 4.0, 30.0);
@@ -226,20 +225,19 @@ std::string problemPictureSvg(const PlanProblem& problem, const std::vector<Plan
     const double x0 = pad + panel_w * (j % columns), y0 = title_h + panel_h * (j / columns);
     o << "<g class='panel' data-planner='" << planners[j].id << "' transform='translate(" << x0 << ' ' << y0
       << ")'>\n";
-    const auto caption = captions.find(planners[j].id);
+    const auto b = best.find(planners[j].id);
     o << "<text x='0' y='14' font-weight='bold'>" << svg::escape(planners[j].label) << "</text>\n"
       // A nested <svg> clips what lies outside the panel (obstacles beyond the area).
       << "<svg x='0' y='" << caption_h << "' width='" << cv.width() << "' height='" << cv.height()
       << "' overflow='hidden'>\n";
     svg::drawWorld(o, cv, problem.world);
-    const auto path = best_paths.find(planners[j].id);
-    if (path != best_paths.end()) {
-      svg::drawGearPath(o, cv, path->second, 2.0);
-      svg::drawCusps(o, cv, path->second);
+    if (b != best.end()) {
+      svg::drawGearPath(o, cv, b->second.path, 2.0);
+      svg::drawCusps(o, cv, b->second.path);
     }
     svg::drawStartGoal(o, cv, problem.car, problem.start, problem.goal);
     o << "<text x='6' y='" << cv.height() - 8 << "' font-size='12' fill='#222'>"
-      << svg::escape(caption != captions.end() ? caption->second : "no checked path") << "</text>\n";
+      << svg::escape(b != best.end() ? b->second.caption : "no checked path") << "</text>\n";
     o << "</svg></g>\n";
   }
   svg::drawGearKey(o, pad, height - 8);

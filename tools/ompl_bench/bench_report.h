@@ -6,6 +6,7 @@
 
 #include "ompl_bench/bench_rows.h"
 #include "core/path.h"
+#include "ompl_bench/best_paths.h"
 #include "plan/plan_problem.h"
 
 namespace hypark::bench {
@@ -41,7 +42,6 @@ std::string metricPlotSvg(const std::vector<RunRow>& rows, const std::vector<Pla
 /// One SVG for a problem: a panel per planner with its shortest successful
 /// path drawn by gear, its length and cusps in the panel's title.
 std::string problemPictureSvg(const PlanProblem& problem, const std::vector<PlannerLabel>& planners,
-                              const std::map<std::string, Path>& best_paths,
-                              const std::map<std::string, std::string>& captions);
+                              const std::map<std::string, BestPath>& best);
 
 }  // namespace hypark::bench

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <stdexcept>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -77,6 +79,57 @@ std::string csvLine(const RunRow& r) {
   if (r.solved && r.rs_bound_m > 0) o << r.length_m / r.rs_bound_m;
   o << ',' << quoted(r.checker_failure) << ',' << quoted(r.note);
   return o.str();
+}
+
+namespace {
+
+// Splits one CSV line, undoing csvLine's quoting (no field spans lines).
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted_field = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted_field) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
+      else if (c == '"') quoted_field = false;
+      else out.back() += c;
+    } else if (c == '"') {
+      quoted_field = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+double number(const std::string& s) { return s.empty() ? 0.0 : std::stod(s); }
+
+}  // namespace
+
+std::vector<RunRow> readCsvRows(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::string line;
+  if (!std::getline(in, line) || line != csvHeader())
+    throw std::runtime_error(path + ":1: not a bench_ompl runs.csv (header differs)");
+  std::vector<RunRow> rows;
+  for (int n = 2; std::getline(in, line); ++n) {
+    const auto f = csvFields(line);
+    if (f.size() != 16) throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 16 fields");
+    try {
+      RunRow r;
+      r.problem = f[0], r.family = f[1], r.planner = f[2], r.seed = static_cast<std::uint32_t>(std::stoul(f[3]));
+      r.budget_ms = number(f[4]), r.solved = f[5] == "1", r.checker_ok = f[6] == "1", r.wall_ms = number(f[7]);
+      r.length_m = number(f[8]), r.cusps = static_cast<int>(number(f[9])), r.reverse_length_m = number(f[10]);
+      r.min_clearance_m = number(f[11]), r.rs_bound_m = number(f[12]), r.checker_failure = f[14], r.note = f[15];
+      rows.push_back(std::move(r));
+    } catch (const std::logic_error&) {
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": a number field is not a number");
+    }
+  }
+  return rows;
 }
 
 }  // namespace hypark::bench

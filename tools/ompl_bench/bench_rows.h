@@ -58,4 +58,8 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRow>& rows);
 std::string csvHeader();
 std::string csvLine(const RunRow& r);
 
+/// The rows of a runs.csv that csvHeader/csvLine wrote. Throws
+/// std::runtime_error "FILE:LINE: ..." for another header or a broken row.
+std::vector<RunRow> readCsvRows(const std::string& path);
+
 }  // namespace hypark::bench
