@@ -13,6 +13,7 @@
 
 #include "io/problem_reader.h"
 #include "io/tpcap_reader.h"
+#include "ompl_bench/best_paths.h"
 #include "ompl_bench/bench_rows.h"
 #include "ompl_bench/isolated_run.h"
 #include "ompl_bench/ompl_car_space.h"
@@ -139,6 +140,35 @@ TEST(BenchRows, SummaryCountsCheckerFailuresApartAndTakesMediansOverSuccesses) {
   EXPECT_DOUBLE_EQ(s[0].median_length_ratio, 1.1);
 }
 
+TEST(BenchRows, CsvAndBestPathsReadBackExactly) {
+  const fs::path dir = fs::temp_directory_path() / ("bench_rows_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  RunRow r;
+  r.problem = "lot \"a\", b", r.family = "generated", r.planner = "ompl_rrtc6_ph", r.seed = 7, r.budget_ms = 5000;
+  r.solved = true, r.checker_ok = false, r.checker_failure = "collides at s = 3.2 m, pose (1, 2, 0.5)";
+  r.wall_ms = 12.345678, r.length_m = 11.25, r.cusps = 3, r.reverse_length_m = 4.5, r.min_clearance_m = 0.03125;
+  r.rs_bound_m = 5.75, r.note = "6/6 inputs";
+  std::ofstream(dir / "runs.csv") << csvHeader() << "\n" << csvLine(r) << "\n";
+  const auto rows = readCsvRows((dir / "runs.csv").string());
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(csvLine(rows[0]), csvLine(r));
+  EXPECT_EQ(rows[0].problem, r.problem);
+  EXPECT_EQ(rows[0].checker_failure, r.checker_failure);
+
+  const PlannerRun run = runIsolated([] { return runOmplPlanner(case1(), OmplPlanner::RrtConnectSimplified, 5000, 1); }, 60);
+  ASSERT_TRUE(run.solved);
+  BestPaths best;
+  best["Case1"]["ompl_rrtc_simplify"] = BestPath{"13.84 m, 2 cusps (seed 1)", run.path};
+  writeBestPaths((dir / "best_paths.tsv").string(), best);
+  const BestPaths back = readBestPaths((dir / "best_paths.tsv").string());
+  EXPECT_EQ(back.at("Case1").at("ompl_rrtc_simplify").caption, "13.84 m, 2 cusps (seed 1)");
+  EXPECT_EQ(back.at("Case1").at("ompl_rrtc_simplify").path.segments(), run.path.segments());
+
+  std::ofstream(dir / "bad.csv") << "problem,planner\nx,y\n";
+  EXPECT_THROW(readCsvRows((dir / "bad.csv").string()), std::runtime_error);
+  fs::remove_all(dir);
+}
+
 TEST(BenchOmpl, SmallRunWritesEveryOutput) {
   const fs::path out = fs::temp_directory_path() / ("bench_ompl_test_" + std::to_string(::getpid()));
   fs::remove_all(out);
@@ -166,7 +196,21 @@ TEST(BenchOmpl, SmallRunWritesEveryOutput) {
   const PlanProblem snapshot = readProblemFile((out / "problems/Case1.pbtxt").string());
   EXPECT_EQ(snapshot.start, case1().start);
   EXPECT_EQ(snapshot.world.obstacles.size(), case1().world.obstacles.size());
+
+  // Rerun only C-PRM and take the rest from the first run: same rows for them.
+  const fs::path again = out.string() + "_reuse";
+  const std::string cmd2 = std::string(BENCH_OMPL_BINARY) + " --family tpcap --only Case1 --seeds 2 --planner" +
+                           " hypark_cprm --reuse " + out.string() + " --output " + again.string() + " 2>/dev/null >/dev/null";
+  ASSERT_EQ(std::system(cmd2.c_str()), 0) << cmd2;
+  const auto first = readCsvRows((out / "runs.csv").string()), second = readCsvRows((again / "runs.csv").string());
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t i = 0; i < first.size(); ++i)
+    if (first[i].planner != "hypark_cprm") EXPECT_EQ(csvLine(first[i]), csvLine(second[i]));
+  std::stringstream picture;
+  picture << std::ifstream(again / "pictures/Case1.svg").rdbuf();
+  EXPECT_NE(picture.str().find("data-planner='ompl_bitstar_10s'"), std::string::npos);
   fs::remove_all(out);
+  fs::remove_all(again);
 }
 
 }  // namespace
