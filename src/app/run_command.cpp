@@ -1,5 +1,6 @@
 #include "app/run_command.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -52,12 +53,16 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& o) {
 namespace {
 
 volatile std::sig_atomic_t g_run_stop_signal = 0;
+std::atomic<bool> g_cancel_planning{false};  // lock-free, so a signal handler may set it
+static_assert(std::atomic<bool>::is_always_lock_free);
 
-// The first SIGINT or SIGTERM asks the run to stop at its next step boundary;
-// both go back to their default action at once, so a second one kills the
-// process (the log still ends with its last whole record).
+// The first SIGINT or SIGTERM asks the run to stop at its next step boundary
+// and cancels a plan in progress; both go back to their default action at
+// once, so a second one kills the process (the log still ends with its last
+// whole record).
 extern "C" void onRunStopSignal(int sig) {
   g_run_stop_signal = sig;
+  g_cancel_planning.store(true, std::memory_order_relaxed);
   struct sigaction dfl {};
   dfl.sa_handler = SIG_DFL;
   ::sigaction(SIGINT, &dfl, nullptr);
@@ -69,6 +74,7 @@ class StopSignals {
  public:
   StopSignals() {
     g_run_stop_signal = 0;
+    g_cancel_planning = false;
     struct sigaction sa {};
     sa.sa_handler = onRunStopSignal;
     sigemptyset(&sa.sa_mask);
@@ -269,7 +275,7 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
   RunOutcome outcome;
   const StopSignals stop_signals;
   try {
-    outcome = runScenario(spec, RunOutputs{o.fcd_file}, recorder, &StopSignals::stopReason);
+    outcome = runScenario(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
   } catch (const SumoInputError& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitBadInput;

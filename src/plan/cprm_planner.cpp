@@ -96,7 +96,7 @@ CprmPlanner::CprmPlanner(const CollisionWorld& world, const CprmConfig& config) 
 }
 
 CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes,
-                               Clock::time_point deadline) const {
+                               Deadline deadline) const {
   CprmOutcome out;
   out.stats.control_nodes = static_cast<int>(control_.nodes().size());
   out.stats.control_edges = static_cast<int>(control_.edges().size());
@@ -217,10 +217,11 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
   auto t_search = Clock::now();
   double check_ms = 0.0;
   while (true) {
-    if (Clock::now() > deadline) {
+    if (deadline.passed()) {
       out.status = PlanStatus::BudgetExhausted;
-      out.reason = "time budget of " + std::to_string(config_.time_budget_ms) + " ms exhausted after " +
-                   std::to_string(out.stats.lazy_iterations) + " lazy iterations";
+      out.reason = (deadline.cancelled() ? std::string("cancelled")
+                                         : "time budget of " + std::to_string(config_.time_budget_ms) + " ms exhausted") +
+                   " after " + std::to_string(out.stats.lazy_iterations) + " lazy iterations";
       break;
     }
     ++out.stats.lazy_iterations;
@@ -283,10 +284,15 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
 }
 
 CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
-                     const QueryEscapes& escapes, Clock::time_point deadline) {
+                     const QueryEscapes& escapes, Deadline deadline) {
   CprmOutcome total;
   CprmConfig round_config = config;
   for (int round = 0; round < std::max(1, config.roadmap_rounds); ++round) {
+    if (deadline.cancelled()) {  // a roadmap is the costly part: not one more once cancelled
+      total.status = PlanStatus::BudgetExhausted;
+      total.reason = "cancelled before roadmap " + std::to_string(round + 1);
+      break;
+    }
     const CprmPlanner planner(world, round_config);
     CprmOutcome out = planner.query(start, goal, escapes, deadline);
     for (const PhaseTiming& t : out.timings) addTiming(total.timings, t.phase, t.ms);

@@ -45,7 +45,7 @@ class CprmPlanner {
   /// starts and goals are added and the search runs again.
   /// `escapes` belong to this start and goal (shared between runs).
   CprmOutcome query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes,
-                    Clock::time_point deadline) const;
+                    Deadline deadline) const;
 
   const ControlRoadmap& controlRoadmap() const { return control_; }
   const ApproximateRoadmap& approximateRoadmap() const { return approx_; }
@@ -63,8 +63,8 @@ class CprmPlanner {
 /// One seeded C-PRM run: builds a roadmap and queries it; when the roadmap
 /// holds no route, a denser one (twice the samples, the next seed stream) is
 /// built and queried, up to `CprmConfig::roadmap_rounds` roadmaps or the
-/// deadline. Timings and statistics add up over the rounds.
+/// deadline (or its cancellation). Timings and statistics add up over the rounds.
 CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
-                     const QueryEscapes& escapes, Clock::time_point deadline);
+                     const QueryEscapes& escapes, Deadline deadline);
 
 }  // namespace hypark

@@ -54,7 +54,7 @@ std::uint64_t runSeed(std::uint64_t seed, int i) {
 // The k independent C-PRM runs on a small thread pool. Each run writes only
 // its own slot, so the outcome does not depend on the number of threads.
 std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridConfig& config, const Pose2& start,
-                                     const Pose2& goal, Clock::time_point deadline) {
+                                     const Pose2& goal, Deadline deadline) {
   const int k = std::max(1, config.k);
   std::vector<CprmOutcome> runs(static_cast<std::size_t>(k));
   const QueryEscapes escapes(world, start, goal, EscapeConfig{.max_moves = config.cprm.escape_depth});
@@ -87,14 +87,15 @@ std::string describe(const Pose2& p) {
 
 }  // namespace
 
-PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config) {
+PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, const std::atomic<bool>* cancel) {
   const auto t0 = Clock::now();
   problem.car.validate();
   validate(config.cprm.weights);
   requireFinite("start", problem.start);
   requireFinite("goal", problem.goal);
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double, std::milli>(config.cprm.time_budget_ms));
+  const Deadline deadline(t0 + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double, std::milli>(config.cprm.time_budget_ms)),
+                          cancel);
 
   if (std::hypot(problem.goal.x - problem.start.x, problem.goal.y - problem.start.y) < 1e-9 &&
       std::abs(normalizeAngle(problem.goal.theta - problem.start.theta)) < 1e-9) {
@@ -173,7 +174,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config) 
               local = h.path;
               result.cost = h.cost;
             }
-            if (!improved || Clock::now() > deadline) break;
+            if (!improved || deadline.passed()) break;
             pool.push_back(h.path);
           }
         }
@@ -201,7 +202,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config) 
   // grown by that smaller margin.
   const auto t_first = Clock::now();
   if (attempt(config.cprm.collision_margin_m) && config.cprm.tight_margin_m > 0.0 &&
-      config.cprm.tight_margin_m < config.cprm.collision_margin_m && Clock::now() < deadline) {
+      config.cprm.tight_margin_m < config.cprm.collision_margin_m && !deadline.passed()) {
     const double first_ms = msSince(t_first);
     attempt(config.cprm.tight_margin_m);
     result.timings.insert(result.timings.begin(), PhaseTiming{"first_margin_attempt", first_ms});

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 #include "plan/plan_problem.h"
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
@@ -15,6 +17,11 @@ namespace hypark {
 ///
 /// Outcomes are values (status + reason); std::invalid_argument is thrown only
 /// for broken inputs (non-finite poses, bad vehicle or weights).
-PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config);
+///
+/// `cancel` (optional): once set, the query stops where it would stop for an
+/// exhausted time budget (status budget_exhausted, reason "cancelled ..."),
+/// or returns the best path found so far.
+PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config,
+                        const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace hypark

@@ -116,7 +116,7 @@ double clearanceCost(const Path& p, const CostWeights& w, const ClearanceFn& cle
 }  // namespace
 
 HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionWorld& world, const CostWeights& w,
-                               const HybridConfig& config, Clock::time_point deadline) {
+                               const HybridConfig& config, Deadline deadline) {
   HybridizationOutcome out;
   const double body_radius = world.car().maxCornerRadius_m();
   ClearanceFn clearance;
@@ -228,7 +228,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
   // Lazy search: check the crossovers of the cheapest route, drop the ones
   // that collide, cost the rest exactly (clearance), search again.
   std::optional<std::vector<int>> route;
-  while (Clock::now() <= deadline) {
+  while (!deadline.passed()) {
     const auto t_search = Clock::now();
     ++out.lazy_iterations;
     route = g.cheapestRoute(start, goal, w);

@@ -50,6 +50,6 @@ struct HybridizationOutcome {
 /// The inputs themselves are routes of the graph, so the result never costs
 /// more than the cheapest input.
 HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionWorld& world, const CostWeights& weights,
-                               const HybridConfig& config, Clock::time_point deadline);
+                               const HybridConfig& config, Deadline deadline);
 
 }  // namespace hypark

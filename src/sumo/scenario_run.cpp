@@ -141,7 +141,7 @@ struct StopRequested {
 
 class Run {
  public:
-  Run(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer, const StopCheck& stop)
+  Run(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer, const RunStop& stop)
       : spec_(spec), outputs_(outputs), observer_(observer), stop_(stop) {}
 
   RunOutcome execute();
@@ -172,7 +172,7 @@ class Run {
   const ScenarioSpec& spec_;
   const RunOutputs& outputs_;
   RunObserver& observer_;
-  const StopCheck& stop_;
+  const RunStop& stop_;
 
   SumoConfigFiles files_;
   std::vector<ParkingAreaXml> areas_;
@@ -371,7 +371,7 @@ bool Run::plan(const Pose2& start, double speed_mps) {
         return false;
       }
   }
-  const PlanResult result = planManeuver(problem, config);
+  const PlanResult result = planManeuver(problem, config, stop_.cancel_planning);
   observer_.onPlan(t, problem, config, result);
   outcome_.plan_ms += result.plan_ms;
   if (!result.solved()) {
@@ -490,8 +490,8 @@ std::string Run::egoLeft(const std::string& when) const {
 }
 
 void Run::checkStop() const {
-  if (!stop_) return;
-  if (std::string why = stop_(); !why.empty())
+  if (!stop_.check) return;
+  if (std::string why = stop_.check(); !why.empty())
     throw StopRequested{why + " at t = " + std::to_string(sumo_->time_s()) + " s"};
 }
 
@@ -822,7 +822,7 @@ RunOutcome Run::execute() {
 }  // namespace
 
 RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer,
-                       const StopCheck& stop) {
+                       const RunStop& stop) {
   Run run(spec, outputs, observer, stop);
   return run.execute();
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -16,9 +17,16 @@ struct RunOutputs {
 
 /// Asks a running scenario to stop: returns why (e.g. "SIGTERM"), or "" to go
 /// on. It is asked before every simulation step and after every plan, so a
-/// run stops at the next step boundary (a plan in progress runs to its end or
-/// its time budget first).
+/// run stops at the next step boundary.
 using StopCheck = std::function<std::string()>;
+
+/// How a run is stopped from outside (by a signal handler, say).
+struct RunStop {
+  StopCheck check;
+  /// Set when a stop is asked for: a plan in progress gives up at its next
+  /// look at the time budget instead of running to its end (optional).
+  const std::atomic<bool>* cancel_planning{nullptr};
+};
 
 /// Runs one scenario in SUMO: starts the simulation (with collision reports
 /// on), waits for the ego and the parked cars, takes the ego over, extracts
@@ -35,6 +43,6 @@ using StopCheck = std::function<std::string()>;
 /// the run ends with status interrupted and SUMO is closed; the outcome is
 /// reported as always.
 RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer,
-                       const StopCheck& stop = {});
+                       const RunStop& stop = {});
 
 }  // namespace hypark

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 
@@ -78,7 +79,8 @@ TEST(ScenarioRunFaults, AStopRequestEndsTheRunAtTheNextStepBoundary) {
   {
     RemovingLogger logger(path, spec, -1.0);
     // Asked before every step: stop once 30 steps have been driven.
-    out = runScenario(spec, {}, logger, [&] { return logger.steps >= 30 ? std::string("SIGTERM") : std::string(); });
+    out = runScenario(spec, {}, logger,
+                      {.check = [&] { return logger.steps >= 30 ? std::string("SIGTERM") : std::string(); }});
     steps_seen = logger.steps;
   }
   EXPECT_EQ(out.status, RunStatus::Interrupted);
@@ -97,12 +99,46 @@ TEST(ScenarioRunFaults, AStopRequestBeforeTheTakeOverStillLeavesAnOutcome) {
   const std::string path = test::tempPath("hypark_stopped_early.log");
   {
     RemovingLogger logger(path, spec, -1.0);
-    const RunOutcome out = runScenario(spec, {}, logger, [] { return std::string("SIGINT"); });
+    const RunOutcome out = runScenario(spec, {}, logger, {.check = [] { return std::string("SIGINT"); }});
     EXPECT_EQ(out.status, RunStatus::Interrupted);
     EXPECT_EQ(out.reason, "SIGINT at t = 0.000000 s");
   }
   const RunRecord run = readRunLog(path);
   EXPECT_FALSE(run.take_over.has_value());
+  ASSERT_TRUE(run.outcome.has_value());
+  EXPECT_EQ(run.outcome->status, RunStatus::Interrupted);
+  std::filesystem::remove(path);
+}
+
+/// Asks to stop (and cancels planning) the moment the first plan starts:
+/// onWorld comes just before the planner is called.
+struct StopWhenPlanning : RemovingLogger {
+  std::atomic<bool> cancel{false};
+  std::string reason;
+  using RemovingLogger::RemovingLogger;
+  void onWorld(double t, const WorldSpec& w) override {
+    RemovingLogger::onWorld(t, w);
+    reason = "SIGTERM";
+    cancel = true;
+  }
+};
+
+TEST(ScenarioRunFaults, AStopDuringPlanningCancelsThePlanAndInterruptsTheRun) {
+  ScenarioSpec spec = readScenarioFile(test::shippedScenario("angled_lot"));
+  spec.planner.time_budget_ms = 3.6e6;  // an hour: only the cancellation ends this plan early
+  const std::string path = test::tempPath("hypark_cancelled_plan.log");
+  RunOutcome out;
+  {
+    StopWhenPlanning logger(path, spec, -1.0);
+    out = runScenario(spec, {}, logger, {.check = [&] { return logger.reason; }, .cancel_planning = &logger.cancel});
+  }
+  EXPECT_EQ(out.status, RunStatus::Interrupted);
+  EXPECT_EQ(out.reason.rfind("SIGTERM at t = ", 0), 0u) << out.reason;
+  const RunRecord run = readRunLog(path);
+  ASSERT_EQ(run.plans.size(), 1u);  // the plan record is written, cut short
+  EXPECT_EQ(run.plans[0].result.status, PlanStatus::BudgetExhausted);
+  EXPECT_EQ(run.plans[0].result.reason, "cancelled before roadmap 1");
+  EXPECT_TRUE(run.steps.empty());
   ASSERT_TRUE(run.outcome.has_value());
   EXPECT_EQ(run.outcome->status, RunStatus::Interrupted);
   std::filesystem::remove(path);
