@@ -112,7 +112,29 @@ std::string markdownReport(const std::vector<PlannerSummary>& all, const std::ve
      << "- median length ≤ 1.15 × long-budget reference: " << vs_reference.text() << "\n"
      << "- median wall time < RRTConnect + simplifier: " << speed.text() << "\n\n";
 
-  md << "## Every planner on every problem\n\n"
+  md << "## Length and cusps at a glance\n\n"
+     << "Median length m / median cusps over each planner's successes, and its successes out of its runs.\n\n"
+     << "| problem | RS bound m |";
+  for (const PlannerLabel& pl : planners) md << ' ' << pl.label << " |";
+  md << "\n|---|---:|";
+  for (std::size_t i = 0; i < planners.size(); ++i) md << "---:|";
+  md << "\n";
+  for (const std::string& p : problems) {
+    const PlannerSummary* any = nullptr;
+    for (const PlannerLabel& pl : planners)
+      if (!any) any = find(all, p, pl.id);
+    md << "| " << p << " | " << (any ? num(any->rs_bound_m, 2) : "—") << " |";
+    for (const PlannerLabel& pl : planners) {
+      const PlannerSummary* s = find(all, p, pl.id);
+      if (!s) md << " — |";
+      else if (s->successes == 0) md << " 0/" << s->runs << " |";
+      else
+        md << ' ' << num(s->median_length_m, 2) << " / " << num(s->median_cusps, 1) << " (" << s->successes << '/'
+           << s->runs << ") |";
+    }
+    md << "\n";
+  }
+  md << "\n## Every planner on every problem\n\n"
      << "Successes are returned paths that also passed hypark's independent path checker; `checker fails` counts "
         "returned paths that did not. Medians and p95 are over the successes.\n\n"
      << "| problem | planner | success | checker fails | median ms | p95 ms | median length m | length / RS | "
