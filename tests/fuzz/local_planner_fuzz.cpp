@@ -141,8 +141,11 @@ void checkLineArcLine(const Pose2& p1, const Pose2& p2, Gear gear, double radius
   // where the path really ends: near-collinear poses (1e-9 m apart sideways)
   // are joined by a straight line, and the Reeds–Shepp distance to a pose a
   // hair to the side is much longer (it grows like the square root).
+  // The end pose is rounded too (~tol.pos_m / 100 sideways), and a sideways
+  // offset ε costs a Reeds–Shepp path ~sqrt(r·ε) of S-curve: allow for that.
+  const double rounding_m = 2.0 * std::sqrt(radius_m * tol.pos_m / 100.0);
   if (compare_reeds_shepp && path->length() < reedsSheppLength(p1, path->end(), radius_m) -
-                                                  lengthCompareTolerance(tol, p1, path->end(), radius_m))
+                                                  lengthCompareTolerance(tol, p1, path->end(), radius_m) - rounding_m)
     fuzz::violated(ctx + "shorter than the Reeds–Shepp distance");
   // The same curve driven the other way: same length.
   if (const auto back = lineArcLineLength(p2, p1, opposite(gear), radius_m))
