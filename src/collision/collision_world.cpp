@@ -88,6 +88,7 @@ std::vector<Point2> ccw(std::vector<Point2> pts) {
 
 struct CollisionWorld::Fcl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  std::vector<std::size_t> owner;  // objects[k] is a piece of obstacle owner[k]
   fcl::DynamicAABBTreeCollisionManagerd manager;
   Geometry grown_box;
   Geometry exact_box;
@@ -106,9 +107,12 @@ CollisionWorld::CollisionWorld(const WorldSpec& world, const CarModel& car, cons
   std::vector<fcl::CollisionObjectd*> raw;
   auto add = [&](const Geometry& g, const fcl::Transform3d& tf) {
     fcl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(g, tf));
+    fcl_->owner.push_back(obstacle_names_.size() - 1);
     raw.push_back(fcl_->objects.back().get());
   };
   for (const Obstacle& ob : world.obstacles) {
+    obstacle_names_.push_back(ob.id.empty() ? "obstacles[" + std::to_string(obstacle_names_.size()) + "]"
+                                            : "\"" + ob.id + "\"");
     switch (ob.kind) {
       case ObstacleKind::Polygon:
       case ObstacleKind::Car:
@@ -168,6 +172,23 @@ bool CollisionWorld::boxCollides(const Pose2& pose, bool grown) const {
   AnyCollision data;
   fcl_->manager.collide(&query, &data, collideCallback);
   return data.hit;
+}
+
+std::string CollisionWorld::blockerOf(const Pose2& pose, bool grown) const {
+  const double grow = grown ? config_.margin_m : 0.0;
+  if (!footprintInBounds(pose, grow)) return "the bounds";
+  const double off = car_.centerOffset_m();
+  const fcl::CollisionObjectd query(
+      grown ? fcl_->grown_box : fcl_->exact_box,
+      planar(pose.x + off * std::cos(pose.theta), pose.y + off * std::sin(pose.theta), pose.theta));
+  // Piece by piece, without the broad phase: only asked when a pose is
+  // already known to collide, to say with what.
+  for (std::size_t k = 0; k < fcl_->objects.size(); ++k) {
+    fcl::CollisionResultd result;
+    fcl::collide(&query, fcl_->objects[k].get(), fcl::CollisionRequestd(), result);
+    if (result.isCollision()) return "obstacle " + obstacle_names_[fcl_->owner[k]];
+  }
+  return "";
 }
 
 bool CollisionWorld::collides(const Pose2& pose) const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "collision/clearance_grid.h"
@@ -48,6 +49,11 @@ class CollisionWorld {
   bool collides(const Pose2& pose) const;
   /// Like collides() but with the exact (not grown) footprint.
   bool collidesExact(const Pose2& pose) const;
+  /// What the footprint at `pose` (grown by the margin when `grown`) runs
+  /// into, for messages: "the bounds", "obstacle \"ID\"" (or
+  /// "obstacle obstacles[i]" for one without an id), "" when nothing. Slow:
+  /// meant for a pose collides() already refused.
+  std::string blockerOf(const Pose2& pose, bool grown) const;
 
   /// Largest step along a segment of curvature κ between two footprint checks.
   /// A body point at distance ρ from the rear axle moves at most
@@ -97,6 +103,7 @@ class CollisionWorld {
   Bounds bounds_;
   ClearanceGrid grid_;
   std::unique_ptr<Fcl> fcl_;
+  std::vector<std::string> obstacle_names_;  // for blockerOf, by obstacle index
 
   bool footprintInBounds(const Pose2& pose, double grow_m) const;
   bool boxCollides(const Pose2& pose, bool grown) const;

@@ -121,16 +121,21 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
     result.timings.push_back({"world", msSince(t_world)});
 
     auto blocked = [&](const Pose2& local, const Pose2& global, PlanStatus status, const char* what) {
+      // The message says what is in the way (the one place worth the slow lookup).
       if (world.collidesExact(local)) {
+        std::string blocker = world.blockerOf(local, false);
+        if (blocker.empty()) blocker = "an obstacle";
         result.status = status;
-        result.reason = std::string(what) + " pose " + describe(global) + " overlaps an obstacle or leaves the bounds";
+        result.reason = std::string(what) + " pose " + describe(global) +
+                        (blocker == "the bounds" ? " leaves the bounds" : " overlaps " + blocker);
         return true;
       }
       if (world.collides(local)) {
         margin_blocked = true;
         result.status = status;
         result.reason = std::string(what) + " pose " + describe(global) + " is closer than the collision margin (" +
-                        std::to_string(world.margin_m()) + " m) to an obstacle or the bounds";
+                        std::to_string(world.margin_m()) + " m) to " +
+                        (world.blockerOf(local, true).empty() ? "an obstacle" : world.blockerOf(local, true));
         return true;
       }
       return false;

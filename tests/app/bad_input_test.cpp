@@ -420,6 +420,20 @@ TEST(BadInput, StartInCollisionIsNoManeuverNamingTheStart) {
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   EXPECT_NE(r.out.find("hit: start_in_collision"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("start pose (0.000000, 0.000000"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("overlaps obstacle \"post\""), std::string::npos) << r.out;
+}
+
+TEST(BadInput, GoalFootprintOutOfTheBoundsIsNoManeuverSayingSo) {
+  // The goal position is inside the bounds, the car at it is not.
+  Scratch s("goal_edge");
+  const std::string problem = s.write("edge.pbtxt", "start { x: 0 y: 0 } goal { x: 29 y: 0 }\n"
+                                                    "world { bounds { min_x: -10 min_y: -10 max_x: 30 max_y: 10 } }\n");
+  const CommandRun r = runHypark("plan --problem " + problem);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("edge: goal_in_collision (goal pose (29.000000, 0.000000, 0.000000 rad) leaves the bounds)"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(BadInput, GoalOutsideTheProblemBounds) {

@@ -33,6 +33,18 @@ TEST(CollisionWorld, OverlappingAndSeparatedFootprints) {
   EXPECT_TRUE(world.collides(Pose2{5.5, 0, kPi / 2}));
 }
 
+TEST(CollisionWorld, BlockerOfNamesTheObstacleOrTheBounds) {
+  WorldSpec w;
+  w.bounds = {-20, -20, 20, 20};
+  w.obstacles.push_back({.kind = ObstacleKind::Polygon, .id = "pillar", .points = {{5, -1}, {6, -1}, {6, 1}, {5, 1}}});
+  w.obstacles.push_back({.kind = ObstacleKind::Wall, .id = "", .points = {{-10, 8}, {10, 8}}, .width_m = 0.2});
+  const CollisionWorld world(w, CarModel{}, CollisionConfig{});
+  EXPECT_EQ(world.blockerOf({4.0, 0.0, 0.0}, false), "obstacle \"pillar\"");
+  EXPECT_EQ(world.blockerOf({0.0, 8.0, 0.0}, false), "obstacle obstacles[1]");
+  EXPECT_EQ(world.blockerOf({18.0, 0.0, 0.0}, false), "the bounds");
+  EXPECT_EQ(world.blockerOf({-5.0, 0.0, 0.0}, false), "");
+}
+
 TEST(CollisionWorld, BoundsAreChecked) {
   const CollisionWorld world(WorldSpec{.obstacles = {}, .bounds = {0, 0, 10, 5}}, CarModel{});
   EXPECT_FALSE(world.collides(Pose2{2, 2.5, 0}));
