@@ -148,7 +148,11 @@ jobs: 1
   // Wait for two finished rows, then interrupt.
   for (int i = 0; i < 600; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (fs::exists(csv) && readCsvFile(csv).size() >= 2) break;
+    try {
+      if (fs::exists(csv) && readCsvFile(csv).size() >= 2) break;
+    } catch (const std::exception&) {
+      // created, its header not written yet
+    }
   }
   ::kill(pid, SIGINT);
   int status = 0;

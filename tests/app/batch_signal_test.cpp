@@ -64,7 +64,11 @@ TEST(BatchSignal, SigtermKeepsFinishedRowsDropsRunsInFlightAndTheBatchResumesExa
   // Wait for the first finished rows: the next two runs are then in flight.
   for (int i = 0; i < 1200; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (fs::exists(csv) && readCsvFile(csv).size() >= 2) break;
+    try {
+      if (fs::exists(csv) && readCsvFile(csv).size() >= 2) break;
+    } catch (const std::exception&) {
+      // created, its header not written yet
+    }
   }
   ::kill(pid, SIGTERM);
   int status = 0;
