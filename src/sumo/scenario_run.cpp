@@ -734,6 +734,10 @@ RunOutcome Run::handBack() {
   bool near_route_end = false;
   std::string last_edge = libsumo::Vehicle::getRoadID(spec_.ego);
   while (sumo_->time_s() < until) {
+    // libsumo would step on past its end time; the run must not.
+    if (simulationEndsBefore(sumo_->time_s() + dt_))
+      return finish(RunStatus::Error, "the simulation ends at t = " + std::to_string(end_s_) +
+                                          " s (SUMO's end time) before the ego arrived after the hand-back");
     stepSumo();
     // SUMO's driver has the ego: steps are recorded, nothing is commanded.
     RunStep step;

@@ -209,6 +209,24 @@ TEST(RunFaults, TheSimulationEndingBeforeTheManeuverIsAnErrorOutcome) {
   }
 }
 
+TEST(RunFaults, TheSimulationEndingBeforeTheEgoArrivesAfterTheHandBackIsAnErrorOutcome) {
+  // The garage: handed back at about 18.7 s, the ego arrives at 31.5 s.
+  ScenarioCopy sc("garage", "end_hand_back");
+  sc.append("scenario.pbtxt", "sumo_args: \"--end\" sumo_args: \"25\"\n");
+  const std::string log = tempPath("hypark_faults_end_hand_back.log");
+  const auto r = runHypark("run " + sc.dir + " --json --log " + log);
+  EXPECT_EQ(r.status, kExitSimulationError) << r.out << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "error");
+  EXPECT_EQ(j["reason"], "the simulation ends at t = 25.000000 s (SUMO's end time) before the ego arrived after the hand-back");
+  const RunRecord run = readRunLog(log);
+  ASSERT_FALSE(run.steps.empty());
+  EXPECT_TRUE(run.steps.back().sumo_driven);  // it was handed back
+  EXPECT_LE(run.steps.back().t_s, 25.0 + 1e-9);
+  expectLogEndsWithOutcome(log, "error");
+  fs::remove(log);
+}
+
 // --- SUMO removing the ego --------------------------------------------------
 
 TEST(RunFaults, AnEgoVaporizedAfterTheHandBackIsAnErrorNotAnArrival) {
