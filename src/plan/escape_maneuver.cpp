@@ -26,7 +26,7 @@ struct Node {
   double room_m{0.0};                   // the longest of them
 };
 
-Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config) {
+Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config, Deadline deadline) {
   const double kappa = world.car().maxCurvature();
   const std::array<double, 3> steers{1.0, 0.0, -1.0};
   struct LNode {
@@ -44,6 +44,7 @@ Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeC
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   open.emplace(0.0, 0);
   for (int expansions = 0; !open.empty() && expansions < config.lattice_max_expansions; ++expansions) {
+    if (expansions % 256 == 255 && deadline.passed()) break;  // a clock read per expansion would cost more
     const auto [c, n] = open.top();
     open.pop();
     const LNode cur = nodes[static_cast<std::size_t>(n)];
@@ -74,7 +75,8 @@ Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeC
 
 }  // namespace
 
-std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config) {
+std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config,
+                                  Deadline deadline) {
   const double kappa = world.car().maxCurvature();
   const double max_arc_m = std::min(config.max_move_m, 0.5 * std::numbers::pi / kappa);  // a quarter turn at most
   auto limit = [&](int m) { return moveSteer(m) == 0.0 ? config.max_move_m : max_arc_m; };
@@ -122,6 +124,7 @@ std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose
     return Path(std::move(moves));
   };
   for (int expansions = 0; !open.empty() && expansions < config.max_expansions; ++expansions) {
+    if (deadline.passed()) break;
     const int n = open.top().second;
     open.pop();
     if (nodes[static_cast<std::size_t>(n)].depth >= config.max_moves) continue;
@@ -157,7 +160,7 @@ std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose
     }
   }
   if (out.empty())
-    if (Path fine = latticeEscape(world, pose, config); !fine.empty()) out.push_back(std::move(fine));
+    if (Path fine = latticeEscape(world, pose, config, deadline); !fine.empty()) out.push_back(std::move(fine));
   return out;
 }
 

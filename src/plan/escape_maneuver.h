@@ -4,6 +4,7 @@
 
 #include "collision/collision_world.h"
 #include "core/path.h"
+#include "plan/plan_clock.h"
 
 namespace hypark {
 
@@ -44,6 +45,11 @@ struct EscapeConfig {
 ///
 /// Used backwards for a tight goal: plan the escape from the goal, then drive
 /// it in reverse order and reversed gear (core `reversed(Path)`).
-std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config = {});
+///
+/// Both searches stop at `deadline` (the query's time budget or cancel flag)
+/// with what they found so far: a boxed-in pose with no way out would
+/// otherwise run all lattice_max_expansions (seconds) whatever the budget.
+std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config = {},
+                                  Deadline deadline = Clock::time_point::max());
 
 }  // namespace hypark

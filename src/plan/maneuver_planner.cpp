@@ -57,7 +57,7 @@ std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridCo
                                      const Pose2& goal, Deadline deadline) {
   const int k = std::max(1, config.k);
   std::vector<CprmOutcome> runs(static_cast<std::size_t>(k));
-  const QueryEscapes escapes(world, start, goal, EscapeConfig{.max_moves = config.cprm.escape_depth});
+  const QueryEscapes escapes(world, start, goal, EscapeConfig{.max_moves = config.cprm.escape_depth}, deadline);
   std::atomic<int> next{0};
   auto work = [&]() {
     for (int i = next++; i < k; i = next++) {

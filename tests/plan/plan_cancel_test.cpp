@@ -4,7 +4,9 @@
 
 #include <atomic>
 
+#include "collision/collision_world.h"
 #include "io/tpcap_reader.h"
+#include "plan/escape_maneuver.h"
 #include "plan/maneuver_planner.h"
 #include "support/tpcap_dir.h"
 
@@ -21,6 +23,17 @@ TEST(PlanCancel, ACancelledQueryGivesUpAsForAnExhaustedBudget) {
   EXPECT_EQ(r.status, PlanStatus::BudgetExhausted) << toString(r.status) << ": " << r.reason;
   EXPECT_EQ(r.reason, "cancelled before roadmap 1") << r.reason;  // no roadmap was built
   EXPECT_TRUE(r.path.segments().empty());
+}
+
+TEST(PlanCancel, TheEscapeSearchStopsAtTheDeadline) {
+  // Case 7's goal is a slot 0.5 m longer than the car: its way out needs the
+  // fine lattice search, the part that once ignored the budget.
+  const PlanProblem problem = readTpcapFile(test::tpcapCase(7));
+  const CollisionWorld world(problem.world, problem.car);
+  EXPECT_FALSE(escapeManeuvers(world, problem.goal).empty());
+  const std::atomic<bool> cancel{true};
+  EXPECT_TRUE(escapeManeuvers(world, problem.goal, {}, Deadline(Clock::time_point::max(), &cancel)).empty());
+  EXPECT_TRUE(escapeManeuvers(world, problem.goal, {}, Clock::now()).empty()) << "a deadline already passed";
 }
 
 TEST(PlanCancel, AnUnsetFlagChangesNothing) {
