@@ -180,7 +180,7 @@ std::string metricPlotSvg(const std::vector<RunRow>& rows, const std::vector<Pla
   y_max = metric == "cusps" ? std::ceil(y_max + 0.5) : std::ceil(y_max * 4 + 0.5) / 4;
   const double y_min = metric == "cusps" ? 0.0 : 1.0;
   const double left = 70, top = 40, plot_h = 300, band = std::max(56.0, 9.0 * planners.size());
-  const double legend_w = 230, width = left + band * problems.size() + 20 + legend_w, height = top + plot_h + 140;
+  const double legend_w = 300, width = left + band * problems.size() + 20 + legend_w, height = top + plot_h + 140;
   auto y = [&](double v) { return top + plot_h * (1 - (v - y_min) / (y_max - y_min)); };
   std::ostringstream o;
   o.imbue(std::locale::classic());
