@@ -116,17 +116,32 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
   const int s = qg.addVertex(start);
   const int g = qg.addVertex(goal);
 
-  // Roadmap states near a pose, nearest first.
+  // Roadmap states near a pose: half of `limit` nearest first, the other
+  // half nearest among those at least 1.5 turning radii away. In a dense
+  // roadmap the nearest states all lie within a metre or two, where the only
+  // curves that fit back and forth (a cusp right at the start, which no
+  // later crossover removes); a curve to a farther state can sweep round in
+  // one gear.
   auto nearStates = [&](const Pose2& p, int limit) {
-    std::vector<std::pair<double, int>> near;
+    std::vector<std::pair<double, int>> near, far;
     const double r2 = config_.start_goal_radius_m * config_.start_goal_radius_m;
+    const double far2 = 2.25 * rmin * rmin;
     const auto& st = approx_.states();
     for (int i = 0; i < static_cast<int>(st.size()); ++i) {
       const double dx = st[static_cast<std::size_t>(i)].x - p.x, dy = st[static_cast<std::size_t>(i)].y - p.y;
-      if (dx * dx + dy * dy <= r2) near.emplace_back(dx * dx + dy * dy, i);
+      const double d2 = dx * dx + dy * dy;
+      if (d2 > r2) continue;
+      near.emplace_back(d2, i);
+      if (d2 >= far2) far.emplace_back(d2, i);
     }
     std::sort(near.begin(), near.end());
-    if (static_cast<int>(near.size()) > limit) near.resize(static_cast<std::size_t>(limit));
+    std::sort(far.begin(), far.end());
+    const auto half = static_cast<std::size_t>(std::max(1, limit / 2));
+    if (near.size() > half) near.resize(half);
+    for (const auto& f : far) {
+      if (static_cast<int>(near.size()) >= limit) break;
+      if (f.first > near.back().first) near.push_back(f);  // not already among the nearest
+    }
     return near;
   };
   auto connectFrom = [&](int v, int limit) {
