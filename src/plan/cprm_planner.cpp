@@ -116,10 +116,10 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
   const int s = qg.addVertex(start);
   const int g = qg.addVertex(goal);
 
-  // Roadmap states near a pose: half of `limit` nearest first, the other
-  // half nearest among those at least 1.5 turning radii away. In a dense
+  // Roadmap states near a pose: the `limit` nearest, then as many again of
+  // the nearest among those at least 1.5 turning radii away. In a dense
   // roadmap the nearest states all lie within a metre or two, where the only
-  // curves that fit back and forth (a cusp right at the start, which no
+  // curves that fit go back and forth (a cusp right at the start, which no
   // later crossover removes); a curve to a farther state can sweep round in
   // one gear.
   auto nearStates = [&](const Pose2& p, int limit) {
@@ -136,11 +136,11 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
     }
     std::sort(near.begin(), near.end());
     std::sort(far.begin(), far.end());
-    const auto half = static_cast<std::size_t>(std::max(1, limit / 2));
-    if (near.size() > half) near.resize(half);
+    if (static_cast<int>(near.size()) > limit) near.resize(static_cast<std::size_t>(limit));
+    const std::size_t nearest = near.size();
     for (const auto& f : far) {
-      if (static_cast<int>(near.size()) >= limit) break;
-      if (f.first > near.back().first) near.push_back(f);  // not already among the nearest
+      if (near.size() >= 2 * nearest) break;
+      if (f.first > near[nearest - 1].first) near.push_back(f);  // not already among the nearest
     }
     return near;
   };

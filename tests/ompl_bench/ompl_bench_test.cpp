@@ -204,8 +204,9 @@ TEST(BenchOmpl, SmallRunWritesEveryOutput) {
   ASSERT_EQ(std::system(cmd2.c_str()), 0) << cmd2;
   const auto first = readCsvRows((out / "runs.csv").string()), second = readCsvRows((again / "runs.csv").string());
   ASSERT_EQ(first.size(), second.size());
-  for (std::size_t i = 0; i < first.size(); ++i)
+  for (std::size_t i = 0; i < first.size(); ++i) {
     if (first[i].planner != "hypark_cprm") EXPECT_EQ(csvLine(first[i]), csvLine(second[i]));
+  }
   std::stringstream picture;
   picture << std::ifstream(again / "pictures/Case1.svg").rdbuf();
   EXPECT_NE(picture.str().find("data-planner='ompl_bitstar_10s'"), std::string::npos);
