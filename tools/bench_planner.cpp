@@ -18,20 +18,13 @@
 #include <vector>
 
 #include "app/example_problems.h"
+#include "app/sample_quantile.h"
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
 
 namespace {
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-double median(const std::vector<double>& v) { return quantile(v, 0.5); }
+double median(const std::vector<double>& v) { return hypark::sampleQuantile(v, 0.5); }
 
 std::string cpuModel() {
   std::ifstream in("/proc/cpuinfo");
@@ -126,12 +119,12 @@ int main(int argc, char** argv) {
     }
     if (base.k == 1)
       std::printf("| %s | %d/%d | %.1f | %.1f | %.2f | %.1f | %.3f |\n", problem.name.c_str(), solved, seeds,
-                  median(ms), quantile(ms, 0.95), median(len), median(cusps), median(clr));
+                  median(ms), hypark::sampleQuantile(ms, 0.95), median(len), median(cusps), median(clr));
     else
       std::printf("| %s | %d/%d | %.2f | %.2f | %.2f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
                   problem.name.c_str(), solved, seeds, median(best_len), median(mean_len), median(len),
                   median(best_cusps), median(cusps), median(best_cost), median(cost), median(hyb_ms), median(ms),
-                  quantile(ms, 0.95));
+                  hypark::sampleQuantile(ms, 0.95));
     std::fflush(stdout);
   }
   return 0;

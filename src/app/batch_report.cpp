@@ -1,4 +1,5 @@
 #include "app/batch_report.h"
+#include "app/sample_quantile.h"
 
 #include <algorithm>
 #include <charconv>
@@ -38,14 +39,6 @@ std::optional<double> p95(std::vector<double> v) {
   // 95 n / 100 in integers, so that n = 20 gives rank 19 exactly.
   const std::size_t rank = (95 * v.size() + 99) / 100;
   return v[std::max<std::size_t>(rank, 1) - 1];
-}
-
-/// Linear interpolation between closest ranks (for the boxes of a plot); `v` sorted.
-double quantile(const std::vector<double>& v, double q) {
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(std::floor(pos));
-  if (i + 1 >= v.size()) return v.back();
-  return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
 }
 
 /// What one table line aggregates.
@@ -478,7 +471,7 @@ std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
       o << "<text x='" << cx << "' y='" << y.p0 - 8 << "' text-anchor='middle' fill='#555'>no data</text>\n</g>\n";
       continue;
     }
-    const double q1 = y.map(quantile(v, 0.25)), q2 = y.map(quantile(v, 0.5)), q3 = y.map(quantile(v, 0.75));
+    const double q1 = y.map(sampleQuantile(v, 0.25)), q2 = y.map(sampleQuantile(v, 0.5)), q3 = y.map(sampleQuantile(v, 0.75));
     o << "<line x1='" << cx << "' y1='" << y.map(v.front()) << "' x2='" << cx << "' y2='" << y.map(v.back())
       << "' stroke='" << colour(i) << "'/>\n";
     o << "<rect x='" << cx - bw / 2 << "' y='" << q3 << "' width='" << bw << "' height='" << q1 - q3 << "' fill='"

@@ -205,7 +205,8 @@ TEST(BenchOmpl, SmallRunWritesEveryOutput) {
   const auto first = readCsvRows((out / "runs.csv").string()), second = readCsvRows((again / "runs.csv").string());
   ASSERT_EQ(first.size(), second.size());
   for (std::size_t i = 0; i < first.size(); ++i) {
-    if (first[i].planner != "hypark_cprm") EXPECT_EQ(csvLine(first[i]), csvLine(second[i]));
+    if (first[i].planner == "hypark_cprm") continue;  // the one planner run again
+    EXPECT_EQ(csvLine(first[i]), csvLine(second[i]));
   }
   std::stringstream picture;
   picture << std::ifstream(again / "pictures/Case1.svg").rdbuf();

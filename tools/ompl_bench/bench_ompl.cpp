@@ -30,6 +30,7 @@
 #include "collision/collision_world.h"
 #include "core/path_metrics.h"
 #include "io/problem_reader.h"
+#include "app/sample_quantile.h"
 #include "ompl_bench/bench_problems.h"
 #include "ompl_bench/best_paths.h"
 #include "ompl_bench/bench_report.h"
@@ -82,7 +83,7 @@ double medianWallMs(const std::vector<RunRow>& rows, const std::string& problem,
   std::vector<double> ok, all;
   for (const RunRow& r : rows)
     if (r.problem == problem && r.planner == planner) (r.success() ? ok : all).push_back(r.wall_ms);
-  return quantile(ok.empty() ? all : ok, 0.5);
+  return sampleQuantile(ok.empty() ? all : ok, 0.5);
 }
 
 PlannerRun runHypark(const PlanProblem& problem, int k, const std::string& preset, double budget_ms,

@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "app/sample_quantile.h"
 #include "render/svg_draw.h"
 
 namespace hypark::bench {
@@ -174,7 +175,7 @@ std::string metricPlotSvg(const std::vector<RunRow>& rows, const std::vector<Pla
         if (r.problem == problems[i] && r.planner == planners[j].id && r.success() && r.rs_bound_m > 0)
           v.push_back(value(r));
       if (v.empty()) continue;
-      marks[i][j] = Mark{quantile(v, 0.25), quantile(v, 0.5), quantile(v, 0.75)};
+      marks[i][j] = Mark{sampleQuantile(v, 0.25), sampleQuantile(v, 0.5), sampleQuantile(v, 0.75)};
       y_max = std::max(y_max, marks[i][j]->q3);
     }
   y_max = metric == "cusps" ? std::ceil(y_max + 0.5) : std::ceil(y_max * 4 + 0.5) / 4;

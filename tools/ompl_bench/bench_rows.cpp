@@ -1,5 +1,7 @@
 #include "ompl_bench/bench_rows.h"
 
+#include "app/sample_quantile.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -9,15 +11,6 @@
 #include <sstream>
 
 namespace hypark::bench {
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 std::vector<PlannerSummary> summarize(const std::vector<RunRow>& rows) {
   std::vector<PlannerSummary> out;
@@ -43,10 +36,10 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRow>& rows) {
       rev.push_back(r->reverse_length_m), clr.push_back(r->min_clearance_m);
       ratio.push_back(r->rs_bound_m > 0 ? r->length_m / r->rs_bound_m : std::nan(""));
     }
-    s.median_ms = quantile(ms, 0.5), s.p95_ms = quantile(ms, 0.95);
-    s.median_length_m = quantile(len, 0.5), s.median_cusps = quantile(cusps, 0.5);
-    s.median_reverse_m = quantile(rev, 0.5), s.median_clearance_m = quantile(clr, 0.5);
-    s.median_length_ratio = quantile(ratio, 0.5);
+    s.median_ms = sampleQuantile(ms, 0.5), s.p95_ms = sampleQuantile(ms, 0.95);
+    s.median_length_m = sampleQuantile(len, 0.5), s.median_cusps = sampleQuantile(cusps, 0.5);
+    s.median_reverse_m = sampleQuantile(rev, 0.5), s.median_clearance_m = sampleQuantile(clr, 0.5);
+    s.median_length_ratio = sampleQuantile(ratio, 0.5);
     s.best_length_m = len.empty() ? std::nan("") : *std::min_element(len.begin(), len.end());
   }
   return out;

@@ -48,9 +48,6 @@ struct PlannerSummary {
   double best_length_m{0.0};
 };
 
-/// q-quantile by linear interpolation between the sorted values; NaN for none.
-double quantile(std::vector<double> v, double q);
-
 /// Summaries in the order problems and planners first appear in `rows`.
 std::vector<PlannerSummary> summarize(const std::vector<RunRow>& rows);
 
