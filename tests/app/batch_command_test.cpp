@@ -113,7 +113,7 @@ configs { name: "fine" planner { k: 1 } }
 configs { name: "crash" extra_args: "--test-crash" }
 configs { name: "slow" extra_args: "--test-sleep-s" extra_args: "60" }
 jobs: 2
-time_limit_s: 3
+time_limit_s: 15
 )"));
   const auto r = runHypark("batch " + spec + " --output " + d.out());
   ASSERT_EQ(r.status, 0) << r.out << r.err;
@@ -125,8 +125,10 @@ time_limit_s: 3
   // SIGSEGV, or SIGABRT where a sanitizer catches the segfault and aborts.
   EXPECT_NE(rows.at(base + "|crash|seed=1").reason.find("killed by SIG"), std::string::npos)
       << rows.at(base + "|crash|seed=1").reason;
+  // The limit leaves the fine run room under a sanitizer on a loaded machine
+  // (3 s once timed it out there), and still cuts the 60 s sleeper short.
   EXPECT_EQ(rows.at(base + "|slow|seed=1").status, "timeout");
-  EXPECT_LT(rows.at(base + "|slow|seed=1").wall_s, 10.0);
+  EXPECT_LT(rows.at(base + "|slow|seed=1").wall_s, 25.0);
 }
 
 TEST(Batch, AnInterruptedBatchResumesWithoutRedoingFinishedRuns) {
