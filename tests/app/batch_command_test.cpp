@@ -148,14 +148,7 @@ jobs: 1
     _exit(127);
   }
   // Wait for two finished rows, then interrupt.
-  for (int i = 0; i < 600; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    try {
-      if (fs::exists(csv) && readCsvFile(csv).size() >= 2) break;
-    } catch (const std::exception&) {
-      // created, its header not written yet
-    }
-  }
+  test::waitForBatchRows(csv, 2, 30);
   ::kill(pid, SIGINT);
   int status = 0;
   ::waitpid(pid, &status, 0);

@@ -62,14 +62,7 @@ TEST(BatchSignal, SigtermKeepsFinishedRowsDropsRunsInFlightAndTheBatchResumesExa
     _exit(127);
   }
   // Wait for the first finished rows: the next two runs are then in flight.
-  for (int i = 0; i < 1200; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    try {
-      if (fs::exists(csv) && readCsvFile(csv).size() >= 2) break;
-    } catch (const std::exception&) {
-      // created, its header not written yet
-    }
-  }
+  test::waitForBatchRows(csv, 2, 60);
   ::kill(pid, SIGTERM);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
