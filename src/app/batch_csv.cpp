@@ -96,6 +96,7 @@ const std::vector<Column>& columns() {
     c.push_back(rowColumn("length_m", &BatchRow::length_m));
     c.push_back(rowColumn("cusps", &BatchRow::cusps));
     c.push_back(rowColumn("maneuver_s", &BatchRow::maneuver_s));
+    c.push_back(rowColumn("duration_s", &BatchRow::duration_s));
     c.push_back(rowColumn("final_pos_err_m", &BatchRow::final_pos_err_m));
     c.push_back(rowColumn("final_heading_err_deg", &BatchRow::final_heading_err_deg));
     c.push_back(rowColumn("min_clearance_m", &BatchRow::min_clearance_m));

@@ -72,6 +72,8 @@ std::vector<std::string> configArgs(const BatchConfig& c) {
   if (p.w_smooth) add("--w-smooth", num(*p.w_smooth));
   if (p.w_clearance) add("--w-clearance", num(*p.w_clearance));
   if (p.safe_distance_m) add("--safe-distance", num(*p.safe_distance_m));
+  if (p.w_time) add("--w-time", num(*p.w_time));
+  if (p.min_stroke_m) add("--min-stroke-m", num(*p.min_stroke_m));
   a.insert(a.end(), c.extra_args.begin(), c.extra_args.end());
   return a;
 }
@@ -103,6 +105,7 @@ void fillFromOutcome(BatchRow& row, const nlohmann::json& j) {
   row.length_m = j.value("length_m", 0.0);
   row.cusps = j.value("cusps", 0);
   row.maneuver_s = j.value("maneuver_s", 0.0);
+  row.duration_s = j.value("duration_s", 0.0);
   row.final_pos_err_m = j.value("final_pos_err_m", 0.0);
   row.final_heading_err_deg = j.value("final_heading_err_deg", 0.0);
   row.min_clearance_m = j.value("min_clearance_m", 0.0);

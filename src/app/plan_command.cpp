@@ -10,6 +10,7 @@
 #include "app/output_file.h"
 #include "app/planner_flags.h"
 #include "app/version.h"
+#include "core/polygon.h"
 #include "io/input_error.h"
 #include "io/log_writer.h"
 #include "io/problem_reader.h"
@@ -39,10 +40,20 @@ namespace {
 
 HybridConfig configFrom(const PlanOptions& o) { return hybridConfigFrom(o.planner, o.seed); }
 
-PlanProblem loadProblem(const PlanOptions& o) {
-  if (!o.tpcap_file.empty()) return readTpcapFile(o.tpcap_file);
-  if (!o.problem_file.empty()) return readProblemFile(o.problem_file);
-  return exampleProblem(o.example);
+/// The problem of `o`; what the file reader cleaned goes to `note` ("" when nothing).
+PlanProblem loadProblem(const PlanOptions& o, std::string& note) {
+  DroppedVertices dropped;
+  PlanProblem p;
+  if (!o.tpcap_file.empty()) {
+    p = readTpcapFile(o.tpcap_file, &dropped);
+    note = droppedVerticesNote(o.tpcap_file, dropped);
+  } else if (!o.problem_file.empty()) {
+    p = readProblemFile(o.problem_file, &dropped);
+    note = droppedVerticesNote(o.problem_file, dropped);
+  } else {
+    p = exampleProblem(o.example);
+  }
+  return p;
 }
 
 nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
@@ -54,11 +65,13 @@ nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
   j["length_m"] = r.metrics.length_m;
   j["cusps"] = r.metrics.cusps;
   j["reverse_length_m"] = r.metrics.reverse_length_m;
-  // JSON has no infinity: no obstacle at all is reported as null.
+  // JSON has no infinity: nothing measured (no path) is reported as null.
   j["min_clearance_m"] =
       std::isfinite(r.metrics.min_clearance_m) ? nlohmann::json(r.metrics.min_clearance_m) : nlohmann::json(nullptr);
   j["max_curvature"] = r.metrics.max_abs_curvature;
   j["smoothness"] = r.metrics.smoothness;
+  j["duration_s"] = r.metrics.duration_s;
+  j["min_stroke_m"] = r.metrics.min_stroke_m;
   j["cost"] = r.cost;
   j["collision_margin_m"] = r.collision_margin_m;
   j["seed"] = cfg.cprm.seed;
@@ -73,6 +86,10 @@ nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
     j["input_cusps"] = cusps;
     j["best_input_cost"] = *std::min_element(r.input_costs.begin(), r.input_costs.end());
     j["hybrid_cost"] = r.cost;
+    j["shortcut"] = {{"cost_before", r.shortcut.cost_before},
+                     {"improvements", r.shortcut.improvements},
+                     {"candidates", r.shortcut.candidates},
+                     {"checks", r.shortcut.checks}};
     j["hybrid"] = {{"states", r.hybrid.states},
                    {"edges", r.hybrid.edges},
                    {"crossovers_checked", r.hybrid.crossovers_checked},
@@ -99,7 +116,10 @@ int runPlanCommand(const PlanOptions& o, const std::vector<std::string>& command
   HybridConfig cfg;
   try {
     cfg = configFrom(o);
-    problem = loadProblem(o);
+    std::string note;
+    problem = loadProblem(o, note);
+    // Cleaned input is still good input: one line on stderr, the plan goes on.
+    if (!note.empty()) std::cerr << "hypark plan: " << note << "\n";
   } catch (const std::exception& e) {  // InputError or invalid_argument: both are the user's input
     std::cerr << "hypark plan: " << e.what() << "\n";
     return kExitBadInput;

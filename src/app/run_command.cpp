@@ -156,7 +156,8 @@ ScenarioSpec specFrom(const RunOptions& o) {
   const PlannerSettings& f = o.planner;
   for (auto [to, from] : {std::pair{&p.time_budget_ms, &f.time_budget_ms}, {&p.w_length, &f.w_length}, {&p.w_cusp, &f.w_cusp},
                           {&p.w_reverse, &f.w_reverse}, {&p.w_smooth, &f.w_smooth}, {&p.w_clearance, &f.w_clearance},
-                          {&p.safe_distance_m, &f.safe_distance_m}})
+                          {&p.safe_distance_m, &f.safe_distance_m}, {&p.w_time, &f.w_time},
+                          {&p.min_stroke_m, &f.min_stroke_m}})
     if (*from) *to = *from;
   if (f.k) p.k = f.k;
   if (f.threads) p.threads = f.threads;
@@ -180,6 +181,7 @@ nlohmann::json outcomeJson(const ScenarioSpec& spec, const RunOutcome& r) {
   j["length_m"] = r.length_m;
   j["cusps"] = r.cusps;
   j["maneuver_s"] = r.maneuver_s;
+  j["duration_s"] = r.duration_s;
   j["final_pos_err_m"] = r.final_pos_err_m;
   j["final_heading_err_deg"] = r.final_heading_err_deg;
   j["min_clearance_m"] = r.min_clearance_m;
@@ -200,6 +202,7 @@ class RunRecorder : public RunObserver {
   RunRecorder(LogWriter* log, const ScenarioSpec& spec, const std::vector<std::string>& command_line,
               double step_delay_ms = 0.0)
       : log_(log), spec_(spec), command_line_(command_line), step_delay_ms_(step_delay_ms) {}
+  void onInputNote(const std::string& note) override { std::cerr << "hypark run: " << note << "\n"; }
   void onSumoStart(const std::vector<std::string>& args) override {
     guard([&] { log_->writeRunHeader(command_line_, hyparkVersion(), sumoVersion(), spec_, args); });
   }
@@ -255,7 +258,7 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
   ScenarioSpec spec;
   try {
     spec = specFrom(o);
-    hybridConfigFrom(spec.planner, spec.seed);  // weights checked before SUMO starts
+    hybridConfigFrom(spec.planner, spec.seed, spec.execution.limits);  // weights checked before SUMO starts
   } catch (const std::exception& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitBadInput;

@@ -152,6 +152,40 @@ double ClearanceGrid::lowerBoundDistance(const Point2& p) const {
   return static_cast<double>(dist_[static_cast<std::size_t>(iy) * nx_ + ix]) - std::sqrt(2.0) * cell_ - 1e-5;
 }
 
+bool ClearanceGrid::discMayTravel(const Point2& a, const Point2& b, double r) const {
+  auto cellOf = [&](const Point2& p) {
+    return std::pair{static_cast<int>(std::lround((p.x - x0_) / cell_)), static_cast<int>(std::lround((p.y - y0_) / cell_))};
+  };
+  const auto [ax, ay] = cellOf(a);
+  const auto [bx, by] = cellOf(b);
+  auto inside = [&](int ix, int iy) { return ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_; };
+  if (!inside(ax, ay) || !inside(bx, by)) return true;  // nothing to prove with
+  // A point of cell c is at most field(c) + a diagonal from every obstacle:
+  // half a diagonal to c, field(c) to a blocked cell's centre, half a
+  // diagonal to the obstacle in it (float storage: 1e-5 more).
+  const double need = r - std::sqrt(2.0) * cell_ - 1e-5;
+  auto mayFit = [&](int ix, int iy) { return dist_[static_cast<std::size_t>(iy) * nx_ + ix] >= need; };
+  std::vector<char> seen(dist_.size(), 0);
+  std::vector<std::pair<int, int>> stack{{ax, ay}};
+  seen[static_cast<std::size_t>(ay) * nx_ + ax] = 1;
+  while (!stack.empty()) {
+    const auto [x, y] = stack.back();
+    stack.pop_back();
+    if (x == bx && y == by) return true;
+    // 8-connected: a route may cross a cell corner.
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (!inside(nx, ny)) continue;
+        const std::size_t k = static_cast<std::size_t>(ny) * nx_ + nx;
+        if (seen[k] || !mayFit(nx, ny)) continue;
+        seen[k] = 1;
+        stack.emplace_back(nx, ny);
+      }
+  }
+  return false;
+}
+
 bool ClearanceGrid::discSweepCollides(const Point2& a, const Point2& b, double r) const {
   const double len = std::hypot(b.x - a.x, b.y - a.y);
   const int n = std::max(1, static_cast<int>(std::ceil(len / cell_)));

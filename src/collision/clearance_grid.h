@@ -29,6 +29,11 @@ class ClearanceGrid {
   bool discCollides(const Point2& c, double r) const { return lowerBoundDistance(c) < r; }
   /// The disc swept along a → b, checked every cell.
   bool discSweepCollides(const Point2& a, const Point2& b, double r) const;
+  /// False only when it is proven that no disc of radius r can move from a
+  /// to b without touching an obstacle or leaving the bounds: a flood fill
+  /// over the cells where such a disc might fit (the field over-estimates no
+  /// distance by more than a cell diagonal, so no free route is missed).
+  bool discMayTravel(const Point2& a, const Point2& b, double r) const;
 
  private:
   double cell_{0.1};

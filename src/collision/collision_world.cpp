@@ -210,20 +210,24 @@ bool CollisionWorld::probeCollides(const Path& p, double spacing_m) const {
 }
 
 double CollisionWorld::freeDistance_m(const Pose2& pose) const {
+  return std::max(0.0, clearance(pose) - config_.margin_m);
+}
+
+double CollisionWorld::boundsClearance(const Pose2& pose) const {
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);
   const double back = -car_.rear_overhang_m;
   const double front = car_.wheelbase_m + car_.front_overhang_m;
   const double half = 0.5 * car_.width_m;
-  // The exact footprint is convex, so its distance to the outside of the
-  // bounds box is the smallest corner distance to the box sides.
+  // A linear function on a convex polygon is smallest at a corner, so the
+  // nearest approach of the footprint to each side is a corner's.
   double slack = std::numeric_limits<double>::infinity();
   for (const double lx : {back, front})
     for (const double ly : {-half, half}) {
       const double x = pose.x + c * lx - s * ly, y = pose.y + s * lx + c * ly;
       slack = std::min({slack, x - bounds_.min_x, bounds_.max_x - x, y - bounds_.min_y, bounds_.max_y - y});
     }
-  return std::max(0.0, std::min(slack, clearance(pose)) - config_.margin_m);
+  return std::max(0.0, slack);
 }
 
 double CollisionWorld::freeLength_m(const Segment& seg) const {
@@ -263,7 +267,20 @@ bool CollisionWorld::collides(const Path& p) const {
   return false;
 }
 
+bool CollisionWorld::bodyMayTravel(const Pose2& a, const Pose2& b) const {
+  const double off = car_.centerOffset_m();
+  auto centre = [&](const Pose2& p) { return Point2{p.x + off * std::cos(p.theta), p.y + off * std::sin(p.theta)}; };
+  return grid_.discMayTravel(centre(a), centre(b), 0.5 * car_.width_m);
+}
+
 double CollisionWorld::clearance(const Pose2& pose) const {
+  const double to_bounds = boundsClearance(pose);
+  // Out of (or touching) the bounds: no obstacle can be nearer than that.
+  if (to_bounds == 0.0) return 0.0;
+  return std::min(to_bounds, obstacleClearance(pose));
+}
+
+double CollisionWorld::obstacleClearance(const Pose2& pose) const {
   const double off = car_.centerOffset_m();
   fcl::CollisionObjectd query(
       fcl_->exact_box, planar(pose.x + off * std::cos(pose.theta), pose.y + off * std::sin(pose.theta), pose.theta));

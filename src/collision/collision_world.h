@@ -65,7 +65,8 @@ class CollisionWorld {
   double sampleStep_m(double curvature) const;
 
   /// How far every point of the car may move from `pose` before the grown
-  /// footprint touches an obstacle or leaves the bounds (0 when it already does).
+  /// footprint touches an obstacle or leaves the bounds (0 when it already
+  /// does): clearance() less the margin.
   double freeDistance_m(const Pose2& pose) const;
 
   /// Any pose along the segment collides. Checked by conservative advancement:
@@ -91,10 +92,25 @@ class CollisionWorld {
   double reducedBodySlack_m() const { return grid_.slack_m(); }
   /// The disc swept along the straight segment a → b collides (same field).
   bool discSweepCollides(const Point2& a, const Point2& b, double r) const { return grid_.discSweepCollides(a, b, r); }
+  /// False only when no collision-free motion of the car can lead from `a` to
+  /// `b`: the disc of half the car's width around the body's centre lies
+  /// inside the footprint, and no such disc can travel between the two
+  /// centres (ClearanceGrid::discMayTravel). Proves a problem impossible.
+  bool bodyMayTravel(const Pose2& a, const Pose2& b) const;
 
-  /// Distance from the exact footprint at `pose` to the nearest obstacle
-  /// (0 when overlapping). The bounds do not count as obstacles here.
+  /// Distance from the exact footprint at `pose` to everything the car must
+  /// not touch: the nearest obstacle and the edges of the bounds, seen from
+  /// inside (0 when it overlaps one or is not inside the bounds). The
+  /// minimum of obstacleClearance and boundsClearance; what path metrics
+  /// report as clearance, and what the cost and the escape search weigh.
   double clearance(const Pose2& pose) const;
+  /// Distance from the exact footprint to the nearest obstacle alone (0 when
+  /// overlapping, +inf in a world without obstacles).
+  double obstacleClearance(const Pose2& pose) const;
+  /// Distance from the exact footprint to the edges of the bounds, from
+  /// inside: the footprint is convex and the bounds a box, so it is the
+  /// smallest distance of a corner to a side (0 when a corner is on or past one).
+  double boundsClearance(const Pose2& pose) const;
 
  private:
   struct Fcl;

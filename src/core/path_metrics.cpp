@@ -12,6 +12,16 @@ int countCusps(const Path& p) {
   return n;
 }
 
+std::vector<double> strokeLengths(const Path& p) {
+  std::vector<double> out;
+  const auto& segs = p.segments();
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    if (i == 0 || segs[i].gear != segs[i - 1].gear) out.push_back(0.0);
+    out.back() += segs[i].length_m;
+  }
+  return out;
+}
+
 double curvatureJumps(const Path& p) {
   double sum = 0.0;
   const auto& segs = p.segments();
@@ -28,6 +38,8 @@ PathMetrics computeMetrics(const Path& p, const ClearanceFn& clearance, double c
   }
   m.cusps = countCusps(p);
   m.smoothness = curvatureJumps(p);
+  const std::vector<double> strokes = strokeLengths(p);
+  if (!strokes.empty()) m.min_stroke_m = *std::min_element(strokes.begin(), strokes.end());
   if (clearance && !p.empty())
     for (const PathSample& smp : p.sample(clearance_spacing_m))
       m.min_clearance_m = std::min(m.min_clearance_m, clearance(smp.pose));

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include "core/path.h"
 
@@ -21,12 +22,23 @@ struct PathMetrics {
   double max_abs_curvature{0.0};
   double smoothness{0.0};
   double min_clearance_m{std::numeric_limits<double>::infinity()};
+  /// The shortest stroke (a run in one gear, the first and last included):
+  /// a stroke of a few centimetres is a move no driver makes.
+  double min_stroke_m{0.0};
+  /// How long the maneuver takes when driven (the planner fills it in from
+  /// its speed model: plan/trajectory.h, maneuverDuration_s).
+  double duration_s{0.0};
 };
 
-/// Clearance of the car at a pose: distance from its footprint to the nearest obstacle.
+/// Clearance of the car at a pose: distance from its footprint to the nearest
+/// thing it must not touch, obstacles and the edges of the workspace bounds
+/// alike (CollisionWorld::clearance), so a path's min_clearance_m is how
+/// close the car really came.
 using ClearanceFn = std::function<double(const Pose2&)>;
 
 int countCusps(const Path& p);
+/// Length of each stroke of `p` (runs in one gear), in driving order.
+std::vector<double> strokeLengths(const Path& p);
 double curvatureJumps(const Path& p);
 
 /// Metrics of `p`; clearance is sampled every `clearance_spacing_m` when a

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hypark {
 
@@ -14,11 +15,40 @@ bool onSegment(const Point2& p, const Point2& a, const Point2& b) {
 
 }  // namespace
 
+bool sameVertex(const Point2& a, const Point2& b) {
+  constexpr double kSameVertex_m = 1e-9;
+  constexpr double kRoundingUnits = 4.0;
+  const double scale = std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
+  const double tolerance = std::max(kSameVertex_m, kRoundingUnits * std::numeric_limits<double>::epsilon() * scale);
+  return std::abs(a.x - b.x) <= tolerance && std::abs(a.y - b.y) <= tolerance;
+}
+
+std::size_t dropRepeatedVertices(std::vector<Point2>& points, Closure closure) {
+  const std::size_t before = points.size();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (kept == 0 || !sameVertex(points[kept - 1], points[i])) points[kept++] = points[i];
+  points.resize(kept);
+  if (closure == Closure::Closed)
+    while (points.size() > 1 && sameVertex(points.back(), points.front())) points.pop_back();
+  return before - points.size();
+}
+
+void DroppedVertices::add(std::size_t dropped) {
+  vertices += dropped;
+  if (dropped > 0) ++polygons;
+}
+
+std::string droppedVerticesNote(const std::string& source, const DroppedVertices& dropped) {
+  if (dropped.vertices == 0) return "";
+  return source + ": " + std::to_string(dropped.vertices) +
+         (dropped.vertices == 1 ? " repeated vertex" : " repeated vertices") + " dropped in " +
+         std::to_string(dropped.polygons) + (dropped.polygons == 1 ? " polygon" : " polygons");
+}
+
 std::vector<Point2> outlineOf(const std::vector<Point2>& points) {
-  std::vector<Point2> out;
-  for (const Point2& p : points)
-    if (out.empty() || !(out.back() == p)) out.push_back(p);
-  while (out.size() > 1 && out.back() == out.front()) out.pop_back();
+  std::vector<Point2> out = points;
+  dropRepeatedVertices(out, Closure::Closed);
   return out;
 }
 

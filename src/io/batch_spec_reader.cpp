@@ -149,6 +149,7 @@ pb::BatchResultRow toProto(const BatchRow& r) {
   m.set_length_m(r.length_m);
   m.set_cusps(r.cusps);
   m.set_maneuver_s(r.maneuver_s);
+  m.set_duration_s(r.duration_s);
   m.set_final_pos_err_m(r.final_pos_err_m);
   m.set_final_heading_err_deg(r.final_heading_err_deg);
   m.set_min_clearance_m(r.min_clearance_m);
@@ -182,6 +183,7 @@ BatchRow fromProto(const pb::BatchResultRow& m) {
   r.length_m = m.length_m();
   r.cusps = m.cusps();
   r.maneuver_s = m.maneuver_s();
+  r.duration_s = m.duration_s();
   r.final_pos_err_m = m.final_pos_err_m();
   r.final_heading_err_deg = m.final_heading_err_deg();
   r.min_clearance_m = m.min_clearance_m();

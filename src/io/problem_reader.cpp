@@ -39,6 +39,11 @@ std::string obstacleName(const Obstacle& o, std::size_t i) {
   return s;
 }
 
+/// "N distinct points": what a shape has left after dropRepeatedVertices.
+std::string distinctPoints(std::size_t n) {
+  return std::to_string(n) + (n == 1 ? " distinct point" : " distinct points");
+}
+
 /// Why obstacle `o` is unusable, or "".
 std::string obstacleDefect(const Obstacle& o) {
   for (std::size_t k = 0; k < o.points.size(); ++k)
@@ -49,11 +54,11 @@ std::string obstacleDefect(const Obstacle& o) {
     case ObstacleKind::Polygon:
       return polygonDefect(o.points);
     case ObstacleKind::Wall:
-      if (o.points.size() < 2) return "a WALL needs at least 2 points, got " + std::to_string(o.points.size());
+      if (o.points.size() < 2) return "has " + distinctPoints(o.points.size()) + ", a WALL needs at least 2";
       if (!std::isfinite(o.width_m) || o.width_m <= 0.0) return "a WALL needs width_m > 0, got " + num(o.width_m);
       return "";
     case ObstacleKind::Car:
-      if (o.points.size() != 4) return "a CAR needs exactly 4 points, got " + std::to_string(o.points.size());
+      if (o.points.size() != 4) return "has " + distinctPoints(o.points.size()) + ", a CAR needs exactly 4";
       return polygonDefect(o.points);
   }
   return "";
@@ -113,7 +118,7 @@ std::string collapseInnermostMessages(const std::string& text) {
 
 std::string polygonDefect(const std::vector<Point2>& points) {
   const std::size_t n = points.size();
-  if (n < 3) return "a polygon needs at least 3 points, got " + std::to_string(n);
+  if (n < 3) return "has " + distinctPoints(n) + ", a polygon needs at least 3";
   // Relative to the first vertex: at 1e9 m the products of the area and the
   // crossing tests would otherwise lose every digit that matters.
   std::vector<Point2> local;
@@ -124,6 +129,8 @@ std::string polygonDefect(const std::vector<Point2>& points) {
     local.push_back({p.x - points[0].x, p.y - points[0].y});
     extent = std::max({extent, std::abs(local.back().x), std::abs(local.back().y)});
   }
+  // Readers drop repeats before they get here (dropRepeatedVertices): one
+  // left is a caller that did not, and the shape has a zero-length edge.
   for (std::size_t i = 0; i < n; ++i)
     if (local[i] == local[(i + 1) % n]) return "repeats vertex " + std::to_string(i + 1) + " (a zero-length edge)";
   // Crossing first: a symmetric bow-tie's two lobes cancel to zero area too.
@@ -164,7 +171,7 @@ void validateProblem(const PlanProblem& p, const std::string& source) {
                  num(b.min_x) + ", " + num(b.max_x) + "] x [" + num(b.min_y) + ", " + num(b.max_y) + "]");
 }
 
-PlanProblem readProblemFile(const std::string& path) {
+PlanProblem readProblemFile(const std::string& path, DroppedVertices* dropped) {
   const std::string text = readInputFile(path, "problem file");
   pb::PlanRequest msg;
   FirstErrorCollector errors;
@@ -185,7 +192,17 @@ PlanProblem readProblemFile(const std::string& path) {
   if (finitePose(p.start)) p.start.theta = normalizeAngle(p.start.theta);
   if (finitePose(p.goal)) p.goal.theta = normalizeAngle(p.goal.theta);
   if (!msg.world().has_bounds()) p.world.bounds = defaultBounds(p);
+  DroppedVertices repeats;
+  for (Obstacle& o : p.world.obstacles) {
+    // A shape with a non-finite point stays as written, so that the error
+    // validateProblem gives numbers the point as the file does.
+    const bool finite = std::all_of(o.points.begin(), o.points.end(),
+                                    [](const Point2& q) { return std::isfinite(q.x) && std::isfinite(q.y); });
+    if (finite)
+      repeats.add(dropRepeatedVertices(o.points, o.kind == ObstacleKind::Wall ? Closure::Open : Closure::Closed));
+  }
   validateProblem(p, path);
+  if (dropped) *dropped = repeats;
   return p;
 }
 

@@ -251,6 +251,8 @@ pb::PathMetrics toProto(const PathMetrics& pm, double cost) {
   m.set_smoothness(pm.smoothness);
   m.set_min_clearance_m(pm.min_clearance_m);
   m.set_cost(cost);
+  m.set_min_stroke_m(pm.min_stroke_m);
+  m.set_duration_s(pm.duration_s);
   return m;
 }
 
@@ -260,7 +262,9 @@ PathMetrics fromProto(const pb::PathMetrics& m) {
                      .reverse_length_m = m.reverse_length_m(),
                      .max_abs_curvature = m.max_abs_curvature(),
                      .smoothness = m.smoothness(),
-                     .min_clearance_m = m.min_clearance_m()};
+                     .min_clearance_m = m.min_clearance_m(),
+                     .min_stroke_m = m.min_stroke_m(),
+                     .duration_s = m.duration_s()};
 }
 
 PlanStatus statusFromString(const std::string& s) {
@@ -359,6 +363,14 @@ pb::PlannerConfig toProto(const HybridConfig& c) {
   m.set_crossover_radius_m(c.crossover_radius_m);
   m.set_crossovers_per_path(c.crossovers_per_path);
   m.set_hybrid_rounds(c.hybrid_rounds);
+  m.set_w_time(p.weights.time_per_s);
+  m.set_time_forward_speed_mps(p.weights.limits.forward_speed_mps);
+  m.set_time_reverse_speed_mps(p.weights.limits.reverse_speed_mps);
+  m.set_time_accel_mps2(p.weights.limits.accel_mps2);
+  m.set_time_cusp_dwell_s(p.weights.limits.cusp_dwell_s);
+  m.set_min_stroke_m(p.min_stroke_m);
+  m.set_roadmap_motion_budget(p.roadmap_motion_budget);
+  m.set_max_lazy_iterations(p.max_lazy_iterations);
   return m;
 }
 
@@ -386,12 +398,21 @@ HybridConfig fromProto(const pb::PlannerConfig& m) {
   p.tight_clearance_m = m.tight_clearance_m();
   p.roadmap_rounds = m.roadmap_rounds();
   p.tight_margin_m = m.tight_margin_m();
-  p.weights = CostWeights{.length_per_m = m.w_length(),
+  p.weights = CostWeights{.time_per_s = m.w_time(),
+                          .length_per_m = m.w_length(),
                           .cusp = m.w_cusp(),
                           .reverse_per_m = m.w_reverse(),
                           .smooth_per_inv_m = m.w_smooth(),
                           .clearance_per_m = m.w_clearance(),
                           .safe_distance_m = m.safe_distance_m()};
+  if (m.time_forward_speed_mps() != 0.0)  // a log from before the time term keeps the default model
+    p.weights.limits = TrajectoryLimits{.forward_speed_mps = m.time_forward_speed_mps(),
+                                        .reverse_speed_mps = m.time_reverse_speed_mps(),
+                                        .accel_mps2 = m.time_accel_mps2(),
+                                        .cusp_dwell_s = m.time_cusp_dwell_s()};
+  p.min_stroke_m = m.min_stroke_m();
+  if (m.roadmap_motion_budget() > 0) p.roadmap_motion_budget = m.roadmap_motion_budget();
+  if (m.max_lazy_iterations() > 0) p.max_lazy_iterations = m.max_lazy_iterations();
   return c;
 }
 
@@ -416,6 +437,8 @@ PlannerSettings fromProto(const pb::PlannerSettings& p) {
   copyIf(s.w_smooth, p.has_w_smooth(), p.w_smooth());
   copyIf(s.w_clearance, p.has_w_clearance(), p.w_clearance());
   copyIf(s.safe_distance_m, p.has_safe_distance_m(), p.safe_distance_m());
+  copyIf(s.w_time, p.has_w_time(), p.w_time());
+  copyIf(s.min_stroke_m, p.has_min_stroke_m(), p.min_stroke_m());
   return s;
 }
 
@@ -475,6 +498,8 @@ pb::PlannerSettings toProto(const PlannerSettings& s) {
   setIf(s.w_smooth, [&](double v) { p.set_w_smooth(v); });
   setIf(s.w_clearance, [&](double v) { p.set_w_clearance(v); });
   setIf(s.safe_distance_m, [&](double v) { p.set_safe_distance_m(v); });
+  setIf(s.w_time, [&](double v) { p.set_w_time(v); });
+  setIf(s.min_stroke_m, [&](double v) { p.set_min_stroke_m(v); });
   return p;
 }
 
@@ -646,6 +671,7 @@ pb::Outcome toProto(const RunOutcome& o) {
   m.set_lane_blocked_s(o.lane_blocked_s);
   m.set_steps(o.steps);
   m.set_max_command_err_m(o.max_command_err_m);
+  m.set_duration_s(o.duration_s);
   return m;
 }
 
@@ -669,6 +695,7 @@ RunOutcome fromProto(const pb::Outcome& m) {
   o.lane_blocked_s = m.lane_blocked_s();
   o.steps = m.steps();
   o.max_command_err_m = m.max_command_err_m();
+  o.duration_s = m.duration_s();
   return o;
 }
 

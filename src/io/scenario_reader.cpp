@@ -79,7 +79,8 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
   }
   for (const auto& [v, field] : {std::pair{p.w_length, "planner.w_length"}, {p.w_cusp, "planner.w_cusp"},
                                  {p.w_reverse, "planner.w_reverse"}, {p.w_smooth, "planner.w_smooth"},
-                                 {p.w_clearance, "planner.w_clearance"}, {p.safe_distance_m, "planner.safe_distance_m"}})
+                                 {p.w_clearance, "planner.w_clearance"}, {p.safe_distance_m, "planner.safe_distance_m"},
+                                 {p.w_time, "planner.w_time"}, {p.min_stroke_m, "planner.min_stroke_m"}})
     if (v) nonNegative(*v, field);
   const ExecutionSettings& x = s.execution;
   positive(x.limits.forward_speed_mps, "execution.forward_speed_mps");

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/polygon.h"
 #include "io/input_error.h"
 #include "io/problem_reader.h"
 
@@ -103,9 +104,11 @@ std::string describeCoordinate(std::size_t one_based, std::size_t first_coord, c
 
 }  // namespace
 
-PlanProblem readTpcapFile(const std::string& path) { return parseTpcap(readInputFile(path, "TPCAP file"), path); }
+PlanProblem readTpcapFile(const std::string& path, DroppedVertices* dropped) {
+  return parseTpcap(readInputFile(path, "TPCAP file"), path, dropped);
+}
 
-PlanProblem parseTpcap(std::string_view text, const std::string& src) {
+PlanProblem parseTpcap(std::string_view text, const std::string& src, DroppedVertices* dropped) {
   // Spreadsheet programs on Windows save CSV with a UTF-8 byte order mark.
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   if (trim(text).empty()) throw InputError(src + ": TPCAP file is empty");
@@ -163,15 +166,18 @@ PlanProblem parseTpcap(std::string_view text, const std::string& src) {
     throw InputError(src + ": " + pos(1) + ".." + pos(5) + " (the start and goal positions) are too far from the origin: " +
                      "the " + count(kBoundsMargin_m) + " m workspace margin around them is lost to rounding");
   std::size_t at = first_coord - 1;  // 0-based cursor
+  DroppedVertices repeats;
   for (std::size_t i = 0; i < m; ++i) {
     Obstacle o;
     o.kind = ObstacleKind::Polygon;
     o.id = "obstacle_" + std::to_string(i + 1);
     const std::size_t first = at;
     for (std::size_t k = 0; k < counts[i]; ++k, at += 2) o.points.push_back({v[at], v[at + 1]});
+    repeats.add(dropRepeatedVertices(o.points, Closure::Closed));
     if (const std::string d = polygonDefect(o.points); !d.empty()) throw badPolygon(src, o.id, first, at, d);
     p.world.obstacles.push_back(std::move(o));
   }
+  if (dropped) *dropped = repeats;
   return p;
 }
 

@@ -3,6 +3,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/polygon.h"
 #include "plan/plan_problem.h"
 
 namespace hypark {
@@ -10,7 +11,8 @@ namespace hypark {
 /// Reads a TPCAP benchmark case (CaseN.csv: one line of comma-separated
 /// numbers, see shared/benchmarks/tpcap/README.md). Throws InputError naming
 /// the file when it is missing, unreadable or malformed (see parseTpcap).
-PlanProblem readTpcapFile(const std::string& path);
+/// `dropped`, when given, receives the repeated vertices dropped (see parseTpcap).
+PlanProblem readTpcapFile(const std::string& path, DroppedVertices* dropped = nullptr);
 
 /// Parses the text of a TPCAP case. `source_name` names the input in error
 /// messages, and its file stem becomes the problem name ("dir/Case1.csv" →
@@ -25,9 +27,14 @@ PlanProblem readTpcapFile(const std::string& path);
 /// empty input, a token that is not a number, NaN or infinity, an obstacle
 /// count that is not a non-negative integer, a vertex count that is not an
 /// integer ≥ 3, too few or too many numbers for the declared counts, and
-/// polygons of zero area or that intersect themselves. Whitespace around
-/// numbers, a trailing newline, one trailing comma and a UTF-8 byte order mark
-/// are accepted.
-PlanProblem parseTpcap(std::string_view text, const std::string& source_name);
+/// polygons with fewer than 3 distinct vertices, of zero area or that
+/// intersect themselves. Whitespace around numbers, a trailing newline, one
+/// trailing comma and a UTF-8 byte order mark are accepted.
+///
+/// Repeated vertices are not defects: real files repeat a vertex, or the first
+/// one at the end to close the ring. They are dropped (dropRepeatedVertices)
+/// and counted into `dropped` when it is given, so that the caller can say
+/// once per file what was cleaned (droppedVerticesNote); the parser prints nothing.
+PlanProblem parseTpcap(std::string_view text, const std::string& source_name, DroppedVertices* dropped = nullptr);
 
 }  // namespace hypark

@@ -2,22 +2,35 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace hypark {
 
+// The rationale of each preset, in seconds (README, "The cost"): with the
+// default limits forward driving takes 0.5 s/m, reverse 1 s/m, and a cusp's
+// own standstill about 2 s (braking, 0.5 s dwell, starting again).
 CostWeights costPreset(std::string_view name) {
   if (name == "fewest-reversals") return CostWeights{};
   if (name == "shortest")
-    return CostWeights{
-        .length_per_m = 1.0, .cusp = 1.0, .reverse_per_m = 0.0, .smooth_per_inv_m = 0.0, .clearance_per_m = 0.0};
+    return CostWeights{.time_per_s = 0.0,
+                       .length_per_m = 1.0,
+                       .cusp = 1.0,
+                       .reverse_per_m = 0.0,
+                       .smooth_per_inv_m = 0.0,
+                       .clearance_per_m = 0.0};
   if (name == "smooth")
-    return CostWeights{
-        .length_per_m = 1.0, .cusp = 10.0, .reverse_per_m = 0.2, .smooth_per_inv_m = 10.0, .clearance_per_m = 0.5};
+    return CostWeights{.time_per_s = 1.0,
+                       .length_per_m = 0.1,
+                       .cusp = 4.0,
+                       .reverse_per_m = 0.1,
+                       .smooth_per_inv_m = 5.0,
+                       .clearance_per_m = 0.5};
   if (name == "safe")
-    return CostWeights{.length_per_m = 1.0,
-                       .cusp = 10.0,
-                       .reverse_per_m = 0.5,
+    return CostWeights{.time_per_s = 1.0,
+                       .length_per_m = 0.1,
+                       .cusp = 3.0,
+                       .reverse_per_m = 0.1,
                        .smooth_per_inv_m = 0.5,
                        .clearance_per_m = 10.0,
                        .safe_distance_m = 0.6};
@@ -32,24 +45,48 @@ const std::vector<std::string>& costPresetNames() {
 
 void validate(const CostWeights& w) {
   auto check = [](const char* name, double v, bool strictly_positive) {
-    if (!std::isfinite(v) || v < 0.0 || (strictly_positive && v == 0.0))
-      throw std::invalid_argument(std::string("cost weight ") + name + " must be a finite number " +
-                                  (strictly_positive ? "> 0" : ">= 0") + ", got " + std::to_string(v));
+    if (!std::isfinite(v) || v < 0.0 || (strictly_positive && v == 0.0)) {
+      std::ostringstream o;
+      o << "cost weight " << name << " must be a finite number " << (strictly_positive ? "> 0" : ">= 0") << ", got "
+        << v;
+      throw std::invalid_argument(o.str());
+    }
   };
-  check("w-length", w.length_per_m, true);  // keeps the search's heuristic admissible and costs positive
+  check("w-time", w.time_per_s, false);
+  check("w-length", w.length_per_m, false);
   check("w-cusp", w.cusp, false);
   check("w-reverse", w.reverse_per_m, false);
   check("w-smooth", w.smooth_per_inv_m, false);
   check("w-clearance", w.clearance_per_m, false);
   check("safe-distance", w.safe_distance_m, true);
+  // Every metre must cost something: it keeps the search's heuristic
+  // admissible and every cost positive.
+  if (w.time_per_s == 0.0 && w.length_per_m == 0.0)
+    throw std::invalid_argument("cost weights w-time and w-length are both 0: one must be > 0");
+  w.limits.validate();
+}
+
+double costPerMetreLowerBound(const CostWeights& w) {
+  return w.length_per_m + w.time_per_s / std::max(w.limits.forward_speed_mps, w.limits.reverse_speed_mps);
 }
 
 double segmentCost(const Segment& s, const CostWeights& w) {
-  return s.length_m * (w.length_per_m + (s.gear == Gear::Reverse ? w.reverse_per_m : 0.0));
+  const bool reverse = s.gear == Gear::Reverse;
+  return s.length_m *
+         (w.length_per_m + (reverse ? w.reverse_per_m : 0.0) + w.time_per_s / w.limits.speed_mps(s.gear));
+}
+
+double endCost(Gear g, const CostWeights& w) {
+  return w.time_per_s * w.limits.speed_mps(g) / (2.0 * w.limits.accel_mps2);
+}
+
+double cuspCost(Gear before, Gear after, const CostWeights& w) {
+  if (before == after) return 0.0;
+  return w.cusp + endCost(before, w) + w.time_per_s * w.limits.cusp_dwell_s + endCost(after, w);
 }
 
 double jointCost(const Segment& before, const Segment& after, const CostWeights& w) {
-  return (before.gear != after.gear ? w.cusp : 0.0) + w.smooth_per_inv_m * std::abs(after.curvature - before.curvature);
+  return cuspCost(before.gear, after.gear, w) + w.smooth_per_inv_m * std::abs(after.curvature - before.curvature);
 }
 
 double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m,
@@ -73,7 +110,7 @@ double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceF
   return w.clearance_per_m * sum * ds;
 }
 
-double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance, double body_radius_m) {
+double motionCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance, double body_radius_m) {
   double c = 0.0;
   const auto& segs = p.segments();
   for (std::size_t i = 0; i < segs.size(); ++i) {
@@ -81,6 +118,12 @@ double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearanc
     if (i > 0) c += jointCost(segs[i - 1], segs[i], w);
   }
   return c;
+}
+
+double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance, double body_radius_m) {
+  if (p.empty()) return 0.0;
+  return endCost(p.segments().front().gear, w) + motionCost(p, w, clearance, body_radius_m) +
+         endCost(p.segments().back().gear, w);
 }
 
 }  // namespace hypark

@@ -6,24 +6,38 @@
 
 #include "core/path.h"
 #include "core/path_metrics.h"
+#include "plan/trajectory.h"
 
 namespace hypark {
 
-/// Weights of the one path cost used by every search in hypark (C-PRM and
-/// hybridization). The cost is additive over segments and joints:
+/// Weights of the one path cost used by every search in hypark (C-PRM,
+/// hybridization and the shortcut pass). Its unit is the second: what a
+/// driver (and the TPCAP ranking) values first is how long the maneuver takes.
 ///
-///   cost = length_per_m · L + reverse_per_m · L_reverse + cusp · cusps
-///        + smooth_per_inv_m · Σ|Δκ| + clearance_per_m · ∫ max(0, 1 − d(s)/safe_distance_m) ds
+///   cost = time_per_s · T + length_per_m · L + reverse_per_m · L_reverse
+///        + cusp · cusps + smooth_per_inv_m · Σ|Δκ|
+///        + clearance_per_m · ∫ max(0, 1 − d(s)/safe_distance_m) ds
 ///
-/// where d(s) is the footprint's distance to the nearest obstacle. All terms are
-/// non-negative, so Dijkstra/A* apply. Defaults are the `fewest-reversals` preset.
+/// T is the maneuver's time at `limits` (the trajectory's own speed model),
+/// written additively: every metre takes 1/v of its gear, every stroke (a run
+/// in one gear) adds v/(2a) for starting and v/(2a) for stopping, every cusp
+/// the dwell. That is timeParameterize()'s duration exactly for every stroke
+/// of at least v²/a (4 m forward, 1 m in reverse with the defaults); a shorter
+/// stroke, which never reaches the limit, is charged up to v/a more than it
+/// takes, so a string of centimetre strokes costs what a driver thinks of it.
+/// d(s) is the footprint's distance to what the car must not touch. Every
+/// term is non-negative and charged per segment or per joint, so
+/// Dijkstra/A* search it exactly. Defaults are the `fewest-reversals` preset.
 struct CostWeights {
-  double length_per_m{1.0};
-  double cusp{100.0};  ///< a reverse motion costs as much as 100 m of driving
-  double reverse_per_m{0.5};
+  double time_per_s{1.0};
+  double length_per_m{0.1};
+  double cusp{3.0};  ///< seconds on top of the cusp's own standstill (about 2 s)
+  double reverse_per_m{0.1};
   double smooth_per_inv_m{0.5};
   double clearance_per_m{1.0};
   double safe_distance_m{0.3};
+  /// The speed model of the time term: the limits the maneuver is driven with.
+  TrajectoryLimits limits;
 
   friend bool operator==(const CostWeights&, const CostWeights&) = default;
 };
@@ -32,15 +46,28 @@ struct CostWeights {
 /// Throws std::invalid_argument naming the value for an unknown name.
 CostWeights costPreset(std::string_view name);
 const std::vector<std::string>& costPresetNames();
+inline constexpr std::string_view kDefaultCostPreset = "fewest-reversals";
 
-/// Throws std::invalid_argument naming the field for negative or non-finite weights.
+/// Throws std::invalid_argument naming the flag for negative or non-finite
+/// weights, and when no term grows with distance (w-time and w-length both 0).
 void validate(const CostWeights& w);
 
-/// Length and reverse terms of one segment (what is known without the world).
+/// The least cost of one metre in any gear (the A* heuristic's slope).
+double costPerMetreLowerBound(const CostWeights& w);
+
+/// Time, length and reverse terms of one segment (what is known without the world).
 double segmentCost(const Segment& s, const CostWeights& w);
+
+/// Cost of a gear change between two segments: the cusp weight and its time
+/// (stopping, the dwell, starting again), without the curvature jump.
+double cuspCost(Gear before, Gear after, const CostWeights& w);
 
 /// Cost of the joint between two consecutive segments (cusp and curvature jump).
 double jointCost(const Segment& before, const Segment& after, const CostWeights& w);
+
+/// Time to start the maneuver from rest in `first` gear, or to stop it at its
+/// end in the `last` gear (v/(2a) each).
+double endCost(Gear g, const CostWeights& w);
 
 /// Clearance penalty of a segment by the midpoint rule on samples every
 /// `spacing_m` or closer (0 when the weight is 0). When `body_radius_m` ≥ 0 is
@@ -50,7 +77,12 @@ double jointCost(const Segment& before, const Segment& after, const CostWeights&
 double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m = 0.1,
                         double body_radius_m = -1.0);
 
-/// Full cost of a path: segments, joints and (when given) clearance.
+/// Cost of `p`'s segments and internal joints (and, when given, clearance),
+/// without the start and end terms: the cost of `p` as one edge of a route.
+double motionCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance = {},
+                  double body_radius_m = -1.0);
+
+/// Full cost of a path as a maneuver: motionCost plus starting and stopping.
 double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance = {}, double body_radius_m = -1.0);
 
 }  // namespace hypark

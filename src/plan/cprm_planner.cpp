@@ -21,14 +21,21 @@ class QueryGraph {
     for (const Pose2& s : rm.states()) graph_.addVertex(s);
     for (int e = 0; e < static_cast<int>(rm.edges().size()); ++e) {
       const auto& ed = rm.edges()[static_cast<std::size_t>(e)];
-      // Length and reverse terms are a lower bound of the exact cost: the
-      // curvature jumps and clearance are added when the edge is checked.
+      // Time, length and reverse terms are a lower bound of the exact cost:
+      // the curvature jumps and clearance are added when the edge is checked.
       const double lb = segmentCost(Segment{.start = {}, .length_m = ed.length_m, .gear = ed.gear}, w);
       graph_.addEdge({.from = ed.from, .to = ed.to, .entry = ed.gear, .exit = ed.gear, .cost = lb, .tag = e});
     }
   }
 
   MotionGraph& graph() { return graph_; }
+  /// Where a motion starts the maneuver or ends it (its first and last
+  /// strokes are then whole strokes of the plan).
+  void setEnds(int start, int goal, double min_stroke_m) {
+    start_ = start;
+    goal_ = goal;
+    min_stroke_m_ = min_stroke_m;
+  }
   int addVertex(const Pose2& p) { return graph_.addVertex(p); }
 
   enum class Check {
@@ -41,14 +48,14 @@ class QueryGraph {
   /// are dropped here for a few pose checks, instead of costing a search each.
   void addMotion(int from, int to, Path path, Check check) {
     const auto& segs = path.segments();
-    if (segs.empty()) return;
+    if (segs.empty() || !strokesFit(path, from, to)) return;
     const bool known = check == Check::Known;
     if (!known && world_.probeCollides(path, kProbeSpacing_m)) return;
     MotionGraph::Edge e{.from = from,
                         .to = to,
                         .entry = segs.front().gear,
                         .exit = segs.back().gear,
-                        .cost = known ? pathCost(path, w_, clearance_, body_radius_m_) : pathCost(path, w_),
+                        .cost = known ? motionCost(path, w_, clearance_, body_radius_m_) : motionCost(path, w_),
                         .status = known ? MotionGraph::EdgeStatus::Valid : MotionGraph::EdgeStatus::Unknown,
                         .tag = -1 - static_cast<int>(extra_.size())};
     extra_.push_back(std::move(path));
@@ -61,7 +68,23 @@ class QueryGraph {
   }
 
  private:
+  // The strokes of a motion that are whole strokes of any route through it
+  // (those between two of its cusps, and its first or last at the start or
+  // goal) must not be shorter than the minimum stroke.
+  bool strokesFit(const Path& path, int from, int to) const {
+    if (min_stroke_m_ <= 0.0) return true;
+    const std::vector<double> strokes = strokeLengths(path);
+    for (std::size_t i = 0; i < strokes.size(); ++i) {
+      const bool whole = (i > 0 || from == start_) && (i + 1 < strokes.size() || to == goal_);
+      if (whole && strokes[i] < min_stroke_m_ - 1e-9) return false;
+    }
+    return true;
+  }
+
   static constexpr double kProbeSpacing_m = 0.5;
+  int start_{-1};
+  int goal_{-1};
+  double min_stroke_m_{0.0};
   const ApproximateRoadmap& rm_;
   const CollisionWorld& world_;
   const CostWeights& w_;
@@ -115,6 +138,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
   using Check = QueryGraph::Check;
   const int s = qg.addVertex(start);
   const int g = qg.addVertex(goal);
+  qg.setEnds(s, g, config_.min_stroke_m);
 
   // Roadmap states near a pose: the `limit` nearest, then as many again of
   // the nearest among those at least 1.5 turning radii away. In a dense
@@ -231,16 +255,28 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
 
   auto t_search = Clock::now();
   double check_ms = 0.0;
+  const MotionGraph::GearCosts gear_costs{.cusp = cuspCost(Gear::Forward, Gear::Reverse, w),
+                                          .start_forward = endCost(Gear::Forward, w),
+                                          .start_reverse = endCost(Gear::Reverse, w),
+                                          .end_forward = endCost(Gear::Forward, w),
+                                          .end_reverse = endCost(Gear::Reverse, w),
+                                          .heuristic_per_m = costPerMetreLowerBound(w)};
   while (true) {
     if (deadline.passed()) {
       out.status = PlanStatus::BudgetExhausted;
       out.reason = (deadline.cancelled() ? std::string("cancelled")
-                                         : "time budget of " + std::to_string(config_.time_budget_ms) + " ms exhausted") +
+                                         : "wall-clock safety stop of " + std::to_string(config_.time_budget_ms) +
+                                               " ms reached") +
                    " after " + std::to_string(out.stats.lazy_iterations) + " lazy iterations";
       break;
     }
+    if (out.stats.lazy_iterations >= config_.max_lazy_iterations) {
+      out.status = PlanStatus::BudgetExhausted;
+      out.reason = "work budget spent: " + std::to_string(config_.max_lazy_iterations) + " lazy iterations";
+      break;
+    }
     ++out.stats.lazy_iterations;
-    auto route = qg.graph().shortestRoute(s, g, w.cusp, w.length_per_m);
+    auto route = qg.graph().shortestRoute(s, g, gear_costs);
     if (!route) {
       if (!start_escapes || !goal_escapes) {
         const auto t_esc = Clock::now();
@@ -278,7 +314,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
         ++out.stats.edges_rejected;
         rejected = changed = true;
       } else {
-        const double exact = pathCost(m, w, clearance, body_radius);
+        const double exact = motionCost(m, w, clearance, body_radius);
         changed = changed || exact > qg.graph().edge(e).cost + 1e-12;
         qg.graph().markValid(e, exact);
       }
@@ -302,10 +338,19 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
                      const QueryEscapes& escapes, Deadline deadline) {
   CprmOutcome total;
   CprmConfig round_config = config;
-  for (int round = 0; round < std::max(1, config.roadmap_rounds); ++round) {
-    if (deadline.cancelled()) {  // a roadmap is the costly part: not one more once cancelled
+  long motions = 0;  // the work so far: directed motions of every roadmap built
+  // A tight start or goal whose escape search found no way out: no denser
+  // roadmap reaches it (a smaller collision margin may; the caller decides).
+  auto tightDeadEnd = [&]() -> const char* {
+    if (world.clearance(goal) < config.tight_clearance_m && escapes.fromGoal().empty()) return "goal";
+    if (world.clearance(start) < config.tight_clearance_m && escapes.fromStart().empty()) return "start";
+    return nullptr;
+  };
+  for (int round = 0;; ++round) {
+    if (deadline.passed()) {  // a roadmap is the costly part: not one more once cancelled or past the safety stop
       total.status = PlanStatus::BudgetExhausted;
-      total.reason = "cancelled before roadmap " + std::to_string(round + 1);
+      total.reason = std::string(deadline.cancelled() ? "cancelled" : "wall-clock safety stop reached") +
+                     " before roadmap " + std::to_string(round + 1);
       break;
     }
     const CprmPlanner planner(world, round_config);
@@ -320,7 +365,20 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
     total.reason = out.reason;
     total.path = std::move(out.path);
     total.cost = out.cost;
+    motions += out.stats.edges;
     if (out.status != PlanStatus::NoPath) break;
+    if (const char* end = tightDeadEnd()) {
+      total.reason += std::string("; no way out of the tight ") + end + " found";
+      break;
+    }
+    if (round + 1 >= std::max(1, config.roadmap_rounds) || motions >= config.roadmap_motion_budget) {
+      // Not shown impossible: the work budget ran out first.
+      total.status = PlanStatus::BudgetExhausted;
+      total.reason = "work budget spent: " + std::to_string(round + 1) + " roadmaps (" + std::to_string(motions) +
+                     " motions) hold no collision-free route (" + std::to_string(total.stats.edges_rejected) +
+                     " edges rejected by the full-footprint check)";
+      break;
+    }
     round_config.control_nodes_per_100m2 *= 2.0;
     round_config.max_control_nodes *= 2;
     // A distinct, still seed-determined sample stream for the next roadmap.

@@ -62,8 +62,12 @@ class CprmPlanner {
 
 /// One seeded C-PRM run: builds a roadmap and queries it; when the roadmap
 /// holds no route, a denser one (twice the samples, the next seed stream) is
-/// built and queried, up to `CprmConfig::roadmap_rounds` roadmaps or the
-/// deadline (or its cancellation). Timings and statistics add up over the rounds.
+/// built and queried, while the work budget lasts (`roadmap_rounds` roadmaps,
+/// `roadmap_motion_budget` motions over all of them); then the run ends
+/// budget_exhausted, naming the budget. It ends no_path, not growing
+/// further, when a tight start or goal has no way out at this margin. The
+/// deadline is only a safety stop (and cancellation). Timings and statistics
+/// add up over the rounds.
 CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
                      const QueryEscapes& escapes, Deadline deadline);
 

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -12,7 +13,9 @@
 #include "plan/cost_model.h"
 #include "plan/cprm_planner.h"
 #include "plan/path_hybridization.h"
+#include "plan/path_shortcut.h"
 #include "plan/random.h"
+#include "plan/trajectory.h"
 
 namespace hypark {
 
@@ -57,7 +60,9 @@ std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridCo
                                      const Pose2& goal, Deadline deadline) {
   const int k = std::max(1, config.k);
   std::vector<CprmOutcome> runs(static_cast<std::size_t>(k));
-  const QueryEscapes escapes(world, start, goal, EscapeConfig{.max_moves = config.cprm.escape_depth}, deadline);
+  EscapeConfig escape_config{.max_moves = config.cprm.escape_depth};
+  escape_config.min_move_m = std::max(escape_config.min_move_m, config.cprm.min_stroke_m);
+  const QueryEscapes escapes(world, start, goal, escape_config, deadline);
   std::atomic<int> next{0};
   auto work = [&]() {
     for (int i = next++; i < k; i = next++) {
@@ -140,8 +145,16 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
       }
       return false;
     };
-    if (!blocked(start, problem.start, PlanStatus::StartInCollision, "start") &&
-        !blocked(goal, problem.goal, PlanStatus::GoalInCollision, "goal")) {
+    const bool ends_free = !blocked(start, problem.start, PlanStatus::StartInCollision, "start") &&
+                           !blocked(goal, problem.goal, PlanStatus::GoalInCollision, "goal");
+    if (ends_free && !world.bodyMayTravel(start, goal)) {
+      // Shown impossible: no amount of roadmap would find a way.
+      result.status = PlanStatus::NoPath;
+      std::ostringstream o;
+      o << "the goal is enclosed apart from the start: no gap lets the car's width (" << problem.car.width_m
+        << " m) through from one to the other";
+      result.reason = o.str();
+    } else if (ends_free) {
       const auto t_cprm = Clock::now();
       std::vector<CprmOutcome> runs = runCprmPool(world, config, start, goal, deadline);
       const double cprm_wall_ms = msSince(t_cprm);
@@ -159,6 +172,14 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
       } else {
         result.status = PlanStatus::Solved;
         Path local = inputs.front();
+        const ClearanceFn clearance = [&](const Pose2& p) { return world.clearance(p); };
+        ClearanceFn cost_clearance;
+        if (config.cprm.weights.clearance_per_m > 0) cost_clearance = clearance;
+        auto metricsOf = [&](const Path& p, double clearance_spacing_m = 0.05) {
+          PathMetrics m = computeMetrics(p, clearance, clearance_spacing_m);
+          m.duration_s = maneuverDuration_s(p, config.cprm.weights.limits);
+          return m;
+        };
         result.cost = runs.front().cost;
         if (config.k > 1) {
           // Hybridize, then again with the hybrid among the inputs: its states
@@ -182,27 +203,65 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
             if (!improved || deadline.passed()) break;
             pool.push_back(h.path);
           }
+          const auto t_shortcut = Clock::now();
+          const ShortcutOutcome sc = shortcutPath(local, world, config.cprm.weights, cost_clearance,
+                                                  ShortcutConfig{.min_stroke_m = config.cprm.min_stroke_m}, deadline);
+          result.shortcut = {result.cost, sc.improvements, sc.candidates, sc.checks};
+          if (sc.cost < result.cost) {
+            local = sc.path;
+            result.cost = sc.cost;
+          }
+          result.timings.push_back({"shortcut", msSince(t_shortcut)});
+        }
+        // The searches cannot see a stroke's whole length (it spans edges):
+        // a plan with a stroke shorter than the user allows gives way to the
+        // cheapest input without one, or is refused.
+        const double min_stroke = config.cprm.min_stroke_m;
+        auto strokesOk = [&](const Path& p) {
+          const std::vector<double> strokes = strokeLengths(p);
+          return std::all_of(strokes.begin(), strokes.end(), [&](double s) { return s >= min_stroke - 1e-9; });
+        };
+        if (min_stroke > 0.0 && !strokesOk(local)) {
+          const double shortest = computeMetrics(local).min_stroke_m;
+          std::optional<std::pair<double, Path>> best;
+          for (const Path& in : inputs) {
+            if (!strokesOk(in)) continue;
+            const double c = pathCost(in, config.cprm.weights, cost_clearance, problem.car.maxCornerRadius_m());
+            if (!best || c < best->first) best = std::pair{c, in};
+          }
+          if (best) {
+            result.cost = best->first;
+            local = best->second;
+          } else {
+            result.status = PlanStatus::NoPath;
+            std::ostringstream o;
+            o << "no maneuver found whose strokes are all at least --min-stroke-m " << min_stroke
+              << " m (the best found has a stroke of " << shortest << " m)";
+            result.reason = o.str();
+            result.cost = 0.0;
+            return true;
+          }
         }
         const auto t_metrics = Clock::now();
-        const ClearanceFn clearance = [&](const Pose2& p) { return world.clearance(p); };
-        ClearanceFn cost_clearance;
-        if (config.cprm.weights.clearance_per_m > 0) cost_clearance = clearance;
-        result.metrics = computeMetrics(local, clearance);
+        result.metrics = metricsOf(local);
         result.path = toProblemFrame(local, problem.start, ox, oy);
         if (config.k > 1)
           for (const Path& in : inputs) {
             result.input_paths.push_back(toProblemFrame(in, problem.start, ox, oy));
-            result.input_metrics.push_back(computeMetrics(in, clearance, 0.1));
+            result.input_metrics.push_back(metricsOf(in, 0.1));
             result.input_costs.push_back(
                 pathCost(in, config.cprm.weights, cost_clearance, problem.car.maxCornerRadius_m()));
           }
         result.timings.push_back({"metrics", msSince(t_metrics)});
       }
     }
-    return margin_blocked || result.status == PlanStatus::NoPath;
+    // A smaller margin may help when nothing was found, not when the clock stopped the attempt.
+    return margin_blocked || result.status == PlanStatus::NoPath ||
+           (result.status == PlanStatus::BudgetExhausted && !deadline.passed());
   };
   // A slot barely longer than the car (TPCAP Case 7) can need more room than
-  // the margin leaves: when nothing is found and time remains, plan once more
+  // the margin leaves: when nothing is found (and the safety stop has not
+  // been reached), plan once more
   // with the tight margin. The path is still checked with the full footprint,
   // grown by that smaller margin.
   const auto t_first = Clock::now();

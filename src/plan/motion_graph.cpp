@@ -26,8 +26,7 @@ void MotionGraph::markValid(int e, double exact_cost) {
   ed.cost = exact_cost;
 }
 
-std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal, double cusp_cost,
-                                                             double heuristic_per_m) const {
+std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal, const GearCosts& costs) const {
   // Search vertex = 3·v + g with g = 0 (no motion yet), 1 forward, 2 reverse.
   auto slot = [](Gear g) { return g == Gear::Forward ? 1 : 2; };
   const std::size_t n = 3 * vertices_.size();
@@ -40,7 +39,7 @@ std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal
   auto h = [&](int v) {
     const Pose2& p = vertices_[static_cast<std::size_t>(v)];
     const double dx = p.x - g.x, dy = p.y - g.y;
-    return heuristic_per_m * std::sqrt(dx * dx + dy * dy);
+    return costs.heuristic_per_m * std::sqrt(dx * dx + dy * dy);
   };
   using Item = std::pair<double, std::size_t>;  // (f, search vertex)
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -62,7 +61,12 @@ std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal
     for (const int e : out_[static_cast<std::size_t>(v)]) {
       const Edge& ed = edges_[static_cast<std::size_t>(e)];
       if (ed.status == EdgeStatus::Invalid) continue;
-      const double c = dist[sv] + ed.cost + (gin != 0 && gin != slot(ed.entry) ? cusp_cost : 0.0);
+      double c = dist[sv] + ed.cost;
+      if (gin == 0)
+        c += ed.entry == Gear::Forward ? costs.start_forward : costs.start_reverse;
+      else if (gin != slot(ed.entry))
+        c += costs.cusp;
+      if (ed.to == goal) c += ed.exit == Gear::Forward ? costs.end_forward : costs.end_reverse;
       const std::size_t tv = 3 * static_cast<std::size_t>(ed.to) + static_cast<std::size_t>(slot(ed.exit));
       // Ties go to the lower edge index so the result never depends on
       // anything but the graph.

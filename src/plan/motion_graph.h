@@ -41,15 +41,25 @@ class MotionGraph {
   void markInvalid(int e) { edges_[static_cast<std::size_t>(e)].status = EdgeStatus::Invalid; }
   void markValid(int e, double exact_cost);
 
+  /// What the search charges besides the edges' own costs: a gear change
+  /// between two edges, starting in the first edge's gear and stopping in the
+  /// last one's; `heuristic_per_m` times the straight-line distance to the
+  /// goal must not exceed the true remaining cost.
+  struct GearCosts {
+    double cusp{0.0};
+    double start_forward{0.0}, start_reverse{0.0};
+    double end_forward{0.0}, end_reverse{0.0};
+    double heuristic_per_m{1.0};
+  };
+
   /// A* from `start` (no previous gear) to `goal` (any gear) over non-invalid
-  /// edges; `heuristic_per_m` times the straight-line distance to the goal
-  /// must not exceed the true remaining cost. Returns edge indices in driving
-  /// order and the total cost, or nullopt when the goal is unreachable.
+  /// edges. Returns edge indices in driving order and the total cost, or
+  /// nullopt when the goal is unreachable.
   struct Route {
     std::vector<int> edges;
     double cost{0.0};
   };
-  std::optional<Route> shortestRoute(int start, int goal, double cusp_cost, double heuristic_per_m) const;
+  std::optional<Route> shortestRoute(int start, int goal, const GearCosts& costs) const;
 
  private:
   std::vector<Pose2> vertices_;

@@ -60,14 +60,19 @@ class HGraph {
     const Pose2& g = state(goal).pose;
     auto h = [&](int e) {
       const Pose2& p = state(edge(e).to).pose;
-      return w.length_per_m * std::hypot(p.x - g.x, p.y - g.y);
+      return costPerMetreLowerBound(w) * std::hypot(p.x - g.x, p.y - g.y);
     };
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    // Starting and stopping are charged on the first and last edge.
+    auto ends = [&](const HEdge& ed) {
+      return ed.to == goal ? endCost(ed.motion.segments().back().gear, w) : 0.0;
+    };
     for (const int e : out(start)) {
       if (edge(e).status == EdgeStatus::Invalid) continue;
-      dist[static_cast<std::size_t>(e)] = edge(e).cost;
-      open.emplace(edge(e).cost + h(e), e);
+      const double c = endCost(edge(e).motion.segments().front().gear, w) + edge(e).cost + ends(edge(e));
+      dist[static_cast<std::size_t>(e)] = c;
+      open.emplace(c + h(e), e);
     }
     int reached = -1;
     while (!open.empty()) {
@@ -84,7 +89,8 @@ class HGraph {
       for (const int f : out(ed.to)) {
         const HEdge& fd = edge(f);
         if (fd.status == EdgeStatus::Invalid || closed[static_cast<std::size_t>(f)]) continue;
-        const double c = dist[static_cast<std::size_t>(e)] + jointCost(last, fd.motion.segments().front(), w) + fd.cost;
+        const double c =
+            dist[static_cast<std::size_t>(e)] + jointCost(last, fd.motion.segments().front(), w) + fd.cost + ends(fd);
         // Ties go to the lower edge index: the result depends on the graph only.
         if (c < dist[static_cast<std::size_t>(f)] ||
             (c == dist[static_cast<std::size_t>(f)] && prev[static_cast<std::size_t>(f)] > e)) {
@@ -163,7 +169,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
           to = it->second;
         }
         Path piece({Segment{.start = seg.poseAt(a), .length_m = b - a, .curvature = seg.curvature, .gear = seg.gear}});
-        const double cost = pathCost(piece, w, clearance, body_radius);
+        const double cost = motionCost(piece, w, clearance, body_radius);
         g.addEdge({prev, to, std::move(piece), cost, EdgeStatus::Valid});
         if (!last && (path_states[i].empty() || path_states[i].back() != to)) path_states[i].push_back(to);
         prev = to;
@@ -204,7 +210,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
         // A named copy: clang 14 (Debian's, used for fuzzing) cannot capture a structured binding.
         const int to = b;
         auto add = [&](Path m) {
-          const double c = pathCost(m, w);  // clearance is added once the crossover is checked
+          const double c = motionCost(m, w);  // clearance is added once the crossover is checked
           g.addEdge({a, to, std::move(m), c, EdgeStatus::Unknown});
         };
         bool any = false;
@@ -228,7 +234,9 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
   // Lazy search: check the crossovers of the cheapest route, drop the ones
   // that collide, cost the rest exactly (clearance), search again.
   std::optional<std::vector<int>> route;
-  while (!deadline.passed()) {
+  // Bounded in work (lazy iterations), the deadline only a safety stop; the
+  // best input stands when either ends the search.
+  while (!deadline.passed() && out.lazy_iterations < config.cprm.max_lazy_iterations) {
     const auto t_search = Clock::now();
     ++out.lazy_iterations;
     route = g.cheapestRoute(start, goal, w);

@@ -40,6 +40,14 @@ struct HybridStats {
   int lazy_iterations{0};
 };
 
+/// What the shortcut pass after hybridization did.
+struct ShortcutStats {
+  double cost_before{0.0};  ///< the hybrid's cost
+  int improvements{0};      ///< shortcuts taken (0: the hybrid was kept)
+  int candidates{0};
+  int checks{0};
+};
+
 /// Wall time of one planning phase.
 struct PhaseTiming {
   std::string phase;
@@ -64,7 +72,8 @@ struct PlanResult {
   std::vector<Path> input_paths;
   std::vector<PathMetrics> input_metrics;
   std::vector<double> input_costs;
-  HybridStats hybrid;  ///< k > 1 only
+  HybridStats hybrid;      ///< k > 1 only
+  ShortcutStats shortcut;  ///< k > 1 only
 
   bool solved() const { return status == PlanStatus::Solved; }
 };

@@ -10,12 +10,22 @@ namespace hypark {
 /// defaults; readers of config files and flags only override.
 struct CprmConfig {
   std::uint64_t seed{1};
-  double time_budget_ms{5000.0};
+  /// Wall-clock safety stop. What the planner tries is counted in work (the
+  /// budgets below), so the same inputs and seed give the same plan on an
+  /// idle and on a loaded machine; this only ends a query that would run far
+  /// too long, and says so (status budget_exhausted, "wall-clock safety stop").
+  double time_budget_ms{30000.0};
   /// Control-roadmap positions sampled per 100 m² of free area (see ControlRoadmap).
   double control_nodes_per_100m2{50.0};
+  /// Cap on the first roadmap's positions; each further roadmap doubles it.
   int max_control_nodes{1200};
-  /// Roadmaps built, each twice as dense as the last, before a query gives up.
-  int roadmap_rounds{3};
+  /// Most roadmaps built, each twice as dense as the last, while none holds a route.
+  int roadmap_rounds{6};
+  /// Work budget of a run: a further roadmap is built only while the
+  /// directed motions of all roadmaps built so far are fewer than this.
+  int roadmap_motion_budget{800000};
+  /// Work budget of one roadmap's query: lazy search rounds.
+  int max_lazy_iterations{2000};
   /// Control edges join positions closer than this; line–arc–line needs long
   /// edges (R = min(r1, r2)/tan(|Δ|/2) ≥ R_min), so this is several turning radii.
   double connect_radius_m{9.0};
@@ -34,6 +44,9 @@ struct CprmConfig {
   double tight_clearance_m{0.5};
   /// Most moves of the escape search out of a tight start or goal.
   int escape_depth{24};
+  /// Strokes (runs in one gear) shorter than this are not driven (0: any);
+  /// a plan that cannot avoid one is refused, saying so.
+  double min_stroke_m{0.0};
   CostWeights weights;
 };
 

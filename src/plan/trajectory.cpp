@@ -58,25 +58,39 @@ Pose2 poseAlong(const Path& path, double s_m) {
   return path.end();
 }
 
-Trajectory timeParameterize(const Path& path, const TrajectoryLimits& lim, double dt_s, double initial_speed_mps) {
+void TrajectoryLimits::validate() const {
   auto positive = [](const char* what, double v) {
     if (!std::isfinite(v) || v <= 0) throw std::invalid_argument(std::string(what) + " must be > 0");
   };
-  positive("forward speed limit", lim.forward_speed_mps);
-  positive("reverse speed limit", lim.reverse_speed_mps);
-  positive("acceleration limit", lim.accel_mps2);
-  positive("time step", dt_s);
-  if (!std::isfinite(lim.cusp_dwell_s) || lim.cusp_dwell_s < 0) throw std::invalid_argument("cusp dwell must be >= 0");
+  positive("forward speed limit", forward_speed_mps);
+  positive("reverse speed limit", reverse_speed_mps);
+  positive("acceleration limit", accel_mps2);
+  if (!std::isfinite(cusp_dwell_s) || cusp_dwell_s < 0) throw std::invalid_argument("cusp dwell must be >= 0");
+}
+
+namespace {
+
+// Stretches between cusps: [first segment, end segment).
+struct Stretch {
+  std::size_t first, end;
+  double s0, length;
+  Gear gear;
+};
+
+// When each stretch is driven: stretch k runs over [begin_k, begin_k +
+// duration_k], then a dwell.
+struct Timeline {
+  std::vector<Stretch> stretches;
+  std::vector<Profile> profiles;
+  std::vector<double> begin;
+  double total{0.0};
+};
+
+Timeline timelineOf(const Path& path, const TrajectoryLimits& lim, double initial_speed_mps) {
+  lim.validate();
   if (!std::isfinite(initial_speed_mps) || initial_speed_mps < 0)
     throw std::invalid_argument("initial speed must be >= 0");
-
-  // Stretches between cusps: [first segment, end segment).
-  struct Stretch {
-    std::size_t first, end;
-    double s0, length;
-    Gear gear;
-  };
-  std::vector<Stretch> stretches;
+  Timeline tl;
   const auto& segs = path.segments();
   double s0 = 0.0;
   for (std::size_t i = 0; i < segs.size();) {
@@ -84,29 +98,40 @@ Trajectory timeParameterize(const Path& path, const TrajectoryLimits& lim, doubl
     while (st.end < segs.size() && segs[st.end].gear == st.gear) st.length += segs[st.end++].length_m;
     s0 += st.length;
     i = st.end;
-    stretches.push_back(st);
+    tl.stretches.push_back(st);
   }
+  double t = 0.0;
+  for (std::size_t k = 0; k < tl.stretches.size(); ++k) {
+    tl.profiles.emplace_back(tl.stretches[k].length, k == 0 ? initial_speed_mps : 0.0,
+                             lim.speed_mps(tl.stretches[k].gear), lim.accel_mps2);
+    tl.begin.push_back(t);
+    t += tl.profiles.back().duration() + (k + 1 < tl.stretches.size() ? lim.cusp_dwell_s : 0.0);
+  }
+  if (!tl.stretches.empty()) tl.total = tl.begin.back() + tl.profiles.back().duration();
+  return tl;
+}
+
+}  // namespace
+
+double maneuverDuration_s(const Path& path, const TrajectoryLimits& limits, double initial_speed_mps) {
+  return timelineOf(path, limits, initial_speed_mps).total;
+}
+
+Trajectory timeParameterize(const Path& path, const TrajectoryLimits& lim, double dt_s, double initial_speed_mps) {
+  if (!std::isfinite(dt_s) || dt_s <= 0) throw std::invalid_argument("time step must be > 0");
+  const Timeline tl = timelineOf(path, lim, initial_speed_mps);
+  const auto& stretches = tl.stretches;
   Trajectory out;
   if (stretches.empty()) {
     out.points.push_back({0.0, path.start(), initial_speed_mps, Gear::Forward, 0.0});
     return out;
   }
-  // Timeline: stretch k runs over [begin_k, begin_k + duration_k], then a dwell.
-  std::vector<Profile> profiles;
-  std::vector<double> begin;
-  double t = 0.0;
-  for (std::size_t k = 0; k < stretches.size(); ++k) {
-    const double vmax = stretches[k].gear == Gear::Forward ? lim.forward_speed_mps : lim.reverse_speed_mps;
-    profiles.emplace_back(stretches[k].length, k == 0 ? initial_speed_mps : 0.0, vmax, lim.accel_mps2);
-    begin.push_back(t);
-    t += profiles.back().duration() + (k + 1 < stretches.size() ? lim.cusp_dwell_s : 0.0);
-  }
-  const double total = begin.back() + profiles.back().duration();
+  const double total = tl.total;
   auto sampleAt = [&](double time) {
     std::size_t k = 0;
-    while (k + 1 < stretches.size() && time >= begin[k + 1]) ++k;
-    const double local = std::min(time - begin[k], profiles[k].duration());  // a dwell holds the stretch's end
-    const auto [ds, v] = profiles[k].at(local);
+    while (k + 1 < stretches.size() && time >= tl.begin[k + 1]) ++k;
+    const double local = std::min(time - tl.begin[k], tl.profiles[k].duration());  // a dwell holds the stretch's end
+    const auto [ds, v] = tl.profiles[k].at(local);
     const double s = stretches[k].s0 + ds;
     return TrajectoryPoint{time, poseAlong(path, s), v, stretches[k].gear, s};
   };

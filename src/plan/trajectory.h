@@ -12,6 +12,13 @@ struct TrajectoryLimits {
   double reverse_speed_mps{1.0};
   double accel_mps2{1.0};    ///< both speeding up and braking
   double cusp_dwell_s{0.5};  ///< standstill at every gear change
+
+  double speed_mps(Gear g) const { return g == Gear::Forward ? forward_speed_mps : reverse_speed_mps; }
+  /// Throws std::invalid_argument naming the limit when one is not finite and
+  /// > 0 (the dwell: >= 0).
+  void validate() const;
+
+  friend bool operator==(const TrajectoryLimits&, const TrajectoryLimits&) = default;
 };
 
 /// One sample of a trajectory: where the rear axle is at time t, how fast it
@@ -48,6 +55,10 @@ Trajectory timeParameterize(const Path& path, const TrajectoryLimits& limits, do
 /// braking harder if it has to). Throws std::invalid_argument for a
 /// non-positive step or acceleration or a negative speed.
 Trajectory brakeAlong(const Path& path, double speed_mps, double accel_mps2, double dt_s);
+
+/// How long `timeParameterize(path, limits, dt, initial_speed_mps)` takes to
+/// drive the path (the same profiles, without sampling them).
+double maneuverDuration_s(const Path& path, const TrajectoryLimits& limits, double initial_speed_mps = 0.0);
 
 /// The pose `s_m` metres along the path (clamped to its ends).
 Pose2 poseAlong(const Path& path, double s_m);

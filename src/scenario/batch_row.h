@@ -25,6 +25,7 @@ struct BatchRow {
   double length_m{0.0};
   int cusps{0};
   double maneuver_s{0.0};
+  double duration_s{0.0};   ///< the first plan's time-parameterized duration
   double final_pos_err_m{0.0};
   double final_heading_err_deg{0.0};
   double min_clearance_m{0.0};

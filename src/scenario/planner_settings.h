@@ -16,11 +16,15 @@ struct PlannerSettings {
   std::optional<double> time_budget_ms;
   std::optional<int> threads;
   std::optional<double> w_length, w_cusp, w_reverse, w_smooth, w_clearance, safe_distance_m;
+  std::optional<double> w_time;
+  std::optional<double> min_stroke_m;
 };
 
 /// The planner configuration these settings ask for: the objective's preset
-/// weights with the given ones on top. Throws std::invalid_argument (from
-/// validate(CostWeights)) for unusable weights.
-HybridConfig hybridConfigFrom(const PlannerSettings& settings, std::uint64_t seed);
+/// weights with the given ones on top; `limits` is the speed model of the
+/// cost's time term (how the ego will drive). Throws std::invalid_argument
+/// (from validate(CostWeights)) for unusable weights or a negative stroke.
+HybridConfig hybridConfigFrom(const PlannerSettings& settings, std::uint64_t seed,
+                              const TrajectoryLimits& limits = {});
 
 }  // namespace hypark

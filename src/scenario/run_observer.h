@@ -55,13 +55,17 @@ struct TakeOver {
   std::string goal_description;
 };
 
-/// What a run reports as it goes, in order: SUMO's start, the take-over, the
-/// world and the plan (again after each replan), the trajectory (again after
-/// each replan or re-timing), every step, then the outcome. The log
-/// writer is one; tests use others. Callbacks run on the simulation thread.
+/// What a run reports as it goes, in order: notes about its input, SUMO's
+/// start, the take-over, the world and the plan (again after each replan),
+/// the trajectory (again after each replan or re-timing), every step, then
+/// the outcome. The log writer is one; tests use others. Callbacks run on
+/// the simulation thread.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
+  /// One line about input hypark cleaned instead of refusing it, before SUMO
+  /// starts: "FILE: 3 repeated vertices dropped in 2 polygons".
+  virtual void onInputNote(const std::string& /*note*/) {}
   /// The exact SUMO options the run started SUMO with.
   virtual void onSumoStart(const std::vector<std::string>& /*sumo_args*/) {}
   virtual void onTakeOver(const TakeOver& /*take_over*/) {}

@@ -41,9 +41,10 @@ struct RunOutcome {
   double length_m{0.0};
   int cusps{0};
   double maneuver_s{0.0};    ///< simulation time from take-over to the goal
+  double duration_s{0.0};    ///< the first plan's time-parameterized duration (the maneuver as planned)
   double final_pos_err_m{0.0};
   double final_heading_err_deg{0.0};
-  double min_clearance_m{0.0};   ///< over the executed poses, to the extracted obstacles
+  double min_clearance_m{0.0};   ///< over the executed poses, to the extracted obstacles and the boundary
   int collisions_hypark{0};      ///< distinct obstacles or vehicles hypark's checker saw the ego touch
   int collisions_sumo{0};        ///< SUMO's collision reports involving the ego
   double yield_s{0.0};           ///< time held or braking for other vehicles

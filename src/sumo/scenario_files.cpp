@@ -1,5 +1,6 @@
 #include "sumo/scenario_files.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -148,19 +149,29 @@ std::vector<Point2> shapePoints(const pugi::xml_node& poly, const std::string& f
   return pts;
 }
 
-void checkPoly(const pugi::xml_node& poly, const std::string& file) {
-  if (xmlTrue(poly.attribute("geo").value())) return;  // lon/lat: SUMO converts them first
-  std::vector<Point2> pts = outlineOf(shapePoints(poly, file));
-  if (!xmlTrue(poly.attribute("fill").value()) || pts.size() < 3 || hasZeroArea(pts)) return;
+/// Checks one <poly> as extractWorld will judge it, and returns how many
+/// repeated points extractWorld will drop from it.
+std::size_t checkPoly(const pugi::xml_node& poly, const std::string& file) {
+  if (xmlTrue(poly.attribute("geo").value())) return 0;  // lon/lat: SUMO converts them first
+  const bool filled = xmlTrue(poly.attribute("fill").value());
+  std::vector<Point2> pts = shapePoints(poly, file);
+  const std::size_t dropped = dropRepeatedVertices(pts, filled ? Closure::Closed : Closure::Open);
+  if (pts.size() < 2)
+    throw SumoInputError(file + ": " + element(poly) + " shape has " +
+                         (pts.size() == 1 ? std::string("1 distinct point") : std::string("no points")) +
+                         ", an obstacle needs at least 2 (a filled one with no area is a wall along them)");
+  if (!filled || pts.size() < 3 || hasZeroArea(pts)) return dropped;
   if (!isSimplePolygon(relativeTo(pts, pts.front())))
     throw SumoInputError(file + ": " + element(poly) +
                          " is filled but its shape crosses itself, so it has no inside (split it into simple "
                          "polygons, or set fill=\"0\" for a wall along it)");
+  return dropped;
 }
 
 }  // namespace
 
-void checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id) {
+std::vector<std::string> checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id,
+                                         const std::vector<std::string>& ignore_polygon_types) {
   {
     const pugi::xml_document net = load(files.net_file, "network");
     if (!net.child("net")) throw SumoInputError(files.net_file + ": not a SUMO network (no <net> element)");
@@ -180,6 +191,7 @@ void checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id) {
         ego_type = v.attribute("type").value();
       }
   }
+  std::vector<std::string> notes;
   for (const auto& [file, doc] : docs) {
     for (const pugi::xpath_node x : doc.select_nodes("//vType")) {
       const pugi::xml_node t = x.node();
@@ -194,8 +206,16 @@ void checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id) {
           },
           file + ": " + element(t) + " (the ego's vType)");
     }
-    for (const pugi::xpath_node x : doc.select_nodes("//poly")) checkPoly(x.node(), file);
+    DroppedVertices dropped;
+    for (const pugi::xpath_node x : doc.select_nodes("//poly")) {
+      const std::string type = x.node().attribute("type").value();
+      if (std::find(ignore_polygon_types.begin(), ignore_polygon_types.end(), type) != ignore_polygon_types.end())
+        continue;  // extractWorld does not read it
+      dropped.add(checkPoly(x.node(), file));
+    }
+    if (const std::string note = droppedVerticesNote(file, dropped); !note.empty()) notes.push_back(note);
   }
+  return notes;
 }
 
 std::vector<RouteVehicle> readRouteVehicles(const std::vector<std::string>& route_files) {

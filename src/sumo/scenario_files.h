@@ -47,11 +47,17 @@ struct RouteVehicle {
 /// - the ego's vType params (see carModelFromVType; the length SUMO uses when
 ///   the vType gives none is not known here, so then only the params are checked);
 /// - a `<poly>` of an additional file with a coordinate that is not a finite
-///   number, or a filled one whose outline crosses itself (SUMO draws such a
-///   shape, but it has no inside). Filled shapes of zero area (a line) are
-///   fine: they become walls (see extractWorld). Shapes in geo coordinates
-///   (geo="true") are checked after SUMO converts them.
-void checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id);
+///   number, fewer than 2 distinct points, or a filled one whose outline
+///   crosses itself (SUMO draws such a shape, but it has no inside). Filled
+///   shapes of zero area (a line) are fine: they become walls (see
+///   extractWorld). Shapes in geo coordinates (geo="true") are checked after
+///   SUMO converts them; polygons of `ignore_polygon_types` are not obstacles
+///   and are not checked.
+/// Repeated points of a shape are not errors: extractWorld drops them. The
+/// result has one line per file where it will ("FILE: N repeated vertices
+/// dropped in M polygons", see droppedVerticesNote), for the caller to report.
+std::vector<std::string> checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id,
+                                         const std::vector<std::string>& ignore_polygon_types = {});
 
 /// Every <vehicle> and <trip> of the routes files, in file order. Throws
 /// SumoInputError naming the file for an unreadable or malformed file.

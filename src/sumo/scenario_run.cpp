@@ -221,7 +221,9 @@ void Run::prepareInputs() {
                          (list.empty() ? std::string("the routes (none listed in ") + spec_.sumocfg + ")" : list));
   }
   if (const auto* g = std::get_if<ParkInGoal>(&spec_.goal); g && g->space_index >= 0) findParkingLot(*g, areas_);
-  checkSumoInputs(files_, spec_.ego);  // before SUMO: it crashes on some of these, or says only "Process Error"
+  // Before SUMO: it crashes on some of these, or says only "Process Error".
+  for (const std::string& note : checkSumoInputs(files_, spec_.ego, spec_.ignore_polygon_types))
+    observer_.onInputNote(note);
 }
 
 ScenarioGoal Run::chooseGoal() const {
@@ -357,7 +359,8 @@ bool Run::plan(const Pose2& start, double speed_mps) {
     from = prefix.end();
   }
   PlanProblem problem{spec_.name, car_, from, goal_.rear_axle, world_};
-  const HybridConfig config = hybridConfigFrom(spec_.planner, spec_.seed + static_cast<std::uint64_t>(outcome_.replans));
+  const HybridConfig config =
+      hybridConfigFrom(spec_.planner, spec_.seed + static_cast<std::uint64_t>(outcome_.replans), spec_.execution.limits);
   if (std::holds_alternative<ParkInGoal>(spec_.goal)) {
     const Footprint g = car_.footprint(goal_.rear_axle);
     for (const Obstacle& o : world_.obstacles)
@@ -381,6 +384,7 @@ bool Run::plan(const Pose2& start, double speed_mps) {
   path_ = prefix;
   path_.append(result.path);
   timed_ = {timeParameterize(path_, spec_.execution.limits, dt_, speed_mps), 0.0, 0};
+  if (outcome_.replans == 0) outcome_.duration_s = timed_.trajectory.duration_s();
   observer_.onTrajectory(t, timed_.trajectory);
   return true;
 }

@@ -13,12 +13,9 @@ namespace hypark {
 
 namespace {
 
-std::vector<Point2> planar(const libsumo::TraCIPositionVector& shape, bool closed) {
+std::vector<Point2> planar(const libsumo::TraCIPositionVector& shape) {
   std::vector<Point2> pts;
   for (const libsumo::TraCIPosition& p : shape.value) pts.push_back({p.x, p.y});
-  // SUMO closes filled shapes by repeating the first point; an open wall
-  // that returns to its start keeps that point, or it would lose its last side.
-  if (closed && pts.size() > 1 && pts.front() == pts.back()) pts.pop_back();
   return pts;
 }
 
@@ -43,16 +40,22 @@ WorldSpec extractWorld(const WorldExtractionOptions& o) {
     if (std::find(o.ignore_polygon_types.begin(), o.ignore_polygon_types.end(), type) != o.ignore_polygon_types.end())
       continue;
     bool filled = libsumo::Polygon::getFilled(id);
-    std::vector<Point2> pts = planar(libsumo::Polygon::getShape(id), filled);
-    if (pts.empty()) continue;
+    std::vector<Point2> pts = planar(libsumo::Polygon::getShape(id));
     // SUMO takes NaN in a shape and draws a filled outline that crosses
     // itself; neither is an obstacle anyone can plan around. (checkSumoInputs
     // names the file for shapes in x,y; these are the ones SUMO converted.)
     for (const Point2& p : pts)
       if (!std::isfinite(p.x) || !std::isfinite(p.y))
         throw SumoInputError("polygon \"" + id + "\": its shape has a coordinate that is not a finite number");
+    // SUMO closes filled shapes by repeating the first point, and files
+    // repeat points; checkSumoInputs counted these per file, so dropping
+    // them here (at every extraction) stays silent.
+    dropRepeatedVertices(pts, filled ? Closure::Closed : Closure::Open);
+    if (pts.size() < 2)
+      throw SumoInputError("polygon \"" + id + "\": its shape has " +
+                           (pts.size() == 1 ? std::string("1 distinct point") : std::string("no points")) +
+                           ", an obstacle needs at least 2");
     if (filled) {
-      pts = outlineOf(pts);
       // A filled shape of zero area is a line (a kerb drawn as a polygon):
       // it stays an obstacle, as a wall along its points.
       if (hasZeroArea(pts)) {
@@ -87,7 +90,7 @@ WorldSpec extractWorld(const WorldExtractionOptions& o) {
       world.bounds = {std::min(world.bounds.min_x, p.x), std::min(world.bounds.min_y, p.y),
                       std::max(world.bounds.max_x, p.x), std::max(world.bounds.max_y, p.y)};
   } else {
-    const std::vector<Point2> box = planar(libsumo::Simulation::getNetBoundary(), false);
+    const std::vector<Point2> box = planar(libsumo::Simulation::getNetBoundary());
     if (box.size() >= 2) world.bounds = {box[0].x, box[0].y, box[1].x, box[1].y};
   }
   return world;

@@ -28,10 +28,13 @@ Footprint vehicleFootprint(const std::string& vehicle_id);
 /// open): filled polygons as solid obstacles, unfilled ones and lines as walls
 /// of their line width, and every parked or standing vehicle but the ego as
 /// its footprint rectangle (from its front-bumper pose, length and width).
-/// Obstacle ids are the SUMO ids. z is ignored. A filled polygon of zero area
-/// (two points, or all on one line) is a wall along its points; repeated
-/// points are dropped. Throws SumoInputError naming the polygon for a shape
-/// with a non-finite coordinate or a filled one that crosses itself.
+/// Obstacle ids are the SUMO ids. z is ignored. Repeated points are dropped
+/// (dropRepeatedVertices: SUMO's closing point of a filled shape too; an
+/// unfilled one that returns to its start keeps it), silently: the files were
+/// counted by checkSumoInputs. A filled polygon of zero area (two distinct
+/// points, or all on one line) is a wall along its points. Throws
+/// SumoInputError naming the polygon for a shape with a non-finite
+/// coordinate, fewer than 2 distinct points, or a filled one that crosses itself.
 WorldSpec extractWorld(const WorldExtractionOptions& options);
 
 }  // namespace hypark

@@ -46,7 +46,8 @@ void expectSame(const BatchRow& a, const BatchRow& b) {
   EXPECT_EQ(a.config, b.config);
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.reason, b.reason);
-  for (const auto f : {&BatchRow::plan_ms, &BatchRow::length_m, &BatchRow::maneuver_s, &BatchRow::final_pos_err_m,
+  for (const auto f : {&BatchRow::plan_ms, &BatchRow::length_m, &BatchRow::maneuver_s, &BatchRow::duration_s,
+                       &BatchRow::final_pos_err_m,
                        &BatchRow::final_heading_err_deg, &BatchRow::min_clearance_m, &BatchRow::yield_s,
                        &BatchRow::lane_blocked_s, &BatchRow::wall_s})
     EXPECT_TRUE(sameBits(a.*f, b.*f)) << a.*f << " vs " << b.*f;
@@ -83,6 +84,7 @@ BatchRow awkwardRow() {
   r.length_m = 1e-300;
   r.cusps = -3;
   r.maneuver_s = std::numeric_limits<double>::infinity();
+  r.duration_s = 2.0 / 7.0;
   r.final_pos_err_m = -std::numeric_limits<double>::infinity();
   r.final_heading_err_deg = 2.0 / 3.0;
   r.min_clearance_m = std::numeric_limits<double>::denorm_min() * 3;
@@ -115,14 +117,14 @@ TEST(BatchCsvTest, HeaderListsEveryColumnInOrder) {
   EXPECT_EQ(csvHeader(),
             "index,run_id,scenario,family,layout,rows,spaces_per_row,space_width_m,space_length_m,aisle_width_m,"
             "occupancy,goal_space,maneuver,traffic_per_hour,family_seed,expected_solvable,seed,config,status,reason,"
-            "plan_ms,length_m,cusps,maneuver_s,final_pos_err_m,final_heading_err_deg,min_clearance_m,"
+            "plan_ms,length_m,cusps,maneuver_s,duration_s,final_pos_err_m,final_heading_err_deg,min_clearance_m,"
             "collisions_hypark,collisions_sumo,yield_s,replans,lane_blocked_s,wall_s,max_rss_kb,log_file\n");
-  EXPECT_EQ(csvColumns().size(), 35u);
+  EXPECT_EQ(csvColumns().size(), 36u);
 }
 
 TEST(BatchCsvTest, ListedRowHasEmptyParameterColumns) {
   EXPECT_EQ(csvRow(listedRow()),
-            "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,0,"
+            "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,0,0,"
             "logs/7.pb\n");
 }
 

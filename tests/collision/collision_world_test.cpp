@@ -139,8 +139,38 @@ TEST(CollisionWorld, ClearanceIsTheFootprintDistance) {
   const CollisionWorld world(w, CarModel{});
   EXPECT_NEAR(world.clearance(Pose2{0, 0, 0}), 5.0 - 3.76, 1e-4);
   EXPECT_DOUBLE_EQ(world.clearance(Pose2{1.5, 0, 0}), 0.0);
+  // Without obstacles the bounds are still there: 50 − 3.76 m ahead is the nearest.
   const CollisionWorld empty(openWorld(), CarModel{});
-  EXPECT_TRUE(std::isinf(empty.clearance(Pose2{0, 0, 0})));
+  EXPECT_NEAR(empty.clearance(Pose2{0, 0, 0}), 50.0 - 3.76, 1e-12);
+  EXPECT_TRUE(std::isinf(empty.obstacleClearance(Pose2{0, 0, 0})));
+}
+
+TEST(CollisionWorld, ClearanceNearTheBoundsIsTheDistanceToThem) {
+  // Obstacles far away (≥ 80 m): the nearest thing the car must not touch is the bounds.
+  WorldSpec w = openWorld();
+  w.obstacles.push_back(box("far", -45, -45, -40, -40));
+  const CollisionWorld world(w, CarModel{});
+  const CarModel car;
+  // Front bumper at 45 + 3.76 = 48.76: 1.24 m from max_x = 50.
+  EXPECT_NEAR(world.clearance(Pose2{45, 0, 0}), 1.24, 1e-12);
+  EXPECT_NEAR(world.boundsClearance(Pose2{45, 0, 0}), 1.24, 1e-12);
+  EXPECT_GT(world.obstacleClearance(Pose2{45, 0, 0}), 80.0);
+  // Side on: the left side at 48 + 0.971 is 1.029 m from max_y.
+  EXPECT_NEAR(world.clearance(Pose2{0, 48, 0}), 50.0 - 48.0 - 0.5 * car.width_m, 1e-12);
+  // Reversed towards min_x: the rear bumper 0.929 m behind the axle.
+  EXPECT_NEAR(world.clearance(Pose2{-48, 0, 0}), 2.0 - car.rear_overhang_m, 1e-12);
+  // Rotated 45°: the nearest corner decides.
+  const Pose2 diagonal{44, 44, kPi / 4};
+  double corner_gap = 1e9;
+  for (const Point2& c : car.footprint(diagonal)) corner_gap = std::min({corner_gap, 50.0 - c.x, 50.0 - c.y});
+  EXPECT_NEAR(world.clearance(diagonal), corner_gap, 1e-12);
+  // Touching or poking out: 0, like an overlap.
+  EXPECT_EQ(world.clearance(Pose2{50.0 - 3.76, 0, 0}), 0.0);
+  EXPECT_EQ(world.clearance(Pose2{48, 0, 0}), 0.0);
+  // Near an obstacle it is the obstacle's distance again.
+  EXPECT_NEAR(world.clearance(Pose2{-38.0 + car.rear_overhang_m, -42.5, 0}), 2.0, 1e-4);
+  // The free distance for conservative advancement is the same less the margin.
+  EXPECT_NEAR(world.freeDistance_m(Pose2{45, 0, 0}), 1.24 - world.margin_m(), 1e-12);
 }
 
 TEST(CollisionWorld, ConcurrentQueriesAgreeWithSerialOnes) {

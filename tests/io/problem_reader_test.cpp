@@ -186,7 +186,16 @@ INSTANTIATE_TEST_SUITE_P(
         Invalid{"polygon of 2 points",
                 kPoses + "world { obstacles { kind: POLYGON id: \"p\" points { x: 1 } "
                          "points { x: 2 } } }",
-                "world.obstacles[0] (id \"p\"): a polygon needs at least 3 points"},
+                "world.obstacles[0] (id \"p\"): has 2 distinct points, a polygon needs at least 3"},
+        Invalid{"polygon of 2 distinct points",
+                kPoses + "world { obstacles { kind: POLYGON " + kTri +
+                    " } obstacles { kind: POLYGON id: \"sliver\" points { x: 1 } points { x: 2 } "
+                    "points { x: 2 } points { x: 1 } } }",
+                "world.obstacles[1] (id \"sliver\"): has 2 distinct points, a polygon needs at least 3"},
+        Invalid{"nan after a repeat",
+                kPoses + "world { obstacles { kind: POLYGON points { x: 1 } points { x: 1 } points { x: 2 } "
+                         "points { x: nan } } }",
+                "point 3 (nan, 0) is not finite"},
         Invalid{"zero-area polygon",
                 kPoses + "world { obstacles { kind: POLYGON points { x: 1 } points { x: 2 } points { x: 3 } } }",
                 "zero area"},
@@ -199,10 +208,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "point 3"},
         Invalid{"nan width", kPoses + "world { obstacles { kind: POLYGON width_m: nan " + kTri + " } }", "width_m"},
         Invalid{"wall of 1 point", kPoses + "world { obstacles { kind: WALL width_m: 0.2 points { x: 1 } } }",
-                "at least 2 points"},
+                "has 1 distinct point, a WALL needs at least 2"},
+        Invalid{"wall of 1 distinct point",
+                kPoses + "world { obstacles { kind: WALL width_m: 0.2 points { x: 1 } points { x: 1 } } }",
+                "has 1 distinct point, a WALL needs at least 2"},
         Invalid{"wall without width", kPoses + "world { obstacles { kind: WALL points { x: 1 } points { x: 2 } } }",
                 "width_m > 0"},
-        Invalid{"car of 3 points", kPoses + "world { obstacles { kind: CAR " + kTri + " } }", "exactly 4 points"},
+        Invalid{"car of 3 points", kPoses + "world { obstacles { kind: CAR " + kTri + " } }",
+                "has 3 distinct points, a CAR needs exactly 4"},
         Invalid{"unspecified kind", kPoses + "world { obstacles { " + kTri + " } }",
                 "world.obstacles[0]: obstacle kind must be"},
         Invalid{"unknown enum", kPoses + "world { obstacles { kind: TREE } }", "TREE"},
@@ -213,6 +226,33 @@ INSTANTIATE_TEST_SUITE_P(
         name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
       return name;
     });
+
+TEST_F(ProblemReader, DropsRepeatedVerticesAndCountsThem) {
+  const std::string world =
+      "world {\n"
+      // a repeat inside and the closing vertex
+      "  obstacles { kind: POLYGON id: 'a' points { x: 1 y: 1 } points { x: 2 y: 1 } points { x: 2 y: 1 }\n"
+      "              points { x: 2 y: 2 } points { x: 1 y: 1 } }\n"
+      "  obstacles { kind: POLYGON id: 'clean' points { x: 10 y: 1 } points { x: 11 y: 1 } points { x: 11 y: 2 } }\n"
+      // a car closed twice
+      "  obstacles { kind: CAR id: 'c' points { x: 3 y: 3 } points { x: 4 y: 3 } points { x: 4 y: 4 }\n"
+      "              points { x: 3 y: 4 } points { x: 3 y: 3 } points { x: 3 y: 3 } }\n"
+      // a wall back to its start keeps that point
+      "  obstacles { kind: WALL id: 'w' width_m: 0.2 points { x: 5 y: 5 } points { x: 5 y: 5 }\n"
+      "              points { x: 8 y: 5 } points { x: 5 y: 5 } }\n"
+      "}\n";
+  const std::string path = file("dup.pbtxt", kPoses + world);
+  DroppedVertices dropped;
+  const PlanProblem p = readProblemFile(path, &dropped);
+  ASSERT_EQ(p.world.obstacles.size(), 4u);
+  EXPECT_EQ(p.world.obstacles[0].points, (std::vector<Point2>{{1, 1}, {2, 1}, {2, 2}}));
+  EXPECT_EQ(p.world.obstacles[1].points.size(), 3u);
+  EXPECT_EQ(p.world.obstacles[2].points, (std::vector<Point2>{{3, 3}, {4, 3}, {4, 4}, {3, 4}}));
+  EXPECT_EQ(p.world.obstacles[3].points, (std::vector<Point2>{{5, 5}, {8, 5}, {5, 5}}));
+  EXPECT_EQ(dropped.vertices, 5u);
+  EXPECT_EQ(dropped.polygons, 3u);
+  EXPECT_EQ(droppedVerticesNote(path, dropped), path + ": 5 repeated vertices dropped in 3 polygons");
+}
 
 TEST_F(ProblemReader, MissingFileIsAnInputError) {
   const std::string path = (dir_ / "nope.pbtxt").string();
@@ -231,6 +271,8 @@ TEST(PolygonDefect, DescribesWhatIsWrong) {
   EXPECT_NE(polygonDefect({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), "");  // bow-tie
   EXPECT_NE(polygonDefect({{0, 0}, {2, 0}, {1, 0}, {1, 1}}), "");  // folds back on itself
   EXPECT_NE(polygonDefect({{0, 0}, {1, 1}, {3, 3}}), "");          // collinear
+  // A repeat left by a caller that did not drop it (the readers do).
+  EXPECT_EQ(polygonDefect({{0, 0}, {1, 0}, {1, 0}, {0, 1}}), "repeats vertex 2 (a zero-length edge)");
   // The same square 1e9 m away is judged the same.
   EXPECT_EQ(polygonDefect({{1e9, 1e9}, {1e9 + 1, 1e9}, {1e9 + 1, 1e9 + 1}, {1e9, 1e9 + 1}}), "");
   EXPECT_NE(polygonDefect({{1e9, 1e9}, {1e9 + 1, 1e9 + 1}, {1e9 + 1, 1e9}, {1e9, 1e9 + 1}}), "");

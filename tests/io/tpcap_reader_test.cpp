@@ -118,6 +118,35 @@ TEST(TpcapReader, AcceptsPolygonsFarFromTheOrigin) {
   EXPECT_EQ(p.world.obstacles.size(), 1u);
 }
 
+TEST(TpcapReader, DropsRepeatedVerticesAndCountsThem) {
+  // obstacle_1 repeats vertex 2 and closes its ring, obstacle_2 is clean,
+  // obstacle_3 closes its ring twice.
+  const std::string text =
+      "0,0,0,5,0,0,3,6,3,6,"
+      "1,1,2,1,2,1,2,2,1,2,1,1,"
+      "3,3,4,3,4,4,"
+      "6,6,7,6,7,7,6,6,6,6,6,6";
+  DroppedVertices dropped;
+  const PlanProblem p = parseTpcap(text, "dup.csv", &dropped);
+  ASSERT_EQ(p.world.obstacles.size(), 3u);
+  EXPECT_EQ(p.world.obstacles[0].points, (std::vector<Point2>{{1, 1}, {2, 1}, {2, 2}, {1, 2}}));
+  EXPECT_EQ(p.world.obstacles[1].points.size(), 3u);
+  EXPECT_EQ(p.world.obstacles[2].points, (std::vector<Point2>{{6, 6}, {7, 6}, {7, 7}}));
+  EXPECT_EQ(dropped.vertices, 5u);
+  EXPECT_EQ(dropped.polygons, 2u);
+  EXPECT_EQ(droppedVerticesNote("dup.csv", dropped), "dup.csv: 5 repeated vertices dropped in 2 polygons");
+  // Without a counter the result is the same.
+  EXPECT_EQ(parseTpcap(text, "dup.csv").world.obstacles[0].points, p.world.obstacles[0].points);
+}
+
+TEST(TpcapReader, ThePublicCasesHaveNoRepeatedVertices) {
+  for (int n = 1; n <= 10; ++n) {
+    DroppedVertices dropped;
+    readTpcapFile(test::tpcapCase(n), &dropped);
+    EXPECT_EQ(dropped.vertices, 0u) << "Case" << n;
+  }
+}
+
 struct Malformed {
   const char* what;
   std::string text;
@@ -156,7 +185,11 @@ INSTANTIATE_TEST_SUITE_P(
                   "0,0,0,5,0,0,1,4,0,0,2,2,2,0,0,2",
                   {"obstacle_1", "V[9..16]", "self-intersecting"}},
         Malformed{"zero area", "0,0,0,5,0,0,1,3,0,0,1,1,2,2", {"obstacle_1", "V[9..14]", "zero area"}},
-        Malformed{"repeated vertex", "0,0,0,5,0,0,1,4,1,1,2,1,2,1,1,2", {"obstacle_1", "repeats vertex 2"}},
+        // Repeats are dropped (see DropsRepeatedVertices): what is left is 2 points.
+        Malformed{"two distinct points after the repeats",
+                  "0,0,0,5,0,0,1,4,1,1,2,1,2,1,1,1",
+                  {"obstacle_1", "V[9..16]", "has 2 distinct points, a polygon needs at least 3"}},
+        Malformed{"one distinct point", "0,0,0,5,0,0,1,3,1,1,1,1,1,1", {"obstacle_1", "has 1 distinct point,"}},
         Malformed{"second obstacle bad",
                   "0,0,0,5,0,0,2,4,3,1,1,2,1,2,2,1,2,0,0,1,1,2,2",
                   {"obstacle_2", "V[18..23]", "zero area"}},

@@ -93,16 +93,43 @@ TEST(ManeuverPlanner, AWalledOffGoalHasNoPath) {
       Obstacle{.kind = ObstacleKind::Wall, .id = "wall", .points = {{0, -20}, {0, 20}}, .width_m = 0.3});
   const PlanResult r = planManeuver(p, cprmOnly(1));
   EXPECT_EQ(r.status, PlanStatus::NoPath);
-  EXPECT_FALSE(r.reason.empty());
+  // Shown impossible at once, not after the work budget.
+  EXPECT_NE(r.reason.find("enclosed"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.roadmap.lazy_iterations, 0) << r.reason;
 }
 
-TEST(ManeuverPlanner, ATinyBudgetIsReportedAsExhausted) {
+TEST(ManeuverPlanner, ATinySafetyStopIsReportedAsSuch) {
   const PlanProblem p = readTpcapFile(test::tpcapCase(10));
   HybridConfig cfg = cprmOnly(1);
   cfg.cprm.time_budget_ms = 0.001;
   const PlanResult r = planManeuver(p, cfg);
   EXPECT_EQ(r.status, PlanStatus::BudgetExhausted);
-  EXPECT_NE(r.reason.find("budget"), std::string::npos);
+  EXPECT_NE(r.reason.find("wall-clock safety stop"), std::string::npos) << r.reason;
+}
+
+TEST(ManeuverPlanner, ASpentWorkBudgetIsNamed) {
+  const PlanProblem p = readTpcapFile(test::tpcapCase(10));
+  HybridConfig cfg = cprmOnly(1);
+  cfg.cprm.max_lazy_iterations = 1;  // the first route always needs its edges checked
+  const PlanResult r = planManeuver(p, cfg);
+  EXPECT_EQ(r.status, PlanStatus::BudgetExhausted);
+  EXPECT_NE(r.reason.find("work budget"), std::string::npos) << r.reason;
+}
+
+TEST(ManeuverPlanner, ANarrowGapIsNotTakenForAWall) {
+  // A gap 2.3 m wide (the car is 1.94 m): there is a way, and the planner
+  // must not call it impossible.
+  PlanProblem p;
+  p.name = "gap";
+  p.world.bounds = {-20, -20, 20, 20};
+  p.start = {-10, 0, 0};
+  p.goal = {10, 0, 0};
+  p.world.obstacles.push_back(
+      Obstacle{.kind = ObstacleKind::Wall, .id = "low", .points = {{0, -20}, {0, -1.15}}, .width_m = 0.3});
+  p.world.obstacles.push_back(
+      Obstacle{.kind = ObstacleKind::Wall, .id = "high", .points = {{0, 1.15}, {0, 20}}, .width_m = 0.3});
+  const PlanResult r = planManeuver(p, cprmOnly(1));
+  expectValid(p, r, "gap");
 }
 
 TEST(ManeuverPlanner, FarFromTheOriginPlansExactlyAsNearIt) {
@@ -169,14 +196,10 @@ TEST(ManeuverPlanner, ATpcapCaseMovedTo1e10PlansAsItDoesNearTheOrigin) {
     EXPECT_EQ(a.metrics.cusps, b.metrics.cusps) << label;
     EXPECT_NEAR(b.metrics.length_m, a.metrics.length_m, 1e-6 * a.metrics.length_m) << label;
     EXPECT_NEAR(b.cost, a.cost, 1e-6 * a.cost) << label;
-    ASSERT_EQ(a.path.size(), b.path.size()) << label;
-    // The far path, brought back, lies on the near one.
-    for (std::size_t i = 0; i < a.path.size(); ++i) {
-      const Pose2 pa = a.path.segments()[i].start, pb = b.path.segments()[i].start;
-      EXPECT_NEAR(pb.x - kFar, pa.x, 1e-5) << label << " segment " << i;
-      EXPECT_NEAR(pb.y - kFar, pa.y, 1e-5) << label << " segment " << i;
-      EXPECT_EQ(a.path.segments()[i].gear, b.path.segments()[i].gear) << label << " segment " << i;
-    }
+    // The same maneuver, not always the same curve: moving the inputs to 1e10
+    // rounds them by ~1e-6 m, which can decide a contact check of the
+    // shortcut pass the other way and pick another, equally cheap shortcut.
+    EXPECT_NEAR(b.metrics.duration_s, a.metrics.duration_s, 1e-6 * a.metrics.duration_s) << label;
   }
 }
 

@@ -165,13 +165,34 @@ INSTANTIATE_TEST_SUITE_P(
         BadSumoInput{"NaN in a polygon", "lot.add.xml", "<additional>", "<additional>" + kPillar + "1,2 nan,2 2,3\"/>",
                      {"<poly id=\"pillar\">", "nan,2"}},
         BadSumoInput{"self-intersecting filled polygon", "lot.add.xml", "<additional>",
-                     "<additional>" + kPillar + "0,0 2,2 2,0 0,2\"/>", {"<poly id=\"pillar\">", "crosses itself"}}),
+                     "<additional>" + kPillar + "0,0 2,2 2,0 0,2\"/>", {"<poly id=\"pillar\">", "crosses itself"}},
+        BadSumoInput{"one distinct point", "lot.add.xml", "<additional>",
+                     "<additional>" + kPillar + "1,1 1,1 1,1\"/>",
+                     {"<poly id=\"pillar\">", "shape has 1 distinct point, an obstacle needs at least 2"}}),
     [](const testing::TestParamInfo<BadSumoInput>& info) {
       std::string name;
       for (const char ch : std::string(info.param.what))
         name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
       return name;
     });
+
+TEST(CheckSumoInputs, RepeatedPointsAreOneNotePerFileNotAnError) {
+  // A repeat inside and SUMO's closing point (filled), a doubled point in a
+  // wall (unfilled, back to its start: that point stays), and a marking the
+  // run ignores, whose repeats are not counted.
+  const BrokenLot lot("lot.add.xml", "<additional>",
+                      "<additional>" + kPillar +
+                          "0,0 1,0 1,0 1,1 0,1 0,0\"/>"
+                          "<poly id=\"wall\" type=\"kerb\" color=\"gray\" fill=\"0\" shape=\"5,5 5,5 9,5 5,5\"/>"
+                          "<poly id=\"mark\" type=\"marking\" color=\"white\" fill=\"0\" shape=\"7,7 7,7 8,8\"/>");
+  const SumoConfigFiles files = readSumoConfig((lot.dir / "lot.sumocfg").string());
+  const std::string add = (lot.dir / "lot.add.xml").string();
+  EXPECT_EQ(checkSumoInputs(files, "ego", {"marking"}),
+            std::vector<std::string>{add + ": 3 repeated vertices dropped in 2 polygons"});
+  EXPECT_EQ(checkSumoInputs(files, "ego"),
+            std::vector<std::string>{add + ": 4 repeated vertices dropped in 3 polygons"});
+  EXPECT_TRUE(checkSumoInputs(readSumoConfig(kLot), "ego").empty()) << "the shipped lot has no repeats";
+}
 
 TEST(CheckSumoInputs, AFilledLineAndAnUnfilledCrossingAreFine) {
   // Zero area: a wall along the points (see extractWorld). Unfilled: a wall

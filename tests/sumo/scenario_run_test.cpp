@@ -102,9 +102,11 @@ INSTANTIATE_TEST_SUITE_P(SumoScenarios, ShippedScenarioRun,
                          });
 
 TEST(ScenarioRun, TheEgoYieldsToOncomingTrafficAndStillParks) {
-  // On the street the parallel maneuver swings into the westbound lane,
-  // where a car comes every 10 s and does not see the ego.
-  const ScenarioSpec spec = readScenarioFile(scenarioPath("street_parallel"));
+  // On the street the plain C-PRM maneuver (k = 1, seed 1) swings into the
+  // westbound lane, where a car comes every 10 s and does not see the ego.
+  // (The hybrid's shortcut pass finds a tighter way in that keeps out of it.)
+  ScenarioSpec spec = readScenarioFile(scenarioPath("street_parallel"));
+  spec.planner.k = 1;
   Recorder rec;
   RunOutcome out;
   expectSuccessfulRun(spec, RunStatus::Parked, rec, out);

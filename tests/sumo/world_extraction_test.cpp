@@ -92,6 +92,33 @@ TEST(WorldExtraction, AFilledPolygonOfZeroAreaIsAWallAlongItsPoints) {
   EXPECT_NEAR(std::abs(signedArea(post->points)), 1.0, 1e-12);
 }
 
+TEST(WorldExtraction, RepeatedPointsOfAWallAreDroppedButItsReturnToTheStartStays) {
+  const test::LotScenario sc = test::makeLotScenario(
+      "  <poly id='fence' type='kerb' color='gray' fill='0' lineWidth='0.2' "
+      "shape='120,-20 120,-20 130,-20 130,-20 130,-25 120,-20'/>\n");
+  SumoSession sumo(sc.sumoArgs());
+  ASSERT_TRUE(test::stepUntilParked(sumo, sc));
+  const WorldSpec w = extractWorld({});
+  const Obstacle* fence = find(w, "fence");
+  ASSERT_NE(fence, nullptr);
+  EXPECT_EQ(fence->kind, ObstacleKind::Wall);
+  EXPECT_EQ(fence->points, (std::vector<Point2>{{120, -20}, {130, -20}, {130, -25}, {120, -20}}));
+}
+
+TEST(WorldExtraction, AShapeOfOneDistinctPointIsAnInputErrorNamingIt) {
+  const test::LotScenario sc =
+      test::makeLotScenario("  <poly id='dot' type='pillar' color='gray' fill='1' shape='120,-20 120,-20 120,-20'/>\n");
+  SumoSession sumo(sc.sumoArgs());
+  ASSERT_TRUE(test::stepUntilParked(sumo, sc));
+  try {
+    extractWorld({});
+    FAIL() << "no error";
+  } catch (const SumoInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"dot\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1 distinct point"), std::string::npos) << e.what();
+  }
+}
+
 TEST(WorldExtraction, AFilledPolygonThatCrossesItselfIsAnInputErrorNamingIt) {
   // SUMO accepts and draws it; it has no inside to plan around. (In x,y the
   // file check names the file first; this is the guard for converted shapes.)

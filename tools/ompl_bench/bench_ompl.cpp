@@ -26,6 +26,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/problem_classes.h"
 #include "app/version.h"
 #include "collision/collision_world.h"
 #include "core/path_metrics.h"
@@ -37,8 +38,10 @@
 #include "ompl_bench/bench_rows.h"
 #include "ompl_bench/isolated_run.h"
 #include "ompl_bench/ompl_planners.h"
+#include "ompl_bench/preset_report.h"
 #include "plan/maneuver_planner.h"
 #include "plan/reeds_shepp.h"
+#include "plan/trajectory.h"
 #include "support/path_checker.h"
 
 namespace fs = std::filesystem;
@@ -51,7 +54,7 @@ struct Options {
   std::string tpcap_dir;
   std::string scenarios_dir{HYPARK_SCENARIOS_DIR};
   std::string output{"bench_ompl_results"};
-  std::vector<std::string> families{"tpcap", "scenario", "generated"};
+  std::vector<std::string> families{"tpcap", "scenario", "generated", "classes"};
   std::vector<std::string> only;
   std::vector<std::string> problem_files;
   std::vector<std::string> planners;
@@ -86,13 +89,12 @@ double medianWallMs(const std::vector<RunRow>& rows, const std::string& problem,
   return sampleQuantile(ok.empty() ? all : ok, 0.5);
 }
 
-PlannerRun runHypark(const PlanProblem& problem, int k, const std::string& preset, double budget_ms,
-                     std::uint32_t seed, int threads) {
+// hypark counts its work; its wall-clock limit is only a safety stop (its default).
+PlannerRun runHypark(const PlanProblem& problem, int k, const std::string& preset, std::uint32_t seed, int threads) {
   HybridConfig config;
   config.k = k;
   config.threads = threads;  // 1 by default: OMPL's planners use one core
   config.cprm.seed = seed;
-  config.cprm.time_budget_ms = budget_ms;
   config.cprm.weights = costPreset(preset);
   const auto t0 = std::chrono::steady_clock::now();
   const PlanResult result = planManeuver(problem, config);
@@ -113,6 +115,8 @@ int main(int argc, char** argv) {
       {"hypark_cprm", "hypark C-PRM (k = 1)"},
       {"hypark_hybrid_fr", "hypark hybrid k = 6 fewest-reversals"},
       {"hypark_hybrid_short", "hypark hybrid k = 6 shortest"},
+      {"hypark_hybrid_smooth", "hypark hybrid k = 6 smooth"},
+      {"hypark_hybrid_safe", "hypark hybrid k = 6 safe"},
       {"ompl_rrtc_simplify", "OMPL RRTConnect + simplifyMax"},
       {"ompl_rrtstar_eqtime", "OMPL RRT* (hybrid's median time)"},
       {"ompl_rrtc6_ph", "OMPL 6 × RRTConnect + PathHybridization"},
@@ -122,8 +126,8 @@ int main(int argc, char** argv) {
   app.add_option("--tpcap-dir", o.tpcap_dir, "folder of the TPCAP cases (default $HYPARK_TPCAP_DIR)");
   app.add_option("--scenarios", o.scenarios_dir, "folder of the SUMO scenarios to snapshot");
   app.add_option("--output", o.output, "results folder");
-  app.add_option("--family", o.families, "problem families: tpcap, scenario, generated")
-      ->check(CLI::IsMember({"tpcap", "scenario", "generated"}));
+  app.add_option("--family", o.families, "problem families: tpcap, scenario, generated, classes")
+      ->check(CLI::IsMember({"tpcap", "scenario", "generated", "classes"}));
   app.add_option("--problem", o.problem_files, "also these plan requests (.pbtxt, as DIR/problems/ holds)");
   app.add_option("--only", o.only, "only the problems with these names");
   std::vector<std::string> ids;
@@ -135,7 +139,7 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", o.seeds, "seeds per planner and problem")->check(CLI::PositiveNumber);
   app.add_option("--first-seed", o.first_seed, "first seed");
   app.add_option("--reference-seeds", o.reference_seeds, "seeds of the long-budget reference (default --seeds)");
-  app.add_option("--budget-ms", o.budget_ms, "budget of the first-solution planners (hypark's time budget too)")
+  app.add_option("--budget-ms", o.budget_ms, "time budget of OMPL's first-solution planners (hypark counts work)")
       ->check(CLI::PositiveNumber);
   app.add_option("--reference-ms", o.reference_ms, "budget of the long-budget reference")->check(CLI::PositiveNumber);
   app.add_option("--reference", o.reference, "the long-budget reference planner")
@@ -165,6 +169,10 @@ int main(int argc, char** argv) {
       for (auto& p : shippedScenarioSnapshots(o.scenarios_dir)) problems.push_back(std::move(p));
     if (wanted("generated"))
       for (auto& p : generatedLotSnapshots((fs::path(o.output) / "lots").string())) problems.push_back(std::move(p));
+    if (wanted("classes"))
+      for (const std::string& cls : problemClassNames())
+        for (std::uint64_t instance = 1; instance <= 3; ++instance)
+          problems.push_back({"classes", generatedProblem(cls, instance)});
     for (const std::string& f : o.problem_files) problems.push_back({"file", readProblemFile(f)});
   } catch (const std::exception& e) {
     std::cerr << "bench_ompl: " << e.what() << "\n";
@@ -227,9 +235,11 @@ int main(int argc, char** argv) {
       for (int i = 0; i < seeds; ++i) {
         const auto seed = static_cast<std::uint32_t>(o.first_seed + i);
         PlannerRun run;
-        if (pl.id == "hypark_cprm") run = runHypark(problem, 1, "fewest-reversals", budget, seed, o.hypark_threads);
-        else if (pl.id == "hypark_hybrid_fr") run = runHypark(problem, 6, "fewest-reversals", budget, seed, o.hypark_threads);
-        else if (pl.id == "hypark_hybrid_short") run = runHypark(problem, 6, "shortest", budget, seed, o.hypark_threads);
+        if (pl.id == "hypark_cprm") run = runHypark(problem, 1, "fewest-reversals", seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_fr") run = runHypark(problem, 6, "fewest-reversals", seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_short") run = runHypark(problem, 6, "shortest", seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_smooth") run = runHypark(problem, 6, "smooth", seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_safe") run = runHypark(problem, 6, "safe", seed, o.hypark_threads);
         else {
           const OmplPlanner which = pl.id == "ompl_rrtc_simplify"    ? OmplPlanner::RrtConnectSimplified
                                     : pl.id == "ompl_rrtstar_eqtime" ? OmplPlanner::RrtStar
@@ -249,6 +259,7 @@ int main(int argc, char** argv) {
               computeMetrics(run.path, [&](const Pose2& p) { return metrics_world.clearance(p); }, 0.05);
           r.length_m = m.length_m, r.cusps = m.cusps, r.reverse_length_m = m.reverse_length_m;
           r.min_clearance_m = m.min_clearance_m;
+          r.duration_s = maneuverDuration_s(run.path, TrajectoryLimits{}), r.min_stroke_m = m.min_stroke_m;
           if (r.checker_ok) {
             ++successes;
             const auto known = best[problem.name].find(pl.id);
@@ -295,10 +306,15 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) pre << ' ' << argv[i];
   pre << "\n";
   const auto summaries = summarize(rows);
-  std::ofstream(fs::path(o.output) / "results.md") << markdownReport(summaries, planners, TargetPlanners{}, pre.str());
+  std::ofstream(fs::path(o.output) / "results.md") << markdownReport(summaries, planners, TargetPlanners{}, pre.str())
+                                                    << "\n" << presetReport(rows, planners);
+  fs::create_directories(fs::path(o.output) / "tradeoff");
+  for (const BenchProblem& bp : problems)
+    std::ofstream(fs::path(o.output) / "tradeoff" / (fileName(bp.problem.name) + ".svg"))
+        << tradeoffSvg(rows, bp.problem.name, planners);
   std::ofstream(fs::path(o.output) / "length.svg") << metricPlotSvg(rows, planners, "length_ratio");
   std::ofstream(fs::path(o.output) / "cusps.svg") << metricPlotSvg(rows, planners, "cusps");
   std::cout << "bench_ompl: " << rows.size() << " runs; " << csv_path << ", "
-            << (fs::path(o.output) / "results.md").string() << ", length.svg, cusps.svg, pictures/\n";
+            << (fs::path(o.output) / "results.md").string() << ", length.svg, cusps.svg, pictures/, tradeoff/\n";
   return 0;
 }

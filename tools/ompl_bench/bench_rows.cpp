@@ -25,7 +25,7 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRow>& rows) {
     g.push_back(&r);
   }
   for (PlannerSummary& s : out) {
-    std::vector<double> ms, len, cusps, rev, clr, ratio;
+    std::vector<double> ms, len, cusps, rev, clr, ratio, dur;
     for (const RunRow* r : groups[{s.problem, s.planner}]) {
       ++s.runs;
       s.solved += r->solved;
@@ -33,13 +33,14 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRow>& rows) {
       if (!r->success()) continue;
       ++s.successes;
       ms.push_back(r->wall_ms), len.push_back(r->length_m), cusps.push_back(r->cusps);
-      rev.push_back(r->reverse_length_m), clr.push_back(r->min_clearance_m);
+      rev.push_back(r->reverse_length_m), clr.push_back(r->min_clearance_m), dur.push_back(r->duration_s);
       ratio.push_back(r->rs_bound_m > 0 ? r->length_m / r->rs_bound_m : std::nan(""));
     }
     s.median_ms = sampleQuantile(ms, 0.5), s.p95_ms = sampleQuantile(ms, 0.95);
     s.median_length_m = sampleQuantile(len, 0.5), s.median_cusps = sampleQuantile(cusps, 0.5);
     s.median_reverse_m = sampleQuantile(rev, 0.5), s.median_clearance_m = sampleQuantile(clr, 0.5);
     s.median_length_ratio = sampleQuantile(ratio, 0.5);
+    s.median_duration_s = sampleQuantile(dur, 0.5);
     s.best_length_m = len.empty() ? std::nan("") : *std::min_element(len.begin(), len.end());
   }
   return out;
@@ -47,7 +48,7 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRow>& rows) {
 
 std::string csvHeader() {
   return "problem,family,planner,seed,budget_ms,solved,checker_ok,wall_ms,length_m,cusps,reverse_length_m,"
-         "min_clearance_m,rs_bound_m,length_over_rs,checker_failure,note";
+         "min_clearance_m,rs_bound_m,length_over_rs,duration_s,min_stroke_m,checker_failure,note";
 }
 
 namespace {
@@ -70,6 +71,9 @@ std::string csvLine(const RunRow& r) {
     o << ",,,,";
   o << r.rs_bound_m << ',';
   if (r.solved && r.rs_bound_m > 0) o << r.length_m / r.rs_bound_m;
+  o << ',';
+  if (r.solved) o << r.duration_s << ',' << r.min_stroke_m;
+  else o << ',';
   o << ',' << quoted(r.checker_failure) << ',' << quoted(r.note);
   return o.str();
 }
@@ -110,13 +114,14 @@ std::vector<RunRow> readCsvRows(const std::string& path) {
   std::vector<RunRow> rows;
   for (int n = 2; std::getline(in, line); ++n) {
     const auto f = csvFields(line);
-    if (f.size() != 16) throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 16 fields");
+    if (f.size() != 18) throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 18 fields");
     try {
       RunRow r;
       r.problem = f[0], r.family = f[1], r.planner = f[2], r.seed = static_cast<std::uint32_t>(std::stoul(f[3]));
       r.budget_ms = number(f[4]), r.solved = f[5] == "1", r.checker_ok = f[6] == "1", r.wall_ms = number(f[7]);
       r.length_m = number(f[8]), r.cusps = static_cast<int>(number(f[9])), r.reverse_length_m = number(f[10]);
-      r.min_clearance_m = number(f[11]), r.rs_bound_m = number(f[12]), r.checker_failure = f[14], r.note = f[15];
+      r.min_clearance_m = number(f[11]), r.rs_bound_m = number(f[12]);
+      r.duration_s = number(f[14]), r.min_stroke_m = number(f[15]), r.checker_failure = f[16], r.note = f[17];
       rows.push_back(std::move(r));
     } catch (const std::logic_error&) {
       throw std::runtime_error(path + ":" + std::to_string(n) + ": a number field is not a number");

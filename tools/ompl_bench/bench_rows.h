@@ -25,6 +25,10 @@ struct RunRow {
   double reverse_length_m{0.0};
   double min_clearance_m{0.0};
   double rs_bound_m{0.0};  ///< obstacle-free Reeds–Shepp distance, start to goal
+  /// Time to drive the path at hypark's default speed model (TrajectoryLimits),
+  /// the same for every planner's path.
+  double duration_s{0.0};
+  double min_stroke_m{0.0};  ///< the shortest run in one gear
   std::string note;
 
   /// A usable result: a path that passed the checker.
@@ -44,6 +48,7 @@ struct PlannerSummary {
   double median_ms{0.0}, p95_ms{0.0};
   double median_length_m{0.0}, median_cusps{0.0}, median_reverse_m{0.0}, median_clearance_m{0.0};
   double median_length_ratio{0.0};  ///< length / Reeds–Shepp bound
+  double median_duration_s{0.0};
   double rs_bound_m{0.0};
   double best_length_m{0.0};
 };

@@ -1,0 +1,116 @@
+#include "plan/path_shortcut.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "plan/line_arc_line.h"
+#include "plan/reeds_shepp.h"
+
+namespace hypark {
+
+namespace {
+
+// The path cut into pieces at most `spacing` long; state i is where piece i
+// starts (state pieces.size() is the end).
+std::vector<Segment> cutIntoPieces(const Path& p, double spacing) {
+  std::vector<Segment> pieces;
+  for (const Segment& seg : p.segments()) {
+    const int n = std::max(1, static_cast<int>(std::ceil(seg.length_m / spacing)));
+    for (int k = 0; k < n; ++k) {
+      const double a = seg.length_m * k / n, b = seg.length_m * (k + 1) / n;
+      pieces.push_back(Segment{.start = seg.poseAt(a), .length_m = b - a, .curvature = seg.curvature, .gear = seg.gear});
+    }
+  }
+  return pieces;
+}
+
+// A shortcut must gain at least this much (the cost's unit is the second): a
+// near-tie between two shortcuts would otherwise be decided by rounding, and
+// the same problem moved to 1e10 m would shortcut differently.
+constexpr double kMinGain = 1e-3;
+constexpr double kProbeSpacing_m = 0.5;
+
+bool strokesAtLeast(const Path& p, double min_stroke_m) {
+  if (min_stroke_m <= 0.0) return true;
+  for (const double s : strokeLengths(p))
+    if (s < min_stroke_m - 1e-9) return false;
+  return true;
+}
+
+}  // namespace
+
+ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, const CostWeights& w,
+                             const ClearanceFn& clearance, const ShortcutConfig& config, Deadline deadline) {
+  ShortcutOutcome out;
+  const double body = world.car().maxCornerRadius_m();
+  const double rmin = world.car().minTurningRadius_m();
+  out.path = path;
+  out.cost = pathCost(path, w, clearance, body);
+  if (path.empty()) return out;
+  const double per_m = costPerMetreLowerBound(w);
+
+  bool improved = true;
+  while (improved && out.candidates < config.max_candidates && out.checks < config.max_checks && !deadline.passed()) {
+    improved = false;
+    const std::vector<Segment> pieces = cutIntoPieces(out.path, config.state_spacing_m);
+    const int n = static_cast<int>(pieces.size());
+    // prefix[i]: cost from state 0 to state i (pieces and the joints between them).
+    std::vector<double> prefix(static_cast<std::size_t>(n) + 1, 0.0);
+    for (int k = 0; k < n; ++k) {
+      const auto ku = static_cast<std::size_t>(k);
+      prefix[ku + 1] = prefix[ku] + motionCost(Path({pieces[ku]}), w, clearance, body) +
+                       (k > 0 ? jointCost(pieces[ku - 1], pieces[ku], w) : 0.0);
+    }
+    auto before = [&](int i, const Segment& first) {  // the joint into a stretch that starts at state i
+      return i > 0 ? jointCost(pieces[static_cast<std::size_t>(i) - 1], first, w) : endCost(first.gear, w);
+    };
+    auto after = [&](int j, const Segment& last) {  // the joint out of a stretch that ends at state j
+      return j < n ? jointCost(last, pieces[static_cast<std::size_t>(j)], w) : endCost(last.gear, w);
+    };
+    for (int i = 0; i + 2 <= n && !improved; ++i) {
+      const Pose2 pa = pieces[static_cast<std::size_t>(i)].start;
+      for (int j = n; j >= i + 2 && !improved; --j) {
+        if (out.candidates >= config.max_candidates || out.checks >= config.max_checks) break;
+        const Pose2 pb = j < n ? pieces[static_cast<std::size_t>(j)].start : out.path.end();
+        // The stretch as driven now, with its joints at both ends.
+        const double current = prefix[static_cast<std::size_t>(j)] - prefix[static_cast<std::size_t>(i) + 1] +
+                               motionCost(Path({pieces[static_cast<std::size_t>(i)]}), w, clearance, body) +
+                               before(i, pieces[static_cast<std::size_t>(i)]) +
+                               after(j, pieces[static_cast<std::size_t>(j) - 1]);
+        if (per_m * std::hypot(pb.x - pa.x, pb.y - pa.y) >= current - kMinGain) continue;  // no curve can be cheaper
+        std::vector<Path> candidates;
+        for (const Gear g : {Gear::Forward, Gear::Reverse})
+          if (auto m = lineArcLine(pa, pb, g, rmin)) candidates.push_back(std::move(*m));
+        if (Path rs = reedsSheppShortest(pa, pb, rmin); !rs.empty()) candidates.push_back(std::move(rs));
+        for (const Path& c : candidates) {
+          ++out.candidates;
+          const Segment& first = c.segments().front();
+          const Segment& last = c.segments().back();
+          const double joints = before(i, first) + after(j, last);
+          if (motionCost(c, w) + joints >= current - kMinGain) continue;  // cheaper even before clearance?
+          std::vector<Segment> segs(pieces.begin(), pieces.begin() + i);
+          segs.insert(segs.end(), c.segments().begin(), c.segments().end());
+          segs.insert(segs.end(), pieces.begin() + j, pieces.end());
+          Path candidate = mergeContinuations(Path(std::move(segs)));
+          if (!strokesAtLeast(candidate, config.min_stroke_m)) continue;
+          // Most cheaper connections cut through something: a few pose
+          // checks drop them before the full check (which is counted).
+          if (world.probeCollides(c, kProbeSpacing_m)) continue;
+          ++out.checks;
+          if (world.collides(c)) continue;
+          const double cost = pathCost(candidate, w, clearance, body);
+          if (cost >= out.cost - kMinGain) continue;  // clearance ate the gain
+          out.path = std::move(candidate);
+          out.cost = cost;
+          ++out.improvements;
+          improved = true;
+          break;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace hypark

@@ -1,0 +1,106 @@
+#include "plan/path_shortcut.h"
+
+#include <gtest/gtest.h>
+
+#include "app/example_problems.h"
+#include "plan/maneuver_planner.h"
+#include "plan/reeds_shepp.h"
+#include "support/path_checker.h"
+
+namespace hypark {
+namespace {
+
+const Deadline kNoDeadline = Clock::time_point::max();
+
+// Forward 10 m, back 5 m, forward 10 m: ends 15 m straight ahead.
+Path zigZag() {
+  Path p;
+  p.append(Segment{.start = {0, 0, 0}, .length_m = 10.0, .curvature = 0.0, .gear = Gear::Forward});
+  p.append(Segment{.start = p.end(), .length_m = 5.0, .curvature = 0.0, .gear = Gear::Reverse});
+  p.append(Segment{.start = p.end(), .length_m = 10.0, .curvature = 0.0, .gear = Gear::Forward});
+  return p;
+}
+
+PlanProblem openPlane(const Path& p) {
+  PlanProblem problem;
+  problem.world.bounds = {-30, -30, 30, 30};
+  problem.start = p.start();
+  problem.goal = p.end();
+  return problem;
+}
+
+TEST(PathShortcut, StraightensADetourInTheOpen) {
+  const Path p = zigZag();
+  const PlanProblem problem = openPlane(p);
+  const CollisionWorld world(problem.world, problem.car);
+  const CostWeights w;
+  const ShortcutOutcome r = shortcutPath(p, world, w, {}, ShortcutConfig{}, kNoDeadline);
+  EXPECT_GE(r.improvements, 1);
+  EXPECT_NEAR(r.path.length(), 15.0, 1e-6);
+  EXPECT_EQ(countCusps(r.path), 0);
+  EXPECT_NEAR(r.cost, pathCost(r.path, w), 1e-9);
+  EXPECT_LT(r.cost, pathCost(p, w));
+  const test::PathCheck check = test::checkPath(r.path, problem);
+  EXPECT_TRUE(check.ok) << check.failure;
+}
+
+TEST(PathShortcut, GoesAroundWhatIsInTheWay) {
+  PlanProblem problem;
+  problem.world.bounds = {-30, -30, 30, 30};
+  problem.start = {0, 0, 0};
+  problem.goal = {15, 0, 0};
+  // A post on the straight line: the way round it, through a pose 4.5 m aside.
+  problem.world.obstacles.push_back(
+      Obstacle{.kind = ObstacleKind::Polygon, .id = "post", .points = {{7.3, -0.3}, {7.9, -0.3}, {7.9, 0.3}, {7.3, 0.3}}});
+  const double rmin = problem.car.minTurningRadius_m();
+  const Pose2 aside{7.5, 4.5, 0.0};
+  Path p = reedsSheppShortest(problem.start, aside, rmin);
+  p.append(reedsSheppShortest(aside, problem.goal, rmin));
+  const CollisionWorld world(problem.world, problem.car);
+  ASSERT_FALSE(world.collides(p));
+  const CostWeights w;
+  const ShortcutOutcome r = shortcutPath(p, world, w, {}, ShortcutConfig{}, kNoDeadline);
+  EXPECT_GE(r.improvements, 1);
+  EXPECT_LT(r.cost, pathCost(p, w));
+  const test::PathCheck check = test::checkPath(r.path, problem);
+  EXPECT_TRUE(check.ok) << check.failure;
+}
+
+TEST(PathShortcut, NeverCostlierAndKeepsTheMinimumStroke) {
+  for (const std::string& name : exampleNames()) {
+    const PlanProblem problem = exampleProblem(name);
+    HybridConfig cfg;
+    cfg.k = 1;
+    cfg.cprm.time_budget_ms = 60000.0;
+    const PlanResult plain = planManeuver(problem, cfg);
+    ASSERT_TRUE(plain.solved()) << name;
+    const CollisionWorld world(problem.world, problem.car);
+    const ClearanceFn clearance = [&](const Pose2& q) { return world.clearance(q); };
+    // Back in the world's frame: the plan is in the problem's frame, which is the world's.
+    for (const double min_stroke : {0.0, 1.0}) {
+      const ShortcutOutcome r = shortcutPath(plain.path, world, cfg.cprm.weights, clearance,
+                                             ShortcutConfig{.min_stroke_m = min_stroke}, kNoDeadline);
+      EXPECT_LE(r.cost, pathCost(plain.path, cfg.cprm.weights, clearance) + 1e-9) << name;
+      const test::PathCheck check = test::checkPath(r.path, problem);
+      EXPECT_TRUE(check.ok) << name << ": " << check.failure;
+      if (r.improvements > 0)
+        for (const double s : strokeLengths(r.path)) EXPECT_GE(s, min_stroke - 1e-9) << name;
+    }
+  }
+}
+
+TEST(PathShortcut, WorkIsCountedNotTimed) {
+  const Path p = zigZag();
+  const PlanProblem problem = openPlane(p);
+  const CollisionWorld world(problem.world, problem.car);
+  const ShortcutOutcome none = shortcutPath(p, world, CostWeights{}, {}, ShortcutConfig{.max_candidates = 0}, kNoDeadline);
+  EXPECT_EQ(none.improvements, 0);
+  EXPECT_EQ(none.path.segments(), p.segments());
+  const ShortcutOutcome a = shortcutPath(p, world, CostWeights{}, {}, ShortcutConfig{}, kNoDeadline);
+  const ShortcutOutcome b = shortcutPath(p, world, CostWeights{}, {}, ShortcutConfig{}, kNoDeadline);
+  EXPECT_EQ(a.path.segments(), b.path.segments());
+  EXPECT_EQ(a.candidates, b.candidates);
+}
+
+}  // namespace
+}  // namespace hypark
