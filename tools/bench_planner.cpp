@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <string>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "app/example_problems.h"
+#include "app/problem_classes.h"
 #include "app/sample_quantile.h"
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
@@ -44,17 +46,21 @@ double timing(const hypark::PlanResult& r, const std::string& phase) {
 int main(int argc, char** argv) {
   CLI::App app{"hypark planner benchmark on the public TPCAP cases"};
   std::string dir = std::getenv("HYPARK_TPCAP_DIR") ? std::getenv("HYPARK_TPCAP_DIR") : HYPARK_DEFAULT_TPCAP_DIR;
-  int seeds = 10, first = 1, last = 10;
+  int seeds = 10, first = 1, last = -1;
   hypark::HybridConfig base;
   base.k = 1;
   base.threads = 1;
   std::string objective = "fewest-reversals";
   std::vector<std::string> examples;
-  app.add_option("--dir", dir, "folder of CaseN.csv (default $HYPARK_TPCAP_DIR or ../shared/benchmarks/tpcap)");
+  app.add_option("--tpcap-dir,--dir", dir,
+                 "folder of CaseN.csv, every case in it (default $HYPARK_TPCAP_DIR or ../shared/benchmarks/tpcap)");
   app.add_option("--seeds", seeds, "seeds per case")->check(CLI::PositiveNumber);
   app.add_option("--first", first, "first case");
-  app.add_option("--last", last, "last case");
+  app.add_option("--last", last, "last case (default: the highest in the folder)");
   app.add_option("--example", examples, "also plan these built-in examples");
+  std::vector<std::string> classes;
+  app.add_option("--class", classes, "also plan instances 1-3 of these generated problem classes")
+      ->check(CLI::IsMember(hypark::problemClassNames()));
   app.add_option("--k", base.k, "C-PRM paths to hybridize (1 = plain C-PRM)")->check(CLI::Range(1, 64));
   app.add_option("--threads", base.threads, "worker threads for the k runs")->check(CLI::Range(1, 64));
   app.add_option("--objective", objective, "cost preset")->check(CLI::IsMember(hypark::costPresetNames()));
@@ -69,8 +75,21 @@ int main(int argc, char** argv) {
 
   std::vector<hypark::PlanProblem> problems;
   try {
+    if (last < 0) {  // every CaseN.csv in the folder
+      for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        const std::string f = e.path().filename().string();
+        if (f.rfind("Case", 0) == 0 && e.path().extension() == ".csv" && f.size() > 8 && f.size() < 18 &&
+            f.substr(4, f.size() - 8).find_first_not_of("0123456789") == std::string::npos)
+          last = std::max(last, std::stoi(f.substr(4, f.size() - 8)));
+      }
+      if (last < 0) throw std::runtime_error(dir + ": no TPCAP case (CaseN.csv) in this folder");
+    }
     for (int c = first; c <= last; ++c)
-      problems.push_back(hypark::readTpcapFile(dir + "/Case" + std::to_string(c) + ".csv"));
+      if (const std::string f = dir + "/Case" + std::to_string(c) + ".csv"; std::filesystem::exists(f))
+        problems.push_back(hypark::readTpcapFile(f));
+    for (const std::string& e : classes)
+      for (int instance = 1; instance <= 3; ++instance)
+        problems.push_back(hypark::generatedProblem(e, static_cast<std::uint64_t>(instance)));
     for (const std::string& e : examples) problems.push_back(hypark::exampleProblem(e));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_planner: %s\n", e.what());

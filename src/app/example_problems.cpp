@@ -1,5 +1,8 @@
 #include "app/example_problems.h"
 
+#include "app/problem_classes.h"
+
+#include <algorithm>
 #include <numbers>
 #include <stdexcept>
 
@@ -76,7 +79,17 @@ PlanProblem exampleProblem(const std::string& name) {
   if (name == "reverse-in") return perpendicularLot(true);
   if (name == "forward-in") return perpendicularLot(false);
   if (name == "parallel") return parallelSlot();
-  throw std::invalid_argument("unknown example '" + name + "' (expected reverse-in, forward-in or parallel)");
+  // CLASS-N: instance N of a generated problem class.
+  if (const auto dash = name.rfind('-'); dash != std::string::npos && dash + 1 < name.size()) {
+    const std::string cls = name.substr(0, dash), n = name.substr(dash + 1);
+    const auto& classes = problemClassNames();
+    if (std::find(classes.begin(), classes.end(), cls) != classes.end() &&
+        n.find_first_not_of("0123456789") == std::string::npos && n.size() <= 9)
+      return generatedProblem(cls, std::stoull(n));
+  }
+  throw std::invalid_argument("unknown example '" + name +
+                              "' (expected reverse-in, forward-in, parallel or CLASS-N with CLASS one of "
+                              "park-out-wall, open-behind, angled-dividers, large-lot)");
 }
 
 }  // namespace hypark

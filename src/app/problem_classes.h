@@ -20,6 +20,13 @@ namespace hypark {
 ///   row beside it, with an open plaza behind; the natural way in has one or
 ///   two cusps, a cost that prices cusps too high loops backwards around the
 ///   plaza instead.
+/// - "angled-dividers": a long lot (some 60 m) with two rows of angled spaces
+///   between thin (0.3 m) divider strips and a turning area with an island at
+///   the far end; the goal is a free slot between two dividers near that end,
+///   35–50 m from the start in the aisle. Narrow passages for a roadmap.
+/// - "large-lot": three double rows and a top row of perpendicular spaces;
+///   the start in the bottom aisle, the goal a space of the top row at the
+///   other side: round the ends of every row, 40 m or more.
 const std::vector<std::string>& problemClassNames();
 
 /// Instance `seed` of a class; the name is "CLASS-SEED". Throws

@@ -26,57 +26,9 @@ struct Node {
   double room_m{0.0};                   // the longest of them
 };
 
-Path latticeEscape(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config, Deadline deadline) {
-  const double kappa = world.car().maxCurvature();
-  const std::array<double, 3> steers{1.0, 0.0, -1.0};
-  struct LNode {
-    Pose2 pose;
-    Segment move;
-    int parent{-1};
-    double cost{0.0};
-  };
-  std::vector<LNode> nodes{LNode{.pose = pose, .move = Segment{.start = pose}}};
-  std::set<std::tuple<long, long, long>> closed;
-  auto key = [](const Pose2& p) {
-    return std::tuple{std::lround(p.x / 0.01), std::lround(p.y / 0.01), std::lround(normalizeAngle(p.theta) / 0.00873)};
-  };
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  open.emplace(0.0, 0);
-  for (int expansions = 0; !open.empty() && expansions < config.lattice_max_expansions; ++expansions) {
-    if (expansions % 256 == 255 && deadline.passed()) break;  // a clock read per expansion would cost more
-    const auto [c, n] = open.top();
-    open.pop();
-    const LNode cur = nodes[static_cast<std::size_t>(n)];
-    if (!closed.insert(key(cur.pose)).second) continue;
-    if (n != 0 && world.clearance(cur.pose) >= config.open_clearance_m) {
-      std::vector<Segment> moves;
-      for (int i = n; i != 0; i = nodes[static_cast<std::size_t>(i)].parent)
-        moves.push_back(nodes[static_cast<std::size_t>(i)].move);
-      std::reverse(moves.begin(), moves.end());
-      return mergeContinuations(Path(std::move(moves)));  // runs of one move are one segment
-    }
-    for (const Gear gear : {Gear::Forward, Gear::Reverse})
-      for (const double steer : steers) {
-        const Segment move{
-            .start = cur.pose, .length_m = config.lattice_step_m, .curvature = steer * kappa, .gear = gear};
-        const Pose2 to = move.end();
-        if (closed.count(key(to)) || world.collides(move)) continue;
-        const bool cusp = n != 0 && cur.move.gear != gear;
-        nodes.push_back(LNode{.pose = to,
-                              .move = move,
-                              .parent = n,
-                              .cost = c + move.length_m + (cusp ? config.lattice_cusp_cost_m : 0.0)});
-        open.emplace(nodes.back().cost, static_cast<int>(nodes.size()) - 1);
-      }
-  }
-  return {};
-}
-
-}  // namespace
-
-std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config,
-                                  Deadline deadline) {
+// The move search (see the header).
+std::vector<Path> moveEscapes(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config,
+                              Deadline deadline, int& expansions) {
   const double kappa = world.car().maxCurvature();
   const double max_arc_m = std::min(config.max_move_m, 0.5 * std::numbers::pi / kappa);  // a quarter turn at most
   auto limit = [&](int m) { return moveSteer(m) == 0.0 ? config.max_move_m : max_arc_m; };
@@ -123,7 +75,7 @@ std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose
     std::reverse(moves.begin(), moves.end());
     return Path(std::move(moves));
   };
-  for (int expansions = 0; !open.empty() && expansions < config.max_expansions; ++expansions) {
+  for (expansions = 0; !open.empty() && expansions < config.max_expansions; ++expansions) {
     if (deadline.passed()) break;
     const int n = open.top().second;
     open.pop();
@@ -159,8 +111,209 @@ std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose
       }
     }
   }
-  if (out.empty())
-    if (Path fine = latticeEscape(world, pose, config, deadline); !fine.empty()) out.push_back(std::move(fine));
+  return out;
+}
+
+// ---- The stroke search (see the header) ----
+
+// Runs in one gear.
+int strokeCount(const Path& p) {
+  int n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) n += i == 0 || p.segments()[i].gear != p.segments()[i - 1].gear;
+  return n;
+}
+
+// The steers of a stroke's pieces: full left, straight, full right.
+constexpr std::array<double, 3> kSteers{1.0, 0.0, -1.0};
+// Where a two-piece stroke changes steer: after this share of the first arc's free length.
+constexpr std::array<double, 2> kSplits{0.5, 1.0};
+// A piece shorter than this would only make a near copy of a one-piece stroke.
+constexpr double kMinPiece_m = 0.01;
+// Bisections of the step after freeLength_m's last free sample: 1/8 of a step
+// (2 mm on a full-lock arc at the 2 cm margin) is left short of contact.
+constexpr int kContactBisections = 3;
+
+// How far `s` can be driven before contact, at most s.length_m. Any length up
+// to the next sample after freeLength_m's last free one is collision-free by
+// collides(const Segment&) when its end pose is, since that check samples the
+// same poses up to there: so the step is bisected on the end pose.
+double contactLength(const CollisionWorld& world, const Segment& s) {
+  const double free = world.freeLength_m(s);
+  if (free >= s.length_m || (free == 0.0 && world.collides(s.start))) return free;
+  double lo = free, hi = std::min(s.length_m, free + world.sampleStep_m(s.curvature));
+  for (int i = 0; i < kContactBisections; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (world.collides(s.poseAt(mid)) ? hi : lo) = mid;
+  }
+  return lo;
+}
+
+/// Breadth-first search over whole strokes, each driven until contact.
+class StrokeSearch {
+ public:
+  StrokeSearch(const CollisionWorld& world, const Pose2& start, const EscapeConfig& config)
+      : world_(&world),
+        start_(start),
+        config_(config),
+        kappa_(world.car().maxCurvature()),
+        max_arc_m_(std::min(config.max_move_m, 0.5 * std::numbers::pi / kappa_)) {}  // a quarter turn at most
+
+  std::vector<Path> run(Deadline deadline, int& expansions) {
+    expansions = 0;
+    if (isOpen(start_)) return {};
+    seen_.insert(cell(start_));
+    // Two roots: the first stroke may be driven in either gear.
+    std::vector<int> level;
+    for (const Gear g : {Gear::Forward, Gear::Reverse}) {
+      nodes_.push_back(Node{.gear = opposite(g), .end = start_});
+      level.push_back(static_cast<int>(nodes_.size()) - 1);
+    }
+    bool stopped = false;
+    for (int strokes = 1; strokes <= config_.max_strokes && !level.empty() && !stopped; ++strokes) {
+      std::vector<Node> children;
+      for (const int n : level) {
+        if (expansions >= config_.max_stroke_expansions || deadline.passed()) {
+          stopped = true;
+          break;
+        }
+        ++expansions;
+        expand(n, children);
+      }
+      // Poses turned furthest from the start heading claim their cell first
+      // and fill the beam: in a slot that is the progress towards getting out.
+      std::vector<double> turn(children.size());
+      std::vector<std::size_t> order(children.size());
+      for (std::size_t i = 0; i < children.size(); ++i) {
+        turn[i] = std::abs(normalizeAngle(children[i].end.theta - start_.theta));
+        order[i] = i;
+      }
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return turn[a] > turn[b]; });
+      std::vector<int> next, open;
+      for (const std::size_t i : order) {
+        const Node& c = children[i];
+        const bool kept = static_cast<int>(next.size()) < config_.stroke_beam_width;
+        if (seen_.count(cell(c.end))) continue;
+        const bool is_open = isOpen(c.end);
+        if (!kept && !is_open) continue;
+        seen_.insert(cell(c.end));
+        nodes_.push_back(c);
+        (is_open ? open : next).push_back(static_cast<int>(nodes_.size()) - 1);
+      }
+      if (!open.empty()) return paths(std::move(open));
+      level = std::move(next);
+    }
+    return {};
+  }
+
+ private:
+  struct Node {
+    std::array<Segment, 2> pieces{};  // the stroke that reached this pose (none at a root)
+    int piece_count{0};
+    int parent{-1};
+    double length_m{0.0};      // driven from the start
+    Gear gear{Gear::Forward};  // of that stroke; the next one is driven in the other
+    Pose2 end;
+  };
+  using Cell = std::tuple<long, long, long>;
+
+  Cell cell(const Pose2& p) const {
+    return {std::lround(p.x / config_.stroke_grid_m), std::lround(p.y / config_.stroke_grid_m),
+            std::lround(normalizeAngle(p.theta) / config_.stroke_grid_rad)};
+  }
+  Segment piece(const Pose2& from, double steer, Gear gear, double length_m) const {
+    return Segment{.start = from, .length_m = length_m, .curvature = steer * kappa_, .gear = gear};
+  }
+  // A piece of `steer` from `from`, driven until contact.
+  Segment toContact(const Pose2& from, double steer, Gear gear) const {
+    Segment s = piece(from, steer, gear, steer == 0.0 ? config_.max_move_m : max_arc_m_);
+    s.length_m = contactLength(*world_, s);
+    return s;
+  }
+  bool isOpen(const Pose2& p) const {
+    if (world_->clearance(p) < config_.open_clearance_m) return false;
+    for (const Gear g : {Gear::Forward, Gear::Reverse})
+      for (const double steer : kSteers)
+        if (toContact(p, steer, g).length_m >= config_.max_move_m) return true;
+    return false;
+  }
+
+  // Appends the strokes out of node n that are at least min_move_m long and
+  // end in a cell not reached with fewer strokes.
+  void expand(int n, std::vector<Node>& children) const {
+    const Node& from = nodes_[static_cast<std::size_t>(n)];
+    const Gear gear = opposite(from.gear);
+    auto add = [&](const Segment& a, const Segment* b) {
+      const double length = a.length_m + (b ? b->length_m : 0.0);
+      if (length < config_.min_move_m) return;
+      Node c{.pieces = {a, b ? *b : Segment{}},
+             .piece_count = b ? 2 : 1,
+             .parent = n,
+             .length_m = from.length_m + length,
+             .gear = gear,
+             .end = (b ? *b : a).end()};
+      if (!seen_.count(cell(c.end))) children.push_back(c);
+    };
+    for (const double steer : kSteers) {
+      const Segment first = toContact(from.end, steer, gear);
+      add(first, nullptr);
+      if (steer == 0.0) continue;
+      for (const double split : kSplits) {
+        Segment head = first;
+        head.length_m *= split;
+        if (head.length_m < kMinPiece_m) continue;
+        // A prefix of a free piece is free when its end pose is (see contactLength).
+        if (split < 1.0 && world_->collides(head.end())) continue;
+        const Segment tail = toContact(head.end(), -steer, gear);
+        if (tail.length_m >= kMinPiece_m) add(head, &tail);
+      }
+    }
+  }
+
+  // The strokes to each open node, shortest first, at most max_results.
+  std::vector<Path> paths(std::vector<int> open) const {
+    std::stable_sort(open.begin(), open.end(), [&](int a, int b) {
+      return nodes_[static_cast<std::size_t>(a)].length_m < nodes_[static_cast<std::size_t>(b)].length_m;
+    });
+    if (static_cast<int>(open.size()) > config_.max_results) open.resize(static_cast<std::size_t>(config_.max_results));
+    std::vector<Path> out;
+    for (const int id : open) {
+      std::vector<Segment> segs;
+      for (int i = id; nodes_[static_cast<std::size_t>(i)].parent >= 0;
+           i = nodes_[static_cast<std::size_t>(i)].parent) {
+        const Node& nd = nodes_[static_cast<std::size_t>(i)];
+        for (int k = nd.piece_count - 1; k >= 0; --k) segs.push_back(nd.pieces[static_cast<std::size_t>(k)]);
+      }
+      std::reverse(segs.begin(), segs.end());
+      out.emplace_back(std::move(segs));
+    }
+    return out;
+  }
+
+  const CollisionWorld* world_;
+  Pose2 start_;
+  EscapeConfig config_;
+  double kappa_;
+  double max_arc_m_;
+  std::vector<Node> nodes_;
+  std::set<Cell> seen_;  // cells of the poses kept, over all stroke counts
+};
+
+}  // namespace
+
+std::vector<Path> escapeManeuvers(const CollisionWorld& world, const Pose2& pose, const EscapeConfig& config,
+                                  Deadline deadline, EscapeStats* stats) {
+  EscapeStats spent;
+  std::vector<Path> out = moveEscapes(world, pose, config, deadline, spent.move_expansions);
+  int fewest = config.max_strokes + 1;
+  for (const Path& p : out) fewest = std::min(fewest, strokeCount(p));
+  if (out.empty() || fewest > config.stroke_search_above) {
+    EscapeConfig bounded = config;
+    bounded.max_strokes = std::min(config.max_strokes, fewest - 1);
+    if (std::vector<Path> strokes = StrokeSearch(world, pose, bounded).run(deadline, spent.stroke_expansions);
+        !strokes.empty())
+      out = std::move(strokes);
+  }
+  if (stats) *stats = spent;
   return out;
 }
 

@@ -30,12 +30,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Pose2 pose{in.within(half_side_m), in.within(half_side_m), normalizeAngle(in.angle())};
   if (!std::isfinite(pose.theta)) return 0;
   const CollisionWorld collision(world, car);
-  // A tenth of the default lattice: a boxed-in pose with no way out makes the
-  // default search run all 40000 expansions (~2 s, over libFuzzer's 10 s under
-  // the sanitizers). That is a known open issue (the escape search takes no
-  // deadline, so it can overrun the planner's time budget); a smaller lattice
-  // keeps every input bounded and runs the same code.
-  const EscapeConfig config{.lattice_max_expansions = 4000};
+  // A tenth of the default stroke search: a pocket with room but no way out
+  // runs all its expansions (~1 s, too slow for libFuzzer under the
+  // sanitizers); a smaller limit keeps every input bounded and runs the same code.
+  const EscapeConfig config{.max_stroke_expansions = 300};
   const auto escapes = escapeManeuvers(collision, pose, config);
   if (static_cast<int>(escapes.size()) > config.max_results) fuzz::violated("more escapes than max_results");
   const bool start_free = !collision.collides(pose);

@@ -27,7 +27,7 @@ TEST(PlanCancel, ACancelledQueryGivesUpAsForAnExhaustedBudget) {
 
 TEST(PlanCancel, TheEscapeSearchStopsAtTheDeadline) {
   // Case 7's goal is a slot 0.5 m longer than the car: its way out needs the
-  // fine lattice search, the part that once ignored the budget.
+  // stroke search, the part that once (as a lattice search) ignored the budget.
   const PlanProblem problem = readTpcapFile(test::tpcapCase(7));
   const CollisionWorld world(problem.world, problem.car);
   EXPECT_FALSE(escapeManeuvers(world, problem.goal).empty());

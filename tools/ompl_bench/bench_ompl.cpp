@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
     fs::create_directories(fs::path(o.output) / "problems");
     fs::create_directories(fs::path(o.output) / "pictures");
     if (wanted("tpcap"))
-      for (auto& p : tpcapProblems(o.tpcap_dir, 1, 10)) problems.push_back(std::move(p));
+      for (auto& p : tpcapProblems(o.tpcap_dir)) problems.push_back(std::move(p));
     if (wanted("scenario"))
       for (auto& p : shippedScenarioSnapshots(o.scenarios_dir)) problems.push_back(std::move(p));
     if (wanted("generated"))

@@ -13,8 +13,9 @@ struct BenchProblem {
   PlanProblem problem;
 };
 
-/// TPCAP cases first..last from `dir` (CaseN.csv; problem names "CaseN").
-std::vector<BenchProblem> tpcapProblems(const std::string& dir, int first, int last);
+/// Every TPCAP case in `dir` (CaseN.csv, in the order of N; problem names
+/// "CaseN"). Throws std::runtime_error naming the folder when it holds none.
+std::vector<BenchProblem> tpcapProblems(const std::string& dir);
 
 /// The static snapshot of a SUMO scenario: the scenario is run through
 /// libsumo exactly as `hypark run` runs it, and its first planning query
