@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "plan/cost_model.h"
 #include "plan/line_arc_line.h"
@@ -369,6 +370,11 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
     if (out.status != PlanStatus::NoPath) break;
     if (const char* end = tightDeadEnd()) {
       total.reason += std::string("; no way out of the tight ") + end + " found";
+      if (config.min_stroke_m > 0.0) {
+        std::ostringstream o;
+        o << " with strokes of at least " << config.min_stroke_m << " m (--min-stroke-m)";
+        total.reason += o.str();
+      }
       break;
     }
     if (round + 1 >= std::max(1, config.roadmap_rounds) || motions >= config.roadmap_motion_budget) {

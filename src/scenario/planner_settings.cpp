@@ -1,6 +1,7 @@
 #include "scenario/planner_settings.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -25,7 +26,11 @@ HybridConfig hybridConfigFrom(const PlannerSettings& s, std::uint64_t seed, cons
   validate(w);
   if (s.min_stroke_m) {
     if (!std::isfinite(*s.min_stroke_m) || *s.min_stroke_m < 0.0)
-      throw std::invalid_argument("min-stroke-m must be a finite number >= 0, got " + std::to_string(*s.min_stroke_m));
+    {
+      std::ostringstream o;
+      o << "min-stroke-m must be a finite number >= 0, got " << *s.min_stroke_m;
+      throw std::invalid_argument(o.str());
+    }
     cfg.cprm.min_stroke_m = *s.min_stroke_m;
   }
   return cfg;

@@ -216,7 +216,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   std::string short_row = ok;
   short_row.erase(short_row.rfind(','), std::string::npos);
   short_row += '\n';
-  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 34 columns, expected 35");
+  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 35 columns, expected 36");
 
   std::string bad_bool = ok;
   bad_bool.replace(bad_bool.find("true"), 4, "yes");
@@ -240,7 +240,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   overflow.replace(0, 1, "99999999999");
   EXPECT_EQ(errorOf(h + overflow), "out/results.csv:2: column index: '99999999999' is out of range");
 
-  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 35");
+  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 36");
 }
 
 TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
@@ -250,7 +250,7 @@ TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
   h.replace(h.find("seed,config"), 4, "sead");
   EXPECT_EQ(errorOf(h), "out/results.csv:1: not a results.csv header: column 17 is 'sead', expected 'seed'");
   EXPECT_EQ(errorOf(csvHeader().substr(0, csvHeader().size() - 1) + ",extra\n"),
-            "out/results.csv:1: not a results.csv header: 36 columns, expected 35");
+            "out/results.csv:1: not a results.csv header: 37 columns, expected 36");
 }
 
 TEST(BatchCsvTest, ReadsAFileAndNamesAMissingOne) {

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -31,12 +32,17 @@ TEST(PlanCommand, ExampleWithJsonSvgAndLog) {
   EXPECT_TRUE(j["solved"].get<bool>());
   EXPECT_EQ(j["status"], "solved");
   for (const char* key : {"plan_ms", "length_m", "cusps", "reverse_length_m", "min_clearance_m", "max_curvature", "k",
-                          "input_lengths_m", "input_cusps", "best_input_cost", "hybrid_cost"})
+                          "input_lengths_m", "input_cusps", "best_input_cost", "hybrid_cost", "duration_s",
+                          "min_stroke_m", "shortcut"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["k"], 3);
   EXPECT_EQ(j["input_lengths_m"].size(), 3u);
   EXPECT_LE(j["hybrid_cost"].get<double>(), j["best_input_cost"].get<double>() + 1e-9);
   EXPECT_GT(j["length_m"].get<double>(), 0.0);
+  // At least the cruise time of its length, at most the hybrid's own time cost.
+  EXPECT_GE(j["duration_s"].get<double>(), j["length_m"].get<double>() / 2.0);
+  EXPECT_GT(j["min_stroke_m"].get<double>(), 0.0);
+  EXPECT_LE(j["cost"].get<double>(), j["shortcut"]["cost_before"].get<double>() + 1e-9);
   std::ifstream in(svg);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(text.find("<svg"), std::string::npos);
@@ -104,6 +110,26 @@ TEST(PlanCommand, BadFlagsExitOne) {
   EXPECT_EQ(hypark("plan --example reverse-in --objective fastest").status, 1);
   EXPECT_EQ(hypark("plan --example reverse-in --w-cusp -3").status, 1);
   EXPECT_EQ(hypark("plan").status, 1);  // no problem given
+  // Weights that leave no cost per metre, and a negative stroke: one line naming the flag.
+  for (const auto& [flags, name] : {std::pair{"--w-time 0 --w-length 0", "w-time"}, {"--w-time nan", "w-time"},
+                                    {"--min-stroke-m -0.5", "min-stroke-m"}}) {
+    const CommandRun r = hypark(std::string("plan --example reverse-in ") + flags);
+    EXPECT_EQ(r.status, 1) << flags;
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST(PlanCommand, AMinimumStrokeTheSlotCannotAllowIsRefusedSayingSo) {
+  // Case 7 (a slot 0.5 m longer than the car) needs strokes of a few centimetres.
+  const CommandRun r = hypark("plan --tpcap " + test::tpcapCase(7) + " --k 1 --min-stroke-m 0.3 --json");
+  EXPECT_EQ(r.status, 2) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NE(j["reason"].get<std::string>().find("min-stroke-m"), std::string::npos) << j["reason"];
+  // A stroke the maneuver allows is kept.
+  const CommandRun ok = hypark("plan --example parallel --k 1 --min-stroke-m 0.5 --json");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_GE(nlohmann::json::parse(ok.out)["min_stroke_m"].get<double>(), 0.5 - 1e-9);
 }
 
 TEST(PlanCommand, UnwritableOutputsExitThreeAndKeepEarlierFiles) {

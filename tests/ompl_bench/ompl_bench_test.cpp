@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "io/tpcap_reader.h"
 #include "ompl_bench/best_paths.h"
 #include "ompl_bench/bench_rows.h"
+#include "ompl_bench/preset_report.h"
 #include "ompl_bench/isolated_run.h"
 #include "ompl_bench/ompl_car_space.h"
 #include "ompl_bench/ompl_planners.h"
@@ -140,6 +142,30 @@ TEST(BenchRows, SummaryCountsCheckerFailuresApartAndTakesMediansOverSuccesses) {
   EXPECT_DOUBLE_EQ(s[0].median_length_ratio, 1.1);
 }
 
+TEST(PresetReport, JudgesTheDefaultSeedBySeedAgainstShortest) {
+  auto row = [](const std::string& planner, std::uint32_t seed, double len, int cusps, double rev, double dur) {
+    RunRow r;
+    r.problem = "p", r.family = "tpcap", r.planner = planner, r.seed = seed, r.solved = true, r.checker_ok = true;
+    r.length_m = len, r.cusps = cusps, r.reverse_length_m = rev, r.duration_s = dur;
+    return r;
+  };
+  const std::vector<RunRow> rows{
+      row("hypark_hybrid_fr", 1, 20.0, 1, 5.0, 16.0),      // within every bound
+      row("hypark_hybrid_short", 1, 19.0, 1, 5.0, 16.5),
+      row("hypark_hybrid_fr", 2, 30.0, 0, 30.0, 33.0),     // the reverse loop: too long, too much reverse
+      row("hypark_hybrid_short", 2, 19.0, 1, 5.0, 16.5),
+      row("ompl_rrtc6_ph", 1, 18.5, 1, 5.0, 16.0),
+  };
+  const std::string md = presetReport(rows, {});
+  EXPECT_NE(md.find("| 1/2 (seed 2: 30.0 m/0 c/30.0 m rev vs 19.0/1/5.0) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("1 of 2 seeds meet all three bounds"), std::string::npos) << md;
+  // shortest's median 19.0 against the best other planner's 18.5.
+  EXPECT_NE(md.find("19.00 / 18.50 **no**"), std::string::npos) << md;
+  const std::string svg = tradeoffSvg(rows, "p", {});
+  EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 0, true);
+  EXPECT_NE(svg.find("data-seed='2' data-cusps='0'"), std::string::npos);
+}
+
 TEST(BenchRows, CsvAndBestPathsReadBackExactly) {
   const fs::path dir = fs::temp_directory_path() / ("bench_rows_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -147,11 +173,13 @@ TEST(BenchRows, CsvAndBestPathsReadBackExactly) {
   r.problem = "lot \"a\", b", r.family = "generated", r.planner = "ompl_rrtc6_ph", r.seed = 7, r.budget_ms = 5000;
   r.solved = true, r.checker_ok = false, r.checker_failure = "collides at s = 3.2 m, pose (1, 2, 0.5)";
   r.wall_ms = 12.345678, r.length_m = 11.25, r.cusps = 3, r.reverse_length_m = 4.5, r.min_clearance_m = 0.03125;
-  r.rs_bound_m = 5.75, r.note = "6/6 inputs";
+  r.rs_bound_m = 5.75, r.note = "6/6 inputs", r.duration_s = 9.875, r.min_stroke_m = 0.625;
   std::ofstream(dir / "runs.csv") << csvHeader() << "\n" << csvLine(r) << "\n";
   const auto rows = readCsvRows((dir / "runs.csv").string());
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(csvLine(rows[0]), csvLine(r));
+  EXPECT_EQ(rows[0].duration_s, 9.875);
+  EXPECT_EQ(rows[0].min_stroke_m, 0.625);
   EXPECT_EQ(rows[0].problem, r.problem);
   EXPECT_EQ(rows[0].checker_failure, r.checker_failure);
 
@@ -182,13 +210,16 @@ TEST(BenchOmpl, SmallRunWritesEveryOutput) {
   EXPECT_EQ(line, csvHeader());
   std::map<std::string, int> per_planner;
   while (std::getline(csv, line)) per_planner[line.substr(6, line.find(',', 13) - 6)]++;
-  ASSERT_EQ(per_planner.size(), 7u);
+  ASSERT_EQ(per_planner.size(), 9u);  // four hypark presets, C-PRM and four OMPL pipelines
   for (const auto& [planner, n] : per_planner) EXPECT_EQ(n, 2) << planner;
   std::stringstream md;
   md << std::ifstream(out / "results.md").rdbuf();
   EXPECT_NE(md.str().find("## Targets"), std::string::npos);
   EXPECT_NE(md.str().find("| Case1 | OMPL RRTConnect + simplifyMax | "), std::string::npos);
-  for (const char* f : {"length.svg", "cusps.svg", "pictures/Case1.svg"}) {
+  // The presets section: the default against shortest seed by seed, and its verdicts.
+  EXPECT_NE(md.str().find("## Cost presets"), std::string::npos);
+  EXPECT_NE(md.str().find("seeds meet all three bounds"), std::string::npos);
+  for (const char* f : {"length.svg", "cusps.svg", "pictures/Case1.svg", "tradeoff/Case1.svg"}) {
     std::stringstream svg;
     svg << std::ifstream(out / f).rdbuf();
     EXPECT_EQ(svg.str().rfind("<svg", 0), 0u) << f;
