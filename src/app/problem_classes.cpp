@@ -108,7 +108,8 @@ PlanProblem angledDividers(std::uint64_t seed) {
   const int spaces = 18;
   const double x0 = 3.0, rows_end = x0 + spaces * pitch + depth * std::cos(alpha);
   const double length = rows_end + 14.0;  // the turning area at the far end
-  const double half = 0.5 * aisle, outer = half + depth * std::sin(alpha) + 0.4;
+  // Beyond the back of the spaces, where a tilted car's rear corner reaches.
+  const double half = 0.5 * aisle, outer = half + depth * std::sin(alpha) + space_w * std::cos(alpha) + 0.3;
   const int goal_space = spaces - 2 - static_cast<int>(rng.uniform(0, 4));  // near the far end
   for (const int side : {1, -1}) {
     const double h = side * alpha;

@@ -11,6 +11,14 @@
 
 namespace hypark::bench {
 
+std::string fixedNumber(double v, int decimals) {
+  if (!std::isfinite(v)) return "—";
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  o << std::fixed << std::setprecision(decimals) << v;
+  return o.str();
+}
+
 namespace {
 
 const PlannerSummary* find(const std::vector<PlannerSummary>& all, const std::string& problem,
@@ -27,13 +35,7 @@ std::vector<std::string> problemsOf(const std::vector<PlannerSummary>& all) {
   return out;
 }
 
-std::string num(double v, int decimals) {
-  if (!std::isfinite(v)) return "—";
-  std::ostringstream o;
-  o.imbue(std::locale::classic());
-  o << std::fixed << std::setprecision(decimals) << v;
-  return o.str();
-}
+std::string num(double v, int decimals) { return fixedNumber(v, decimals); }
 
 // A target's verdict: met, missed, or not decidable (a side has no solution).
 enum class Verdict { Met, Missed, Undecided };

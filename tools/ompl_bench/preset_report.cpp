@@ -14,13 +14,7 @@ namespace hypark::bench {
 
 namespace {
 
-std::string num(double v, int decimals) {
-  if (!std::isfinite(v)) return "—";
-  std::ostringstream o;
-  o.imbue(std::locale::classic());
-  o << std::fixed << std::setprecision(decimals) << v;
-  return o.str();
-}
+std::string num(double v, int decimals) { return fixedNumber(v, decimals); }
 
 std::string labelOf(const std::vector<PlannerLabel>& planners, const std::string& id) {
   for (const PlannerLabel& p : planners)
