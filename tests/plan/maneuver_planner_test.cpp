@@ -83,14 +83,27 @@ TEST(ManeuverPlanner, StartOrGoalInCollisionIsAResultWithAReason) {
   EXPECT_EQ(r.status, PlanStatus::StartInCollision);
 }
 
-TEST(ManeuverPlanner, AWalledOffGoalHasNoPath) {
+// Start and goal 20 m apart with a 0.3 m wall across the way, open in the
+// middle by `gap_m` (0: no gap).
+PlanProblem wallAcross(double gap_m) {
   PlanProblem p;
-  p.name = "walled";
+  p.name = "wall";
   p.world.bounds = {-20, -20, 20, 20};
   p.start = {-10, 0, 0};
   p.goal = {10, 0, 0};
+  const double h = 0.5 * gap_m;
   p.world.obstacles.push_back(
-      Obstacle{.kind = ObstacleKind::Wall, .id = "wall", .points = {{0, -20}, {0, 20}}, .width_m = 0.3});
+      Obstacle{.kind = ObstacleKind::Wall, .id = "low", .points = {{0, -20}, {0, -h}}, .width_m = 0.3});
+  if (gap_m > 0)
+    p.world.obstacles.push_back(
+        Obstacle{.kind = ObstacleKind::Wall, .id = "high", .points = {{0, h}, {0, 20}}, .width_m = 0.3});
+  else
+    p.world.obstacles.back().points.back() = {0, 20};
+  return p;
+}
+
+TEST(ManeuverPlanner, AWalledOffGoalHasNoPath) {
+  const PlanProblem p = wallAcross(0.0);
   const PlanResult r = planManeuver(p, cprmOnly(1));
   EXPECT_EQ(r.status, PlanStatus::NoPath);
   // Shown impossible at once, not after the work budget.
@@ -119,15 +132,7 @@ TEST(ManeuverPlanner, ASpentWorkBudgetIsNamed) {
 TEST(ManeuverPlanner, ANarrowGapIsNotTakenForAWall) {
   // A gap 2.3 m wide (the car is 1.94 m): there is a way, and the planner
   // must not call it impossible.
-  PlanProblem p;
-  p.name = "gap";
-  p.world.bounds = {-20, -20, 20, 20};
-  p.start = {-10, 0, 0};
-  p.goal = {10, 0, 0};
-  p.world.obstacles.push_back(
-      Obstacle{.kind = ObstacleKind::Wall, .id = "low", .points = {{0, -20}, {0, -1.15}}, .width_m = 0.3});
-  p.world.obstacles.push_back(
-      Obstacle{.kind = ObstacleKind::Wall, .id = "high", .points = {{0, 1.15}, {0, 20}}, .width_m = 0.3});
+  const PlanProblem p = wallAcross(2.3);
   const PlanResult r = planManeuver(p, cprmOnly(1));
   expectValid(p, r, "gap");
 }
