@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <string>
@@ -75,18 +74,8 @@ int main(int argc, char** argv) {
 
   std::vector<hypark::PlanProblem> problems;
   try {
-    if (last < 0) {  // every CaseN.csv in the folder
-      for (const auto& e : std::filesystem::directory_iterator(dir)) {
-        const std::string f = e.path().filename().string();
-        if (f.rfind("Case", 0) == 0 && e.path().extension() == ".csv" && f.size() > 8 && f.size() < 18 &&
-            f.substr(4, f.size() - 8).find_first_not_of("0123456789") == std::string::npos)
-          last = std::max(last, std::stoi(f.substr(4, f.size() - 8)));
-      }
-      if (last < 0) throw std::runtime_error(dir + ": no TPCAP case (CaseN.csv) in this folder");
-    }
-    for (int c = first; c <= last; ++c)
-      if (const std::string f = dir + "/Case" + std::to_string(c) + ".csv"; std::filesystem::exists(f))
-        problems.push_back(hypark::readTpcapFile(f));
+    for (const auto& [n, path] : hypark::tpcapCaseFiles(dir))
+      if (n >= first && (last < 0 || n <= last)) problems.push_back(hypark::readTpcapFile(path));
     for (const std::string& e : classes)
       for (int instance = 1; instance <= 3; ++instance)
         problems.push_back(hypark::generatedProblem(e, static_cast<std::uint64_t>(instance)));

@@ -22,6 +22,12 @@ std::vector<double> strokeLengths(const Path& p) {
   return out;
 }
 
+bool strokesAtLeast(const Path& p, double min_stroke_m) {
+  if (min_stroke_m <= 0.0) return true;
+  const std::vector<double> strokes = strokeLengths(p);
+  return std::all_of(strokes.begin(), strokes.end(), [&](double s) { return s >= min_stroke_m - 1e-9; });
+}
+
 double curvatureJumps(const Path& p) {
   double sum = 0.0;
   const auto& segs = p.segments();

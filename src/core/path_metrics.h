@@ -39,6 +39,8 @@ using ClearanceFn = std::function<double(const Pose2&)>;
 int countCusps(const Path& p);
 /// Length of each stroke of `p` (runs in one gear), in driving order.
 std::vector<double> strokeLengths(const Path& p);
+/// Every stroke of `p` is at least `min_stroke_m` long (to 1e-9 m); true for min_stroke_m ≤ 0.
+bool strokesAtLeast(const Path& p, double min_stroke_m);
 double curvatureJumps(const Path& p);
 
 /// Metrics of `p`; clearance is sampled every `clearance_spacing_m` when a

@@ -181,4 +181,20 @@ PlanProblem parseTpcap(std::string_view text, const std::string& src, DroppedVer
   return p;
 }
 
+std::vector<std::pair<int, std::string>> tpcapCaseFiles(const std::string& dir) {
+  std::vector<std::pair<int, std::string>> cases;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= 8 || name.rfind("Case", 0) != 0 || it->path().extension() != ".csv") continue;
+    const std::string n = name.substr(4, name.size() - 8);
+    if (n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos) continue;
+    cases.emplace_back(std::stoi(n), it->path().string());
+  }
+  if (ec) throw InputError(dir + ": cannot list the folder (" + ec.message() + ")");
+  if (cases.empty()) throw InputError(dir + ": no TPCAP case (CaseN.csv) in this folder");
+  std::sort(cases.begin(), cases.end());
+  return cases;
+}
+
 }  // namespace hypark

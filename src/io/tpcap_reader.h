@@ -2,6 +2,8 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "core/polygon.h"
 #include "plan/plan_problem.h"
@@ -13,6 +15,11 @@ namespace hypark {
 /// the file when it is missing, unreadable or malformed (see parseTpcap).
 /// `dropped`, when given, receives the repeated vertices dropped (see parseTpcap).
 PlanProblem readTpcapFile(const std::string& path, DroppedVertices* dropped = nullptr);
+
+/// The TPCAP cases in folder `dir`: every CaseN.csv as (N, path), in the
+/// order of N. Throws InputError naming the folder when it cannot be read
+/// or holds no case.
+std::vector<std::pair<int, std::string>> tpcapCaseFiles(const std::string& dir);
 
 /// Parses the text of a TPCAP case. `source_name` names the input in error
 /// messages, and its file stem becomes the problem name ("dir/Case1.csv" →

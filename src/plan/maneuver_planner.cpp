@@ -217,15 +217,11 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
         // a plan with a stroke shorter than the user allows gives way to the
         // cheapest input without one, or is refused.
         const double min_stroke = config.cprm.min_stroke_m;
-        auto strokesOk = [&](const Path& p) {
-          const std::vector<double> strokes = strokeLengths(p);
-          return std::all_of(strokes.begin(), strokes.end(), [&](double s) { return s >= min_stroke - 1e-9; });
-        };
-        if (min_stroke > 0.0 && !strokesOk(local)) {
+        if (!strokesAtLeast(local, min_stroke)) {
           const double shortest = computeMetrics(local).min_stroke_m;
           std::optional<std::pair<double, Path>> best;
           for (const Path& in : inputs) {
-            if (!strokesOk(in)) continue;
+            if (!strokesAtLeast(in, min_stroke)) continue;
             const double c = pathCost(in, config.cprm.weights, cost_clearance, problem.car.maxCornerRadius_m());
             if (!best || c < best->first) best = std::pair{c, in};
           }

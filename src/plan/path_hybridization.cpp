@@ -58,9 +58,10 @@ class HGraph {
     std::vector<int> prev(n, -1);
     std::vector<char> closed(n, 0);
     const Pose2& g = state(goal).pose;
+    const double per_m = costPerMetreLowerBound(w);
     auto h = [&](int e) {
       const Pose2& p = state(edge(e).to).pose;
-      return costPerMetreLowerBound(w) * std::hypot(p.x - g.x, p.y - g.y);
+      return per_m * std::hypot(p.x - g.x, p.y - g.y);
     };
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;

@@ -31,13 +31,6 @@ std::vector<Segment> cutIntoPieces(const Path& p, double spacing) {
 constexpr double kMinGain = 1e-3;
 constexpr double kProbeSpacing_m = 0.5;
 
-bool strokesAtLeast(const Path& p, double min_stroke_m) {
-  if (min_stroke_m <= 0.0) return true;
-  for (const double s : strokeLengths(p))
-    if (s < min_stroke_m - 1e-9) return false;
-  return true;
-}
-
 }  // namespace
 
 ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, const CostWeights& w,
@@ -55,12 +48,14 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
     improved = false;
     const std::vector<Segment> pieces = cutIntoPieces(out.path, config.state_spacing_m);
     const int n = static_cast<int>(pieces.size());
-    // prefix[i]: cost from state 0 to state i (pieces and the joints between them).
+    // piece_cost[k]: piece k with its clearance term; prefix[i]: cost from
+    // state 0 to state i (pieces and the joints between them).
+    std::vector<double> piece_cost(static_cast<std::size_t>(n));
     std::vector<double> prefix(static_cast<std::size_t>(n) + 1, 0.0);
     for (int k = 0; k < n; ++k) {
       const auto ku = static_cast<std::size_t>(k);
-      prefix[ku + 1] = prefix[ku] + motionCost(Path({pieces[ku]}), w, clearance, body) +
-                       (k > 0 ? jointCost(pieces[ku - 1], pieces[ku], w) : 0.0);
+      piece_cost[ku] = motionCost(Path({pieces[ku]}), w, clearance, body);
+      prefix[ku + 1] = prefix[ku] + piece_cost[ku] + (k > 0 ? jointCost(pieces[ku - 1], pieces[ku], w) : 0.0);
     }
     auto before = [&](int i, const Segment& first) {  // the joint into a stretch that starts at state i
       return i > 0 ? jointCost(pieces[static_cast<std::size_t>(i) - 1], first, w) : endCost(first.gear, w);
@@ -75,8 +70,7 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
         const Pose2 pb = j < n ? pieces[static_cast<std::size_t>(j)].start : out.path.end();
         // The stretch as driven now, with its joints at both ends.
         const double current = prefix[static_cast<std::size_t>(j)] - prefix[static_cast<std::size_t>(i) + 1] +
-                               motionCost(Path({pieces[static_cast<std::size_t>(i)]}), w, clearance, body) +
-                               before(i, pieces[static_cast<std::size_t>(i)]) +
+                               piece_cost[static_cast<std::size_t>(i)] + before(i, pieces[static_cast<std::size_t>(i)]) +
                                after(j, pieces[static_cast<std::size_t>(j) - 1]);
         if (per_m * std::hypot(pb.x - pa.x, pb.y - pa.y) >= current - kMinGain) continue;  // no curve can be cheaper
         std::vector<Path> candidates;

@@ -229,5 +229,29 @@ TEST(TpcapReader, ErrorsFromAFileNameTheFile) {
   std::filesystem::remove(f);
 }
 
+TEST(TpcapCaseFiles, ListsEveryCaseOfAFolderInNumericOrder) {
+  const auto dir = std::filesystem::temp_directory_path() / ("tpcap_cases_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"Case10.csv", "Case2.csv", "Case1.csv", "Casex.csv", "Case3.txt", "notes.csv"})
+    std::ofstream(dir / f) << "x";
+  const auto cases = tpcapCaseFiles(dir.string());
+  ASSERT_EQ(cases.size(), 3u);
+  EXPECT_EQ(cases[0].first, 1);
+  EXPECT_EQ(cases[1].first, 2);
+  EXPECT_EQ(cases[2].first, 10);
+  EXPECT_EQ(cases[2].second, (dir / "Case10.csv").string());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  try {
+    tpcapCaseFiles(dir.string());
+    ADD_FAILURE() << "an empty folder must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+  EXPECT_THROW(tpcapCaseFiles(dir.string()), InputError);  // no such folder
+  EXPECT_EQ(tpcapCaseFiles(test::tpcapDir()).size(), 10u);
+}
+
 }  // namespace
 }  // namespace hypark

@@ -15,19 +15,8 @@ namespace hypark::bench {
 namespace fs = std::filesystem;
 
 std::vector<BenchProblem> tpcapProblems(const std::string& dir) {
-  // Every CaseN.csv, in the order of N.
-  std::vector<std::pair<long, std::string>> cases;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() <= 8 || name.rfind("Case", 0) != 0 || e.path().extension() != ".csv") continue;
-    const std::string n = name.substr(4, name.size() - 8);
-    if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos) continue;
-    cases.emplace_back(std::stol(n), e.path().string());
-  }
-  if (cases.empty()) throw std::runtime_error(dir + ": no TPCAP case (CaseN.csv) in this folder");
-  std::sort(cases.begin(), cases.end());
   std::vector<BenchProblem> out;
-  for (const auto& [n, path] : cases) {
+  for (const auto& [n, path] : tpcapCaseFiles(dir)) {
     BenchProblem p{"tpcap", readTpcapFile(path)};
     p.problem.name = "Case" + std::to_string(n);
     out.push_back(std::move(p));

@@ -14,7 +14,7 @@ struct BenchProblem {
 };
 
 /// Every TPCAP case in `dir` (CaseN.csv, in the order of N; problem names
-/// "CaseN"). Throws std::runtime_error naming the folder when it holds none.
+/// "CaseN"). Throws InputError naming the folder when it holds none.
 std::vector<BenchProblem> tpcapProblems(const std::string& dir);
 
 /// The static snapshot of a SUMO scenario: the scenario is run through

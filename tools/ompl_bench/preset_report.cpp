@@ -53,7 +53,7 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
         "1.1 × lowest preset median | shortest length ≤ best of the others |\n|---|";
   for (std::size_t i = 0; i < presets.all.size(); ++i) md << "---|";
   md << "---|---|---|\n";
-  int pairs_met = 0, pairs = 0, duration_met = 0, duration_n = 0, length_met = 0, length_n = 0, shortcut_n = 0;
+  int pairs_met = 0, pairs = 0, duration_met = 0, duration_n = 0, length_met = 0, length_n = 0;
   for (const std::string& problem : problems) {
     md << "| " << problem << " |";
     double lowest_duration = std::numeric_limits<double>::infinity();
@@ -113,7 +113,6 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
     } else {
       md << " n/a |\n";
     }
-    ++shortcut_n;
   }
   md << "\n- default vs shortest, seed by seed: " << pairs_met << " of " << pairs << " seeds meet all three bounds\n"
      << "- default median duration within 10 % of the lowest preset median: " << duration_met << " of " << duration_n
