@@ -45,23 +45,33 @@ add_library(libsumo::libsumo UNKNOWN IMPORTED)
 set_target_properties(libsumo::libsumo PROPERTIES IMPORTED_LOCATION "${LIBSUMO_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${LIBSUMO_INCLUDE_DIR}")
 
-# ---- layers: core <- collision <- plan <- scenario <- io, sumo; plan <- render; all <- app ----------
+# ---- layers ------------------------------------------------------------------
+# Each folder of src/ is one library that links only the layers below it, so a
+# layer violation is a link error:
+#   core        poses, segments, paths, polygons, the car; number format, version
+#   collision   the car's footprint against obstacles (FCL), clearance grid
+#   plan        C-PRM, path hybridization, the cost, trajectories (knows no SUMO, no protobuf)
+#   problems    generated planning problems (examples, problem classes)
+#   scenario    what a run is: scenario, planner settings, outcome, batch spec and row
+#   io          files: TPCAP, plan requests, scenarios, batch specs, protobuf logs
+#   render      SVG pictures of plans and runs, charts
+#   sumo        SUMO's files (read and written) and the live bridge to libsumo
+#   generate    scenario folders made from a lot layout or a TPCAP case
+#   batch       many runs: runner, result CSV, report
+#   cli         the hypark command line
 function(hypark_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
-  if(srcs)
-    add_library(hypark_${name} STATIC ${srcs})
-    target_include_directories(hypark_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
-    target_link_libraries(hypark_${name} PUBLIC ${ARGN})
-  else()  # a layer still being written: headers only
-    add_library(hypark_${name} INTERFACE)
-    target_include_directories(hypark_${name} INTERFACE ${CMAKE_SOURCE_DIR}/src)
-    target_link_libraries(hypark_${name} INTERFACE ${ARGN})
-  endif()
+  list(FILTER srcs EXCLUDE REGEX ".*/main\\.cpp$")
+  add_library(hypark_${name} STATIC ${srcs})
+  target_include_directories(hypark_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(hypark_${name} PUBLIC ${ARGN})
 endfunction()
 
 hypark_layer(core Eigen3::Eigen)
+target_compile_definitions(hypark_core PRIVATE HYPARK_VERSION="${PROJECT_VERSION}")
 hypark_layer(collision hypark_core fcl)
 hypark_layer(plan hypark_collision Threads::Threads)
+hypark_layer(problems hypark_plan)
 
 set(PROTO_OUT ${CMAKE_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${PROTO_OUT}/proto)
@@ -88,16 +98,13 @@ target_compile_options(hypark_proto PRIVATE -w)
 
 hypark_layer(scenario hypark_plan)
 hypark_layer(io hypark_scenario hypark_proto)
-hypark_layer(render hypark_plan)
+hypark_layer(render hypark_scenario)
 hypark_layer(sumo hypark_scenario libsumo::libsumo pugixml::pugixml)
-
-file(GLOB APP_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
-list(FILTER APP_SRCS EXCLUDE REGEX ".*/main\\.cpp$")
-add_library(hypark_app STATIC ${APP_SRCS})
-target_link_libraries(hypark_app PUBLIC hypark_io hypark_render hypark_sumo CLI11::CLI11 pugixml::pugixml nlohmann_json::nlohmann_json)
-target_compile_definitions(hypark_app PUBLIC HYPARK_VERSION="${PROJECT_VERSION}")
-add_executable(hypark ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
-target_link_libraries(hypark PRIVATE hypark_app)
+hypark_layer(generate hypark_io hypark_sumo)
+hypark_layer(batch hypark_generate hypark_render)
+hypark_layer(cli hypark_batch hypark_problems CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(hypark ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
+target_link_libraries(hypark PRIVATE hypark_cli)
 
 # ---- benchmarks and tools ----------------------------------------------------
 set(HYPARK_TPCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/benchmarks/tpcap" CACHE PATH
@@ -107,7 +114,7 @@ file(GLOB TOOL_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.cpp)
 foreach(src ${TOOL_SRCS})
   get_filename_component(tool ${src} NAME_WE)
   add_executable(${tool} ${src})
-  target_link_libraries(${tool} PRIVATE hypark_app)
+  target_link_libraries(${tool} PRIVATE hypark_cli)
   target_compile_definitions(${tool} PRIVATE HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}")
 endforeach()
 
@@ -123,12 +130,12 @@ file(GLOB SUPPORT_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp
 list(FILTER SUPPORT_SRCS EXCLUDE REGEX ".*/path_checker\\.cpp$")
 add_library(hypark_test_support STATIC ${SUPPORT_SRCS})
 target_include_directories(hypark_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(hypark_test_support PUBLIC hypark_app hypark_path_checker GTest::gtest)
+target_link_libraries(hypark_test_support PUBLIC hypark_cli hypark_path_checker GTest::gtest)
 target_compile_definitions(hypark_test_support PUBLIC
   HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}"
   HYPARK_BINARY="$<TARGET_FILE:hypark>"
   HYPARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-foreach(layer core collision plan io render app sumo)
+foreach(layer core collision plan problems io render sumo generate batch cli)
   file(GLOB tsrcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${layer}/*_test.cpp)
   if(tsrcs)
     add_executable(test_${layer} ${tsrcs})

@@ -17,9 +17,9 @@
 #include <thread>
 #include <vector>
 
-#include "app/example_problems.h"
-#include "app/problem_classes.h"
-#include "app/sample_quantile.h"
+#include "problems/example_problems.h"
+#include "problems/problem_classes.h"
+#include "core/sample_quantile.h"
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
 

@@ -11,7 +11,7 @@
 #include <exception>
 #include <string>
 
-#include "app/lot_generator.h"
+#include "generate/lot_generator.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Generates a parking-lot scenario folder (SUMO files + scenario.pbtxt) for `hypark run`"};

@@ -11,7 +11,7 @@
 #include <exception>
 #include <string>
 
-#include "app/tpcap_scenario.h"
+#include "generate/tpcap_scenario.h"
 #include "io/tpcap_reader.h"
 
 int main(int argc, char** argv) {

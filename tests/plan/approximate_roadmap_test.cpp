@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/example_problems.h"
+#include "problems/example_problems.h"
 #include "plan/line_arc_line.h"
 
 namespace hypark {

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/problem_classes.h"
+#include "problems/problem_classes.h"
 #include "plan/maneuver_planner.h"
 #include "support/path_checker.h"
 

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "app/example_problems.h"
+#include "problems/example_problems.h"
 #include "io/tpcap_reader.h"
 #include "support/path_checker.h"
 #include "support/tpcap_dir.h"

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "app/example_problems.h"
+#include "problems/example_problems.h"
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
 #include "support/path_checker.h"

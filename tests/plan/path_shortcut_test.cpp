@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/example_problems.h"
+#include "problems/example_problems.h"
 #include "plan/maneuver_planner.h"
 #include "plan/reeds_shepp.h"
 #include "support/path_checker.h"

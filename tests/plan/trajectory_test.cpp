@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "app/example_problems.h"
+#include "problems/example_problems.h"
 #include "plan/maneuver_planner.h"
 
 namespace hypark {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/tpcap_scenario.h"
+#include "generate/tpcap_scenario.h"
 #include "io/scenario_reader.h"
 #include "io/tpcap_reader.h"
 #include "sumo/parking_area_xml.h"

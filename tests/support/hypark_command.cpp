@@ -11,7 +11,7 @@
 #include <iterator>
 #include <thread>
 
-#include "app/batch_csv.h"
+#include "batch/batch_csv.h"
 
 namespace hypark::test {
 

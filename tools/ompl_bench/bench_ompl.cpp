@@ -26,12 +26,12 @@
 #include <sstream>
 #include <thread>
 
-#include "app/problem_classes.h"
-#include "app/version.h"
+#include "problems/problem_classes.h"
+#include "core/version.h"
 #include "collision/collision_world.h"
 #include "core/path_metrics.h"
 #include "io/problem_reader.h"
-#include "app/sample_quantile.h"
+#include "core/sample_quantile.h"
 #include "ompl_bench/bench_problems.h"
 #include "ompl_bench/best_paths.h"
 #include "ompl_bench/bench_report.h"

@@ -5,7 +5,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "app/lot_generator.h"
+#include "generate/lot_generator.h"
 #include "io/scenario_reader.h"
 #include "io/tpcap_reader.h"
 #include "sumo/scenario_run.h"

@@ -6,7 +6,7 @@
 #include <optional>
 #include <sstream>
 
-#include "app/sample_quantile.h"
+#include "core/sample_quantile.h"
 #include "render/svg_draw.h"
 
 namespace hypark::bench {

@@ -1,6 +1,6 @@
 #include "ompl_bench/bench_rows.h"
 
-#include "app/sample_quantile.h"
+#include "core/sample_quantile.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@ if(ompl_FOUND OR OMPL_FOUND)
   # Only libompl.so, the first of OMPL_LIBRARIES: the rest name Boost's -dev
   # libraries, which libompl-dev does not pull in and libompl.so links itself.
   list(GET OMPL_LIBRARIES 0 HYPARK_OMPL_LIBRARY)
-  target_link_libraries(hypark_ompl_bench PUBLIC hypark_app hypark_path_checker ${HYPARK_OMPL_LIBRARY})
+  target_link_libraries(hypark_ompl_bench PUBLIC hypark_cli hypark_path_checker ${HYPARK_OMPL_LIBRARY})
   add_executable(bench_ompl ${CMAKE_SOURCE_DIR}/tools/ompl_bench/bench_ompl.cpp)
   target_link_libraries(bench_ompl PRIVATE hypark_ompl_bench)
   target_compile_definitions(bench_ompl PRIVATE HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}"

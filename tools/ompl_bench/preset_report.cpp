@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "app/sample_quantile.h"
+#include "core/sample_quantile.h"
 #include "render/svg_draw.h"
 
 namespace hypark::bench {

@@ -1,7 +1,0 @@
-#include "app/version.h"
-
-namespace hypark {
-
-std::string hyparkVersion() { return HYPARK_VERSION; }
-
-}  // namespace hypark

@@ -1,0 +1,619 @@
+#include "batch/batch_report.h"
+#include "core/sample_quantile.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <locale>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "io/output_file.h"
+#include "render/svg_draw.h"
+
+namespace hypark {
+namespace {
+
+// ---- statistics ------------------------------------------------------------------
+
+bool isSuccess(const BatchRow& r) { return r.status == "parked" || r.status == "exited"; }
+bool hasOutcome(const BatchRow& r) { return r.status != "crashed" && r.status != "timeout"; }
+std::string familyOf(const BatchRow& r) { return r.family.empty() ? "scenarios" : r.family; }
+
+std::optional<double> median(std::vector<double> v) {
+  if (v.empty()) return std::nullopt;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+/// Nearest rank: the ceil(0.95 n)-th smallest value.
+std::optional<double> p95(std::vector<double> v) {
+  if (v.empty()) return std::nullopt;
+  std::sort(v.begin(), v.end());
+  // 95 n / 100 in integers, so that n = 20 gives rank 19 exactly.
+  const std::size_t rank = (95 * v.size() + 99) / 100;
+  return v[std::max<std::size_t>(rank, 1) - 1];
+}
+
+/// What one table line aggregates.
+struct Stats {
+  int runs{0}, successes{0}, solvable{0}, solvable_successes{0}, crashed{0}, timeout{0};
+  long collisions_hypark{0}, collisions_sumo{0};
+  std::vector<double> plan_ms, length_m, cusps, maneuver_s, yield_s;
+
+  void add(const BatchRow& r) {
+    const bool ok = isSuccess(r);
+    ++runs;
+    successes += ok;
+    solvable += r.expected_solvable;
+    solvable_successes += r.expected_solvable && ok;
+    crashed += r.status == "crashed";
+    timeout += r.status == "timeout";
+    collisions_hypark += r.collisions_hypark;
+    collisions_sumo += r.collisions_sumo;
+    auto put = [](std::vector<double>& v, double x) {
+      if (std::isfinite(x)) v.push_back(x);
+    };
+    if (hasOutcome(r)) put(plan_ms, r.plan_ms);
+    if (!ok) return;
+    put(length_m, r.length_m);
+    put(cusps, r.cusps);
+    put(maneuver_s, r.maneuver_s);
+    put(yield_s, r.yield_s);
+  }
+};
+
+// ---- number formatting -------------------------------------------------------------
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  std::string s(buf, r.ptr);
+  if (s.front() == '-' && s.find_first_of("123456789") == std::string::npos) s.erase(0, 1);  // no "-0.00"
+  return s;
+}
+
+std::string fixed(const std::optional<double>& v, int decimals) { return v ? fixed(*v, decimals) : "-"; }
+
+std::string shortest(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return {buf, r.ptr};
+}
+
+std::string rate(int num, int den) {
+  if (den == 0) return "-";
+  return std::to_string(num) + "/" + std::to_string(den) + " (" + fixed(100.0 * num / den, 1) + "%)";
+}
+
+// ---- markdown ------------------------------------------------------------------------
+
+/// A name in markdown: pipes and '<' escaped, line breaks flattened.
+std::string cell(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '|' || c == '<') out += '\\', out += c;  // CommonMark escapes: no cell break, no HTML tag
+    else if (c == '\n' || c == '\r') out += ' ';
+    else out += c;
+  }
+  return out.empty() ? "(none)" : out;
+}
+
+void configTable(std::ostringstream& md, const std::map<std::string, Stats>& by_config) {
+  md << "| config | runs | success | success (solvable) | plan ms p50 | plan ms p95 | length m p50 | cusps p50 "
+        "| maneuver s p50 | yield s p50 | collisions hypark | collisions SUMO | crashed | timeout |\n"
+        "|:--|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  for (const auto& [config, s] : by_config)
+    md << "| " << cell(config) << " | " << s.runs << " | " << rate(s.successes, s.runs) << " | "
+       << rate(s.solvable_successes, s.solvable) << " | " << fixed(median(s.plan_ms), 2) << " | "
+       << fixed(p95(s.plan_ms), 2) << " | " << fixed(median(s.length_m), 2) << " | " << fixed(median(s.cusps), 1)
+       << " | " << fixed(median(s.maneuver_s), 2) << " | " << fixed(median(s.yield_s), 2) << " | "
+       << s.collisions_hypark << " | " << s.collisions_sumo << " | " << s.crashed << " | " << s.timeout << " |\n";
+}
+
+/// Sorted distinct values: numbers by value, text by text (sort key, label).
+using ValueSet = std::set<std::pair<double, std::string>>;
+
+struct ParamField {
+  const char* name;
+  std::function<std::pair<double, std::string>(const LotFamilyParams&)> value;
+};
+
+const std::vector<ParamField>& paramFields() {
+  auto num = [](auto field) {
+    return [field](const LotFamilyParams& p) {
+      return std::pair<double, std::string>{static_cast<double>(p.*field), shortest(static_cast<double>(p.*field))};
+    };
+  };
+  auto text = [](std::string LotFamilyParams::*field) {
+    return [field](const LotFamilyParams& p) { return std::pair<double, std::string>{0.0, p.*field}; };
+  };
+  static const std::vector<ParamField> fields{
+      {"layout", text(&LotFamilyParams::layout)},
+      {"rows", num(&LotFamilyParams::rows)},
+      {"spaces_per_row", num(&LotFamilyParams::spaces_per_row)},
+      {"space_width_m", num(&LotFamilyParams::space_width_m)},
+      {"space_length_m", num(&LotFamilyParams::space_length_m)},
+      {"aisle_width_m", num(&LotFamilyParams::aisle_width_m)},
+      {"occupancy", num(&LotFamilyParams::occupancy)},
+      {"goal_space", num(&LotFamilyParams::goal_space)},
+      {"maneuver", text(&LotFamilyParams::maneuver)},
+      {"traffic_per_hour", num(&LotFamilyParams::traffic_per_hour)},
+      // A seed beyond 2^53 sorts approximately; its label stays exact.
+      {"family_seed", [](const LotFamilyParams& p) {
+         return std::pair<double, std::string>{static_cast<double>(p.seed), std::to_string(p.seed)};
+       }},
+  };
+  return fields;
+}
+
+/// "a, b, c", or "N values from a to z" past ten values.
+std::string listValues(const ValueSet& values) {
+  if (values.size() > 10)
+    return std::to_string(values.size()) + " values from " + values.begin()->second + " to " + values.rbegin()->second;
+  std::string out;
+  for (const auto& v : values) out += (out.empty() ? "" : ", ") + (v.second.empty() ? "(empty)" : v.second);
+  return out;
+}
+
+void familySection(std::ostringstream& md, const std::string& family, const std::vector<const BatchRow*>& rows) {
+  md << "## Family " << cell(family) << "\n\n";
+  ValueSet scenarios, seeds;
+  std::map<std::string, Stats> by_config;
+  std::vector<ValueSet> params(paramFields().size());
+  bool any_params = false;
+  for (const BatchRow* r : rows) {
+    scenarios.insert({0.0, r->scenario});
+    seeds.insert({static_cast<double>(r->seed), std::to_string(r->seed)});
+    by_config[r->config].add(*r);
+    if (!r->params) continue;
+    any_params = true;
+    for (std::size_t i = 0; i < params.size(); ++i) params[i].insert(paramFields()[i].value(*r->params));
+  }
+  md << "- runs: " << rows.size() << " over " << scenarios.size() << " scenario" << (scenarios.size() == 1 ? "" : "s")
+     << " and " << seeds.size() << " seed" << (seeds.size() == 1 ? "" : "s") << "\n";
+  if (any_params) {
+    std::string varying, fixed_values;
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const std::string item = std::string(paramFields()[i].name) + " " + listValues(params[i]);
+      std::string& into = params[i].size() > 1 ? varying : fixed_values;
+      into += (into.empty() ? "" : "; ") + item;
+    }
+    md << "- varying: " << (varying.empty() ? "none" : varying) << "\n";
+    md << "- fixed: " << (fixed_values.empty() ? "none" : fixed_values) << "\n";
+  } else {
+    md << "- scenarios: " << listValues(scenarios) << "\n";
+  }
+  md << "\n";
+  configTable(md, by_config);
+  md << "\n";
+}
+
+// ---- SVG charts ------------------------------------------------------------------------
+
+constexpr double kLeft = 80, kTop = 56, kPlotH = 300;
+const std::array<const char*, 4> kDashes{"", "8,4", "2,3", "10,3,2,3"};
+
+const char* colour(std::size_t i) { return svg::kInputColours[i % svg::kInputColours.size()]; }
+
+/// A value axis, linear or base-10 logarithmic, mapped onto pixels p0..p1.
+struct Axis {
+  double lo{0}, hi{1};
+  bool log{false};
+  double p0{0}, p1{1};
+  double map(double v) const {
+    const double t = log ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo)) : (v - lo) / (hi - lo);
+    return p0 + std::clamp(t, 0.0, 1.0) * (p1 - p0);
+  }
+};
+
+double pow10(int k) {
+  double p = 1;
+  for (int i = 0; i < std::abs(k); ++i) p *= 10;
+  return k >= 0 ? p : 1 / p;
+}
+
+/// 1, 2 or 5 times a power of ten, at least `raw`.
+double niceStep(double raw) {
+  const int k = static_cast<int>(std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * pow10(k) >= raw * (1 - 1e-12)) return m * pow10(k);
+  return 10 * pow10(k);
+}
+
+/// A linear axis from `lo` to a round number at or above `max`.
+Axis linearAxis(double lo, double max, bool integer_steps = false) {
+  Axis a;
+  a.lo = lo;
+  double step = niceStep(std::max(max - lo, 1e-9) / 5);
+  if (integer_steps) step = std::max(step, 1.0);
+  a.hi = lo + std::ceil((max - lo) / step - 1e-9) * step;
+  if (a.hi <= a.lo) a.hi = a.lo + step;
+  return a;
+}
+
+std::vector<std::pair<double, std::string>> ticks(const Axis& a) {
+  std::vector<std::pair<double, std::string>> out;
+  if (a.log) {
+    const int k0 = static_cast<int>(std::lround(std::log10(a.lo))), k1 = static_cast<int>(std::lround(std::log10(a.hi)));
+    for (int k = k0; k <= k1; ++k)
+      for (const double m : {1.0, 2.0, 5.0}) {
+        if (m != 1 && k1 - k0 > 2) continue;  // intermediate ticks only over a few decades
+        const double v = k >= 0 ? m * pow10(k) : m / pow10(-k);
+        if (v >= a.lo * (1 - 1e-9) && v <= a.hi * (1 + 1e-9)) out.push_back({v, shortest(v)});
+      }
+    return out;
+  }
+  const double step = niceStep((a.hi - a.lo) / 5);
+  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
+  for (int i = 0;; ++i) {
+    const double v = a.lo + i * step;
+    if (v > a.hi + step * 1e-9) break;
+    out.push_back({v, fixed(v, decimals)});
+  }
+  return out;
+}
+
+std::ostringstream startSvg(double width, double height, const std::string& title) {
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  o.precision(2);
+  o << std::fixed;
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height << "' viewBox='0 0 "
+    << width << ' ' << height << "' font-family='sans-serif' font-size='12'>\n";
+  o << "<title>" << svg::escape(title) << "</title>\n";
+  o << "<rect width='100%' height='100%' fill='white'/>\n";
+  o << "<text class='title' x='" << width / 2 << "' y='28' text-anchor='middle' font-size='16' font-weight='bold'>"
+    << svg::escape(title) << "</text>\n";
+  return o;
+}
+
+/// Grid lines, tick labels and the rotated label of the vertical axis.
+void drawYAxis(std::ostringstream& o, const Axis& y, double x0, double x1, const std::string& label) {
+  o << "<g class='y-axis'>\n";
+  for (const auto& [v, text] : ticks(y)) {
+    const double py = y.map(v);
+    o << "<line x1='" << x0 << "' y1='" << py << "' x2='" << x1 << "' y2='" << py << "' stroke='#e3e3e3'/>\n";
+    o << "<text x='" << x0 - 6 << "' y='" << py + 4 << "' text-anchor='end'>" << text << "</text>\n";
+  }
+  o << "<line x1='" << x0 << "' y1='" << y.p0 << "' x2='" << x0 << "' y2='" << y.p1 << "' stroke='#333'/>\n</g>\n";
+  const double cy = (y.p0 + y.p1) / 2;
+  o << "<text class='axis-label' x='22' y='" << cy << "' text-anchor='middle' transform='rotate(-90 22 " << cy
+    << ")'>" << svg::escape(label) << "</text>\n";
+}
+
+/// The horizontal axis line and its label under the plot.
+void drawXAxisLine(std::ostringstream& o, double x0, double x1, double y, const std::string& label) {
+  o << "<line x1='" << x0 << "' y1='" << y << "' x2='" << x1 << "' y2='" << y << "' stroke='#333'/>\n";
+  o << "<text class='axis-label' x='" << (x0 + x1) / 2 << "' y='" << y + 50 << "' text-anchor='middle'>"
+    << svg::escape(label) << "</text>\n";
+}
+
+/// Configuration names under their categories, slanted when there are many.
+void drawCategoryLabels(std::ostringstream& o, const std::vector<std::string>& names, double cw, double y) {
+  const bool slant = names.size() > 4;
+  o << "<g class='x-axis'>\n";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const double cx = kLeft + cw * (static_cast<double>(i) + 0.5);
+    o << "<text x='" << cx << "' y='" << y + 18 << "' text-anchor='" << (slant ? "end" : "middle") << "'";
+    if (slant) o << " transform='rotate(-25 " << cx << ' ' << y + 18 << ")'";
+    o << ">" << svg::escape(names[i]) << "</text>\n";
+  }
+  o << "</g>\n";
+}
+
+struct LegendEntry {
+  std::string label;
+  const char* colour;
+  const char* dash;
+};
+
+void drawLegend(std::ostringstream& o, double x, const std::vector<LegendEntry>& entries, const std::string& note) {
+  o << "<g class='legend'>\n<text x='" << x << "' y='" << kTop << "' font-weight='bold'>legend</text>\n";
+  double y = kTop + 20;
+  for (const LegendEntry& e : entries) {
+    o << "<g class='legend-entry'><line x1='" << x << "' y1='" << y - 4 << "' x2='" << x + 24 << "' y2='" << y - 4
+      << "' stroke='" << e.colour << "' stroke-width='3'";
+    if (*e.dash) o << " stroke-dasharray='" << e.dash << "'";
+    o << "/><text x='" << x + 30 << "' y='" << y << "'>" << svg::escape(e.label) << "</text></g>\n";
+    y += 18;
+  }
+  if (!note.empty())
+    o << "<text x='" << x << "' y='" << y + 8 << "' fill='#555' font-size='11'>" << svg::escape(note) << "</text>\n";
+  o << "</g>\n";
+}
+
+double legendWidth(const std::vector<LegendEntry>& entries, const std::string& note) {
+  std::size_t chars = note.size() * 11 / 12;
+  for (const LegendEntry& e : entries) chars = std::max(chars, e.label.size() + 5);
+  return 24 + 6.5 * static_cast<double>(chars);
+}
+
+/// Values by configuration, configurations sorted.
+std::map<std::string, std::vector<double>> byConfig(const std::vector<BatchRow>& rows,
+                                                    const std::function<bool(const BatchRow&)>& keep,
+                                                    const std::function<double(const BatchRow&)>& value) {
+  std::map<std::string, std::vector<double>> out;
+  for (const BatchRow& r : rows) {
+    std::vector<double>& v = out[r.config];  // every configuration gets a series, even an empty one
+    if (keep(r) && std::isfinite(value(r))) v.push_back(value(r));
+  }
+  for (auto& [c, v] : out) std::sort(v.begin(), v.end());
+  return out;
+}
+
+std::vector<std::string> keys(const std::map<std::string, std::vector<double>>& m) {
+  std::vector<std::string> k;
+  for (const auto& [name, v] : m) k.push_back(name);
+  return k;
+}
+
+}  // namespace
+
+std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string& title) {
+  std::ostringstream md;
+  md.imbue(std::locale::classic());
+  md << "# " << title << "\n\n## Totals\n\n";
+  std::map<std::string, int> by_status;
+  std::map<std::string, Stats> by_config;
+  std::map<std::string, std::vector<const BatchRow*>> by_family;
+  Stats all;
+  for (const BatchRow& r : rows) {
+    ++by_status[r.status];
+    by_config[r.config].add(r);
+    by_family[familyOf(r)].push_back(&r);
+    all.add(r);
+  }
+  auto names = [](const auto& m) {
+    std::string s;
+    for (const auto& [k, v] : m) s += (s.empty() ? "" : ", ") + cell(k);
+    return s;
+  };
+  md << "- runs: " << all.runs << "\n";
+  md << "- succeeded (parked or exited): " << rate(all.successes, all.runs) << "\n";
+  md << "- succeeded among expected-solvable runs: " << rate(all.solvable_successes, all.solvable) << "\n";
+  md << "- crashed: " << all.crashed << "\n";
+  md << "- timeout: " << all.timeout << "\n";
+  md << "- configurations: " << by_config.size() << (by_config.empty() ? "" : " (" + names(by_config) + ")") << "\n";
+  md << "- families: " << by_family.size() << (by_family.empty() ? "" : " (" + names(by_family) + ")") << "\n\n";
+  md << "| status | runs |\n|:--|--:|\n";
+  for (const auto& [status, n] : by_status) md << "| " << cell(status) << " | " << n << " |\n";
+  md << "\n## All families\n\n";
+  configTable(md, by_config);
+  md << "\n";
+  for (const auto& [family, family_rows] : by_family) familySection(md, family, family_rows);
+  md << "## Plots\n\n"
+        "![Plan time per configuration](plot_plan_time.svg)\n\n"
+        "![Cusps per configuration](plot_cusps.svg)\n\n"
+        "![Success rate against occupancy](plot_success_vs_occupancy.svg)\n\n"
+        "## Definitions\n\n"
+        "- success: status parked or exited; \"success (solvable)\" counts only runs whose scenario is expected "
+        "to be solvable.\n"
+        "- plan ms: over runs with an outcome (not crashed, not timeout); length, cusps, maneuver and yield: over "
+        "successful runs.\n"
+        "- p50: the median, the mean of the two middle values for an even count; p95: nearest rank, the "
+        "ceil(0.95 n)-th smallest of n values.\n"
+        "- collisions: summed over the runs, hypark's checker and SUMO's reports separately.\n"
+        "- listed scenarios form the family \"scenarios\"; \"-\": no run to take the value over.\n";
+  return md.str();
+}
+
+namespace {
+
+/// The frame of a plot with one column per configuration: axes, column
+/// labels and the legend, shared by the plan-time and the cusps plot.
+struct CategoryPlot {
+  double column_w, plot_w, legend_x;
+  std::vector<LegendEntry> legend;
+  std::string note;
+  std::ostringstream svg;
+
+  CategoryPlot(const std::vector<std::string>& configs, const Axis& y, const std::string& title,
+               const std::string& y_label, const std::string& x_label, std::string legend_note)
+      : column_w(std::max(90.0, 420.0 / std::max<double>(1, configs.size()))),
+        plot_w(column_w * std::max<double>(1, configs.size())),
+        legend_x(kLeft + plot_w + 30),
+        note(std::move(legend_note)) {
+    for (std::size_t i = 0; i < configs.size(); ++i) legend.push_back({configs[i], colour(i), ""});
+    svg = startSvg(legend_x + legendWidth(legend, note), kTop + kPlotH + 80, title);
+    drawYAxis(svg, y, kLeft, kLeft + plot_w, y_label);
+    drawXAxisLine(svg, kLeft, kLeft + plot_w, y.p0, x_label);
+    drawCategoryLabels(svg, configs, column_w, y.p0);
+  }
+  std::string finish() {
+    drawLegend(svg, legend_x, legend, note);
+    svg << "</svg>\n";
+    return svg.str();
+  }
+};
+
+}  // namespace
+
+std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
+  const auto data = byConfig(rows, hasOutcome, [](const BatchRow& r) { return r.plan_ms; });
+  const std::vector<std::string> configs = keys(data);
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& [c, v] : data)
+    if (!v.empty()) lo = std::min(lo, v.front()), hi = std::max(hi, v.back());
+  const bool any = lo <= hi;
+  Axis y;
+  if (any && lo > 0 && hi / lo >= 10) {
+    y.log = true;
+    y.lo = pow10(static_cast<int>(std::floor(std::log10(lo))));
+    y.hi = pow10(static_cast<int>(std::ceil(std::log10(hi))));
+    if (y.hi <= y.lo) y.hi = y.lo * 10;
+  } else {
+    y = linearAxis(any ? std::min(lo, 0.0) : 0.0, any ? hi : 1.0);
+  }
+  y.p0 = kTop + kPlotH, y.p1 = kTop;
+
+  CategoryPlot frame(configs, y, "Plan time per configuration", y.log ? "plan time [ms] (log scale)" : "plan time [ms]",
+                     "configuration (runs with an outcome)", "box: quartiles, whiskers: min to max");
+  std::ostringstream& o = frame.svg;
+  const double cw = frame.column_w, plot_w = frame.plot_w;
+  if (!any)
+    o << "<text x='" << kLeft + plot_w / 2 << "' y='" << kTop + kPlotH / 2
+      << "' text-anchor='middle' fill='#555'>no run reported a plan time</text>\n";
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    const std::vector<double>& v = data.at(configs[i]);
+    const double cx = kLeft + cw * (static_cast<double>(i) + 0.5), bw = std::min(40.0, cw * 0.5);
+    o << "<g class='series' data-config='" << svg::escape(configs[i]) << "'>\n<title>" << svg::escape(configs[i])
+      << ": " << v.size() << " runs";
+    if (!v.empty()) o << ", median " << fixed(median(v), 2) << " ms, p95 " << fixed(p95(v), 2) << " ms";
+    o << "</title>\n";
+    if (v.empty()) {
+      o << "<text x='" << cx << "' y='" << y.p0 - 8 << "' text-anchor='middle' fill='#555'>no data</text>\n</g>\n";
+      continue;
+    }
+    const double q1 = y.map(sampleQuantile(v, 0.25)), q2 = y.map(sampleQuantile(v, 0.5)), q3 = y.map(sampleQuantile(v, 0.75));
+    o << "<line x1='" << cx << "' y1='" << y.map(v.front()) << "' x2='" << cx << "' y2='" << y.map(v.back())
+      << "' stroke='" << colour(i) << "'/>\n";
+    o << "<rect x='" << cx - bw / 2 << "' y='" << q3 << "' width='" << bw << "' height='" << q1 - q3 << "' fill='"
+      << colour(i) << "' fill-opacity='0.2' stroke='" << colour(i) << "'/>\n";
+    o << "<line x1='" << cx - bw / 2 << "' y1='" << q2 << "' x2='" << cx + bw / 2 << "' y2='" << q2 << "' stroke='"
+      << colour(i) << "' stroke-width='3'/>\n";
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      // Deterministic jitter by rank (golden-ratio sequence), so points of equal value stay apart.
+      const double jitter = std::fmod(static_cast<double>(k) * 0.6180339887, 1.0) - 0.5;
+      o << "<circle cx='" << cx + jitter * bw * 0.8 << "' cy='" << y.map(v[k]) << "' r='2.5' fill='" << colour(i)
+        << "' fill-opacity='0.6'/>\n";
+    }
+    o << "</g>\n";
+  }
+  return frame.finish();
+}
+
+std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
+  const auto data = byConfig(rows, isSuccess, [](const BatchRow& r) { return static_cast<double>(r.cusps); });
+  const std::vector<std::string> configs = keys(data);
+  double hi = 0;
+  for (const auto& [c, v] : data)
+    if (!v.empty()) hi = std::max(hi, v.back());
+  Axis y = linearAxis(0, std::max(hi, 1.0), true);
+  y.p0 = kTop + kPlotH, y.p1 = kTop;
+
+  CategoryPlot frame(configs, y, "Cusps per configuration", "cusps (gear changes) per run",
+                     "configuration (successful runs)", "bar: mean, whisker: min to max, black: median");
+  std::ostringstream& o = frame.svg;
+  const double cw = frame.column_w;
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    const std::vector<double>& v = data.at(configs[i]);
+    const double cx = kLeft + cw * (static_cast<double>(i) + 0.5), bw = std::min(48.0, cw * 0.5);
+    double mean = 0;
+    for (const double c : v) mean += c / static_cast<double>(v.size());
+    o << "<g class='series' data-config='" << svg::escape(configs[i]) << "'>\n<title>" << svg::escape(configs[i])
+      << ": " << v.size() << " successful runs";
+    if (!v.empty())
+      o << ", mean " << fixed(mean, 2) << ", median " << fixed(median(v), 1) << ", min " << fixed(v.front(), 0)
+        << ", max " << fixed(v.back(), 0);
+    o << "</title>\n";
+    if (v.empty()) {
+      o << "<text x='" << cx << "' y='" << y.p0 - 8 << "' text-anchor='middle' fill='#555'>no successful run</text>\n"
+        << "</g>\n";
+      continue;
+    }
+    const double top = y.map(mean);
+    o << "<rect x='" << cx - bw / 2 << "' y='" << top << "' width='" << bw << "' height='" << y.p0 - top
+      << "' fill='" << colour(i) << "' fill-opacity='0.7'/>\n";
+    o << "<line x1='" << cx << "' y1='" << y.map(v.front()) << "' x2='" << cx << "' y2='" << y.map(v.back())
+      << "' stroke='#333'/>\n";
+    for (const double w : {v.front(), v.back()})
+      o << "<line x1='" << cx - 6 << "' y1='" << y.map(w) << "' x2='" << cx + 6 << "' y2='" << y.map(w)
+        << "' stroke='#333'/>\n";
+    o << "<line x1='" << cx - bw / 2 << "' y1='" << y.map(*median(v)) << "' x2='" << cx + bw / 2 << "' y2='"
+      << y.map(*median(v)) << "' stroke='black' stroke-width='2'/>\n";
+    o << "<text x='" << cx << "' y='" << std::min(top, y.map(v.back())) - 6 << "' text-anchor='middle'>"
+      << fixed(mean, 2) << " (n=" << v.size() << ")</text>\n</g>\n";
+  }
+  return frame.finish();
+}
+
+std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
+  // (family, config) -> occupancy -> (successes, runs)
+  std::map<std::pair<std::string, std::string>, std::map<double, std::pair<int, int>>> series;
+  std::set<std::string> families, configs;
+  for (const BatchRow& r : rows) {
+    if (!r.params || !std::isfinite(r.params->occupancy)) continue;
+    auto& point = series[{familyOf(r), r.config}][r.params->occupancy];
+    point.first += isSuccess(r);
+    ++point.second;
+    families.insert(familyOf(r));
+    configs.insert(r.config);
+  }
+  const std::string title = "Success rate against occupancy";
+  if (series.empty()) {
+    std::ostringstream o = startSvg(640, 200, title);
+    o << "<rect x='40' y='50' width='560' height='120' fill='#f6f6f6' stroke='#bbb'/>\n"
+         "<text class='empty' x='320' y='115' text-anchor='middle' font-size='14'>no generated scenarios in this "
+         "batch</text>\n</svg>\n";
+    return o.str();
+  }
+  double lo = 0, hi = 1;
+  for (const auto& [key, pts] : series)
+    lo = std::min(lo, pts.begin()->first), hi = std::max(hi, pts.rbegin()->first);
+  Axis x = linearAxis(lo, hi);
+  const double plot_w = 460;
+  x.p0 = kLeft, x.p1 = kLeft + plot_w;
+  Axis y = linearAxis(0, 100);
+  y.p0 = kTop + kPlotH, y.p1 = kTop;
+
+  auto indexIn = [](const std::set<std::string>& s, const std::string& k) {
+    return static_cast<std::size_t>(std::distance(s.begin(), s.find(k)));
+  };
+  std::vector<LegendEntry> legend;
+  for (const auto& [key, pts] : series)
+    legend.push_back({key.first + " / " + key.second, colour(indexIn(configs, key.second)),
+                      kDashes[indexIn(families, key.first) % kDashes.size()]});
+  const std::string note = "colour: configuration, dashes: family";
+  const double legend_x = kLeft + plot_w + 30;
+  const double width = legend_x + legendWidth(legend, note), height = kTop + kPlotH + 80;
+  std::ostringstream o = startSvg(width, height, title);
+  drawYAxis(o, y, kLeft, kLeft + plot_w, "success rate [%]");
+  o << "<g class='x-axis'>\n";
+  for (const auto& [v, text] : ticks(x))
+    o << "<line x1='" << x.map(v) << "' y1='" << y.p0 << "' x2='" << x.map(v) << "' y2='" << y.p0 + 5
+      << "' stroke='#333'/>\n<text x='" << x.map(v) << "' y='" << y.p0 + 18 << "' text-anchor='middle'>" << text
+      << "</text>\n";
+  o << "</g>\n";
+  drawXAxisLine(o, kLeft, kLeft + plot_w, y.p0, "occupancy (fraction of the other spaces taken)");
+  std::size_t i = 0;
+  for (const auto& [key, pts] : series) {
+    const LegendEntry& e = legend[i++];
+    o << "<g class='series' data-family='" << svg::escape(key.first) << "' data-config='" << svg::escape(key.second)
+      << "'>\n<title>" << svg::escape(e.label) << "</title>\n";
+    std::ostringstream line;
+    line.imbue(std::locale::classic());
+    line.precision(2);
+    line << std::fixed;
+    for (const auto& [occ, sr] : pts) line << x.map(occ) << ',' << y.map(100.0 * sr.first / sr.second) << ' ';
+    o << "<polyline fill='none' stroke='" << e.colour << "' stroke-width='2'";
+    if (*e.dash) o << " stroke-dasharray='" << e.dash << "'";
+    o << " points='" << line.str() << "'/>\n";
+    for (const auto& [occ, sr] : pts)
+      o << "<circle cx='" << x.map(occ) << "' cy='" << y.map(100.0 * sr.first / sr.second) << "' r='3.5' fill='"
+        << e.colour << "'><title>occupancy " << shortest(occ) << ": " << sr.first << "/" << sr.second
+        << " succeeded</title></circle>\n";
+    o << "</g>\n";
+  }
+  drawLegend(o, legend_x, legend, note);
+  o << "</svg>\n";
+  return o.str();
+}
+
+void writeBatchReport(const std::vector<BatchRow>& rows, const std::string& out_dir, const std::string& title) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);  // a failure shows as writeOutputFile's error, naming the file
+  const std::string dir = out_dir.empty() ? "." : out_dir;
+  writeOutputFile(dir + "/summary.md", summaryMarkdown(rows, title));
+  writeOutputFile(dir + "/plot_plan_time.svg", planTimePlotSvg(rows));
+  writeOutputFile(dir + "/plot_cusps.svg", cuspsPlotSvg(rows));
+  writeOutputFile(dir + "/plot_success_vs_occupancy.svg", successVsOccupancySvg(rows));
+}
+
+}  // namespace hypark

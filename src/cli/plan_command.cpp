@@ -1,0 +1,167 @@
+#include "cli/plan_command.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "problems/example_problems.h"
+#include "io/exit_codes.h"
+#include "io/output_file.h"
+#include "cli/planner_flags.h"
+#include "core/version.h"
+#include "core/polygon.h"
+#include "io/input_error.h"
+#include "io/log_writer.h"
+#include "io/problem_reader.h"
+#include "io/tpcap_reader.h"
+#include "plan/maneuver_planner.h"
+#include "render/svg_picture.h"
+#include "sumo/sumo_version.h"
+
+namespace hypark {
+
+CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a maneuver for one problem (no simulation)");
+  auto* src = cmd->add_option_group("problem", "where the problem comes from");
+  src->add_option("--tpcap", o.tpcap_file, "a TPCAP benchmark case (CaseN.csv)");
+  src->add_option("--problem", o.problem_file, "a plan request in protobuf text format (.pbtxt)");
+  src->add_option("--example", o.example, "a built-in example: reverse-in, forward-in, parallel");
+  src->require_option(1);
+  cmd->add_option("--seed", o.seed, "random seed (same seed, same plan)");
+  addPlannerFlags(cmd, o.planner);
+  cmd->add_option("--log", o.log_file, "write a protobuf log of the run here");
+  cmd->add_option("--svg", o.svg_file, "write an SVG picture of the maneuver here");
+  cmd->add_flag("--json", o.json, "print one JSON line with the outcome on stdout");
+  return cmd;
+}
+
+namespace {
+
+HybridConfig configFrom(const PlanOptions& o) { return hybridConfigFrom(o.planner, o.seed); }
+
+/// The problem of `o`; what the file reader cleaned goes to `note` ("" when nothing).
+PlanProblem loadProblem(const PlanOptions& o, std::string& note) {
+  DroppedVertices dropped;
+  PlanProblem p;
+  if (!o.tpcap_file.empty()) {
+    p = readTpcapFile(o.tpcap_file, &dropped);
+    note = droppedVerticesNote(o.tpcap_file, dropped);
+  } else if (!o.problem_file.empty()) {
+    p = readProblemFile(o.problem_file, &dropped);
+    note = droppedVerticesNote(o.problem_file, dropped);
+  } else {
+    p = exampleProblem(o.example);
+  }
+  return p;
+}
+
+nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
+  nlohmann::json j;
+  j["solved"] = r.solved();
+  j["status"] = toString(r.status);
+  j["reason"] = r.reason;
+  j["plan_ms"] = r.plan_ms;
+  j["length_m"] = r.metrics.length_m;
+  j["cusps"] = r.metrics.cusps;
+  j["reverse_length_m"] = r.metrics.reverse_length_m;
+  // JSON has no infinity: nothing measured (no path) is reported as null.
+  j["min_clearance_m"] =
+      std::isfinite(r.metrics.min_clearance_m) ? nlohmann::json(r.metrics.min_clearance_m) : nlohmann::json(nullptr);
+  j["max_curvature"] = r.metrics.max_abs_curvature;
+  j["smoothness"] = r.metrics.smoothness;
+  j["duration_s"] = r.metrics.duration_s;
+  j["min_stroke_m"] = r.metrics.min_stroke_m;
+  j["cost"] = r.cost;
+  j["collision_margin_m"] = r.collision_margin_m;
+  j["seed"] = cfg.cprm.seed;
+  j["k"] = cfg.k;
+  if (!r.input_paths.empty()) {
+    nlohmann::json lengths = nlohmann::json::array(), cusps = nlohmann::json::array();
+    for (const PathMetrics& m : r.input_metrics) {
+      lengths.push_back(m.length_m);
+      cusps.push_back(m.cusps);
+    }
+    j["input_lengths_m"] = lengths;
+    j["input_cusps"] = cusps;
+    j["best_input_cost"] = *std::min_element(r.input_costs.begin(), r.input_costs.end());
+    j["hybrid_cost"] = r.cost;
+    j["shortcut"] = {{"cost_before", r.shortcut.cost_before},
+                     {"improvements", r.shortcut.improvements},
+                     {"candidates", r.shortcut.candidates},
+                     {"checks", r.shortcut.checks}};
+    j["hybrid"] = {{"states", r.hybrid.states},
+                   {"edges", r.hybrid.edges},
+                   {"crossovers_checked", r.hybrid.crossovers_checked},
+                   {"crossovers_rejected", r.hybrid.crossovers_rejected},
+                   {"lazy_iterations", r.hybrid.lazy_iterations}};
+  }
+  nlohmann::json timings = nlohmann::json::object();
+  for (const PhaseTiming& t : r.timings) timings[t.phase] = t.ms;
+  j["timings_ms"] = timings;
+  j["roadmap"] = {{"control_nodes", r.roadmap.control_nodes},
+                  {"control_edges", r.roadmap.control_edges},
+                  {"states", r.roadmap.nodes},
+                  {"edges", r.roadmap.edges},
+                  {"lazy_iterations", r.roadmap.lazy_iterations},
+                  {"edges_checked", r.roadmap.edges_checked},
+                  {"edges_rejected", r.roadmap.edges_rejected}};
+  return j;
+}
+
+}  // namespace
+
+int runPlanCommand(const PlanOptions& o, const std::vector<std::string>& command_line) {
+  PlanProblem problem;
+  HybridConfig cfg;
+  try {
+    cfg = configFrom(o);
+    std::string note;
+    problem = loadProblem(o, note);
+    // Cleaned input is still good input: one line on stderr, the plan goes on.
+    if (!note.empty()) std::cerr << "hypark plan: " << note << "\n";
+  } catch (const std::exception& e) {  // InputError or invalid_argument: both are the user's input
+    std::cerr << "hypark plan: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::optional<LogWriter> log;
+  PlanResult result;
+  try {
+    if (!o.log_file.empty()) {
+      log.emplace(o.log_file);
+      log->writeHeader(command_line, hyparkVersion(), sumoVersion());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "hypark plan: " << e.what() << "\n";
+    return kExitOutputError;
+  }
+  try {
+    result = planManeuver(problem, cfg);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "hypark plan: " << problem.name << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    if (log) log->writePlan(problem, cfg, result);
+    if (!o.svg_file.empty()) writeOutputFile(o.svg_file, renderManeuverSvg(problem, result));
+  } catch (const std::exception& e) {
+    std::cerr << "hypark plan: " << e.what() << "\n";
+    return kExitOutputError;
+  }
+  if (o.json) {
+    std::cout << outcomeJson(result, cfg).dump() << std::endl;
+  } else {
+    std::cout << problem.name << ": " << toString(result.status);
+    if (result.solved())
+      std::cout << ", length " << result.metrics.length_m << " m, " << result.metrics.cusps << " cusps, "
+                << result.plan_ms << " ms";
+    else
+      std::cout << " (" << result.reason << ")";
+    std::cout << "\n";
+    if (log) std::cout << "log: " << o.log_file << "\n";
+    if (!o.svg_file.empty()) std::cout << "svg: " << o.svg_file << "\n";
+  }
+  return result.solved() ? kExitOk : kExitNotSolved;
+}
+
+}  // namespace hypark

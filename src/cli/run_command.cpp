@@ -1,0 +1,326 @@
+#include "cli/run_command.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <thread>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "io/exit_codes.h"
+#include "io/output_file.h"
+#include "cli/planner_flags.h"
+#include "core/version.h"
+#include "io/input_error.h"
+#include "io/log_writer.h"
+#include "io/scenario_reader.h"
+#include "render/svg_picture.h"
+#include "sumo/parking_area_xml.h"
+#include "sumo/scenario_run.h"
+#include "sumo/sumo_session.h"
+#include "sumo/sumo_version.h"
+
+namespace hypark {
+
+CLI::App* addRunCommand(CLI::App& app, RunOptions& o) {
+  CLI::App* cmd = app.add_subcommand("run", "Run a SUMO scenario: take the ego over, plan its maneuver, drive it");
+  cmd->add_option("scenario", o.scenario, "a scenario folder holding scenario.pbtxt, or a scenario .pbtxt file");
+  cmd->add_option("--sumocfg", o.sumocfg, "the SUMO configuration (.sumocfg)");
+  cmd->add_option("--ego", o.ego, "id of the vehicle hypark drives");
+  auto* goal = cmd->add_option_group("goal", "one goal (overrides the scenario file's)");
+  goal->add_option("--goal", o.goal, "park in: PARKING_AREA[:SPACE_INDEX] (no index: the first free lot)");
+  goal->add_option("--goal-pose", o.goal_pose, "X,Y,ANGLE_DEG: front bumper, net coordinates, navigation degrees");
+  goal->add_option("--exit-to", o.exit_to, "park out: LANE_ID:POS, where the ego is handed back to SUMO's driver");
+  goal->require_option(0, 1);
+  cmd->add_option("--take-over-at", o.take_over_at_s, "simulation time to take the ego over (default: when it appears)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o.seed, "random seed (same seed, same plan)");
+  addPlannerFlags(cmd, o.planner);
+  cmd->add_option("--log", o.log_file, "write a protobuf log of the run here");
+  cmd->add_option("--svg", o.svg_file, "write an SVG picture of the planned maneuver here");
+  cmd->add_option("--fcd", o.fcd_file, "write SUMO's FCD output (every vehicle, every step) here");
+  cmd->add_flag("--json", o.json, "print one JSON line with the outcome on stdout");
+  // Hidden: how the batch tests make a run crash or overrun its time limit.
+  cmd->add_flag("--test-crash", o.test_crash)->group("");
+  cmd->add_option("--test-sleep-s", o.test_sleep_s)->group("");
+  cmd->add_option("--test-step-delay-ms", o.test_step_delay_ms)->group("");
+  return cmd;
+}
+
+namespace {
+
+volatile std::sig_atomic_t g_run_stop_signal = 0;
+std::atomic<bool> g_cancel_planning{false};  // lock-free, so a signal handler may set it
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+// The first SIGINT or SIGTERM asks the run to stop at its next step boundary
+// and cancels a plan in progress; both go back to their default action at
+// once, so a second one kills the process (the log still ends with its last
+// whole record).
+extern "C" void onRunStopSignal(int sig) {
+  g_run_stop_signal = sig;
+  g_cancel_planning.store(true, std::memory_order_relaxed);
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  ::sigaction(SIGINT, &dfl, nullptr);
+  ::sigaction(SIGTERM, &dfl, nullptr);
+}
+
+/// SIGINT and SIGTERM handling for the length of a run; the old handlers come back after it.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_run_stop_signal = 0;
+    g_cancel_planning = false;
+    struct sigaction sa {};
+    sa.sa_handler = onRunStopSignal;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, &old_int_);
+    ::sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  int signal() const { return g_run_stop_signal; }
+  /// "SIGTERM" once a stop signal came, "" before.
+  static std::string stopReason() {
+    const int sig = g_run_stop_signal;
+    if (sig == 0) return "";
+    const char* name = ::sigabbrev_np(sig);
+    return name ? std::string("SIG") + name : "signal " + std::to_string(sig);
+  }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+// "A:B" split at the last colon (ids may contain colons, numbers do not).
+std::pair<std::string, std::string> splitLast(const std::string& s) {
+  const auto at = s.rfind(':');
+  if (at == std::string::npos) return {s, ""};
+  return {s.substr(0, at), s.substr(at + 1)};
+}
+
+double parseNumber(const std::string& text, const std::string& flag, const std::string& value) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw InputError(flag + " \"" + value + "\": \"" + text + "\" is not a finite number");
+  return v;
+}
+
+ScenarioSpec specFrom(const RunOptions& o) {
+  ScenarioSpec spec;
+  if (!o.scenario.empty()) spec = readScenarioFile(o.scenario);
+  if (!o.sumocfg.empty()) spec.sumocfg = o.sumocfg;
+  if (!o.ego.empty()) spec.ego = o.ego;
+  if (spec.name.empty() && !spec.sumocfg.empty()) spec.name = std::filesystem::path(spec.sumocfg).stem().string();
+  if (!o.goal.empty()) {
+    const auto [area, index] = o.goal.find(':') == std::string::npos ? std::pair{o.goal, std::string()} : splitLast(o.goal);
+    ParkInGoal g{area, -1};
+    if (!index.empty()) {
+      const double i = parseNumber(index, "--goal", o.goal);
+      if (i != std::floor(i) || i < 0 || i > 1e6) throw InputError("--goal \"" + o.goal + "\": the space index must be a whole number >= 0");
+      g.space_index = static_cast<int>(i);
+    }
+    spec.goal = g;
+  }
+  if (!o.goal_pose.empty()) {
+    std::vector<std::string> parts;
+    std::string item;
+    std::istringstream in(o.goal_pose);
+    while (std::getline(in, item, ',')) parts.push_back(item);
+    if (parts.size() != 3) throw InputError("--goal-pose \"" + o.goal_pose + "\": expected X,Y,ANGLE_DEG");
+    spec.goal = GoalPose{parseNumber(parts[0], "--goal-pose", o.goal_pose), parseNumber(parts[1], "--goal-pose", o.goal_pose),
+                         parseNumber(parts[2], "--goal-pose", o.goal_pose)};
+  }
+  if (!o.exit_to.empty()) {
+    const auto [lane, pos] = splitLast(o.exit_to);
+    if (lane.empty() || pos.empty()) throw InputError("--exit-to \"" + o.exit_to + "\": expected LANE_ID:POS");
+    spec.goal = ExitToLane{lane, parseNumber(pos, "--exit-to", o.exit_to)};
+  }
+  if (o.take_over_at_s) spec.take_over_at_s = o.take_over_at_s;
+  if (o.seed) spec.seed = *o.seed;
+  PlannerSettings& p = spec.planner;
+  const PlannerSettings& f = o.planner;
+  for (auto [to, from] : {std::pair{&p.time_budget_ms, &f.time_budget_ms}, {&p.w_length, &f.w_length}, {&p.w_cusp, &f.w_cusp},
+                          {&p.w_reverse, &f.w_reverse}, {&p.w_smooth, &f.w_smooth}, {&p.w_clearance, &f.w_clearance},
+                          {&p.safe_distance_m, &f.safe_distance_m}, {&p.w_time, &f.w_time},
+                          {&p.min_stroke_m, &f.min_stroke_m}})
+    if (*from) *to = *from;
+  if (f.k) p.k = f.k;
+  if (f.threads) p.threads = f.threads;
+  if (f.objective) p.objective = f.objective;
+  validateScenario(spec, o.scenario.empty() ? std::string("hypark run") : o.scenario);
+  // Absolute, so a log replays from any folder.
+  std::error_code ec;
+  if (const auto abs = std::filesystem::absolute(spec.sumocfg, ec); !ec) spec.sumocfg = abs.lexically_normal().string();
+  return spec;
+}
+
+nlohmann::json outcomeJson(const ScenarioSpec& spec, const RunOutcome& r) {
+  nlohmann::json j;
+  j["scenario"] = spec.name;
+  j["status"] = toString(r.status);
+  j["reason"] = r.reason;
+  j["goal"] = r.goal_kind;
+  j["seed"] = spec.seed;
+  j["take_over_s"] = r.take_over_s;
+  j["plan_ms"] = r.plan_ms;
+  j["length_m"] = r.length_m;
+  j["cusps"] = r.cusps;
+  j["maneuver_s"] = r.maneuver_s;
+  j["duration_s"] = r.duration_s;
+  j["final_pos_err_m"] = r.final_pos_err_m;
+  j["final_heading_err_deg"] = r.final_heading_err_deg;
+  j["min_clearance_m"] = r.min_clearance_m;
+  j["collisions"] = {{"hypark", r.collisions_hypark}, {"sumo", r.collisions_sumo}};
+  j["yield_s"] = r.yield_s;
+  j["replans"] = r.replans;
+  j["lane_blocked_s"] = r.lane_blocked_s;
+  j["steps"] = r.steps;
+  j["max_command_err_m"] = r.max_command_err_m;
+  return j;
+}
+
+/// Writes what the run reports into the log as it happens, and keeps the
+/// last plan for the picture. An output that fails stops being written; the
+/// error is reported after the run (the simulation is not cut short by it).
+class RunRecorder : public RunObserver {
+ public:
+  RunRecorder(LogWriter* log, const ScenarioSpec& spec, const std::vector<std::string>& command_line,
+              double step_delay_ms = 0.0)
+      : log_(log), spec_(spec), command_line_(command_line), step_delay_ms_(step_delay_ms) {}
+  void onInputNote(const std::string& note) override { std::cerr << "hypark run: " << note << "\n"; }
+  void onSumoStart(const std::vector<std::string>& args) override {
+    guard([&] { log_->writeRunHeader(command_line_, hyparkVersion(), sumoVersion(), spec_, args); });
+  }
+  void onTakeOver(const TakeOver& t) override {
+    guard([&] { log_->writeTakeOver(t); });
+  }
+  void onWorld(double t, const WorldSpec& world) override {
+    guard([&] { log_->writeWorld(world, t); });
+  }
+  void onPlan(double t, const PlanProblem& problem, const HybridConfig& config, const PlanResult& result) override {
+    last_problem_ = problem;
+    last_result_ = result;
+    guard([&] { log_->writePlan(problem, config, result, t); });
+  }
+  void onTrajectory(double t, const Trajectory& trajectory) override {
+    guard([&] { log_->writeTrajectory(trajectory, t); });
+  }
+  void onStep(const RunStep& step) override {
+    guard([&] { log_->writeStep(step); });
+    if (step_delay_ms_ > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(step_delay_ms_));
+  }
+  void onOutcome(const RunOutcome& outcome) override {
+    guard([&] { log_->writeOutcome(outcome); });
+  }
+  const std::optional<PlanProblem>& lastProblem() const { return last_problem_; }
+  const PlanResult& lastResult() const { return last_result_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  template <typename F>
+  void guard(F&& f) {
+    if (!log_ || !error_.empty()) return;
+    try {
+      f();
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+  }
+  LogWriter* log_;
+  const ScenarioSpec& spec_;
+  const std::vector<std::string>& command_line_;
+  double step_delay_ms_;
+  std::optional<PlanProblem> last_problem_;
+  PlanResult last_result_;
+  std::string error_;
+};
+
+}  // namespace
+
+int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_line) {
+  if (o.test_crash) std::raise(SIGSEGV);
+  if (o.test_sleep_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(o.test_sleep_s));
+  ScenarioSpec spec;
+  try {
+    spec = specFrom(o);
+    hybridConfigFrom(spec.planner, spec.seed, spec.execution.limits);  // weights checked before SUMO starts
+  } catch (const std::exception& e) {
+    std::cerr << "hypark run: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::optional<LogWriter> log;
+  try {
+    if (!o.log_file.empty()) log.emplace(o.log_file);  // opened now: an unwritable log fails before SUMO starts
+    // SUMO would refuse an unwritable FCD file with only "Process Error"; a
+    // picture that cannot be written should not wait for the run's end.
+    for (const std::string* f : {&o.fcd_file, &o.svg_file})
+      if (!f->empty()) checkOutputWritable(*f);
+  } catch (const std::exception& e) {
+    std::cerr << "hypark run: " << e.what() << "\n";
+    return kExitOutputError;
+  }
+  RunRecorder recorder(log ? &*log : nullptr, spec, command_line, o.test_step_delay_ms);
+  RunOutcome outcome;
+  const StopSignals stop_signals;
+  try {
+    outcome = runScenario(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
+  } catch (const SumoInputError& e) {
+    std::cerr << "hypark run: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const SumoError& e) {
+    std::cerr << "hypark run: " << spec.sumocfg << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "hypark run: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {  // the planner refusing what the scenario gave it
+    std::cerr << "hypark run: " << spec.name << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (o.json) {
+    std::cout << outcomeJson(spec, outcome).dump() << std::endl;
+  } else {
+    std::cout << spec.name << ": " << toString(outcome.status);
+    if (succeeded(outcome.status))
+      std::cout << ", length " << outcome.length_m << " m, " << outcome.cusps << " cusps, " << outcome.maneuver_s
+                << " s, position error " << outcome.final_pos_err_m << " m";
+    if (!outcome.reason.empty()) std::cout << " (" << outcome.reason << ")";
+    std::cout << "\n";
+  }
+  // The run did not get to its end: say why on stderr too, in one line.
+  if (outcome.status == RunStatus::Error || outcome.status == RunStatus::Interrupted)
+    std::cerr << "hypark run: " << spec.name << ": " << toString(outcome.status) << ": " << outcome.reason << "\n";
+  try {
+    if (!recorder.error().empty()) throw std::runtime_error(recorder.error());
+    if (!o.svg_file.empty() && recorder.lastProblem())
+      writeOutputFile(o.svg_file, renderManeuverSvg(*recorder.lastProblem(), recorder.lastResult()));
+  } catch (const std::exception& e) {
+    std::cerr << "hypark run: " << e.what() << "\n";
+    return kExitOutputError;
+  }
+  if (!o.json) {
+    if (log) std::cout << "log: " << o.log_file << "\n";
+    if (!o.svg_file.empty()) std::cout << "svg: " << o.svg_file << "\n";
+    if (!o.fcd_file.empty()) std::cout << "fcd: " << o.fcd_file << "\n";
+  }
+  if (outcome.status == RunStatus::Interrupted && stop_signals.signal() != 0) return kExitSignalBase + stop_signals.signal();
+  if (outcome.status == RunStatus::Error) return kExitSimulationError;
+  return succeeded(outcome.status) ? kExitOk : kExitNotSolved;
+}
+
+}  // namespace hypark

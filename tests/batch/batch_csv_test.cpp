@@ -1,0 +1,275 @@
+// Tests of results.csv: the column list, exact round trips of awkward strings
+// and doubles, the truncated-last-line rule and errors that name the line.
+#include "batch/batch_csv.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "io/input_error.h"
+#include "support/hypark_command.h"
+
+namespace hypark {
+namespace {
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expectSame(const BatchRow& a, const BatchRow& b) {
+  EXPECT_EQ(a.index, b.index);
+  EXPECT_EQ(a.run_id, b.run_id);
+  EXPECT_EQ(a.scenario, b.scenario);
+  EXPECT_EQ(a.family, b.family);
+  ASSERT_EQ(a.params.has_value(), b.params.has_value());
+  if (a.params) {
+    const LotFamilyParams &p = *a.params, &q = *b.params;
+    EXPECT_EQ(p.layout, q.layout);
+    EXPECT_EQ(p.rows, q.rows);
+    EXPECT_EQ(p.spaces_per_row, q.spaces_per_row);
+    EXPECT_TRUE(sameBits(p.space_width_m, q.space_width_m));
+    EXPECT_TRUE(sameBits(p.space_length_m, q.space_length_m));
+    EXPECT_TRUE(sameBits(p.aisle_width_m, q.aisle_width_m));
+    EXPECT_TRUE(sameBits(p.occupancy, q.occupancy));
+    EXPECT_EQ(p.goal_space, q.goal_space);
+    EXPECT_EQ(p.maneuver, q.maneuver);
+    EXPECT_TRUE(sameBits(p.traffic_per_hour, q.traffic_per_hour));
+    EXPECT_EQ(p.seed, q.seed);
+  }
+  EXPECT_EQ(a.expected_solvable, b.expected_solvable);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.config, b.config);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.reason, b.reason);
+  for (const auto f : {&BatchRow::plan_ms, &BatchRow::length_m, &BatchRow::maneuver_s, &BatchRow::duration_s,
+                       &BatchRow::final_pos_err_m,
+                       &BatchRow::final_heading_err_deg, &BatchRow::min_clearance_m, &BatchRow::yield_s,
+                       &BatchRow::lane_blocked_s, &BatchRow::wall_s})
+    EXPECT_TRUE(sameBits(a.*f, b.*f)) << a.*f << " vs " << b.*f;
+  for (const auto f : {&BatchRow::cusps, &BatchRow::collisions_hypark, &BatchRow::collisions_sumo, &BatchRow::replans})
+    EXPECT_EQ(a.*f, b.*f);
+  EXPECT_EQ(a.max_rss_kb, b.max_rss_kb);
+  EXPECT_EQ(a.log_file, b.log_file);
+}
+
+/// A generated-scenario row with awkward values everywhere.
+BatchRow awkwardRow() {
+  BatchRow r;
+  r.index = std::numeric_limits<int>::min();
+  r.run_id = "fam,1/\"quoted\"/seed 3";
+  r.scenario = "line one\nline two\r\nline three";
+  r.family = " leading and trailing ";
+  r.params = LotFamilyParams{.layout = "angled,45",
+                             .rows = 1,
+                             .spaces_per_row = 7,
+                             .space_width_m = 0.1 + 0.2,
+                             .space_length_m = 5e-324,
+                             .aisle_width_m = -0.0,
+                             .occupancy = 1.0 / 3.0,
+                             .goal_space = -1,
+                             .maneuver = "\"",
+                             .traffic_per_hour = std::numeric_limits<double>::max(),
+                             .seed = std::numeric_limits<std::uint64_t>::max()};
+  r.expected_solvable = false;
+  r.seed = std::numeric_limits<std::uint64_t>::max() - 1;
+  r.config = "hybrid A*, reeds-shepp";
+  r.status = "crashed";
+  r.reason = "signal 11 (\"SIGSEGV\"),\ncore dumped";
+  r.plan_ms = 123456789.123456789;
+  r.length_m = 1e-300;
+  r.cusps = -3;
+  r.maneuver_s = std::numeric_limits<double>::infinity();
+  r.duration_s = 2.0 / 7.0;
+  r.final_pos_err_m = -std::numeric_limits<double>::infinity();
+  r.final_heading_err_deg = 2.0 / 3.0;
+  r.min_clearance_m = std::numeric_limits<double>::denorm_min() * 3;
+  r.collisions_hypark = 2147483647;
+  r.collisions_sumo = 0;
+  r.yield_s = 1e21;
+  r.replans = 4;
+  r.lane_blocked_s = 0.30000000000000004;
+  r.wall_s = 12.5;
+  r.max_rss_kb = std::numeric_limits<std::int64_t>::max();
+  r.log_file = "logs/run \u00e9 1.pb";
+  return r;
+}
+
+/// A listed-scenario row: no family parameters.
+BatchRow listedRow() {
+  BatchRow r;
+  r.index = 7;
+  r.run_id = "perp/s1/default";
+  r.scenario = "scenarios/perp";
+  r.config = "default";
+  r.status = "parked";
+  r.plan_ms = 12.25;
+  r.cusps = 2;
+  r.log_file = "logs/7.pb";
+  return r;
+}
+
+TEST(BatchCsvTest, HeaderListsEveryColumnInOrder) {
+  EXPECT_EQ(csvHeader(),
+            "index,run_id,scenario,family,layout,rows,spaces_per_row,space_width_m,space_length_m,aisle_width_m,"
+            "occupancy,goal_space,maneuver,traffic_per_hour,family_seed,expected_solvable,seed,config,status,reason,"
+            "plan_ms,length_m,cusps,maneuver_s,duration_s,final_pos_err_m,final_heading_err_deg,min_clearance_m,"
+            "collisions_hypark,collisions_sumo,yield_s,replans,lane_blocked_s,wall_s,max_rss_kb,log_file\n");
+  EXPECT_EQ(csvColumns().size(), 36u);
+}
+
+TEST(BatchCsvTest, ListedRowHasEmptyParameterColumns) {
+  EXPECT_EQ(csvRow(listedRow()),
+            "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,0,0,"
+            "logs/7.pb\n");
+}
+
+TEST(BatchCsvTest, QuotesFieldsWithCommasQuotesAndNewlines) {
+  const std::string line = csvRow(awkwardRow());
+  EXPECT_EQ(line.substr(0, line.find(", leading")),
+            "-2147483648,\"fam,1/\"\"quoted\"\"/seed 3\",\"line one\nline two\r\nline three\"");
+  EXPECT_NE(line.find(",\"angled,45\",1,7,0.30000000000000004,5e-324,-0,0.3333333333333333,-1,\"\"\"\","
+                      "1.7976931348623157e+308,18446744073709551615,false,18446744073709551614,"
+                      "\"hybrid A*, reeds-shepp\",crashed,"),
+            std::string::npos)
+      << line;
+  EXPECT_EQ(line.back(), '\n');
+}
+
+TEST(BatchCsvTest, RoundTripIsExact) {
+  const std::vector<BatchRow> rows{awkwardRow(), listedRow(), BatchRow{}};
+  std::string text = csvHeader();
+  for (const BatchRow& r : rows) text += csvRow(r);
+  const std::vector<BatchRow> back = parseCsv(text, "results.csv");
+  ASSERT_EQ(back.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(i);
+    expectSame(rows[i], back[i]);
+    EXPECT_EQ(csvRow(back[i]), csvRow(rows[i]));
+  }
+}
+
+TEST(BatchCsvTest, NanReadsBackAsNan) {
+  BatchRow r = listedRow();
+  r.plan_ms = std::numeric_limits<double>::quiet_NaN();
+  const auto back = parseCsv(csvHeader() + csvRow(r), "x.csv");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_TRUE(std::isnan(back[0].plan_ms));
+}
+
+TEST(BatchCsvTest, ParameterColumnsWithEmptyStringsStillMakeParams) {
+  BatchRow r = awkwardRow();
+  r.params->layout = "";
+  r.params->maneuver = "";
+  const auto back = parseCsv(csvHeader() + csvRow(r), "x.csv");
+  ASSERT_EQ(back.size(), 1u);
+  ASSERT_TRUE(back[0].params.has_value());
+  EXPECT_EQ(back[0].params->layout, "");
+  EXPECT_EQ(back[0].params->rows, 1);
+}
+
+TEST(BatchCsvTest, IgnoresAnUnterminatedLastLine) {
+  const std::string full = csvHeader() + csvRow(listedRow()) + csvRow(awkwardRow());
+  // Cut the last record anywhere: in a plain field, inside a quoted field
+  // spanning lines, and just before its newline.
+  const std::size_t second = csvHeader().size() + csvRow(listedRow()).size();
+  for (const std::size_t cut : {second + 3, second + 52, full.size() - 1}) {
+    SCOPED_TRACE(cut);
+    const auto rows = parseCsv(full.substr(0, cut), "results.csv");
+    ASSERT_EQ(rows.size(), 1u);
+    expectSame(rows[0], listedRow());
+  }
+  EXPECT_EQ(parseCsv(full, "results.csv").size(), 2u);
+  EXPECT_TRUE(parseCsv(csvHeader(), "results.csv").empty());
+}
+
+TEST(BatchCsvTest, ReadsCrlfLineEnds) {
+  std::string h = csvHeader(), r = csvRow(listedRow());
+  h.insert(h.size() - 1, "\r");
+  r.insert(r.size() - 1, "\r");
+  const auto rows = parseCsv(h + r, "results.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].log_file, "logs/7.pb");
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseCsv(text, "out/results.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
+  const std::string h = csvHeader(), ok = csvRow(listedRow());
+  // Lines 2 to 5 are one record (three newlines in quoted fields), so the bad one starts on line 6.
+  const std::string multi = csvRow(awkwardRow());
+  std::string bad_number = ok;
+  bad_number.replace(bad_number.find("12.25"), 5, "12.2x");
+  EXPECT_EQ(errorOf(h + multi + bad_number), "out/results.csv:6: column plan_ms: '12.2x' is not a number");
+
+  std::string short_row = ok;
+  short_row.erase(short_row.rfind(','), std::string::npos);
+  short_row += '\n';
+  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 35 columns, expected 36");
+
+  std::string bad_bool = ok;
+  bad_bool.replace(bad_bool.find("true"), 4, "yes");
+  EXPECT_EQ(errorOf(h + bad_bool), "out/results.csv:2: column expected_solvable: 'yes' is not true or false");
+
+  std::string stray = ok;
+  stray.replace(stray.find(",default,") + 1, 7, "def\"ault");
+  EXPECT_EQ(errorOf(h + stray + ok), "out/results.csv:2: quote inside unquoted field 18");
+
+  std::string after_quote = ok;
+  after_quote.replace(after_quote.find(",default,") + 1, 7, "\"default\"x");
+  EXPECT_EQ(errorOf(h + after_quote),
+            "out/results.csv:2: unexpected character after the closing quote of field 18");
+
+  // Some family parameters but not all: the empty numbers do not parse.
+  std::string partial = ok;
+  partial.replace(partial.find(",,,,,,,,,,,"), 11, ",,,,,,,0.5,,,,");
+  EXPECT_EQ(errorOf(h + partial), "out/results.csv:2: column rows: '' is not a number");
+
+  std::string overflow = ok;
+  overflow.replace(0, 1, "99999999999");
+  EXPECT_EQ(errorOf(h + overflow), "out/results.csv:2: column index: '99999999999' is out of range");
+
+  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 36");
+}
+
+TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
+  EXPECT_EQ(errorOf(""), "out/results.csv:1: no complete header line (expected index,run_id,...)");
+  EXPECT_EQ(errorOf("index,run_id"), "out/results.csv:1: no complete header line (expected index,run_id,...)");
+  std::string h = csvHeader();
+  h.replace(h.find("seed,config"), 4, "sead");
+  EXPECT_EQ(errorOf(h), "out/results.csv:1: not a results.csv header: column 17 is 'sead', expected 'seed'");
+  EXPECT_EQ(errorOf(csvHeader().substr(0, csvHeader().size() - 1) + ",extra\n"),
+            "out/results.csv:1: not a results.csv header: 37 columns, expected 36");
+}
+
+TEST(BatchCsvTest, ReadsAFileAndNamesAMissingOne) {
+  const std::string path = test::tempPath("batch_csv_results.csv");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << csvHeader() << csvRow(awkwardRow()) << csvRow(listedRow());
+  }
+  const auto rows = readCsvFile(path);
+  ASSERT_EQ(rows.size(), 2u);
+  expectSame(rows[0], awkwardRow());
+  std::filesystem::remove(path);
+  try {
+    readCsvFile(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot read results CSV " + path + ": No such file or directory");
+  }
+}
+
+}  // namespace
+}  // namespace hypark

@@ -1,0 +1,161 @@
+// `hypark replay` on real run logs: every shipped scenario reproduces bit for
+// bit and replans identically; a tampered log diverges at the tampered step;
+// two runs with the same inputs and seed write the same log apart from the
+// wall-clock fields.
+#include <gtest/gtest.h>
+#include <google/protobuf/io/zero_copy_stream_impl.h>
+#include <google/protobuf/util/delimited_message_util.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "generate/tpcap_scenario.h"
+#include "io/log_reader.h"
+#include "io/tpcap_reader.h"
+#include "support/hypark_command.h"
+#include "support/tpcap_dir.h"
+
+namespace hypark {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runHypark;
+using test::shippedScenario;
+using test::tempPath;
+
+
+void writeLog(const std::string& path, const std::vector<pb::LogRecord>& records) {
+  std::ofstream out(path, std::ios::binary);
+  for (const pb::LogRecord& r : records) ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(r, &out));
+}
+
+class ShippedScenarioReplay : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenarioReplay, ReproducesBitForBitAndReplansIdentically) {
+  const std::string log = tempPath("replay.log");
+  const auto run = runHypark("run " + shippedScenario(GetParam()) + " --log " + log);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = runHypark("replay " + log + " --replan");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("replay: reproduced"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("identical"), std::string::npos) << r.out;
+  fs::remove(log);
+}
+
+INSTANTIATE_TEST_SUITE_P(SumoScenarios, ShippedScenarioReplay,
+                         ::testing::Values("perpendicular_lot", "perpendicular_lot/forward_in.pbtxt", "street_parallel",
+                                           "angled_lot", "garage"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+TEST(Replay, AConvertedTpcapCaseReproduces) {
+  const std::string dir = tempPath("replay_tpcap"), log = tempPath("replay_tpcap.log");
+  writeTpcapScenario(readTpcapFile(test::tpcapCase(4)), dir);
+  const auto run = runHypark("run " + dir + " --log " + log + " --json");
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  const auto r = runHypark("replay " + log + " --replan");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  fs::remove_all(dir);
+  fs::remove(log);
+}
+
+TEST(Replay, ATamperedStepIsTheFirstDivergence) {
+  const std::string log = tempPath("tamper.log"), bad = tempPath("tampered.log");
+  ASSERT_EQ(runHypark("run " + shippedScenario("angled_lot") + " --log " + log).status, 0);
+  std::vector<pb::LogRecord> records = readLog(log).records;
+  int steps = 0;
+  double t = 0;
+  for (pb::LogRecord& r : records)
+    if (r.has_step() && ++steps == 40) {
+      r.mutable_step()->mutable_commanded_sumo()->set_x(r.step().commanded_sumo().x() + 0.5);
+      t = r.step().t_s();
+    }
+  ASSERT_GT(steps, 40);
+  writeLog(bad, records);
+  const auto r = runHypark("replay " + bad);
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.out.find("diverged after 40 steps"), std::string::npos) << r.out;
+  std::ostringstream at;
+  at << "t = " << t << " s";
+  EXPECT_NE(r.out.find(at.str()), std::string::npos) << r.out;
+  fs::remove(log);
+  fs::remove(bad);
+}
+
+TEST(Replay, ATamperedPlanIsFoundByReplan) {
+  const std::string log = tempPath("tamper_plan.log"), bad = tempPath("tampered_plan.log");
+  ASSERT_EQ(runHypark("run " + shippedScenario("garage") + " --log " + log).status, 0);
+  std::vector<pb::LogRecord> records = readLog(log).records;
+  for (pb::LogRecord& r : records)
+    if (r.has_plan()) {
+      pb::Segment* s = r.mutable_plan()->mutable_result()->mutable_path()->mutable_segments(0);
+      s->set_length_m(s->length_m() + 1e-9);
+    }
+  writeLog(bad, records);
+  const auto r = runHypark("replay " + bad + " --replan");
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.out.find("replan: differs: plan 1"), std::string::npos) << r.out;
+  fs::remove(log);
+  fs::remove(bad);
+}
+
+TEST(Replay, LogsThatCannotBeReplayedAreOneLineErrors) {
+  const std::string plan_log = tempPath("plan_only.log");
+  ASSERT_EQ(runHypark("plan --example reverse-in --k 1 --log " + plan_log).status, 0);
+  auto r = runHypark("replay " + plan_log);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("not a hypark run log"), std::string::npos) << r.err;
+  r = runHypark("replay /nonexistent.log");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("/nonexistent.log"), std::string::npos) << r.err;
+  fs::remove(plan_log);
+}
+
+TEST(Replay, GuiWithoutADisplaySaysSo) {
+  const std::string log = tempPath("gui.log");
+  ASSERT_EQ(runHypark("run " + shippedScenario("angled_lot") + " --log " + log).status, 0);
+  const auto r = runHypark("replay " + log + " --gui");  // the test environment has no display
+  if (std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("needs a display"), std::string::npos) << r.err;
+  }
+  fs::remove(log);
+}
+
+// Everything but the wall clock: creation time, plan times and phase timings.
+std::string withoutWallClock(std::vector<pb::LogRecord> records) {
+  std::string bytes;
+  for (pb::LogRecord& r : records) {
+    if (r.has_header()) r.mutable_header()->clear_created_utc();
+    if (r.has_plan()) {
+      r.mutable_plan()->mutable_result()->clear_plan_ms();
+      r.mutable_plan()->mutable_result()->clear_timings();
+    }
+    if (r.has_outcome()) r.mutable_outcome()->clear_plan_ms();
+    bytes += r.SerializeAsString();
+  }
+  return bytes;
+}
+
+TEST(Replay, SameInputsAndSeedGiveTheSameLog) {
+  const std::string log = tempPath("same.log"), first = tempPath("same_first.log");
+  ASSERT_EQ(runHypark("run " + shippedScenario("perpendicular_lot") + " --seed 4 --log " + log).status, 0);
+  fs::rename(log, first);
+  ASSERT_EQ(runHypark("run " + shippedScenario("perpendicular_lot") + " --seed 4 --log " + log).status, 0);
+  const auto a = readLog(first).records, b = readLog(log).records;
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_TRUE(withoutWallClock(a) == withoutWallClock(b));
+  // And a different seed gives a different plan.
+  ASSERT_EQ(runHypark("run " + shippedScenario("perpendicular_lot") + " --seed 5 --log " + log).status, 0);
+  EXPECT_FALSE(withoutWallClock(a) == withoutWallClock(readLog(log).records));
+  fs::remove(log);
+  fs::remove(first);
+}
+
+}  // namespace
+}  // namespace hypark
