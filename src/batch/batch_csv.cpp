@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "io/input_error.h"
+#include "io/input_file.h"
 
 namespace hypark {
 namespace {

@@ -15,6 +15,7 @@
 
 #include "io/output_file.h"
 #include "render/svg_draw.h"
+#include "core/number_format.h"
 
 namespace hypark {
 namespace {
@@ -69,27 +70,11 @@ struct Stats {
   }
 };
 
-// ---- number formatting -------------------------------------------------------------
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  std::string s(buf, r.ptr);
-  if (s.front() == '-' && s.find_first_of("123456789") == std::string::npos) s.erase(0, 1);  // no "-0.00"
-  return s;
-}
-
-std::string fixed(const std::optional<double>& v, int decimals) { return v ? fixed(*v, decimals) : "-"; }
-
-std::string shortest(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return {buf, r.ptr};
-}
+std::string fixedOrDash(const std::optional<double>& v, int decimals) { return v ? fixedNumber(*v, decimals) : "-"; }
 
 std::string rate(int num, int den) {
   if (den == 0) return "-";
-  return std::to_string(num) + "/" + std::to_string(den) + " (" + fixed(100.0 * num / den, 1) + "%)";
+  return std::to_string(num) + "/" + std::to_string(den) + " (" + fixedNumber(100.0 * num / den, 1) + "%)";
 }
 
 // ---- markdown ------------------------------------------------------------------------
@@ -111,9 +96,9 @@ void configTable(std::ostringstream& md, const std::map<std::string, Stats>& by_
         "|:--|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
   for (const auto& [config, s] : by_config)
     md << "| " << cell(config) << " | " << s.runs << " | " << rate(s.successes, s.runs) << " | "
-       << rate(s.solvable_successes, s.solvable) << " | " << fixed(median(s.plan_ms), 2) << " | "
-       << fixed(p95(s.plan_ms), 2) << " | " << fixed(median(s.length_m), 2) << " | " << fixed(median(s.cusps), 1)
-       << " | " << fixed(median(s.maneuver_s), 2) << " | " << fixed(median(s.yield_s), 2) << " | "
+       << rate(s.solvable_successes, s.solvable) << " | " << fixedOrDash(median(s.plan_ms), 2) << " | "
+       << fixedOrDash(p95(s.plan_ms), 2) << " | " << fixedOrDash(median(s.length_m), 2) << " | " << fixedOrDash(median(s.cusps), 1)
+       << " | " << fixedOrDash(median(s.maneuver_s), 2) << " | " << fixedOrDash(median(s.yield_s), 2) << " | "
        << s.collisions_hypark << " | " << s.collisions_sumo << " | " << s.crashed << " | " << s.timeout << " |\n";
 }
 
@@ -128,7 +113,7 @@ struct ParamField {
 const std::vector<ParamField>& paramFields() {
   auto num = [](auto field) {
     return [field](const LotFamilyParams& p) {
-      return std::pair<double, std::string>{static_cast<double>(p.*field), shortest(static_cast<double>(p.*field))};
+      return std::pair<double, std::string>{static_cast<double>(p.*field), shortestNumber(static_cast<double>(p.*field))};
     };
   };
   auto text = [](std::string LotFamilyParams::*field) {
@@ -246,7 +231,7 @@ std::vector<std::pair<double, std::string>> ticks(const Axis& a) {
       for (const double m : {1.0, 2.0, 5.0}) {
         if (m != 1 && k1 - k0 > 2) continue;  // intermediate ticks only over a few decades
         const double v = k >= 0 ? m * pow10(k) : m / pow10(-k);
-        if (v >= a.lo * (1 - 1e-9) && v <= a.hi * (1 + 1e-9)) out.push_back({v, shortest(v)});
+        if (v >= a.lo * (1 - 1e-9) && v <= a.hi * (1 + 1e-9)) out.push_back({v, shortestNumber(v)});
       }
     return out;
   }
@@ -255,7 +240,7 @@ std::vector<std::pair<double, std::string>> ticks(const Axis& a) {
   for (int i = 0;; ++i) {
     const double v = a.lo + i * step;
     if (v > a.hi + step * 1e-9) break;
-    out.push_back({v, fixed(v, decimals)});
+    out.push_back({v, fixedNumber(v, decimals)});
   }
   return out;
 }
@@ -465,7 +450,7 @@ std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
     const double cx = kLeft + cw * (static_cast<double>(i) + 0.5), bw = std::min(40.0, cw * 0.5);
     o << "<g class='series' data-config='" << svg::escape(configs[i]) << "'>\n<title>" << svg::escape(configs[i])
       << ": " << v.size() << " runs";
-    if (!v.empty()) o << ", median " << fixed(median(v), 2) << " ms, p95 " << fixed(p95(v), 2) << " ms";
+    if (!v.empty()) o << ", median " << fixedOrDash(median(v), 2) << " ms, p95 " << fixedOrDash(p95(v), 2) << " ms";
     o << "</title>\n";
     if (v.empty()) {
       o << "<text x='" << cx << "' y='" << y.p0 - 8 << "' text-anchor='middle' fill='#555'>no data</text>\n</g>\n";
@@ -510,8 +495,8 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
     o << "<g class='series' data-config='" << svg::escape(configs[i]) << "'>\n<title>" << svg::escape(configs[i])
       << ": " << v.size() << " successful runs";
     if (!v.empty())
-      o << ", mean " << fixed(mean, 2) << ", median " << fixed(median(v), 1) << ", min " << fixed(v.front(), 0)
-        << ", max " << fixed(v.back(), 0);
+      o << ", mean " << fixedNumber(mean, 2) << ", median " << fixedOrDash(median(v), 1) << ", min " << fixedNumber(v.front(), 0)
+        << ", max " << fixedNumber(v.back(), 0);
     o << "</title>\n";
     if (v.empty()) {
       o << "<text x='" << cx << "' y='" << y.p0 - 8 << "' text-anchor='middle' fill='#555'>no successful run</text>\n"
@@ -529,7 +514,7 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
     o << "<line x1='" << cx - bw / 2 << "' y1='" << y.map(*median(v)) << "' x2='" << cx + bw / 2 << "' y2='"
       << y.map(*median(v)) << "' stroke='black' stroke-width='2'/>\n";
     o << "<text x='" << cx << "' y='" << std::min(top, y.map(v.back())) - 6 << "' text-anchor='middle'>"
-      << fixed(mean, 2) << " (n=" << v.size() << ")</text>\n</g>\n";
+      << fixedNumber(mean, 2) << " (n=" << v.size() << ")</text>\n</g>\n";
   }
   return frame.finish();
 }
@@ -597,7 +582,7 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
     o << " points='" << line.str() << "'/>\n";
     for (const auto& [occ, sr] : pts)
       o << "<circle cx='" << x.map(occ) << "' cy='" << y.map(100.0 * sr.first / sr.second) << "' r='3.5' fill='"
-        << e.colour << "'><title>occupancy " << shortest(occ) << ": " << sr.first << "/" << sr.second
+        << e.colour << "'><title>occupancy " << shortestNumber(occ) << ": " << sr.first << "/" << sr.second
         << " succeeded</title></circle>\n";
     o << "</g>\n";
   }

@@ -28,6 +28,7 @@
 #include "io/output_file.h"
 #include "io/batch_spec_reader.h"
 #include "io/input_error.h"
+#include "core/number_format.h"
 
 namespace hypark {
 
@@ -39,12 +40,6 @@ using Clock = std::chrono::steady_clock;
 volatile std::sig_atomic_t g_stop_signal = 0;
 
 extern "C" void onStopSignal(int sig) { g_stop_signal = sig; }
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 std::string paramsKey(const LotFamilyParams& p) {
   std::ostringstream s;
@@ -65,15 +60,15 @@ std::vector<std::string> configArgs(const BatchConfig& c) {
   if (p.k) add("--k", std::to_string(*p.k));
   if (p.threads) add("--threads", std::to_string(*p.threads));
   if (p.objective) add("--objective", *p.objective);
-  if (p.time_budget_ms) add("--budget-ms", num(*p.time_budget_ms));
-  if (p.w_length) add("--w-length", num(*p.w_length));
-  if (p.w_cusp) add("--w-cusp", num(*p.w_cusp));
-  if (p.w_reverse) add("--w-reverse", num(*p.w_reverse));
-  if (p.w_smooth) add("--w-smooth", num(*p.w_smooth));
-  if (p.w_clearance) add("--w-clearance", num(*p.w_clearance));
-  if (p.safe_distance_m) add("--safe-distance", num(*p.safe_distance_m));
-  if (p.w_time) add("--w-time", num(*p.w_time));
-  if (p.min_stroke_m) add("--min-stroke-m", num(*p.min_stroke_m));
+  if (p.time_budget_ms) add("--budget-ms", shortestNumber(*p.time_budget_ms));
+  if (p.w_length) add("--w-length", shortestNumber(*p.w_length));
+  if (p.w_cusp) add("--w-cusp", shortestNumber(*p.w_cusp));
+  if (p.w_reverse) add("--w-reverse", shortestNumber(*p.w_reverse));
+  if (p.w_smooth) add("--w-smooth", shortestNumber(*p.w_smooth));
+  if (p.w_clearance) add("--w-clearance", shortestNumber(*p.w_clearance));
+  if (p.safe_distance_m) add("--safe-distance", shortestNumber(*p.safe_distance_m));
+  if (p.w_time) add("--w-time", shortestNumber(*p.w_time));
+  if (p.min_stroke_m) add("--min-stroke-m", shortestNumber(*p.min_stroke_m));
   a.insert(a.end(), c.extra_args.begin(), c.extra_args.end());
   return a;
 }
@@ -217,7 +212,7 @@ void finishRow(Child& c, int status, const struct rusage& usage, double limit_s,
   c.row.max_rss_kb = usage.ru_maxrss;  // KiB on Linux
   if (timed_out) {
     c.row.status = "timeout";
-    c.row.reason = "exceeded the time limit of " + num(limit_s) + " s";
+    c.row.reason = "exceeded the time limit of " + shortestNumber(limit_s) + " s";
     return;
   }
   if (WIFSIGNALED(status)) {

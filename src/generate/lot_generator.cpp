@@ -16,6 +16,8 @@
 #include "collision/moving_vehicle.h"
 #include "io/input_error.h"
 #include "plan/random.h"
+#include "core/number_format.h"
+#include "io/input_file.h"
 
 namespace hypark {
 
@@ -47,20 +49,15 @@ constexpr double kParkedForever_s = 100000;
 
 // ---- text helpers ----
 
-/// A coordinate or size: rounded to 0.1 mm, shortest text.
-std::string f(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, std::round(v * 1e4) / 1e4 + 0.0, std::chars_format::fixed);
-  return std::string(buf, r.ptr);
-}
+/// Coordinates and sizes in the SUMO files: rounded to 0.1 mm.
+constexpr int kFileDecimals = 4;
 
 /// Simulation time in tenths of a second as text: "3.0", "0.1".
 std::string tenths(long t) { return std::to_string(t / 10) + "." + std::to_string(t % 10); }
 
 std::string occupancyText(double occ) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", occ);
-  return std::strtod(buf, nullptr) == occ ? std::string(buf) : shortestNumber(occ);
+  const std::string two = fixedNumber(occ, 2);
+  return std::strtod(two.c_str(), nullptr) == occ ? two : shortestNumber(occ);
 }
 
 // ---- the lot ----
@@ -155,18 +152,18 @@ void grow(Box& b, double x, double y) {
 std::string polyLine(const std::string& id, const std::string& type, const std::string& color, double width,
                      const std::vector<Point2>& pts, bool marking) {
   std::string s = "    <poly id=\"" + id + "\" type=\"" + type + "\" color=\"" + color + "\" fill=\"0\" lineWidth=\"" +
-                  f(width) + "\"" + (marking ? " layer=\"-1\"" : "") + " shape=\"";
+                  roundedNumber(width, kFileDecimals) + "\"" + (marking ? " layer=\"-1\"" : "") + " shape=\"";
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (i) s += ' ';
-    s += f(pts[i].x);
+    s += roundedNumber(pts[i].x, kFileDecimals);
     s += ',';
-    s += f(pts[i].y);
+    s += roundedNumber(pts[i].y, kFileDecimals);
   }
   return s + "\"/>";
 }
 
 std::string parkedStop(const std::string& area, double duration_s) {
-  return "        <stop parkingArea=\"" + area + "\" parking=\"true\" duration=\"" + f(duration_s) + "\"/>\n";
+  return "        <stop parkingArea=\"" + area + "\" parking=\"true\" duration=\"" + roundedNumber(duration_s, kFileDecimals) + "\"/>\n";
 }
 
 // ---- validation and expectation ----
@@ -175,7 +172,7 @@ void requireSize(double v, const char* name) {
   if (!std::isfinite(v)) throw InputError(std::string(name) + ": " + shortestNumber(v) + " is not a finite number");
   if (v <= 0.0) throw InputError(std::string(name) + ": " + shortestNumber(v) + " m is not positive");
   if (v > kMaxSize_m)
-    throw InputError(std::string(name) + ": " + shortestNumber(v) + " m is more than " + f(kMaxSize_m) + " m");
+    throw InputError(std::string(name) + ": " + shortestNumber(v) + " m is more than " + roundedNumber(kMaxSize_m, kFileDecimals) + " m");
 }
 
 // ---- the seeded choices ----
@@ -250,14 +247,14 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   // Network: the aisle, then an exit road straight on.
   lot.nod_comment = "A parking lot: a straight one-way aisle from west to east, then an exit road.";
   lot.nod_lines = {"    <node id=\"aisle_w\" x=\"0\" y=\"0\"/>",
-                   "    <node id=\"aisle_e\" x=\"" + f(aisle_end) + "\" y=\"0\"/>",
-                   "    <node id=\"exit_e\" x=\"" + f(exit_end) + "\" y=\"0\"/>"};
-  lot.edg_comment = "The aisle: one-way eastbound, a single " + f(lot.lane_width) +
+                   "    <node id=\"aisle_e\" x=\"" + roundedNumber(aisle_end, kFileDecimals) + "\" y=\"0\"/>",
+                   "    <node id=\"exit_e\" x=\"" + roundedNumber(exit_end, kFileDecimals) + "\" y=\"0\"/>"};
+  lot.edg_comment = "The aisle: one-way eastbound, a single " + roundedNumber(lot.lane_width, kFileDecimals) +
                     " m lane centred on y = 0 (spreadType center); the exit road goes on east.";
   lot.edg_lines = {"    <edge id=\"aisle\" from=\"aisle_w\" to=\"aisle_e\" numLanes=\"1\" width=\"" +
-                       f(lot.lane_width) + "\" speed=\"" + f(kAisleSpeed_mps) + "\" spreadType=\"center\"/>",
+                       roundedNumber(lot.lane_width, kFileDecimals) + "\" speed=\"" + roundedNumber(kAisleSpeed_mps, kFileDecimals) + "\" spreadType=\"center\"/>",
                    "    <edge id=\"exit\" from=\"aisle_e\" to=\"exit_e\" numLanes=\"1\" width=\"" +
-                       f(std::min(lot.lane_width, 3.5)) + "\" speed=\"" + f(kAisleSpeed_mps) +
+                       roundedNumber(std::min(lot.lane_width, 3.5), kFileDecimals) + "\" speed=\"" + roundedNumber(kAisleSpeed_mps, kFileDecimals) +
                        "\" spreadType=\"center\"/>"};
   lot.ego_lane = "aisle_0";
   lot.ego_route = "aisle exit";
@@ -270,13 +267,13 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     for (Role r : {Role::Ego, Role::Occupied, Role::Free})
       for (Space& s : lot.spaces)
         if (s.row == row && s.role == r) order.push_back(&s);
-    add << "    <parkingArea id=\"" << rowArea(row) << "\" lane=\"aisle_0\" startPos=\"" << f(kFirstSpaceX_m - 1)
-        << "\" endPos=\"" << f(x_end + 1) << "\" roadsideCapacity=\"0\">\n";
+    add << "    <parkingArea id=\"" << rowArea(row) << "\" lane=\"aisle_0\" startPos=\"" << roundedNumber(kFirstSpaceX_m - 1, kFileDecimals)
+        << "\" endPos=\"" << roundedNumber(x_end + 1, kFileDecimals) << "\" roadsideCapacity=\"0\">\n";
     for (std::size_t i = 0; i < order.size(); ++i) {
       Space& s = *order[i];
       s.lot = static_cast<int>(i);
-      add << "        <space x=\"" << f(s.x) << "\" y=\"" << f(s.y) << "\" angle=\"" << f(s.angle) << "\" width=\""
-          << f(w) << "\" length=\"" << f(L) << "\"/> <!-- lot " << i << ": space " << spaceName(s) << " (goal_space "
+      add << "        <space x=\"" << roundedNumber(s.x, kFileDecimals) << "\" y=\"" << roundedNumber(s.y, kFileDecimals) << "\" angle=\"" << roundedNumber(s.angle, kFileDecimals) << "\" width=\""
+          << roundedNumber(w, kFileDecimals) << "\" length=\"" << roundedNumber(L, kFileDecimals) << "\"/> <!-- lot " << i << ": space " << spaceName(s) << " (goal_space "
           << s.index << "), " << roleText(s.role) << (s.index == goal.index && s.role != Role::Ego ? ", the goal" : "")
           << " -->\n";
     }
@@ -326,9 +323,9 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   }
   lot.add_comment =
       std::string(p.rows == 2 ? "Two rows" : "One row") + " of " + std::to_string(n) +
-      (angled ? " 45 degree" : " perpendicular") + " spaces (" + f(w) + " m x " + f(L) + " m), " +
-      (p.rows == 2 ? "on either side of" : "south of") + " the aisle, from x = " + f(kFirstSpaceX_m) + " to " +
-      f(x_end) + "; " + f(a) + " m stay free between the spaces' aisle-side ends" +
+      (angled ? " 45 degree" : " perpendicular") + " spaces (" + roundedNumber(w, kFileDecimals) + " m x " + roundedNumber(L, kFileDecimals) + " m), " +
+      (p.rows == 2 ? "on either side of" : "south of") + " the aisle, from x = " + roundedNumber(kFirstSpaceX_m, kFileDecimals) + " to " +
+      roundedNumber(x_end, kFileDecimals) + "; " + roundedNumber(a, kFileDecimals) + " m stay free between the spaces' aisle-side ends" +
       (p.rows == 2 ? "" : " and the kerb across") +
       ".\n     A <space> puts a parked car's front bumper at (x, y) with navigation heading 180 - angle" +
       (angled ? ": angle 45 = nose south-east (row s), 135 = nose north-east (row n), both nose in."
@@ -409,15 +406,15 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
 
   lot.nod_comment = "A straight two-way street from west to east.";
   lot.nod_lines = {"    <node id=\"street_w\" x=\"0\" y=\"0\"/>",
-                   "    <node id=\"street_e\" x=\"" + f(street_end) + "\" y=\"0\"/>"};
-  lot.edg_comment = "A two-way street, one " + f(h) +
+                   "    <node id=\"street_e\" x=\"" + roundedNumber(street_end, kFileDecimals) + "\" y=\"0\"/>"};
+  lot.edg_comment = "A two-way street, one " + roundedNumber(h, kFileDecimals) +
                     " m lane per direction. With an opposite edge netconvert puts each lane right of the centre "
                     "line: the eastbound lane is centred on y = " +
-                    f(-0.5 * h) + ", the westbound one on y = " + f(0.5 * h) + ".";
-  lot.edg_lines = {"    <edge id=\"eastbound\" from=\"street_w\" to=\"street_e\" numLanes=\"1\" width=\"" + f(h) +
-                       "\" speed=\"" + f(kStreetSpeed_mps) + "\"/>",
-                   "    <edge id=\"westbound\" from=\"street_e\" to=\"street_w\" numLanes=\"1\" width=\"" + f(h) +
-                       "\" speed=\"" + f(kStreetSpeed_mps) + "\"/>"};
+                    roundedNumber(-0.5 * h, kFileDecimals) + ", the westbound one on y = " + roundedNumber(0.5 * h, kFileDecimals) + ".";
+  lot.edg_lines = {"    <edge id=\"eastbound\" from=\"street_w\" to=\"street_e\" numLanes=\"1\" width=\"" + roundedNumber(h, kFileDecimals) +
+                       "\" speed=\"" + roundedNumber(kStreetSpeed_mps, kFileDecimals) + "\"/>",
+                   "    <edge id=\"westbound\" from=\"street_e\" to=\"street_w\" numLanes=\"1\" width=\"" + roundedNumber(h, kFileDecimals) +
+                       "\" speed=\"" + roundedNumber(kStreetSpeed_mps, kFileDecimals) + "\"/>"};
   const bool south = goal.row == 0;
   lot.ego_lane = south ? "eastbound_0" : "westbound_0";
   lot.ego_route = south ? "eastbound" : "westbound";
@@ -431,7 +428,7 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     std::ostringstream add;
     add << "    <parkingArea id=\"" << rowArea(row) << "\" lane=\"" << (row == 0 ? "eastbound_0" : "westbound_0")
         << "\" startPos=\"" << shortestNumber(S) << "\" endPos=\"" << shortestNumber(strip_end)
-        << "\" roadsideCapacity=\"" << n << "\" width=\"" << f(depth) << "\"/>";
+        << "\" roadsideCapacity=\"" << n << "\" width=\"" << roundedNumber(depth, kFileDecimals) << "\"/>";
     lot.add_lines.push_back(add.str());
     std::vector<const Space*> order;
     for (const Space& s : lot.spaces)
@@ -439,8 +436,8 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     std::sort(order.begin(), order.end(), [](const Space* x, const Space* y) { return x->lot < y->lot; });
     for (const Space* s : order)
       lot.add_lines.push_back("    <!-- " + rowArea(row) + " lot " + std::to_string(s->lot) + ": space " +
-                              spaceName(*s) + " (goal_space " + std::to_string(s->index) + "), x = " + f(s->min_x) +
-                              ".." + f(s->max_x) + ", " + roleText(s->role) +
+                              spaceName(*s) + " (goal_space " + std::to_string(s->index) + "), x = " + roundedNumber(s->min_x, kFileDecimals) +
+                              ".." + roundedNumber(s->max_x, kFileDecimals) + ", " + roleText(s->role) +
                               (s->index == goal.index && s->role != Role::Ego ? ", the goal" : "") + " -->");
   }
   const double kerb_y = h + depth + 0.5 * kStreetKerbWidth_m;
@@ -453,12 +450,12 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     lot.add_lines.push_back(
         polyLine("kerb_north", "kerb", "gray", kStreetKerbWidth_m, {{0.0, kerb_y}, {street_end, kerb_y}}, false));
   lot.add_comment =
-      std::string(p.rows == 2 ? "Parallel parking strips" : "A parallel parking strip") + " (" + f(depth) +
+      std::string(p.rows == 2 ? "Parallel parking strips" : "A parallel parking strip") + " (" + roundedNumber(depth, kFileDecimals) +
       " m deep) right of " + (p.rows == 2 ? "each lane" : "the eastbound lane") + ": " + std::to_string(n) +
       " roadside lots of " + shortestNumber(len) + " m from lane position " + shortestNumber(S) + " to " +
       shortestNumber(strip_end) + ". Lot i holds a car with its front bumper at lane position " + shortestNumber(S) +
       " + " + shortestNumber(len) + "*(i+1), half the lane plus half the strip right of the lane centre." +
-      (p.rows == 2 ? " The westbound lane runs from x = " + f(street_end) +
+      (p.rows == 2 ? " The westbound lane runs from x = " + roundedNumber(street_end, kFileDecimals) +
                          ", so its lot i is the (n-1-i)-th space from the west."
                    : "") +
       "\n     SUMO gives each parking car the first free lot: cars depart in lot order, and each free lot before the "
@@ -513,7 +510,7 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
       const long until = release + 10 * static_cast<long>(rank);
       v.xml = "    <vehicle id=\"keeper_" + spaceName(*k.space) + "\" type=\"traffic_car\" route=\"" +
               (row == 0 ? "eastbound" : "westbound") + "\" depart=\"" + tenths(v.depart) +
-              "\" departPos=\"stop\" arrivalPos=\"" + f(S + (k.space->lot + 1) * len + kKeeperArrivalPast_m) + "\">\n" +
+              "\" departPos=\"stop\" arrivalPos=\"" + roundedNumber(S + (k.space->lot + 1) * len + kKeeperArrivalPast_m, kFileDecimals) + "\">\n" +
               "        <stop parkingArea=\"" + rowArea(row) + "\" parking=\"true\" until=\"" + tenths(until) +
               "\"/>\n" + "    </vehicle>\n";
       ready = std::max(ready, until + 30);
@@ -713,11 +710,11 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
               "    </vehicle>\n";
   } else {
     ego_xml = "    <!-- The ego, standing on " + lot.ego_lane + " with its front bumper at lane position " +
-              f(keep_ego) + ", before the goal space " + spaceName(goal) + " (goal_space " +
-              std::to_string(goal.index) + ", x = " + f(goal.min_x) + ".." + f(goal.max_x) +
+              roundedNumber(keep_ego, kFileDecimals) + ", before the goal space " + spaceName(goal) + " (goal_space " +
+              std::to_string(goal.index) + ", x = " + roundedNumber(goal.min_x, kFileDecimals) + ".." + roundedNumber(goal.max_x, kFileDecimals) +
               "). -->\n"
               "    <vehicle id=\"ego\" type=\"ego_car\" depart=\"" +
-              tenths(lot.ego_depart) + "\" departPos=\"" + f(keep_ego) +
+              tenths(lot.ego_depart) + "\" departPos=\"" + roundedNumber(keep_ego, kFileDecimals) +
               "\" departSpeed=\"0\">\n"
               "        <route edges=\"" +
               lot.ego_route +
@@ -797,7 +794,7 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
      << "sumocfg: \"lot.sumocfg\"\n"
      << "ego: \"ego\"\n";
   if (goal.role == Role::Ego)
-    sc << "exit_to { lane: " << textFormatString(lot.ego_lane) << " pos_m: " << f(keep_exit) << " }\n"
+    sc << "exit_to { lane: " << textFormatString(lot.ego_lane) << " pos_m: " << roundedNumber(keep_exit, kFileDecimals) << " }\n"
        << "take_over_at_s: " << tenths(lot.take_over) << "\n";
   else
     sc << "park_in { parking_area: " << textFormatString(stop_area) << " space_index: " << goal.lot << " }\n";
@@ -806,9 +803,9 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   const Box& b = lot.boundary;
   sc << "# The area the ego may use: the "
      << (lot.parallel ? "street and the strips" : "aisle, the rows and their kerbs") << ".\n"
-     << "boundary { x: " << f(b.min_x) << " y: " << f(b.min_y) << " } boundary { x: " << f(b.max_x)
-     << " y: " << f(b.min_y) << " } boundary { x: " << f(b.max_x) << " y: " << f(b.max_y)
-     << " } boundary { x: " << f(b.min_x) << " y: " << f(b.max_y) << " }\n";
+     << "boundary { x: " << roundedNumber(b.min_x, kFileDecimals) << " y: " << roundedNumber(b.min_y, kFileDecimals) << " } boundary { x: " << roundedNumber(b.max_x, kFileDecimals)
+     << " y: " << roundedNumber(b.min_y, kFileDecimals) << " } boundary { x: " << roundedNumber(b.max_x, kFileDecimals) << " y: " << roundedNumber(b.max_y, kFileDecimals)
+     << " } boundary { x: " << roundedNumber(b.min_x, kFileDecimals) << " y: " << roundedNumber(b.max_y, kFileDecimals) << " }\n";
   writeOutputFile((dir / "scenario.pbtxt").string(), sc.str());
 
   // ---- family.txt ----

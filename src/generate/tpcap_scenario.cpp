@@ -11,6 +11,7 @@
 #include "sumo/sumo_files_writer.h"
 #include "io/input_error.h"
 #include "sumo/sumo_pose.h"
+#include "core/number_format.h"
 
 namespace hypark {
 
@@ -21,7 +22,6 @@ namespace fs = std::filesystem;
 constexpr double kRoadSpeed_mps = 5.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-std::string num(double v) { return shortestNumber(v); }
 
 void validate(const PlanProblem& p, const std::string& what) {
   auto finite = [&](double v, const std::string& field) {
@@ -95,15 +95,15 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
   // ---- road network ----
   std::ostringstream nod;
   nod << "<nodes>\n"
-      << "    <node id=\"road_begin\" x=\"" << num(front.x - L * cx) << "\" y=\"" << num(front.y - L * sy)
+      << "    <node id=\"road_begin\" x=\"" << shortestNumber(front.x - L * cx) << "\" y=\"" << shortestNumber(front.y - L * sy)
       << "\" type=\"dead_end\"/>\n"
-      << "    <node id=\"road_end\" x=\"" << num(front.x + L * cx) << "\" y=\"" << num(front.y + L * sy)
+      << "    <node id=\"road_end\" x=\"" << shortestNumber(front.x + L * cx) << "\" y=\"" << shortestNumber(front.y + L * sy)
       << "\" type=\"dead_end\"/>\n"
       << "</nodes>\n";
   std::ostringstream edg;
   edg << "<edges>\n"
       << "    <edge id=\"" << kTpcapEdgeId << "\" from=\"road_begin\" to=\"road_end\" numLanes=\"1\" speed=\""
-      << num(kRoadSpeed_mps) << "\" spreadType=\"center\"/>\n"
+      << shortestNumber(kRoadSpeed_mps) << "\" spreadType=\"center\"/>\n"
       << "</edges>\n";
   const fs::path nod_file = dir / "tpcap.nod.xml", edg_file = dir / "tpcap.edg.xml";
   writeOutputFile(nod_file.string(), nod.str());
@@ -119,10 +119,10 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
     const bool wall = o.kind == ObstacleKind::Wall;
     add << "    <poly id=\"obstacle_" << i + 1 << "\" type=\"" << kTpcapObstacleType
         << "\" color=\"160,160,160\" fill=\"" << (wall ? "0" : "1") << "\" layer=\"1\"";
-    if (wall) add << " lineWidth=\"" << num(o.width_m) << "\"";
+    if (wall) add << " lineWidth=\"" << shortestNumber(o.width_m) << "\"";
     add << " shape=\"";
     for (std::size_t k = 0; k < o.points.size(); ++k)
-      add << (k ? " " : "") << num(o.points[k].x) << "," << num(o.points[k].y);
+      add << (k ? " " : "") << shortestNumber(o.points[k].x) << "," << shortestNumber(o.points[k].y);
     add << "\"/>\n";
   }
   add << "</additional>\n";
@@ -131,15 +131,15 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
   // ---- ego ----
   std::ostringstream rou;
   rou << "<routes>\n"
-      << "    <vType id=\"" << kTpcapEgoTypeId << "\" vClass=\"passenger\" length=\"" << num(car.length_m())
-      << "\" width=\"" << num(car.width_m) << "\" maxSpeed=\"" << num(kRoadSpeed_mps) << "\">\n"
-      << "        <param key=\"hypark.wheelbase\" value=\"" << num(car.wheelbase_m) << "\"/>\n"
-      << "        <param key=\"hypark.frontOverhang\" value=\"" << num(car.front_overhang_m) << "\"/>\n"
-      << "        <param key=\"hypark.rearOverhang\" value=\"" << num(car.rear_overhang_m) << "\"/>\n"
-      << "        <param key=\"hypark.maxSteerAngle\" value=\"" << num(car.max_steer_rad * kDegPerRad) << "\"/>\n"
+      << "    <vType id=\"" << kTpcapEgoTypeId << "\" vClass=\"passenger\" length=\"" << shortestNumber(car.length_m())
+      << "\" width=\"" << shortestNumber(car.width_m) << "\" maxSpeed=\"" << shortestNumber(kRoadSpeed_mps) << "\">\n"
+      << "        <param key=\"hypark.wheelbase\" value=\"" << shortestNumber(car.wheelbase_m) << "\"/>\n"
+      << "        <param key=\"hypark.frontOverhang\" value=\"" << shortestNumber(car.front_overhang_m) << "\"/>\n"
+      << "        <param key=\"hypark.rearOverhang\" value=\"" << shortestNumber(car.rear_overhang_m) << "\"/>\n"
+      << "        <param key=\"hypark.maxSteerAngle\" value=\"" << shortestNumber(car.max_steer_rad * kDegPerRad) << "\"/>\n"
       << "    </vType>\n"
       << "    <vehicle id=\"" << kTpcapEgoId << "\" type=\"" << kTpcapEgoTypeId << "\" depart=\"0\" departPos=\""
-      << num(files.depart_pos_m) << "\" departSpeed=\"0\" departLane=\"0\">\n"
+      << shortestNumber(files.depart_pos_m) << "\" departSpeed=\"0\" departLane=\"0\">\n"
       << "        <route edges=\"" << kTpcapEdgeId << "\"/>\n"
       << "    </vehicle>\n"
       << "</routes>\n";
@@ -173,12 +173,12 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
      << "name: " << textFormatString(name) << "\n"
      << "sumocfg: \"tpcap.sumocfg\"\n"
      << "ego: " << textFormatString(kTpcapEgoId) << "\n"
-     << "goal_pose { x: " << num(goal.x) << " y: " << num(goal.y) << " angle_deg: " << num(goal.angle_deg) << " }\n"
+     << "goal_pose { x: " << shortestNumber(goal.x) << " y: " << shortestNumber(goal.y) << " angle_deg: " << shortestNumber(goal.angle_deg) << " }\n"
      << "seed: 1\n"
-     << "boundary { x: " << num(b.min_x) << " y: " << num(b.min_y) << " }\n"
-     << "boundary { x: " << num(b.max_x) << " y: " << num(b.min_y) << " }\n"
-     << "boundary { x: " << num(b.max_x) << " y: " << num(b.max_y) << " }\n"
-     << "boundary { x: " << num(b.min_x) << " y: " << num(b.max_y) << " }\n";
+     << "boundary { x: " << shortestNumber(b.min_x) << " y: " << shortestNumber(b.min_y) << " }\n"
+     << "boundary { x: " << shortestNumber(b.max_x) << " y: " << shortestNumber(b.min_y) << " }\n"
+     << "boundary { x: " << shortestNumber(b.max_x) << " y: " << shortestNumber(b.max_y) << " }\n"
+     << "boundary { x: " << shortestNumber(b.min_x) << " y: " << shortestNumber(b.max_y) << " }\n";
   writeOutputFile(files.scenario_file, sc.str());
   return files;
 }

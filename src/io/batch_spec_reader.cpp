@@ -18,6 +18,7 @@
 #include "io/proto_convert.h"
 #include "io/text_format_errors.h"
 #include "proto/hypark.pb.h"
+#include "io/input_file.h"
 
 namespace hypark {
 

@@ -1,4 +1,5 @@
 #include "io/log_json.h"
+#include "core/number_format.h"
 
 #include <google/protobuf/util/json_util.h>
 
@@ -8,18 +9,6 @@
 namespace hypark {
 
 namespace {
-
-/// printf's "-0.00" for a tiny negative value reads as a sign that is not there.
-std::string dropNegativeZero(std::string s) {
-  if (!s.empty() && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return dropNegativeZero(buf);
-}
 
 std::string orDash(const std::string& s) { return s.empty() ? "-" : s; }
 
@@ -47,11 +36,11 @@ constexpr double kPi = 3.14159265358979323846;
 std::string pose(const pb::Pose2& p) {
   // Appended piece by piece: `"(" + std::string` trips GCC 12's -Wrestrict false positive.
   std::string out = "(";
-  out += fixed(p.x(), 2);
+  out += fixedNumber(p.x(), 2);
   out += ", ";
-  out += fixed(p.y(), 2);
+  out += fixedNumber(p.y(), 2);
   out += ", ";
-  out += fixed(p.theta() * 180.0 / kPi, 1);
+  out += fixedNumber(p.theta() * 180.0 / kPi, 1);
   out += " deg)";
   return out;
 }
@@ -79,8 +68,8 @@ std::string summarizeLog(const LogReadResult& log) {
   int steps = 0, sumo_driven = 0;
   auto flushSteps = [&] {
     if (steps == 0) return;
-    details += "  steps: " + std::to_string(steps) + ", t " + fixed(first_step_t, 2) + " to " +
-               fixed(last_step_t, 2) + " s" +
+    details += "  steps: " + std::to_string(steps) + ", t " + fixedNumber(first_step_t, 2) + " to " +
+               fixedNumber(last_step_t, 2) + " s" +
                (sumo_driven > 0 ? " (" + std::to_string(sumo_driven) + " driven by SUMO after the hand-back)" : "") +
                "\n";
     if (!events.empty() || events_more > 0)
@@ -114,23 +103,23 @@ std::string summarizeLog(const LogReadResult& log) {
       case pb::LogRecord::kPlan: {
         const pb::PlanResult& res = r.plan().result();
         details += "  plan " + orDash(r.plan().request().name());
-        if (run_log) details += " at t " + fixed(r.plan().t_s(), 2) + " s";
+        if (run_log) details += " at t " + fixedNumber(r.plan().t_s(), 2) + " s";
         details += ": " + orDash(res.status());
         // An unsolved query has no path: a length of 0 would read as a result.
         if (res.solved())
           details +=
-              ", length " + fixed(res.metrics().length_m(), 2) + " m, cusps " + std::to_string(res.metrics().cusps());
+              ", length " + fixedNumber(res.metrics().length_m(), 2) + " m, cusps " + std::to_string(res.metrics().cusps());
         else
           details += ", length -, cusps -";
-        details += ", plan " + fixed(res.plan_ms(), 1) + " ms";
+        details += ", plan " + fixedNumber(res.plan_ms(), 1) + " ms";
         if (!res.solved() && !res.reason().empty()) details += " (" + res.reason() + ")";
         details += "\n";
         break;
       }
       case pb::LogRecord::kTakeOver: {
         const pb::TakeOver& t = r.take_over();
-        details += "  take_over at t " + fixed(t.t_s(), 2) + " s: start " + pose(t.start()) + ", " +
-                   fixed(t.speed_mps(), 2) + " m/s" + (t.was_parked() ? ", parked" : "") + "; goal " +
+        details += "  take_over at t " + fixedNumber(t.t_s(), 2) + " s: start " + pose(t.start()) + ", " +
+                   fixedNumber(t.speed_mps(), 2) + " m/s" + (t.was_parked() ? ", parked" : "") + "; goal " +
                    pose(t.goal()) + " " + orDash(t.goal_description()) + "\n";
         break;
       }
@@ -147,19 +136,19 @@ std::string summarizeLog(const LogReadResult& log) {
             ++events_more;
             continue;
           }
-          events += (events.empty() ? "" : ", ") + fixed(s.t_s(), 2) + " " + e;
+          events += (events.empty() ? "" : ", ") + fixedNumber(s.t_s(), 2) + " " + e;
           ++events_listed;
         }
         break;
       }
       case pb::LogRecord::kOutcome: {
         const pb::Outcome& o = r.outcome();
-        details += "  outcome: " + orDash(o.status()) + ", length " + fixed(o.length_m(), 2) + " m, cusps " +
-                   std::to_string(o.cusps()) + ", maneuver " + fixed(o.maneuver_s(), 2) + " s, yield " +
-                   fixed(o.yield_s(), 2) + " s, replans " + std::to_string(o.replans()) + ", collisions " +
+        details += "  outcome: " + orDash(o.status()) + ", length " + fixedNumber(o.length_m(), 2) + " m, cusps " +
+                   std::to_string(o.cusps()) + ", maneuver " + fixedNumber(o.maneuver_s(), 2) + " s, yield " +
+                   fixedNumber(o.yield_s(), 2) + " s, replans " + std::to_string(o.replans()) + ", collisions " +
                    std::to_string(o.collisions_hypark()) + " hypark / " + std::to_string(o.collisions_sumo()) +
-                   " sumo, final error " + fixed(o.final_pos_err_m(), 2) + " m / " +
-                   fixed(o.final_heading_err_deg(), 1) + " deg";
+                   " sumo, final error " + fixedNumber(o.final_pos_err_m(), 2) + " m / " +
+                   fixedNumber(o.final_heading_err_deg(), 1) + " deg";
         if (!o.reason().empty()) details += " (" + o.reason() + ")";
         details += "\n";
         break;

@@ -6,6 +6,7 @@
 
 #include "io/input_error.h"
 #include "io/log_writer.h"
+#include "io/input_file.h"
 
 namespace hypark {
 

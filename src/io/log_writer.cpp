@@ -35,7 +35,7 @@ LogWriter::LogWriter(const std::string& path) : path_(path) {
   // record is written, so a run refused before it (a broken scenario file)
   // loses nothing. Opening now still finds an unwritable path up front.
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError("cannot write log " + path_ + ": " + std::strerror(errno));
+  if (fd_ < 0) throw OutputError("cannot write log " + path_ + ": " + std::strerror(errno));
 }
 
 LogWriter::~LogWriter() {
@@ -139,7 +139,7 @@ void LogWriter::writeRecord(const std::string& record_bytes) {
     // A device (/dev/stdout, /dev/full) or a pipe cannot be truncated, and need not be.
     struct stat st {};
     if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode) && ::ftruncate(fd_, 0) != 0)
-      throw InputError("cannot write log " + path_ + ": " + std::strerror(errno));
+      throw OutputError("cannot write log " + path_ + ": " + std::strerror(errno));
     started_ = true;
   }
   std::size_t done = 0;
@@ -147,7 +147,7 @@ void LogWriter::writeRecord(const std::string& record_bytes) {
     const ssize_t n = ::write(fd_, buf.data() + done, buf.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw InputError("cannot write log " + path_ + ": " + std::strerror(errno));
+      throw OutputError("cannot write log " + path_ + ": " + std::strerror(errno));
     }
     done += static_cast<std::size_t>(n);
   }

@@ -14,17 +14,12 @@
 #include "io/text_format_errors.h"
 #include "plan/cost_model.h"
 #include "proto/hypark.pb.h"
+#include "core/number_format.h"
+#include "io/input_file.h"
 
 namespace hypark {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
 
 }  // namespace
 
@@ -33,15 +28,15 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
   if (s.sumocfg.empty()) throw fail("sumocfg is missing (the SUMO configuration file)");
   if (s.ego.empty()) throw fail("ego is missing (the id of the vehicle hypark drives)");
   auto finite = [&](double v, const std::string& field) {
-    if (!std::isfinite(v)) throw fail(field + " " + num(v) + " is not finite");
+    if (!std::isfinite(v)) throw fail(field + " " + shortestNumber(v) + " is not finite");
   };
   auto positive = [&](double v, const std::string& field) {
     finite(v, field);
-    if (v <= 0.0) throw fail(field + " must be > 0, got " + num(v));
+    if (v <= 0.0) throw fail(field + " must be > 0, got " + shortestNumber(v));
   };
   auto nonNegative = [&](double v, const std::string& field) {
     finite(v, field);
-    if (v < 0.0) throw fail(field + " must be >= 0, got " + num(v));
+    if (v < 0.0) throw fail(field + " must be >= 0, got " + shortestNumber(v));
   };
   switch (s.goal.index()) {
     case 0: throw fail("no goal: give park_in, goal_pose or exit_to");
@@ -97,7 +92,7 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
   if (!s.boundary.empty()) {
     if (const std::string d = polygonDefect(s.boundary); !d.empty()) throw fail("boundary " + d);
     if (const auto* g = std::get_if<GoalPose>(&s.goal); g && !containsPoint(s.boundary, {g->x, g->y}))
-      throw fail("goal_pose (" + num(g->x) + ", " + num(g->y) +
+      throw fail("goal_pose (" + shortestNumber(g->x) + ", " + shortestNumber(g->y) +
                  ") lies outside the boundary polygon (the area the ego may use)");
   }
 }

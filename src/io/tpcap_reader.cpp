@@ -11,6 +11,7 @@
 #include "core/polygon.h"
 #include "io/input_error.h"
 #include "io/problem_reader.h"
+#include "io/input_file.h"
 
 namespace hypark {
 

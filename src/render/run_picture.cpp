@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "render/svg_draw.h"
+#include "core/number_format.h"
 
 namespace hypark {
 
@@ -150,13 +151,6 @@ Point2 centroid(const Footprint& fp) {
   return c;
 }
 
-std::string fixed(double v, int decimals) {
-  std::ostringstream o;
-  o.precision(decimals);
-  o << std::fixed << v;
-  return o.str();
-}
-
 // `suffix` keeps the ids unique when several plans are drawn (the animation).
 void drawPlan(std::ostringstream& o, const Canvas& cv, const PlanResult& result, const std::string& suffix = "") {
   o << "<g id='input-paths" << suffix << "'>\n";
@@ -248,7 +242,7 @@ std::string planText(const RunRecord& run, const LoggedPlan* plan) {
 
 std::string timeText(const RunRecord& run, double t_s) {
   const RunSpan span = runSpan(run);
-  std::string text = "t = " + fixed(t_s, 2) + " s (run " + fixed(span.begin_s, 2) + "–" + fixed(span.end_s, 2) + " s)";
+  std::string text = "t = " + fixedNumber(t_s, 2) + " s (run " + fixedNumber(span.begin_s, 2) + "–" + fixedNumber(span.end_s, 2) + " s)";
   const RunStep* step = lastAtOrBefore(run.steps, t_s);
   if (step && step->holding) text += ", holding for traffic";
   if (step && step->arrived) text += ", the ego has arrived";
@@ -312,7 +306,7 @@ struct Interval {
 
 // keyTimes are fractions of the duration; six decimals resolve a 0.1 s step
 // of runs up to days long.
-std::string keyTime(double at_s, double dur_s) { return fixed(std::clamp(at_s / dur_s, 0.0, 1.0), 6); }
+std::string keyTime(double at_s, double dur_s) { return fixedNumber(std::clamp(at_s / dur_s, 0.0, 1.0), 6); }
 
 // Adds one value and its keyTime to the ';'-separated lists of an animation.
 void appendKeyframe(std::string& values, std::string& times, std::string_view value, std::string_view time) {
@@ -337,7 +331,7 @@ std::string visibilityAnimation(const std::vector<Interval>& shown, double dur_s
   }
   std::string values, times;
   for (const auto& [at_s, value] : changes) appendKeyframe(values, times, value, keyTime(at_s, dur_s));
-  return "<animate attributeName='visibility' calcMode='discrete' dur='" + fixed(dur_s, 3) +
+  return "<animate attributeName='visibility' calcMode='discrete' dur='" + fixedNumber(dur_s, 3) +
          "s' fill='freeze' values='" + values + "' keyTimes='" + times + "'/>";
 }
 
@@ -361,7 +355,7 @@ std::string stepAnimation(const char* attribute, const std::vector<Keyframe>& fr
     if (i + 1 < frames.size() && frames[i + 1].at_s <= frames[i].at_s + kTimeEps) continue;
     appendKeyframe(values, times, frames[i].value, values.empty() ? "0" : keyTime(frames[i].at_s, dur_s));
   }
-  return "<animate attributeName='" + std::string(attribute) + "' calcMode='discrete' dur='" + fixed(dur_s, 3) +
+  return "<animate attributeName='" + std::string(attribute) + "' calcMode='discrete' dur='" + fixedNumber(dur_s, 3) +
          "s' fill='freeze' values='" + values + "' keyTimes='" + times + "'/>";
 }
 
@@ -453,8 +447,8 @@ std::vector<VehicleTrack> vehicleTracks(const Canvas& cv, const RunRecord& run, 
       const double at = run.steps[k].t_s - span.begin_s;
       const Point2 c = centroid(v.footprint);
       it->points.push_back({at, cv.points({v.footprint.begin(), v.footprint.end()})});
-      it->label_x.push_back({at, fixed(cv.x(c.x), 2)});
-      it->label_y.push_back({at, fixed(cv.y(c.y), 2)});
+      it->label_x.push_back({at, fixedNumber(cv.x(c.x), 2)});
+      it->label_y.push_back({at, fixedNumber(cv.y(c.y), 2)});
       addShown(it->shown, stepInterval(run, k, span));
     }
   return tracks;
@@ -481,7 +475,7 @@ void animateClock(std::ostringstream& o, Legend& legend, const RunSpan& span) {
   o << "<g id='clock'>\n<rect x='" << x << "' y='" << y - 11 << "' width='" << w
     << "' height='12' fill='none' stroke='#999'/>\n<rect x='" << x << "' y='" << y - 11
     << "' width='0' height='12' fill='" << kExecuted
-    << "' fill-opacity='0.5'><animate attributeName='width' from='0' to='" << w << "' dur='" << fixed(dur, 3)
+    << "' fill-opacity='0.5'><animate attributeName='width' from='0' to='" << w << "' dur='" << fixedNumber(dur, 3)
     << "s' fill='freeze'/></rect>\n";
   const std::vector<double> ticks = frameTimes(span, 1.0);
   for (std::size_t i = 0; i < ticks.size(); ++i) {
@@ -489,7 +483,7 @@ void animateClock(std::ostringstream& o, Legend& legend, const RunSpan& span) {
     const double to = i + 1 < ticks.size() ? ticks[i + 1] - span.begin_s : dur;
     const std::vector<Interval> shown{{from, to}};
     o << "<text x='" << x + w + 10 << "' y='" << y << "' font-size='14'" << initialVisibility(shown) << ">"
-      << visibilityAnimation(shown, dur) << "t = " << fixed(ticks[i], 1) << " s</text>\n";
+      << visibilityAnimation(shown, dur) << "t = " << fixedNumber(ticks[i], 1) << " s</text>\n";
   }
   o << "</g>\n";
   legend.next();
@@ -510,7 +504,7 @@ RunSpan runSpan(const RunRecord& run) {
 }
 
 std::vector<double> frameTimes(const RunSpan& span, double interval_s) {
-  if (!(interval_s > 0)) throw std::invalid_argument("frame interval " + fixed(interval_s, 3) + " s is not positive");
+  if (!(interval_s > 0)) throw std::invalid_argument("frame interval " + fixedNumber(interval_s, 3) + " s is not positive");
   std::vector<double> times;
   // Counted in whole intervals so that rounding does not drift over long runs.
   for (long i = 0; span.begin_s + static_cast<double>(i) * interval_s <= span.end_s + kTimeEps; ++i)
@@ -522,8 +516,8 @@ std::vector<double> frameTimes(const RunSpan& span, double interval_s) {
 std::string renderRunSvg(const RunRecord& run, double t_s, const RunPictureOptions& options) {
   const RunSpan span = runSpan(run);
   if (!span.contains(t_s))
-    throw std::invalid_argument("time " + fixed(t_s, 2) + " s is outside the run (" + fixed(span.begin_s, 2) + "–" +
-                                fixed(span.end_s, 2) + " s)");
+    throw std::invalid_argument("time " + fixedNumber(t_s, 2) + " s is outside the run (" + fixedNumber(span.begin_s, 2) + "–" +
+                                fixedNumber(span.end_s, 2) + " s)");
   const View view = viewOf(run, options.pixels_per_m);
   const Canvas& cv = view.canvas;
   const CarModel car = egoCar(run);
@@ -545,7 +539,7 @@ std::string renderRunSvg(const RunRecord& run, double t_s, const RunPictureOptio
   o << "</g>\n";
   if (const std::optional<Pose2> ego = egoAt(run, t_s)) {
     openEgo(o, cv, car, *ego);
-    o << "<title>ego at t = " << fixed(t_s, 2) << " s</title></polygon>\n";
+    o << "<title>ego at t = " << fixedNumber(t_s, 2) << " s</title></polygon>\n";
   }
   o << "<g id='legend'>\n";
   Legend legend(view);

@@ -12,17 +12,11 @@
 #include "sumo/parking_area_xml.h"
 #include "sumo/sumo_pose.h"
 #include "sumo/sumo_session.h"
+#include "core/number_format.h"
 
 namespace hypark {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
 
 bool has(const std::vector<std::string>& events, const std::string& e) {
   return std::find(events.begin(), events.end(), e) != events.end();
@@ -61,9 +55,9 @@ class Replay {
     r.max_angle_err_rad = std::max(r.max_angle_err_rad, dang);
     ++r.steps_compared;
     if (dpos <= tol_.position_m && dang <= tol_.angle_rad) return true;
-    r.first_divergence = "t = " + num(t) + " s: SUMO reports the ego at (" + num(p.x) + ", " + num(p.y) + ", " +
-                         num(angle) + " deg), the log has (" + num(logged.x) + ", " + num(logged.y) + ", " +
-                         num(logged.angle_deg) + " deg)";
+    r.first_divergence = "t = " + shortestNumber(t) + " s: SUMO reports the ego at (" + shortestNumber(p.x) + ", " + shortestNumber(p.y) + ", " +
+                         shortestNumber(angle) + " deg), the log has (" + shortestNumber(logged.x) + ", " + shortestNumber(logged.y) + ", " +
+                         shortestNumber(logged.angle_deg) + " deg)";
     return false;
   }
 
@@ -81,7 +75,7 @@ class Replay {
     const TakeOver& take = *log_.take_over;
     while (sumo.time_s() < take.t_s - 1e-9) sumo.step();
     if (!present(ego_)) {
-      r.first_divergence = "t = " + num(sumo.time_s()) + " s: the ego \"" + ego_ + "\" is not in the simulation at the take-over";
+      r.first_divergence = "t = " + shortestNumber(sumo.time_s()) + " s: the ego \"" + ego_ + "\" is not in the simulation at the take-over";
       return r;
     }
     if (!compare(take.t_s, take.start_sumo, r)) return r;
@@ -100,7 +94,7 @@ class Replay {
       }
       sumo.step();
       if (std::abs(sumo.time_s() - s.t_s) > 1e-9) {
-        r.first_divergence = "simulation time " + num(sumo.time_s()) + " s where the log has " + num(s.t_s) + " s";
+        r.first_divergence = "simulation time " + shortestNumber(sumo.time_s()) + " s where the log has " + shortestNumber(s.t_s) + " s";
         return r;
       }
       for (const libsumo::TraCICollision& c : libsumo::Simulation::getCollisions()) {
@@ -114,14 +108,14 @@ class Replay {
       if (s.arrived) {
         const auto arrived = libsumo::Simulation::getArrivedIDList();
         if (std::find(arrived.begin(), arrived.end(), ego_) == arrived.end()) {
-          r.first_divergence = "t = " + num(s.t_s) + " s: the log has the ego arriving, SUMO does not";
+          r.first_divergence = "t = " + shortestNumber(s.t_s) + " s: the log has the ego arriving, SUMO does not";
           return r;
         }
         continue;
       }
       if (!present(ego_)) {
-        r.first_divergence = "t = " + num(s.t_s) + " s: SUMO lost the ego, the log has it at (" +
-                             num(s.reported_sumo.x) + ", " + num(s.reported_sumo.y) + ")";
+        r.first_divergence = "t = " + shortestNumber(s.t_s) + " s: SUMO lost the ego, the log has it at (" +
+                             shortestNumber(s.reported_sumo.x) + ", " + shortestNumber(s.reported_sumo.y) + ")";
         return r;
       }
       if (!compare(s.t_s, s.reported_sumo, r)) return r;
@@ -139,7 +133,7 @@ class Replay {
         const double err = std::hypot(end.x - take.goal.x, end.y - take.goal.y);
         if ((o.status == RunStatus::Parked || o.status == RunStatus::Exited) &&
             std::abs(err - o.final_pos_err_m) > tol_.position_m) {
-          r.first_divergence = "final position error " + num(err) + " m, the log has " + num(o.final_pos_err_m) + " m";
+          r.first_divergence = "final position error " + shortestNumber(err) + " m, the log has " + shortestNumber(o.final_pos_err_m) + " m";
           return r;
         }
       }
@@ -168,7 +162,7 @@ std::string replanDifference(const RunRecord& log) {
   for (std::size_t i = 0; i < log.plans.size(); ++i) {
     const LoggedPlan& p = log.plans[i];
     const PlanResult again = planManeuver(p.problem, p.config);
-    const std::string which = "plan " + std::to_string(i + 1) + " (t = " + num(p.t_s) + " s): ";
+    const std::string which = "plan " + std::to_string(i + 1) + " (t = " + shortestNumber(p.t_s) + " s): ";
     if (again.status != p.result.status) {
       // The run decides an occupied goal space itself, before planning.
       if (p.result.status == PlanStatus::GoalInCollision && p.result.reason.find("occupied") != std::string::npos)

@@ -1,4 +1,5 @@
 #include "sumo/sumo_files_writer.h"
+#include "core/number_format.h"
 
 #include <sys/wait.h>
 
@@ -13,12 +14,6 @@
 #include <vector>
 
 namespace hypark {
-
-std::string shortestNumber(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v + 0.0);
-  return std::string(buf, r.ptr);
-}
 
 std::string textFormatString(const std::string& s) {
   std::string out = "\"";

@@ -10,7 +10,6 @@ namespace hypark {
 // lot_generator).
 
 /// Shortest text that reads back as the same double ("-0" becomes "0").
-std::string shortestNumber(double v);
 
 /// A string literal of the protobuf text format.
 std::string textFormatString(const std::string& s);

@@ -15,6 +15,7 @@
 
 #include "io/log_reader.h"
 #include "support/hypark_command.h"
+#include "core/number_format.h"
 
 namespace hypark {
 namespace {
@@ -24,15 +25,9 @@ using test::CommandRun;
 using test::runHypark;
 using test::tempPath;
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 std::string pose(const pb::Pose2& p) {
   std::string out = "(";  // not `"(" + std::string`: GCC 12's -Wrestrict false positive
-  out += fixed(p.x(), 2) + ", " + fixed(p.y(), 2) + ", " + fixed(p.theta() * 180.0 / M_PI, 1) + " deg)";
+  out += fixedNumber(p.x(), 2) + ", " + fixedNumber(p.y(), 2) + ", " + fixedNumber(p.theta() * 180.0 / M_PI, 1) + " deg)";
   return out;
 }
 
@@ -109,13 +104,13 @@ TEST_F(InspectRunLog, SummaryShowsHeaderCountsTakeOverPlansAndOutcome) {
   const pb::TakeOver& t = log.records[1].take_over();
   ASSERT_TRUE(log.records[1].has_take_over());
   EXPECT_EQ(lineStarting(out, "  take_over "),
-            "  take_over at t " + fixed(t.t_s(), 2) + " s: start " + pose(t.start()) + ", " +
-                fixed(t.speed_mps(), 2) + " m/s" + (t.was_parked() ? ", parked" : "") + "; goal " + pose(t.goal()) +
+            "  take_over at t " + fixedNumber(t.t_s(), 2) + " s: start " + pose(t.start()) + ", " +
+                fixedNumber(t.speed_mps(), 2) + " m/s" + (t.was_parked() ? ", parked" : "") + "; goal " + pose(t.goal()) +
                 " " + t.goal_description());
   EXPECT_TRUE(t.was_parked());  // the garage's ego starts in its space
   EXPECT_NE(t.goal_description().find("garage_aisle_0"), std::string::npos) << t.goal_description();
 
-  const std::string plan = lineStarting(out, "  plan garage at t " + fixed(t.t_s(), 2) + " s: solved, length ");
+  const std::string plan = lineStarting(out, "  plan garage at t " + fixedNumber(t.t_s(), 2) + " s: solved, length ");
   EXPECT_NE(plan.find(" ms"), std::string::npos) << plan;
 
   const std::string steps = lineStarting(out, "  steps: " + std::to_string(counts[R::kStep]) + ", t ");
@@ -128,10 +123,10 @@ TEST_F(InspectRunLog, SummaryShowsHeaderCountsTakeOverPlansAndOutcome) {
   ASSERT_TRUE(log.records.back().has_outcome());
   EXPECT_EQ(o.status(), "exited");
   EXPECT_EQ(lineStarting(out, "  outcome: "),
-            "  outcome: exited, length " + fixed(o.length_m(), 2) + " m, cusps " + std::to_string(o.cusps()) +
-                ", maneuver " + fixed(o.maneuver_s(), 2) + " s, yield " + fixed(o.yield_s(), 2) + " s, replans " +
+            "  outcome: exited, length " + fixedNumber(o.length_m(), 2) + " m, cusps " + std::to_string(o.cusps()) +
+                ", maneuver " + fixedNumber(o.maneuver_s(), 2) + " s, yield " + fixedNumber(o.yield_s(), 2) + " s, replans " +
                 std::to_string(o.replans()) + ", collisions 0 hypark / 0 sumo, final error " +
-                fixed(o.final_pos_err_m(), 2) + " m / " + fixed(o.final_heading_err_deg(), 1) + " deg");
+                fixedNumber(o.final_pos_err_m(), 2) + " m / " + fixedNumber(o.final_heading_err_deg(), 1) + " deg");
   EXPECT_EQ(out.find("warning"), std::string::npos) << out;
   // The order: header, counts, then the records' lines in file order.
   EXPECT_LT(out.find("records: "), out.find("  take_over "));

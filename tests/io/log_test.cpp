@@ -312,18 +312,18 @@ TEST_F(Log, EmptyOrMissingFileIsAnInputError) {
   EXPECT_NE(errorOf(path("missing.hlog")).find(path("missing.hlog")), std::string::npos);
 }
 
-TEST_F(Log, WritingToAFullDeviceIsAnInputError) {
+TEST_F(Log, WritingToAFullDeviceIsAnOutputError) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   LogWriter w("/dev/full");
   try {
     w.writeHeader({"hypark"}, "0.1.0");
     FAIL() << "no exception";
-  } catch (const InputError& e) {
+  } catch (const OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot write log /dev/full"), std::string::npos) << e.what();
   }
 }
 
-TEST_F(Log, UnopenablePathIsAnInputError) { EXPECT_THROW(LogWriter(path("no/such/dir/run.hlog")), InputError); }
+TEST_F(Log, UnopenablePathIsAnOutputError) { EXPECT_THROW(LogWriter(path("no/such/dir/run.hlog")), OutputError); }
 
 TEST_F(Log, AnEarlierLogSurvivesAWriterThatWritesNothing) {
   const std::string file = path("kept.hlog");

@@ -8,16 +8,11 @@
 
 #include "core/sample_quantile.h"
 #include "render/svg_draw.h"
+#include "core/number_format.h"
 
 namespace hypark::bench {
 
-std::string fixedNumber(double v, int decimals) {
-  if (!std::isfinite(v)) return "—";
-  std::ostringstream o;
-  o.imbue(std::locale::classic());
-  o << std::fixed << std::setprecision(decimals) << v;
-  return o.str();
-}
+std::string tableNumber(double v, int decimals) { return std::isfinite(v) ? fixedNumber(v, decimals) : "—"; }
 
 namespace {
 
@@ -34,8 +29,6 @@ std::vector<std::string> problemsOf(const std::vector<PlannerSummary>& all) {
     if (std::find(out.begin(), out.end(), s.problem) == out.end()) out.push_back(s.problem);
   return out;
 }
-
-std::string num(double v, int decimals) { return fixedNumber(v, decimals); }
 
 // A target's verdict: met, missed, or not decidable (a side has no solution).
 enum class Verdict { Met, Missed, Undecided };
@@ -94,10 +87,10 @@ std::string markdownReport(const std::vector<PlannerSummary>& all, const std::ve
     auto succ = [](const PlannerSummary* s) {
       return s ? std::to_string(s->successes) + "/" + std::to_string(s->runs) : std::string("—");
     };
-    auto len = [](const PlannerSummary* s) { return s && s->successes ? num(s->median_length_m, 2) : "—"; };
-    auto ms = [](const PlannerSummary* s) { return s && s->successes ? num(s->median_ms, 0) : "—"; };
+    auto len = [](const PlannerSummary* s) { return s && s->successes ? tableNumber(s->median_length_m, 2) : "—"; };
+    auto ms = [](const PlannerSummary* s) { return s && s->successes ? tableNumber(s->median_ms, 0) : "—"; };
     rows << "| " << p << " | " << succ(h) << " / " << succ(rc) << " " << mark(v1) << " | "
-         << (h->successes ? num(h->median_cusps, 1) : "—") << " / " << num(ompl_cusps, 1) << " " << mark(v2) << " | "
+         << (h->successes ? tableNumber(h->median_cusps, 1) : "—") << " / " << tableNumber(ompl_cusps, 1) << " " << mark(v2) << " | "
          << len(h) << " (" << len(hs) << ") / " << len(rs) << " " << mark(v3a) << " | " << len(ref) << " "
          << mark(v3b) << " | " << ms(h) << " / " << ms(rc) << " " << mark(v4) << " |\n";
   }
@@ -126,13 +119,13 @@ std::string markdownReport(const std::vector<PlannerSummary>& all, const std::ve
     const PlannerSummary* any = nullptr;
     for (const PlannerLabel& pl : planners)
       if (!any) any = find(all, p, pl.id);
-    md << "| " << p << " | " << (any ? num(any->rs_bound_m, 2) : "—") << " |";
+    md << "| " << p << " | " << (any ? tableNumber(any->rs_bound_m, 2) : "—") << " |";
     for (const PlannerLabel& pl : planners) {
       const PlannerSummary* s = find(all, p, pl.id);
       if (!s) md << " — |";
       else if (s->successes == 0) md << " 0/" << s->runs << " |";
       else
-        md << ' ' << num(s->median_length_m, 2) << " / " << num(s->median_cusps, 1) << " (" << s->successes << '/'
+        md << ' ' << tableNumber(s->median_length_m, 2) << " / " << tableNumber(s->median_cusps, 1) << " (" << s->successes << '/'
            << s->runs << ") |";
     }
     md << "\n";
@@ -149,10 +142,10 @@ std::string markdownReport(const std::vector<PlannerSummary>& all, const std::ve
       if (!s) continue;
       const bool any = s->successes > 0;
       md << "| " << p << " | " << pl.label << " | " << s->successes << "/" << s->runs << " | " << s->checker_failures
-         << " | " << (any ? num(s->median_ms, 0) : "—") << " | " << (any ? num(s->p95_ms, 0) : "—") << " | "
-         << (any ? num(s->median_length_m, 2) : "—") << " | " << (any ? num(s->median_length_ratio, 2) : "—")
-         << " | " << (any ? num(s->median_cusps, 1) : "—") << " | " << (any ? num(s->median_reverse_m, 2) : "—")
-         << " | " << (any ? num(s->median_clearance_m, 2) : "—") << " |\n";
+         << " | " << (any ? tableNumber(s->median_ms, 0) : "—") << " | " << (any ? tableNumber(s->p95_ms, 0) : "—") << " | "
+         << (any ? tableNumber(s->median_length_m, 2) : "—") << " | " << (any ? tableNumber(s->median_length_ratio, 2) : "—")
+         << " | " << (any ? tableNumber(s->median_cusps, 1) : "—") << " | " << (any ? tableNumber(s->median_reverse_m, 2) : "—")
+         << " | " << (any ? tableNumber(s->median_clearance_m, 2) : "—") << " |\n";
     }
   return md.str();
 }
@@ -200,7 +193,7 @@ std::string metricPlotSvg(const std::vector<RunRow>& rows, const std::vector<Pla
     const double v = y_min + (y_max - y_min) * k / ticks;
     o << "<line x1='" << left << "' x2='" << left + band * problems.size() << "' y1='" << y(v) << "' y2='" << y(v)
       << "' stroke='#e4e4e4'/><text x='" << left - 6 << "' y='" << y(v) + 4 << "' text-anchor='end'>"
-      << (metric == "cusps" ? num(v, 0) : num(v, 2)) << "</text>\n";
+      << (metric == "cusps" ? tableNumber(v, 0) : tableNumber(v, 2)) << "</text>\n";
   }
   o << "<text x='18' y='" << top + plot_h / 2 << "' transform='rotate(-90 18 " << top + plot_h / 2
     << ")' text-anchor='middle'>" << (metric == "cusps" ? "cusps per path" : "length / RS bound") << "</text>\n";

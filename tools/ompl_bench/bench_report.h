@@ -27,9 +27,9 @@ struct TargetPlanners {
   std::vector<std::string> ompl{"ompl_rrtc_simplify", "ompl_rrtstar_eqtime", "ompl_rrtc6_ph", "ompl_bitstar_10s"};
 };
 
-/// `v` with `decimals` decimals in the C locale, "—" when not finite (the
-/// report tables' one number format).
-std::string fixedNumber(double v, int decimals);
+/// A table cell: `v` with `decimals` decimals (core's fixedNumber), "—" when
+/// there is no value (not finite: nothing solved).
+std::string tableNumber(double v, int decimals);
 
 /// The report's markdown: `preamble` (machine, versions, command), the
 /// targets per problem with how many problems meet each, and the full table

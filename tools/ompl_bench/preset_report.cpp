@@ -14,8 +14,6 @@ namespace hypark::bench {
 
 namespace {
 
-std::string num(double v, int decimals) { return fixedNumber(v, decimals); }
-
 std::string labelOf(const std::vector<PlannerLabel>& planners, const std::string& id) {
   for (const PlannerLabel& p : planners)
     if (p.id == id) return p.label;
@@ -65,9 +63,9 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
       }
       const double d = median(problem, id, [](const RunRow& r) { return r.duration_s; });
       lowest_duration = std::min(lowest_duration, d);
-      md << ' ' << num(median(problem, id, [](const RunRow& r) { return r.length_m; }), 2) << " / "
-         << num(median(problem, id, [](const RunRow& r) { return double(r.cusps); }), 1) << " / "
-         << num(median(problem, id, [](const RunRow& r) { return r.reverse_length_m; }), 2) << " / " << num(d, 1)
+      md << ' ' << tableNumber(median(problem, id, [](const RunRow& r) { return r.length_m; }), 2) << " / "
+         << tableNumber(median(problem, id, [](const RunRow& r) { return double(r.cusps); }), 1) << " / "
+         << tableNumber(median(problem, id, [](const RunRow& r) { return r.reverse_length_m; }), 2) << " / " << tableNumber(d, 1)
          << " |";
     }
     // Seed by seed.
@@ -84,9 +82,9 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
       if (len_ok && cusp_ok && rev_ok) {
         ++met;
       } else if (first_miss.empty()) {
-        first_miss = "seed " + std::to_string(seed) + ": " + num(d->length_m, 1) + " m/" + std::to_string(d->cusps) +
-                     " c/" + num(d->reverse_length_m, 1) + " m rev vs " + num(sh.length_m, 1) + "/" +
-                     std::to_string(sh.cusps) + "/" + num(sh.reverse_length_m, 1);
+        first_miss = "seed " + std::to_string(seed) + ": " + tableNumber(d->length_m, 1) + " m/" + std::to_string(d->cusps) +
+                     " c/" + tableNumber(d->reverse_length_m, 1) + " m rev vs " + tableNumber(sh.length_m, 1) + "/" +
+                     std::to_string(sh.cusps) + "/" + tableNumber(sh.reverse_length_m, 1);
       }
     }
     pairs_met += met, pairs += n;
@@ -95,7 +93,7 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
     if (std::isfinite(def_d) && std::isfinite(lowest_duration)) {
       const bool yes = def_d <= 1.1 * lowest_duration + 1e-9;
       ++duration_n, duration_met += yes;
-      md << ' ' << num(def_d, 1) << " / " << num(lowest_duration, 1) << (yes ? " yes" : " **no**") << " |";
+      md << ' ' << tableNumber(def_d, 1) << " / " << tableNumber(lowest_duration, 1) << (yes ? " yes" : " **no**") << " |";
     } else {
       md << " n/a |";
     }
@@ -109,7 +107,7 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
     if (std::isfinite(sh_len) && std::isfinite(best_other)) {
       const bool yes = sh_len <= best_other + 1e-9;
       ++length_n, length_met += yes;
-      md << ' ' << num(sh_len, 2) << " / " << num(best_other, 2) << (yes ? " yes" : " **no**") << " |\n";
+      md << ' ' << tableNumber(sh_len, 2) << " / " << tableNumber(best_other, 2) << (yes ? " yes" : " **no**") << " |\n";
     } else {
       md << " n/a |\n";
     }
@@ -151,8 +149,8 @@ std::string tradeoffSvg(const std::vector<RunRow>& rows, const std::string& prob
     << "' fill='none' stroke='#999'/>\n";
   for (int k = 0; k <= 4; ++k) {
     const double xv = x0 + (x1 - x0) * k / 4, yv = y0 + (y1 - y0) * k / 4;
-    o << "<text x='" << px(xv) << "' y='" << top + h + 14 << "' text-anchor='middle'>" << num(xv, 1) << "</text>"
-      << "<text x='" << left - 6 << "' y='" << py(yv) + 4 << "' text-anchor='end'>" << num(yv, 1) << "</text>\n";
+    o << "<text x='" << px(xv) << "' y='" << top + h + 14 << "' text-anchor='middle'>" << tableNumber(xv, 1) << "</text>"
+      << "<text x='" << left - 6 << "' y='" << py(yv) + 4 << "' text-anchor='end'>" << tableNumber(yv, 1) << "</text>\n";
   }
   o << "<text x='" << left + w / 2 << "' y='" << top + h + 32 << "' text-anchor='middle'>path length m</text>\n"
     << "<text x='16' y='" << top + h / 2 << "' transform='rotate(-90 16 " << top + h / 2
