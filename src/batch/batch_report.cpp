@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "io/output_file.h"
+#include "render/svg_chart.h"
 #include "render/svg_draw.h"
 #include "core/number_format.h"
 
@@ -185,140 +186,11 @@ void familySection(std::ostringstream& md, const std::string& family, const std:
 constexpr double kLeft = 80, kTop = 56, kPlotH = 300;
 const std::array<const char*, 4> kDashes{"", "8,4", "2,3", "10,3,2,3"};
 
-const char* colour(std::size_t i) { return svg::kInputColours[i % svg::kInputColours.size()]; }
+using svg::LegendEntry;
+using svg::ValueAxis;
+using Axis = ValueAxis;
 
-/// A value axis, linear or base-10 logarithmic, mapped onto pixels p0..p1.
-struct Axis {
-  double lo{0}, hi{1};
-  bool log{false};
-  double p0{0}, p1{1};
-  double map(double v) const {
-    const double t = log ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo)) : (v - lo) / (hi - lo);
-    return p0 + std::clamp(t, 0.0, 1.0) * (p1 - p0);
-  }
-};
-
-double pow10(int k) {
-  double p = 1;
-  for (int i = 0; i < std::abs(k); ++i) p *= 10;
-  return k >= 0 ? p : 1 / p;
-}
-
-/// 1, 2 or 5 times a power of ten, at least `raw`.
-double niceStep(double raw) {
-  const int k = static_cast<int>(std::floor(std::log10(raw)));
-  for (const double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * pow10(k) >= raw * (1 - 1e-12)) return m * pow10(k);
-  return 10 * pow10(k);
-}
-
-/// A linear axis from `lo` to a round number at or above `max`.
-Axis linearAxis(double lo, double max, bool integer_steps = false) {
-  Axis a;
-  a.lo = lo;
-  double step = niceStep(std::max(max - lo, 1e-9) / 5);
-  if (integer_steps) step = std::max(step, 1.0);
-  a.hi = lo + std::ceil((max - lo) / step - 1e-9) * step;
-  if (a.hi <= a.lo) a.hi = a.lo + step;
-  return a;
-}
-
-std::vector<std::pair<double, std::string>> ticks(const Axis& a) {
-  std::vector<std::pair<double, std::string>> out;
-  if (a.log) {
-    const int k0 = static_cast<int>(std::lround(std::log10(a.lo))), k1 = static_cast<int>(std::lround(std::log10(a.hi)));
-    for (int k = k0; k <= k1; ++k)
-      for (const double m : {1.0, 2.0, 5.0}) {
-        if (m != 1 && k1 - k0 > 2) continue;  // intermediate ticks only over a few decades
-        const double v = k >= 0 ? m * pow10(k) : m / pow10(-k);
-        if (v >= a.lo * (1 - 1e-9) && v <= a.hi * (1 + 1e-9)) out.push_back({v, shortestNumber(v)});
-      }
-    return out;
-  }
-  const double step = niceStep((a.hi - a.lo) / 5);
-  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-  for (int i = 0;; ++i) {
-    const double v = a.lo + i * step;
-    if (v > a.hi + step * 1e-9) break;
-    out.push_back({v, fixedNumber(v, decimals)});
-  }
-  return out;
-}
-
-std::ostringstream startSvg(double width, double height, const std::string& title) {
-  std::ostringstream o;
-  o.imbue(std::locale::classic());
-  o.precision(2);
-  o << std::fixed;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height << "' viewBox='0 0 "
-    << width << ' ' << height << "' font-family='sans-serif' font-size='12'>\n";
-  o << "<title>" << svg::escape(title) << "</title>\n";
-  o << "<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text class='title' x='" << width / 2 << "' y='28' text-anchor='middle' font-size='16' font-weight='bold'>"
-    << svg::escape(title) << "</text>\n";
-  return o;
-}
-
-/// Grid lines, tick labels and the rotated label of the vertical axis.
-void drawYAxis(std::ostringstream& o, const Axis& y, double x0, double x1, const std::string& label) {
-  o << "<g class='y-axis'>\n";
-  for (const auto& [v, text] : ticks(y)) {
-    const double py = y.map(v);
-    o << "<line x1='" << x0 << "' y1='" << py << "' x2='" << x1 << "' y2='" << py << "' stroke='#e3e3e3'/>\n";
-    o << "<text x='" << x0 - 6 << "' y='" << py + 4 << "' text-anchor='end'>" << text << "</text>\n";
-  }
-  o << "<line x1='" << x0 << "' y1='" << y.p0 << "' x2='" << x0 << "' y2='" << y.p1 << "' stroke='#333'/>\n</g>\n";
-  const double cy = (y.p0 + y.p1) / 2;
-  o << "<text class='axis-label' x='22' y='" << cy << "' text-anchor='middle' transform='rotate(-90 22 " << cy
-    << ")'>" << svg::escape(label) << "</text>\n";
-}
-
-/// The horizontal axis line and its label under the plot.
-void drawXAxisLine(std::ostringstream& o, double x0, double x1, double y, const std::string& label) {
-  o << "<line x1='" << x0 << "' y1='" << y << "' x2='" << x1 << "' y2='" << y << "' stroke='#333'/>\n";
-  o << "<text class='axis-label' x='" << (x0 + x1) / 2 << "' y='" << y + 50 << "' text-anchor='middle'>"
-    << svg::escape(label) << "</text>\n";
-}
-
-/// Configuration names under their categories, slanted when there are many.
-void drawCategoryLabels(std::ostringstream& o, const std::vector<std::string>& names, double cw, double y) {
-  const bool slant = names.size() > 4;
-  o << "<g class='x-axis'>\n";
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const double cx = kLeft + cw * (static_cast<double>(i) + 0.5);
-    o << "<text x='" << cx << "' y='" << y + 18 << "' text-anchor='" << (slant ? "end" : "middle") << "'";
-    if (slant) o << " transform='rotate(-25 " << cx << ' ' << y + 18 << ")'";
-    o << ">" << svg::escape(names[i]) << "</text>\n";
-  }
-  o << "</g>\n";
-}
-
-struct LegendEntry {
-  std::string label;
-  const char* colour;
-  const char* dash;
-};
-
-void drawLegend(std::ostringstream& o, double x, const std::vector<LegendEntry>& entries, const std::string& note) {
-  o << "<g class='legend'>\n<text x='" << x << "' y='" << kTop << "' font-weight='bold'>legend</text>\n";
-  double y = kTop + 20;
-  for (const LegendEntry& e : entries) {
-    o << "<g class='legend-entry'><line x1='" << x << "' y1='" << y - 4 << "' x2='" << x + 24 << "' y2='" << y - 4
-      << "' stroke='" << e.colour << "' stroke-width='3'";
-    if (*e.dash) o << " stroke-dasharray='" << e.dash << "'";
-    o << "/><text x='" << x + 30 << "' y='" << y << "'>" << svg::escape(e.label) << "</text></g>\n";
-    y += 18;
-  }
-  if (!note.empty())
-    o << "<text x='" << x << "' y='" << y + 8 << "' fill='#555' font-size='11'>" << svg::escape(note) << "</text>\n";
-  o << "</g>\n";
-}
-
-double legendWidth(const std::vector<LegendEntry>& entries, const std::string& note) {
-  std::size_t chars = note.size() * 11 / 12;
-  for (const LegendEntry& e : entries) chars = std::max(chars, e.label.size() + 5);
-  return 24 + 6.5 * static_cast<double>(chars);
-}
+const char* colour(std::size_t i) { return svg::seriesColour(i); }
 
 /// Values by configuration, configurations sorted.
 std::map<std::string, std::vector<double>> byConfig(const std::vector<BatchRow>& rows,
@@ -406,13 +278,13 @@ struct CategoryPlot {
         legend_x(kLeft + plot_w + 30),
         note(std::move(legend_note)) {
     for (std::size_t i = 0; i < configs.size(); ++i) legend.push_back({configs[i], colour(i), ""});
-    svg = startSvg(legend_x + legendWidth(legend, note), kTop + kPlotH + 80, title);
-    drawYAxis(svg, y, kLeft, kLeft + plot_w, y_label);
-    drawXAxisLine(svg, kLeft, kLeft + plot_w, y.p0, x_label);
-    drawCategoryLabels(svg, configs, column_w, y.p0);
+    svg = svg::openChart(legend_x + svg::legendWidth(legend, note), kTop + kPlotH + 80, title);
+    svg::drawYAxis(svg, y, kLeft, kLeft + plot_w, y_label);
+    svg::drawXAxisLine(svg, kLeft, kLeft + plot_w, y.p0, x_label);
+    svg::drawCategoryLabels(svg, configs, kLeft, column_w, y.p0);
   }
   std::string finish() {
-    drawLegend(svg, legend_x, legend, note);
+    svg::drawLegend(svg, legend_x, kTop, legend, note);
     svg << "</svg>\n";
     return svg.str();
   }
@@ -429,12 +301,9 @@ std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
   const bool any = lo <= hi;
   Axis y;
   if (any && lo > 0 && hi / lo >= 10) {
-    y.log = true;
-    y.lo = pow10(static_cast<int>(std::floor(std::log10(lo))));
-    y.hi = pow10(static_cast<int>(std::ceil(std::log10(hi))));
-    if (y.hi <= y.lo) y.hi = y.lo * 10;
+    y = svg::logAxis(lo, hi);
   } else {
-    y = linearAxis(any ? std::min(lo, 0.0) : 0.0, any ? hi : 1.0);
+    y = svg::linearAxis(any ? std::min(lo, 0.0) : 0.0, any ? hi : 1.0);
   }
   y.p0 = kTop + kPlotH, y.p1 = kTop;
 
@@ -480,7 +349,7 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
   double hi = 0;
   for (const auto& [c, v] : data)
     if (!v.empty()) hi = std::max(hi, v.back());
-  Axis y = linearAxis(0, std::max(hi, 1.0), true);
+  Axis y = svg::linearAxis(0, std::max(hi, 1.0), true);
   y.p0 = kTop + kPlotH, y.p1 = kTop;
 
   CategoryPlot frame(configs, y, "Cusps per configuration", "cusps (gear changes) per run",
@@ -533,7 +402,7 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
   }
   const std::string title = "Success rate against occupancy";
   if (series.empty()) {
-    std::ostringstream o = startSvg(640, 200, title);
+    std::ostringstream o = svg::openChart(640, 200, title);
     o << "<rect x='40' y='50' width='560' height='120' fill='#f6f6f6' stroke='#bbb'/>\n"
          "<text class='empty' x='320' y='115' text-anchor='middle' font-size='14'>no generated scenarios in this "
          "batch</text>\n</svg>\n";
@@ -542,10 +411,10 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
   double lo = 0, hi = 1;
   for (const auto& [key, pts] : series)
     lo = std::min(lo, pts.begin()->first), hi = std::max(hi, pts.rbegin()->first);
-  Axis x = linearAxis(lo, hi);
+  Axis x = svg::linearAxis(lo, hi);
   const double plot_w = 460;
   x.p0 = kLeft, x.p1 = kLeft + plot_w;
-  Axis y = linearAxis(0, 100);
+  Axis y = svg::linearAxis(0, 100);
   y.p0 = kTop + kPlotH, y.p1 = kTop;
 
   auto indexIn = [](const std::set<std::string>& s, const std::string& k) {
@@ -557,16 +426,11 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
                       kDashes[indexIn(families, key.first) % kDashes.size()]});
   const std::string note = "colour: configuration, dashes: family";
   const double legend_x = kLeft + plot_w + 30;
-  const double width = legend_x + legendWidth(legend, note), height = kTop + kPlotH + 80;
-  std::ostringstream o = startSvg(width, height, title);
-  drawYAxis(o, y, kLeft, kLeft + plot_w, "success rate [%]");
-  o << "<g class='x-axis'>\n";
-  for (const auto& [v, text] : ticks(x))
-    o << "<line x1='" << x.map(v) << "' y1='" << y.p0 << "' x2='" << x.map(v) << "' y2='" << y.p0 + 5
-      << "' stroke='#333'/>\n<text x='" << x.map(v) << "' y='" << y.p0 + 18 << "' text-anchor='middle'>" << text
-      << "</text>\n";
-  o << "</g>\n";
-  drawXAxisLine(o, kLeft, kLeft + plot_w, y.p0, "occupancy (fraction of the other spaces taken)");
+  const double width = legend_x + svg::legendWidth(legend, note), height = kTop + kPlotH + 80;
+  std::ostringstream o = svg::openChart(width, height, title);
+  svg::drawYAxis(o, y, kLeft, kLeft + plot_w, "success rate [%]");
+  svg::drawXTicks(o, x, y.p0);
+  svg::drawXAxisLine(o, kLeft, kLeft + plot_w, y.p0, "occupancy (fraction of the other spaces taken)");
   std::size_t i = 0;
   for (const auto& [key, pts] : series) {
     const LegendEntry& e = legend[i++];
@@ -586,7 +450,7 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
         << " succeeded</title></circle>\n";
     o << "</g>\n";
   }
-  drawLegend(o, legend_x, legend, note);
+  svg::drawLegend(o, legend_x, kTop, legend, note);
   o << "</svg>\n";
   return o.str();
 }

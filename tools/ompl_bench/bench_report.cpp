@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/sample_quantile.h"
+#include "render/svg_chart.h"
 #include "render/svg_draw.h"
 #include "core/number_format.h"
 
@@ -162,7 +163,7 @@ std::string metricPlotSvg(const std::vector<RunRow>& rows, const std::vector<Pla
     double q1, q2, q3;
   };
   std::vector<std::vector<std::optional<Mark>>> marks(problems.size(), std::vector<std::optional<Mark>>(planners.size()));
-  double y_max = metric == "cusps" ? 1.0 : 1.5;
+  double y_max = metric == "cusps" ? 1.0 : 1.25;
   for (std::size_t i = 0; i < problems.size(); ++i)
     for (std::size_t j = 0; j < planners.size(); ++j) {
       std::vector<double> v;
@@ -173,49 +174,33 @@ std::string metricPlotSvg(const std::vector<RunRow>& rows, const std::vector<Pla
       marks[i][j] = Mark{sampleQuantile(v, 0.25), sampleQuantile(v, 0.5), sampleQuantile(v, 0.75)};
       y_max = std::max(y_max, marks[i][j]->q3);
     }
-  y_max = metric == "cusps" ? std::ceil(y_max + 0.5) : std::ceil(y_max * 4 + 0.5) / 4;
-  const double y_min = metric == "cusps" ? 0.0 : 1.0;
-  const double left = 70, top = 40, plot_h = 300, band = std::max(56.0, 9.0 * planners.size());
-  const double legend_w = 300, width = left + band * problems.size() + 20 + legend_w, height = top + plot_h + 140;
-  auto y = [&](double v) { return top + plot_h * (1 - (v - y_min) / (y_max - y_min)); };
-  std::ostringstream o;
-  o.imbue(std::locale::classic());
-  o << std::fixed << std::setprecision(2);
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height << "' viewBox='0 0 "
-    << width << ' ' << height << "' font-family='sans-serif' font-size='11'>\n"
-    << "<rect width='100%' height='100%' fill='white'/>\n"
-    << "<text x='" << (left + band * problems.size() / 2) << "' y='22' text-anchor='middle' font-size='15' "
-    << "font-weight='bold'>"
-    << (metric == "cusps" ? "Cusps (gear changes) per planner" : "Path length / Reeds–Shepp bound per planner")
-    << " — median and interquartile range</text>\n";
-  const int ticks = metric == "cusps" ? static_cast<int>(y_max) : 5;
-  for (int k = 0; k <= ticks; ++k) {
-    const double v = y_min + (y_max - y_min) * k / ticks;
-    o << "<line x1='" << left << "' x2='" << left + band * problems.size() << "' y1='" << y(v) << "' y2='" << y(v)
-      << "' stroke='#e4e4e4'/><text x='" << left - 6 << "' y='" << y(v) + 4 << "' text-anchor='end'>"
-      << (metric == "cusps" ? tableNumber(v, 0) : tableNumber(v, 2)) << "</text>\n";
-  }
-  o << "<text x='18' y='" << top + plot_h / 2 << "' transform='rotate(-90 18 " << top + plot_h / 2
-    << ")' text-anchor='middle'>" << (metric == "cusps" ? "cusps per path" : "length / RS bound") << "</text>\n";
+  const bool cusps = metric == "cusps";
+  svg::ValueAxis y = cusps ? svg::linearAxis(0.0, y_max, true) : svg::linearAxis(1.0, y_max);
+  const double left = 70, top = 56, plot_h = 300, band = std::max(56.0, 9.0 * planners.size());
+  const double plot_w = band * problems.size();
+  y.p0 = top + plot_h, y.p1 = top;
+  std::vector<svg::LegendEntry> legend;
+  for (std::size_t j = 0; j < planners.size(); ++j) legend.push_back({planners[j].label, svg::seriesColour(j)});
+  const std::string note = "dot: median, bar: interquartile range";
+  const double legend_x = left + plot_w + 30;
+  std::ostringstream o =
+      svg::openChart(legend_x + svg::legendWidth(legend, note), top + plot_h + 140,
+                     cusps ? "Cusps (gear changes) per planner" : "Path length / Reeds–Shepp bound per planner");
+  svg::drawYAxis(o, y, left, left + plot_w, cusps ? "cusps per path" : "length / RS bound", 18);
+  svg::drawCategoryLabels(o, problems, left, band, y.p0, 0, -45);
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const double x0 = left + band * i;
-    o << "<text x='" << x0 + band / 2 << "' y='" << top + plot_h + 12 << "' text-anchor='end' transform='rotate(-45 "
-      << x0 + band / 2 << ' ' << top + plot_h + 12 << ")'>" << svg::escape(problems[i]) << "</text>\n";
     for (std::size_t j = 0; j < planners.size(); ++j) {
       if (!marks[i][j]) continue;
       const double x = x0 + band * (j + 1) / (planners.size() + 1);
-      const char* c = svg::kInputColours[j % svg::kInputColours.size()];
+      const char* c = svg::seriesColour(j);
       o << "<g class='mark' data-problem='" << svg::escape(problems[i]) << "' data-planner='" << planners[j].id
-        << "'><line x1='" << x << "' x2='" << x << "' y1='" << y(marks[i][j]->q1) << "' y2='" << y(marks[i][j]->q3)
-        << "' stroke='" << c << "' stroke-width='2'/><circle cx='" << x << "' cy='" << y(marks[i][j]->q2)
-        << "' r='3.5' fill='" << c << "'/></g>\n";
+        << "'><line x1='" << x << "' x2='" << x << "' y1='" << y.map(marks[i][j]->q1) << "' y2='"
+        << y.map(marks[i][j]->q3) << "' stroke='" << c << "' stroke-width='2'/><circle cx='" << x << "' cy='"
+        << y.map(marks[i][j]->q2) << "' r='3.5' fill='" << c << "'/></g>\n";
     }
   }
-  const double lx = left + band * problems.size() + 30;
-  for (std::size_t j = 0; j < planners.size(); ++j)
-    o << "<circle cx='" << lx << "' cy='" << top + 16 * j << "' r='4' fill='"
-      << svg::kInputColours[j % svg::kInputColours.size()] << "'/><text x='" << lx + 10 << "' y='" << top + 16 * j + 4
-      << "'>" << svg::escape(planners[j].label) << "</text>\n";
+  svg::drawLegend(o, legend_x, top, legend, note);
   o << "</svg>\n";
   return o.str();
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/sample_quantile.h"
+#include "render/svg_chart.h"
 #include "render/svg_draw.h"
 
 namespace hypark::bench {
@@ -131,45 +132,31 @@ std::string tradeoffSvg(const std::vector<RunRow>& rows, const std::string& prob
       max_dur = std::max(max_dur, r.duration_s), min_dur = std::min(min_dur, r.duration_s);
     }
   if (runs.empty()) min_len = 0, min_dur = 0;
-  const double x0 = std::floor(min_len * 0.9), x1 = std::ceil(max_len * 1.05 + 0.5);
-  const double y0 = std::floor(min_dur * 0.9), y1 = std::ceil(max_dur * 1.05 + 0.5);
-  const double left = 60, top = 40, w = 460, h = 300, legend = 270;
-  auto px = [&](double v) { return left + w * (v - x0) / (x1 - x0); };
-  auto py = [&](double v) { return top + h * (1 - (v - y0) / (y1 - y0)); };
-  std::ostringstream o;
-  o.imbue(std::locale::classic());
-  o << std::fixed << std::setprecision(2);
-  const double width = left + w + 30 + legend, height = top + h + 50;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height << "' viewBox='0 0 "
-    << width << ' ' << height << "' font-family='sans-serif' font-size='11'>\n"
-    << "<rect width='100%' height='100%' fill='white'/>\n"
-    << "<text x='" << left + w / 2 << "' y='22' text-anchor='middle' font-size='14' font-weight='bold'>"
-    << svg::escape(problem) << ": length, duration and cusps of every preset's runs</text>\n"
-    << "<rect x='" << left << "' y='" << top << "' width='" << w << "' height='" << h
-    << "' fill='none' stroke='#999'/>\n";
-  for (int k = 0; k <= 4; ++k) {
-    const double xv = x0 + (x1 - x0) * k / 4, yv = y0 + (y1 - y0) * k / 4;
-    o << "<text x='" << px(xv) << "' y='" << top + h + 14 << "' text-anchor='middle'>" << tableNumber(xv, 1) << "</text>"
-      << "<text x='" << left - 6 << "' y='" << py(yv) + 4 << "' text-anchor='end'>" << tableNumber(yv, 1) << "</text>\n";
-  }
-  o << "<text x='" << left + w / 2 << "' y='" << top + h + 32 << "' text-anchor='middle'>path length m</text>\n"
-    << "<text x='16' y='" << top + h / 2 << "' transform='rotate(-90 16 " << top + h / 2
-    << ")' text-anchor='middle'>duration s (default speed model)</text>\n";
+  const double left = 60, top = 56, w = 460, h = 300;
+  svg::ValueAxis x = svg::linearAxis(std::floor(min_len * 0.9), max_len * 1.05);
+  svg::ValueAxis y = svg::linearAxis(std::floor(min_dur * 0.9), max_dur * 1.05);
+  x.p0 = left, x.p1 = left + w;
+  y.p0 = top + h, y.p1 = top;
+  std::vector<svg::LegendEntry> legend;
+  for (std::size_t j = 0; j < presets.all.size(); ++j)
+    legend.push_back({labelOf(planners, presets.all[j]), svg::seriesColour(j)});
+  const std::string note = "dot size: 3 px + 1.5 px per cusp";
+  const double legend_x = left + w + 30;
+  std::ostringstream o = svg::openChart(legend_x + svg::legendWidth(legend, note), top + h + 70,
+                                        problem + ": length, duration and cusps of every preset's runs");
+  svg::drawYAxis(o, y, left, left + w, "duration s (default speed model)", 16);
+  svg::drawXTicks(o, x, y.p0);
+  svg::drawXAxisLine(o, left, left + w, y.p0, "path length m", 40);
   for (const RunRow* r : runs) {
     const auto j = static_cast<std::size_t>(
         std::find(presets.all.begin(), presets.all.end(), r->planner) - presets.all.begin());
     o << "<circle class='run' data-planner='" << r->planner << "' data-seed='" << r->seed << "' data-cusps='"
-      << r->cusps << "' cx='" << px(r->length_m) << "' cy='" << py(r->duration_s) << "' r='" << 3.0 + 1.5 * r->cusps
-      << "' fill='" << svg::kInputColours[j % svg::kInputColours.size()] << "' fill-opacity='0.35' stroke='"
-      << svg::kInputColours[j % svg::kInputColours.size()] << "'/>\n";
+      << r->cusps << "' cx='" << x.map(r->length_m) << "' cy='" << y.map(r->duration_s) << "' r='"
+      << 3.0 + 1.5 * r->cusps << "' fill='" << svg::seriesColour(j) << "' fill-opacity='0.35' stroke='"
+      << svg::seriesColour(j) << "'/>\n";
   }
-  const double lx = left + w + 30;
-  for (std::size_t j = 0; j < presets.all.size(); ++j)
-    o << "<circle cx='" << lx << "' cy='" << top + 8 + 16 * j << "' r='4' fill='"
-      << svg::kInputColours[j % svg::kInputColours.size()] << "'/><text x='" << lx + 10 << "' y='"
-      << top + 12 + 16 * j << "'>" << svg::escape(labelOf(planners, presets.all[j])) << "</text>\n";
-  o << "<text x='" << lx << "' y='" << top + 20 + 16 * presets.all.size() << "'>dot size: 3 px + 1.5 px per cusp</text>\n"
-    << "</svg>\n";
+  svg::drawLegend(o, legend_x, top, legend, note);
+  o << "</svg>\n";
   return o.str();
 }
 
