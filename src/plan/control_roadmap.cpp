@@ -16,9 +16,30 @@ ControlRoadmap ControlRoadmap::build(const CollisionWorld& world, const CprmConf
   const double area = std::max(0.0, b.width()) * std::max(0.0, b.height());
   const int samples = std::clamp(static_cast<int>(std::lround(config.control_nodes_per_100m2 * area / 100.0)), 2,
                                  std::max(2, config.max_control_nodes));
-  for (int i = 0; i < samples; ++i) {
+  const int narrow = static_cast<int>(std::lround(std::clamp(config.narrow_passage_share, 0.0, 1.0) * samples));
+  auto blocked = [&](const Point2& p) {  // the bounds are walls too
+    return p.x < b.min_x || p.x > b.max_x || p.y < b.min_y || p.y > b.max_y || world.discCollides(p, radius);
+  };
+  for (int i = 0; i < samples - narrow; ++i) {
     const Point2 p{rng.uniform(b.min_x, b.max_x), rng.uniform(b.min_y, b.max_y)};
     if (!world.discCollides(p, radius)) rm.nodes_.push_back(p);
+  }
+  // Pairs a normal step apart, the step about the width of a gap the disc
+  // just passes: one free and one blocked keeps the free one, next to an
+  // obstacle (Gaussian sampling, Boor et al. 1999); both blocked keeps their
+  // midpoint when it is free, between two obstacles (the bridge test, Hsu et
+  // al. 2003). Both fill the openings and corridors uniform samples miss.
+  const double step_sigma = world.car().width_m;
+  for (int i = 0; i < narrow; ++i) {
+    const Point2 a{rng.uniform(b.min_x, b.max_x), rng.uniform(b.min_y, b.max_y)};
+    const Point2 c{a.x + step_sigma * rng.normal(), a.y + step_sigma * rng.normal()};
+    const bool a_blocked = blocked(a), c_blocked = blocked(c);
+    if (a_blocked != c_blocked) {
+      rm.nodes_.push_back(a_blocked ? c : a);
+    } else if (a_blocked) {
+      const Point2 mid{0.5 * (a.x + c.x), 0.5 * (a.y + c.y)};
+      if (!blocked(mid)) rm.nodes_.push_back(mid);
+    }
   }
   const int n = static_cast<int>(rm.nodes_.size());
   rm.incident_.assign(static_cast<std::size_t>(n), {});

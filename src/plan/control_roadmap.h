@@ -19,9 +19,11 @@ class ControlRoadmap {
     int v{0};
   };
 
-  /// Samples positions uniformly in the bounds (count from the density in
-  /// `config`), keeps the free ones, and joins each to its nearest free
-  /// neighbours within `connect_radius_m`.
+  /// Samples positions in the bounds (count from the density in `config`):
+  /// uniformly, and the share `narrow_passage_share` near obstacles and
+  /// between them (Gaussian sampling and the bridge test, whose step has a
+  /// standard deviation of the car's width). Keeps the free ones
+  /// and joins each to its nearest free neighbours within `connect_radius_m`.
   static ControlRoadmap build(const CollisionWorld& world, const CprmConfig& config, Rng& rng);
 
   const std::vector<Point2>& nodes() const { return nodes_; }

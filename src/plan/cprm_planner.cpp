@@ -362,6 +362,7 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
     total.stats.lazy_iterations += before.lazy_iterations;
     total.stats.edges_checked += before.edges_checked;
     total.stats.edges_rejected += before.edges_rejected;
+    total.stats.roadmaps = round + 1;
     total.status = out.status;
     total.reason = out.reason;
     total.path = std::move(out.path);
@@ -387,6 +388,7 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
     }
     round_config.control_nodes_per_100m2 *= 2.0;
     round_config.max_control_nodes *= 2;
+    round_config.narrow_passage_share = config.grown_narrow_passage_share;
     // A distinct, still seed-determined sample stream for the next roadmap.
     round_config.seed = Rng(round_config.seed ^ 0xA5A5A5A5DEADBEEFull).next();
   }

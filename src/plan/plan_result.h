@@ -29,6 +29,9 @@ struct RoadmapStats {
   int lazy_iterations{0};
   int edges_checked{0};
   int edges_rejected{0};
+  /// Roadmaps built (of run 0 when hybridizing): more than one when the first
+  /// held no route and the roadmap grew (CprmConfig::roadmap_rounds).
+  int roadmaps{0};
 };
 
 /// Sizes and work of the hybridization graph (H-graph).

@@ -21,6 +21,14 @@ struct CprmConfig {
   int max_control_nodes{1200};
   /// Most roadmaps built, each twice as dense as the last, while none holds a route.
   int roadmap_rounds{6};
+  /// Share of a roadmap's samples aimed at narrow passages (see
+  /// ControlRoadmap: Gaussian sampling and the bridge test), which uniform
+  /// sampling rarely hits. 0 for the first roadmap: uniform samples find most
+  /// routes.
+  double narrow_passage_share{0.0};
+  /// narrow_passage_share of every further roadmap, built because the one
+  /// before held no route: the search needs the narrow passages then.
+  double grown_narrow_passage_share{0.5};
   /// Work budget of a run: a further roadmap is built only while the
   /// directed motions of all roadmaps built so far are fewer than this.
   int roadmap_motion_budget{800000};

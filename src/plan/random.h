@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace hypark {
@@ -20,6 +21,13 @@ class Rng {
   }
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(next() >> 11) * 0x1.0p-53); }
+  /// Standard normal, by Box–Muller from two uniforms (the same seed gives the
+  /// same value wherever the math library is the same, as for uniform's users).
+  double normal() {
+    const double u1 = 1.0 - uniform(0.0, 1.0);  // (0, 1]: log(0) never taken
+    const double u2 = uniform(0.0, 1.0);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  }
 
  private:
   std::uint64_t state_;
