@@ -111,36 +111,81 @@ set(HYPARK_TPCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/benchmarks/tpcap" CACHE PATH
     "Folder of the public TPCAP cases (the HYPARK_TPCAP_DIR environment variable overrides it)")
 # ----------------------------------------------------
 file(GLOB TOOL_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.cpp)
+# What each tool links: the layers it uses (its highest ones), not the command line.
+set(tool_libraries_bench_planner hypark_io hypark_problems)
+set(tool_libraries_generate_lot hypark_generate)
+set(tool_libraries_tpcap_to_sumo hypark_generate)
 foreach(src ${TOOL_SRCS})
   get_filename_component(tool ${src} NAME_WE)
+  if(NOT DEFINED tool_libraries_${tool})
+    message(FATAL_ERROR "hypark: tools/${tool}.cpp: say in CMakeLists.txt (tool_libraries_${tool}) which layers it links")
+  endif()
   add_executable(${tool} ${src})
-  target_link_libraries(${tool} PRIVATE hypark_cli)
+  target_link_libraries(${tool} PRIVATE ${tool_libraries_${tool}} CLI11::CLI11)
   target_compile_definitions(${tool} PRIVATE HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}")
 endforeach()
 
 # ---- tests ---------------------------------------------------------------------
 enable_testing()
 include(GoogleTest)
-# The independent path checker (geometry of its own, nothing shared with the
-# planner's collision code): the tests and the OMPL benchmark judge every path with it.
-add_library(hypark_path_checker STATIC ${CMAKE_SOURCE_DIR}/tests/support/path_checker.cpp)
-target_include_directories(hypark_path_checker PUBLIC ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(hypark_path_checker PUBLIC hypark_plan)
-file(GLOB SUPPORT_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
-list(FILTER SUPPORT_SRCS EXCLUDE REGEX ".*/path_checker\\.cpp$")
-add_library(hypark_test_support STATIC ${SUPPORT_SRCS})
-target_include_directories(hypark_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(hypark_test_support PUBLIC hypark_cli hypark_path_checker GTest::gtest)
-target_compile_definitions(hypark_test_support PUBLIC
-  HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}"
-  HYPARK_BINARY="$<TARGET_FILE:hypark>"
-  HYPARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-foreach(layer core collision plan problems io render sumo generate batch cli)
+# tests/support in pieces, each linking only what it needs, so that a test
+# binary holds no more of hypark than its own layer and those below.
+function(hypark_test_support name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
+endfunction()
+# Temporary paths and scratch folders: nothing of hypark.
+hypark_test_support(hypark_test_scratch_dir ${CMAKE_SOURCE_DIR}/tests/support/scratch_dir.cpp)
+# The shipped scenarios' folder: a path, nothing of hypark.
+add_library(hypark_test_shipped_scenarios INTERFACE)
+target_include_directories(hypark_test_shipped_scenarios INTERFACE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(hypark_test_shipped_scenarios INTERFACE HYPARK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Runs the `hypark` binary as a process: needs it built, not linked.
+hypark_test_support(hypark_test_command ${CMAKE_SOURCE_DIR}/tests/support/hypark_command.cpp)
+target_link_libraries(hypark_test_command PUBLIC hypark_test_scratch_dir hypark_test_shipped_scenarios)
+target_compile_definitions(hypark_test_command PUBLIC HYPARK_BINARY="$<TARGET_FILE:hypark>")
+add_dependencies(hypark_test_command hypark)
+# The folder of the public TPCAP cases: a path, nothing of hypark.
+hypark_test_support(hypark_test_tpcap_dir ${CMAKE_SOURCE_DIR}/tests/support/tpcap_dir.cpp)
+target_compile_definitions(hypark_test_tpcap_dir PRIVATE HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}")
+# The independent path checker: geometry of its own, nothing shared with the
+# planner's collision code (it links core alone, so using that code would not
+# link); the tests and the OMPL benchmark judge every path with it.
+hypark_test_support(hypark_path_checker ${CMAKE_SOURCE_DIR}/tests/support/path_checker.cpp)
+target_link_libraries(hypark_path_checker PUBLIC hypark_core)
+# The brute-force distance from a point to a world, for the distance-field and roadmap tests.
+hypark_test_support(hypark_test_world_distance ${CMAKE_SOURCE_DIR}/tests/support/world_distance.cpp)
+target_link_libraries(hypark_test_world_distance PUBLIC hypark_core)
+# The planner settings and the validity check of the whole-maneuver tests (header only).
+add_library(hypark_test_planner_runs INTERFACE)
+target_link_libraries(hypark_test_planner_runs INTERFACE hypark_path_checker hypark_plan GTest::gtest)
+# A small SUMO lot built with netconvert, loaded through sumo/.
+hypark_test_support(hypark_test_lot_scenario ${CMAKE_SOURCE_DIR}/tests/support/lot_scenario.cpp)
+target_link_libraries(hypark_test_lot_scenario PUBLIC hypark_sumo)
+# Watches a batch's results file grow, read with batch/.
+hypark_test_support(hypark_test_batch_rows ${CMAKE_SOURCE_DIR}/tests/support/batch_rows.cpp)
+target_link_libraries(hypark_test_batch_rows PUBLIC hypark_batch)
+
+# tests/<layer>/*_test.cpp is test_<layer>: it links hypark_<layer> (which
+# brings the layers below) and the support pieces listed here, nothing else,
+# so a test or a library using a higher layer fails to link. A test lives
+# with the highest layer it uses. Third-party libraries a test reads its
+# results with (pugixml for SVG, nlohmann-json for --json output) are listed
+# here too, when its layer does not bring them.
+set(test_support_collision hypark_test_world_distance)
+set(test_support_plan hypark_test_planner_runs hypark_test_world_distance)
+set(test_support_problems hypark_test_planner_runs)
+set(test_support_io hypark_test_planner_runs hypark_test_scratch_dir hypark_test_tpcap_dir)
+set(test_support_sumo hypark_test_lot_scenario hypark_test_scratch_dir hypark_test_shipped_scenarios)
+set(test_support_render pugixml::pugixml)
+set(test_support_generate hypark_test_command hypark_path_checker hypark_test_tpcap_dir nlohmann_json::nlohmann_json)
+set(test_support_batch hypark_test_scratch_dir)
+set(test_support_cli hypark_test_command hypark_test_batch_rows hypark_test_tpcap_dir)
+foreach(layer core collision plan problems scenario io render sumo generate batch cli)
   file(GLOB tsrcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${layer}/*_test.cpp)
   if(tsrcs)
     add_executable(test_${layer} ${tsrcs})
-    target_link_libraries(test_${layer} PRIVATE hypark_test_support GTest::gtest_main)
-    add_dependencies(test_${layer} hypark)
+    target_link_libraries(test_${layer} PRIVATE hypark_${layer} ${test_support_${layer}} GTest::gtest_main)
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
   endif()
 endforeach()

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "io/input_error.h"
-#include "support/hypark_command.h"
+#include "support/scratch_dir.h"
 
 namespace hypark {
 namespace {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "support/hypark_command.h"
+#include "support/scratch_dir.h"
 
 namespace hypark {
 namespace {

@@ -16,6 +16,7 @@
 
 #include "batch/batch_csv.h"
 #include "io/batch_spec_reader.h"
+#include "support/batch_rows.h"
 #include "support/hypark_command.h"
 
 namespace hypark {

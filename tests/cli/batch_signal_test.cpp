@@ -17,6 +17,7 @@
 
 #include "batch/batch_csv.h"
 #include "io/exit_codes.h"
+#include "support/batch_rows.h"
 #include "support/hypark_command.h"
 
 namespace hypark {

@@ -4,59 +4,11 @@
 
 #include <algorithm>
 
-#include "problems/example_problems.h"
-#include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
 #include "support/path_checker.h"
-#include "support/tpcap_dir.h"
 
 namespace hypark {
 namespace {
-
-HybridConfig hybrid(std::uint64_t seed, int k, int threads = 2) {
-  HybridConfig cfg;
-  cfg.k = k;
-  cfg.threads = threads;
-  cfg.cprm.seed = seed;
-  // Correctness, not speed, is under test here (benchmarks measure speed):
-  // a generous budget keeps slow or loaded machines from failing it.
-  cfg.cprm.time_budget_ms = 60000.0;
-  return cfg;
-}
-
-// Over public cases and seeds: never worse than the best input under the same
-// weights, and the shortcut pass never worse than the hybrid; always a valid
-// car path.
-TEST(PathHybridization, NeverWorseThanTheBestInputOnPublicCases) {
-  int compared = 0, strictly_better = 0;
-  for (const int c : {1, 2, 4, 5, 6, 8, 9, 10}) {
-    const PlanProblem p = readTpcapFile(test::tpcapCase(c));
-    for (const std::uint64_t seed : {1, 2, 3}) {
-      const PlanResult r = planManeuver(p, hybrid(seed, 4));
-      ASSERT_TRUE(r.solved()) << p.name << " seed " << seed << ": " << r.reason;
-      ASSERT_FALSE(r.input_costs.empty());
-      const double best = *std::min_element(r.input_costs.begin(), r.input_costs.end());
-      EXPECT_LE(r.shortcut.cost_before, best + 1e-9) << p.name << " seed " << seed;
-      EXPECT_LE(r.cost, r.shortcut.cost_before + 1e-9) << p.name << " seed " << seed;
-      const test::PathCheck check = test::checkPath(r.path, p);
-      EXPECT_TRUE(check.ok) << p.name << " seed " << seed << ": " << check.failure;
-      ++compared;
-      strictly_better += r.cost < best - 1e-6 ? 1 : 0;
-    }
-  }
-  // Hybridization must also do something: most runs improve on every input.
-  EXPECT_GE(strictly_better, compared / 2) << strictly_better << " of " << compared;
-}
-
-TEST(PathHybridization, TheCostIsPathCostOfTheResult) {
-  const PlanProblem p = exampleProblem("reverse-in");
-  const PlanResult r = planManeuver(p, hybrid(4, 5));
-  ASSERT_TRUE(r.solved());
-  const CollisionWorld world(p.world, p.car);
-  const double recomputed =
-      pathCost(r.path, HybridConfig{}.cprm.weights, [&](const Pose2& q) { return world.clearance(q); });
-  EXPECT_NEAR(r.cost, recomputed, 1e-6 * r.cost);
-}
 
 // Two inputs with one good half each: A drives straight for its first half
 // and then detours, B detours first and then drives straight. The hybrid
@@ -135,32 +87,6 @@ TEST(PathHybridization, NeverDrivesAnInputPieceBackwardsInItsGear) {
       for (const Segment& t : in->segments())
         EXPECT_FALSE(t.gear == s.gear && std::abs(s.start.x - t.end().x) < 1e-9 && std::abs(e.x - t.start.x) < 1e-9);
   }
-}
-
-TEST(PathHybridization, SameSeedAndKGiveTheSamePathWithOneOrTwoThreads) {
-  const PlanProblem p = readTpcapFile(test::tpcapCase(4));
-  const PlanResult one = planManeuver(p, hybrid(11, 4, 1));
-  const PlanResult two = planManeuver(p, hybrid(11, 4, 2));
-  ASSERT_TRUE(one.solved());
-  EXPECT_EQ(one.path.segments(), two.path.segments());
-  EXPECT_EQ(one.cost, two.cost);
-  ASSERT_EQ(one.input_paths.size(), two.input_paths.size());
-  for (std::size_t i = 0; i < one.input_paths.size(); ++i)
-    EXPECT_EQ(one.input_paths[i].segments(), two.input_paths[i].segments());
-}
-
-TEST(PathHybridization, KOneIsPlainCprm) {
-  const PlanProblem p = exampleProblem("parallel");
-  const PlanResult k1 = planManeuver(p, hybrid(3, 1));
-  HybridConfig six = hybrid(3, 6);
-  const PlanResult k6 = planManeuver(p, six);
-  ASSERT_TRUE(k1.solved());
-  ASSERT_TRUE(k6.solved());
-  EXPECT_TRUE(k1.input_paths.empty());
-  // Run 0 of the k runs uses the configured seed: it is the k = 1 path.
-  ASSERT_FALSE(k6.input_paths.empty());
-  EXPECT_EQ(k6.input_paths.front().segments(), k1.path.segments());
-  EXPECT_LE(k6.cost, k1.cost + 1e-9);
 }
 
 }  // namespace

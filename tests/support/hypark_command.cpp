@@ -1,17 +1,12 @@
 #include "support/hypark_command.h"
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <thread>
-
-#include "batch/batch_csv.h"
 
 namespace hypark::test {
 
@@ -28,22 +23,6 @@ CommandRun runHypark(const std::string& args) {
   r.err.assign(std::istreambuf_iterator<char>(in), {});
   std::filesystem::remove(err_file);
   return r;
-}
-
-std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))).string();
-}
-
-void waitForBatchRows(const std::string& csv, std::size_t rows, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    try {
-      if (std::filesystem::exists(csv) && readCsvFile(csv).size() >= rows) return;
-    } catch (const std::exception&) {
-      // created, its header not written yet
-    }
-  }
 }
 
 }  // namespace hypark::test
