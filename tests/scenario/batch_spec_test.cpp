@@ -1,0 +1,101 @@
+// expandFamily: a batch spec's family of generated lots, every combination of
+// its parameter lists, in the documented order.
+#include "scenario/batch_spec.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace hypark {
+namespace {
+
+TEST(ExpandFamily, AFamilyWithoutListsIsOneLotWithTheDefaults) {
+  const std::vector<LotFamilyParams> lots = expandFamily(LotFamilyGrid{.name = "plain"}, 9);
+  ASSERT_EQ(lots.size(), 1u);
+  const LotFamilyParams d;
+  const LotFamilyParams& p = lots.front();
+  EXPECT_EQ(p.layout, d.layout);
+  EXPECT_EQ(p.rows, d.rows);
+  EXPECT_EQ(p.spaces_per_row, d.spaces_per_row);
+  EXPECT_EQ(p.space_width_m, d.space_width_m);
+  EXPECT_EQ(p.space_length_m, d.space_length_m);
+  EXPECT_EQ(p.aisle_width_m, d.aisle_width_m);
+  EXPECT_EQ(p.occupancy, d.occupancy);
+  EXPECT_EQ(p.goal_space, d.goal_space);
+  EXPECT_EQ(p.maneuver, d.maneuver);
+  EXPECT_EQ(p.traffic_per_hour, d.traffic_per_hour);
+  EXPECT_EQ(p.seed, 9u);
+}
+
+TEST(ExpandFamily, TheFirstListVariesSlowestAndUnsetParametersKeepTheirDefault) {
+  LotFamilyGrid g;
+  g.layout = {"angled", "parallel"};
+  g.occupancy = {0.2, 0.5, 0.8};
+  g.traffic_per_hour = {0, 120};
+  const std::vector<LotFamilyParams> lots = expandFamily(g, 4);
+  ASSERT_EQ(lots.size(), 12u);
+  const LotFamilyParams d;
+  std::size_t i = 0;
+  for (const std::string layout : {"angled", "parallel"})
+    for (const double occupancy : {0.2, 0.5, 0.8})
+      for (const double traffic : {0.0, 120.0}) {
+        SCOPED_TRACE("lot " + std::to_string(i));
+        const LotFamilyParams& p = lots[i++];
+        EXPECT_EQ(p.layout, layout);
+        EXPECT_EQ(p.occupancy, occupancy);
+        EXPECT_EQ(p.traffic_per_hour, traffic);
+        EXPECT_EQ(p.rows, d.rows);
+        EXPECT_EQ(p.spaces_per_row, d.spaces_per_row);
+        EXPECT_EQ(p.aisle_width_m, d.aisle_width_m);
+        EXPECT_EQ(p.maneuver, d.maneuver);
+        EXPECT_EQ(p.seed, 4u);
+      }
+}
+
+TEST(ExpandFamily, EveryListIsACrossedDimension) {
+  // Two values for each of the ten lists: 2^10 lots, all different, nested
+  // in this order: layout, rows, spaces, width, length, aisle, occupancy,
+  // goal, maneuver, traffic.
+  LotFamilyGrid g;
+  g.layout = {"perpendicular", "angled"};
+  g.rows = {1, 2};
+  g.spaces_per_row = {4, 8};
+  g.space_width_m = {2.5, 2.7};
+  g.space_length_m = {5.0, 5.5};
+  g.aisle_width_m = {6.0, 7.0};
+  g.occupancy = {0.1, 0.9};
+  g.goal_space = {0, 3};
+  g.maneuver = {"park_in", "park_out"};
+  g.traffic_per_hour = {0, 60};
+  const std::vector<LotFamilyParams> lots = expandFamily(g, 1);
+  ASSERT_EQ(lots.size(), 1024u);
+  std::set<std::tuple<std::string, int, int, double, double, double, double, int, std::string, double>> distinct;
+  for (const LotFamilyParams& p : lots)
+    distinct.insert({p.layout, p.rows, p.spaces_per_row, p.space_width_m, p.space_length_m, p.aisle_width_m,
+                     p.occupancy, p.goal_space, p.maneuver, p.traffic_per_hour});
+  EXPECT_EQ(distinct.size(), 1024u);
+  // The last list varies fastest, the first slowest; each one in between
+  // flips at its own power of two.
+  EXPECT_EQ(lots[0].traffic_per_hour, 0.0);
+  EXPECT_EQ(lots[1].traffic_per_hour, 60.0);
+  EXPECT_EQ(lots[1].maneuver, "park_in");
+  EXPECT_EQ(lots[2].maneuver, "park_out");
+  EXPECT_EQ(lots[3].goal_space, 0);
+  EXPECT_EQ(lots[4].goal_space, 3);
+  EXPECT_EQ(lots[8].occupancy, 0.9);
+  EXPECT_EQ(lots[16].aisle_width_m, 7.0);
+  EXPECT_EQ(lots[32].space_length_m, 5.5);
+  EXPECT_EQ(lots[64].space_width_m, 2.7);
+  EXPECT_EQ(lots[128].spaces_per_row, 8);
+  EXPECT_EQ(lots[256].rows, 2);
+  EXPECT_EQ(lots[511].layout, "perpendicular");
+  EXPECT_EQ(lots[512].layout, "angled");
+  EXPECT_EQ(lots[511].rows, 2);
+  EXPECT_EQ(lots[512].rows, 1);
+}
+
+}  // namespace
+}  // namespace hypark
