@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "support/hypark_command.h"
+#include "support/scratch_dir.h"
 #include "support/tpcap_dir.h"
 
 namespace hypark {
@@ -43,26 +44,15 @@ void expectOneLineError(const CommandRun& r, int status, const std::vector<std::
 }
 
 /// A scratch folder, removed afterwards.
-struct Scratch {
-  std::string dir;
-  explicit Scratch(const std::string& name) : dir(tempPath("hypark_bad_" + name)) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  std::string path(const std::string& f) const { return dir + "/" + f; }
-  std::string write(const std::string& f, const std::string& text) const {
-    std::ofstream(path(f), std::ios::binary) << text;
-    return path(f);
-  }
+struct Scratch : test::ScratchDir {
+  explicit Scratch(const std::string& name) : ScratchDir("hypark_bad_" + name) {}
 };
 
 /// A scratch copy of the shipped angled lot (files angled.sumocfg,
 /// angled.net.xml, angled.add.xml, angled.rou.xml, scenario.pbtxt).
 struct Lot : Scratch {
   Lot() : Scratch("lot") {
-    fs::remove_all(dir);
-    fs::copy(shippedScenario("angled_lot"), dir, fs::copy_options::recursive);
+    fs::copy(shippedScenario("angled_lot"), dir(), fs::copy_options::recursive);
   }
   void replace(const std::string& f, const std::string& from, const std::string& to) const {
     std::string s = slurp(path(f));
@@ -77,7 +67,7 @@ struct Lot : Scratch {
     fs::create_directories(path(f));
   }
   void truncate(const std::string& f) const { write(f, slurp(path(f)).substr(0, 300)); }
-  CommandRun run(const std::string& flags = "") const { return runHypark("run " + dir + " " + flags); }
+  CommandRun run(const std::string& flags = "") const { return runHypark("run " + dir() + " " + flags); }
 };
 
 // ---- sumocfg ------------------------------------------------------------
@@ -541,7 +531,7 @@ TEST(BadOutput, BatchOutputUnderARegularFile) {
 TEST(BadOutput, MergeOutputUnderARegularFile) {
   Scratch s("merge_notdir");
   const std::string file = s.write("file", "x");
-  expectOneLineError(runHypark("merge " + s.dir + " --output " + file + "/out"), 3,
+  expectOneLineError(runHypark("merge " + s.dir() + " --output " + file + "/out"), 3,
                      {file + "/out", "Not a directory"});
 }
 

@@ -18,6 +18,7 @@
 #include "io/batch_spec_reader.h"
 #include "support/batch_rows.h"
 #include "support/hypark_command.h"
+#include "support/scratch_dir.h"
 
 namespace hypark {
 namespace {
@@ -28,19 +29,11 @@ using test::shippedScenario;
 using test::tempPath;
 
 
-struct BatchDir {
-  std::string dir;
-  explicit BatchDir(const std::string& name) : dir(tempPath("hypark_batch_" + name)) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~BatchDir() { fs::remove_all(dir); }
-  std::string spec(const std::string& text, const std::string& name = "spec.pbtxt") const {
-    const std::string p = dir + "/" + name;
-    std::ofstream(p) << text;
-    return p;
-  }
-  std::string out(const std::string& name = "out") const { return dir + "/" + name; }
+/// A batch's scratch folder: its spec and its output folder.
+struct BatchDir : test::ScratchDir {
+  explicit BatchDir(const std::string& name) : ScratchDir("hypark_batch_" + name) {}
+  std::string spec(const std::string& text, const std::string& name = "spec.pbtxt") const { return write(name, text); }
+  std::string out(const std::string& name = "out") const { return path(name); }
 };
 
 std::map<std::string, BatchRow> byRunId(const std::vector<BatchRow>& rows) {

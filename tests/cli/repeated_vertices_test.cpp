@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support/hypark_command.h"
+#include "support/scratch_dir.h"
 #include "support/tpcap_dir.h"
 
 namespace hypark {
@@ -117,17 +118,8 @@ std::string asProblemFile(const TpcapCase& c) {
 }
 
 /// A scratch folder, removed afterwards.
-struct Scratch {
-  std::string dir;
-  explicit Scratch(const std::string& name) : dir(tempPath("hypark_repeats_" + name)) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  std::string write(const std::string& f, const std::string& text) const {
-    std::ofstream(dir + "/" + f, std::ios::binary) << text;
-    return dir + "/" + f;
-  }
+struct Scratch : test::ScratchDir {
+  explicit Scratch(const std::string& name) : ScratchDir("hypark_repeats_" + name) {}
 };
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
@@ -199,9 +191,9 @@ TEST(RepeatedVertices, TooFewDistinctPointsAfterDroppingIsAnErrorNamingThePolygo
 
 TEST(RepeatedVertices, ASumoLotWithRepeatedShapePointsRunsAndSaysSoOncePerFile) {
   const Scratch scratch("lot");
-  fs::remove_all(scratch.dir);
-  fs::copy(test::shippedScenario("angled_lot"), scratch.dir, fs::copy_options::recursive);
-  const std::string add = scratch.dir + "/angled.add.xml";
+  fs::remove_all(scratch.dir());
+  fs::copy(test::shippedScenario("angled_lot"), scratch.dir(), fs::copy_options::recursive);
+  const std::string add = scratch.path("angled.add.xml");
   std::string text = slurp(add);
   for (const auto& [from, to] :
        {std::pair<std::string, std::string>{"shape=\"13,-8.89 52.16,-8.89\"",
@@ -212,7 +204,7 @@ TEST(RepeatedVertices, ASumoLotWithRepeatedShapePointsRunsAndSaysSoOncePerFile) 
     text.replace(at, from.size(), to);
   }
   scratch.write("angled.add.xml", text);
-  const CommandRun r = runHypark("run " + scratch.dir);
+  const CommandRun r = runHypark("run " + scratch.dir());
   EXPECT_EQ(r.status, 0) << r.err << r.out;
   EXPECT_EQ(lines(r.err), 1u) << r.err;
   EXPECT_EQ(r.err.rfind("hypark run: ", 0), 0u) << r.err;

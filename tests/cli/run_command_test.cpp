@@ -11,6 +11,7 @@
 #include <string>
 
 #include "support/hypark_command.h"
+#include "support/scratch_dir.h"
 
 namespace hypark {
 namespace {
@@ -22,23 +23,19 @@ using test::tempPath;
 
 
 /// A scratch copy of a shipped scenario folder, removed afterwards.
-struct ScenarioCopy {
-  std::string dir;
-  explicit ScenarioCopy(const std::string& name) : dir(tempPath("hypark_run_" + name)) {
-    fs::remove_all(dir);
-    fs::copy(shippedScenario(name), dir, fs::copy_options::recursive);
+struct ScenarioCopy : test::ScratchDir {
+  explicit ScenarioCopy(const std::string& name) : ScratchDir("hypark_run_" + name) {
+    fs::copy(shippedScenario(name), dir(), fs::copy_options::recursive);
   }
-  ~ScenarioCopy() { fs::remove_all(dir); }
-  std::string file(const std::string& f) const { return dir + "/" + f; }
   void replace(const std::string& f, const std::string& from, const std::string& to) const {
-    std::ifstream in(file(f));
+    std::ifstream in(path(f));
     std::stringstream text;
     text << in.rdbuf();
     std::string s = text.str();
     const auto at = s.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     s.replace(at, from.size(), to);
-    std::ofstream(file(f)) << s;
+    std::ofstream(path(f)) << s;
   }
 };
 
@@ -85,7 +82,7 @@ TEST(RunCommand, MissingOrMalformedFilesAreOneLineErrors) {
 
   ScenarioCopy sc("angled_lot");
   sc.replace("scenario.pbtxt", "ego: \"ego\"", "ego: \"ego\" speed_of_light: 3");
-  r = runHypark("run " + sc.dir);
+  r = runHypark("run " + sc.dir());
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(oneLine(r.err)) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("scenario.pbtxt:[0-9]+:[0-9]+:"))) << r.err;
@@ -99,7 +96,7 @@ TEST(RunCommand, MissingOrMalformedFilesAreOneLineErrors) {
 TEST(RunCommand, SumosOwnErrorTextIsShown) {
   ScenarioCopy sc("angled_lot");
   sc.replace("angled.net.xml", "<edge id=\"aisle\"", "<edge id=\"aisle\" from=\"no_such_node\"");
-  const auto r = runHypark("run " + sc.dir);
+  const auto r = runHypark("run " + sc.dir());
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(oneLine(r.err)) << r.err;
   EXPECT_EQ(r.err.find("Process Error"), std::string::npos) << r.err;
@@ -130,7 +127,7 @@ TEST(RunCommand, AnOccupiedGoalOrAStartInCollisionIsNoPlan) {
   sc.replace("angled.add.xml", "<poly id=\"kerb_south\"",
              "<poly id=\"pillar\" type=\"pillar\" color=\"gray\" fill=\"1\" shape=\"18,-0.5 19,-0.5 19,0.5 18,0.5\"/>\n"
              "    <poly id=\"kerb_south\"");
-  r = runHypark("run " + sc.dir + " --json");
+  r = runHypark("run " + sc.dir() + " --json");
   EXPECT_EQ(r.status, 2) << r.err;
   j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "no_plan");

@@ -22,6 +22,7 @@
 #include "io/log_reader.h"
 #include "io/run_log.h"
 #include "support/hypark_command.h"
+#include "support/scratch_dir.h"
 
 namespace hypark {
 namespace {
@@ -39,23 +40,18 @@ std::string readText(const std::string& path) {
 }
 
 /// A scratch copy of a shipped scenario folder, removed afterwards.
-struct ScenarioCopy {
-  std::string dir;
-  explicit ScenarioCopy(const std::string& name, const std::string& tag)
-      : dir(tempPath("hypark_faults_" + tag)) {
-    fs::remove_all(dir);
-    fs::copy(shippedScenario(name), dir, fs::copy_options::recursive);
+struct ScenarioCopy : test::ScratchDir {
+  explicit ScenarioCopy(const std::string& name, const std::string& tag) : ScratchDir("hypark_faults_" + tag) {
+    fs::copy(shippedScenario(name), dir(), fs::copy_options::recursive);
   }
-  ~ScenarioCopy() { fs::remove_all(dir); }
-  std::string file(const std::string& f) const { return dir + "/" + f; }
   void replace(const std::string& f, const std::string& from, const std::string& to) const {
-    std::string s = readText(file(f));
+    std::string s = readText(path(f));
     const auto at = s.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     s.replace(at, from.size(), to);
-    std::ofstream(file(f)) << s;
+    std::ofstream(path(f)) << s;
   }
-  void append(const std::string& f, const std::string& text) const { std::ofstream(file(f), std::ios::app) << text; }
+  void append(const std::string& f, const std::string& text) const { std::ofstream(path(f), std::ios::app) << text; }
 };
 
 bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
@@ -160,7 +156,7 @@ TEST(RunFaults, ASumoErrorMidRunIsAnErrorOutcomeWithSumosMessage) {
              "</routes>");
   sc.append("scenario.pbtxt", "sumo_args: \"--route-steps\" sumo_args: \"1\"\n");
   const std::string log = tempPath("hypark_faults_sumo_error.log");
-  const auto r = runHypark("run " + sc.dir + " --json --log " + log);
+  const auto r = runHypark("run " + sc.dir() + " --json --log " + log);
   EXPECT_EQ(r.status, kExitSimulationError) << r.out << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "error");
@@ -193,8 +189,8 @@ TEST(RunFaults, TheSimulationEndingBeforeTheManeuverIsAnErrorOutcome) {
   flag_end.append("scenario.pbtxt", "sumo_args: \"--end\" sumo_args: \"8\"\n");
   for (const ScenarioCopy* sc : {&cfg_end, &flag_end}) {
     const std::string log = tempPath("hypark_faults_end.log");
-    const auto r = runHypark("run " + sc->dir + " --json --log " + log);
-    EXPECT_EQ(r.status, kExitSimulationError) << sc->dir << ": " << r.out << r.err;
+    const auto r = runHypark("run " + sc->dir() + " --json --log " + log);
+    EXPECT_EQ(r.status, kExitSimulationError) << sc->dir() << ": " << r.out << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["status"], "error");
     EXPECT_EQ(j["reason"], "the simulation ends at t = 8.000000 s (SUMO's end time) before the maneuver finished");
@@ -214,7 +210,7 @@ TEST(RunFaults, TheSimulationEndingBeforeTheEgoArrivesAfterTheHandBackIsAnErrorO
   ScenarioCopy sc("garage", "end_hand_back");
   sc.append("scenario.pbtxt", "sumo_args: \"--end\" sumo_args: \"25\"\n");
   const std::string log = tempPath("hypark_faults_end_hand_back.log");
-  const auto r = runHypark("run " + sc.dir + " --json --log " + log);
+  const auto r = runHypark("run " + sc.dir() + " --json --log " + log);
   EXPECT_EQ(r.status, kExitSimulationError) << r.out << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "error");
@@ -236,7 +232,7 @@ TEST(RunFaults, AnEgoVaporizedAfterTheHandBackIsAnErrorNotAnArrival) {
   ScenarioCopy sc("garage", "vaporized");
   sc.replace("garage.add.xml", "</additional>", "    <vaporizer id=\"garage_exit\" begin=\"0\" end=\"1000\"/>\n</additional>");
   const std::string log = tempPath("hypark_faults_vaporized.log");
-  const auto r = runHypark("run " + sc.dir + " --json --log " + log);
+  const auto r = runHypark("run " + sc.dir() + " --json --log " + log);
   EXPECT_EQ(r.status, kExitSimulationError) << r.out << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "error");

@@ -21,6 +21,7 @@
 
 #include "io/input_error.h"
 #include "support/hypark_command.h"
+#include "support/scratch_dir.h"
 
 namespace hypark {
 namespace {
@@ -29,11 +30,11 @@ namespace fs = std::filesystem;
 using test::runHypark;
 using test::tempPath;
 
-/// A scratch folder, removed afterwards.
-struct TempDir {
-  std::string path;
-  explicit TempDir(const std::string& name) : path(tempPath("lotgen_" + name)) { fs::remove_all(path); }
-  ~TempDir() { fs::remove_all(path); }
+/// A scratch folder, removed afterwards, and in it the generator's output
+/// folder `out`, which does not exist yet: the generator makes it.
+struct TempDir : test::ScratchDir {
+  std::string out;
+  explicit TempDir(const std::string& name) : ScratchDir("lotgen_" + name), out(path("lot")) {}
 };
 
 std::string readFile(const fs::path& p) {
@@ -95,25 +96,25 @@ TEST(LotGenerator, SameParametersGiveIdenticalFiles) {
     LotFamilyParams p = params(layout, 0.6, "park_out", 7);
     p.traffic_per_hour = 90;
     TempDir a(std::string(layout) + "_a"), b(std::string(layout) + "_b");
-    const GeneratedScenario ga = generateLotScenario(p, a.path);
-    const GeneratedScenario gb = generateLotScenario(p, b.path + "/nested");
+    const GeneratedScenario ga = generateLotScenario(p, a.out);
+    const GeneratedScenario gb = generateLotScenario(p, b.out + "/nested");
     EXPECT_EQ(ga.name, gb.name);
     EXPECT_EQ(ga.expected_solvable, gb.expected_solvable);
     int files = 0;
-    for (const auto& e : fs::directory_iterator(a.path)) {
+    for (const auto& e : fs::directory_iterator(a.out)) {
       ++files;
-      const fs::path other = fs::path(b.path) / "nested" / e.path().filename();
+      const fs::path other = fs::path(b.out) / "nested" / e.path().filename();
       ASSERT_TRUE(fs::exists(other)) << other;
       EXPECT_EQ(readFile(e.path()), readFile(other)) << e.path().filename();
     }
     EXPECT_EQ(files, 9);  // nod, edg, netccfg, net, add, rou, sumocfg, scenario.pbtxt, family.txt
-    EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(b.path) / "nested"), fs::directory_iterator()), files);
+    EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(b.out) / "nested"), fs::directory_iterator()), files);
     // Another seed is another lot.
     p.seed = 8;
     TempDir c(std::string(layout) + "_c");
-    const GeneratedScenario gc = generateLotScenario(p, c.path);
+    const GeneratedScenario gc = generateLotScenario(p, c.out);
     EXPECT_NE(gc.name, ga.name);
-    EXPECT_NE(readFile(fs::path(c.path) / "lot.rou.xml"), readFile(fs::path(a.path) / "lot.rou.xml"));
+    EXPECT_NE(readFile(fs::path(c.out) / "lot.rou.xml"), readFile(fs::path(a.out) / "lot.rou.xml"));
   }
 }
 
@@ -153,14 +154,14 @@ TEST(LotGenerator, BadParametersNameThemselves) {
       c.set(p);
       TempDir dir(std::string("bad_") + c.param);
       try {
-        generateLotScenario(p, dir.path);
+        generateLotScenario(p, dir.out);
         ADD_FAILURE() << c.param << ": no error";
       } catch (const InputError& e) {
         const std::string msg = e.what();
         EXPECT_EQ(msg.rfind(std::string(c.param) + ": ", 0), 0u) << msg;
         EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
       }
-      EXPECT_FALSE(fs::exists(dir.path)) << c.param << ": a folder was written";
+      EXPECT_FALSE(fs::exists(dir.out)) << c.param << ": a folder was written";
     }
   }
   // The edges of the ranges are fine.
@@ -200,15 +201,15 @@ TEST(LotGenerator, OccupiedCountMatchesOccupancy) {
         const int spaces = rows * 7;
         const int expected = static_cast<int>(std::llround(occupancy * (spaces - 1)));
         TempDir dir("occ");
-        generateLotScenario(p, dir.path);
-        const auto fam = family(dir.path);
+        generateLotScenario(p, dir.out);
+        const auto fam = family(dir.out);
         EXPECT_EQ(fam.at("occupied_count"), std::to_string(expected));
-        const std::string rou = readFile(fs::path(dir.path) / "lot.rou.xml");
+        const std::string rou = readFile(fs::path(dir.out) / "lot.rou.xml");
         EXPECT_EQ(countOf(rou, "<vehicle id=\"parked_"), expected);  // one parked car per taken space
         // The goal is none of the taken spaces.
         std::istringstream taken(fam.at("occupied_spaces"));
         for (std::string s; taken >> s;) EXPECT_NE(s, fam.at("chosen_goal_space"));
-        const std::string add = readFile(fs::path(dir.path) / "lot.add.xml");
+        const std::string add = readFile(fs::path(dir.out) / "lot.add.xml");
         if (std::string(layout) != "parallel") {
           EXPECT_EQ(countOf(add, "<space "), spaces);
         }
@@ -221,19 +222,19 @@ TEST(LotGenerator, GoalSpaceAndTrafficAreAsAsked) {
   p.goal_space = 13;  // the north row's fourth space
   p.traffic_per_hour = 120;
   TempDir dir("goal");
-  const GeneratedScenario g = generateLotScenario(p, dir.path);
+  const GeneratedScenario g = generateLotScenario(p, dir.out);
   EXPECT_EQ(g.name, "perpendicular_r2_s10_occ0.80_park_in_g13_t120_seed2");
   EXPECT_TRUE(g.expected_solvable) << g.why_unsolvable;
-  const auto fam = family(dir.path);
+  const auto fam = family(dir.out);
   EXPECT_EQ(fam.at("chosen_goal_space"), "13");
   EXPECT_EQ(fam.at("goal_parking_area"), "north_row");
-  const std::string sc = readFile(fs::path(dir.path) / "scenario.pbtxt");
+  const std::string sc = readFile(fs::path(dir.out) / "scenario.pbtxt");
   EXPECT_NE(sc.find("park_in { parking_area: \"north_row\" space_index: " + fam.at("goal_space_index") + " }"),
             std::string::npos)
       << sc;
   EXPECT_NE(sc.find("seed: 2\n"), std::string::npos);
   EXPECT_EQ(countOf(sc, "boundary {"), 4);
-  const std::string rou = readFile(fs::path(dir.path) / "lot.rou.xml");
+  const std::string rou = readFile(fs::path(dir.out) / "lot.rou.xml");
   std::smatch m;
   ASSERT_TRUE(
       std::regex_search(rou, m, std::regex("<flow id=\"traffic\"[^>]* begin=\"([0-9.]+)\"[^>]* vehsPerHour=\"120\"")))
@@ -246,8 +247,8 @@ TEST(LotGenerator, GoalSpaceAndTrafficAreAsAsked) {
   q.goal_space = 1;  // the south row: the ego drives east
   q.traffic_per_hour = 60;
   TempDir street("street");
-  generateLotScenario(q, street.path);
-  const std::string srou = readFile(fs::path(street.path) / "lot.rou.xml");
+  generateLotScenario(q, street.out);
+  const std::string srou = readFile(fs::path(street.out) / "lot.rou.xml");
   EXPECT_NE(srou.find("<route edges=\"westbound\"/>\n    </flow>"), std::string::npos) << srou;
 }
 
@@ -265,7 +266,7 @@ TEST(LotGenerator, GeneratedLotsRunInHypark) {
   cases[2].p.traffic_per_hour = 120;
   for (const Case& c : cases) {
     TempDir dir("run");
-    const GeneratedScenario g = generateLotScenario(c.p, dir.path);
+    const GeneratedScenario g = generateLotScenario(c.p, dir.out);
     SCOPED_TRACE(g.name);
     ASSERT_TRUE(g.expected_solvable) << g.why_unsolvable;
     const nlohmann::json j = runJson(g.dir);
@@ -287,7 +288,7 @@ TEST(LotGenerator, ImpossibleLotIsExpectedUnsolvableAndEndsWithoutAPlan) {
   short_lot.space_width_m = 4.5;
   for (const LotFamilyParams& p : {narrow, short_lot}) {
     TempDir dir("impossible");
-    const GeneratedScenario g = generateLotScenario(p, dir.path);
+    const GeneratedScenario g = generateLotScenario(p, dir.out);
     SCOPED_TRACE(g.name);
     EXPECT_FALSE(g.expected_solvable);
     EXPECT_NE(g.why_unsolvable.find("overlaps the parked car"), std::string::npos) << g.why_unsolvable;
@@ -302,7 +303,7 @@ TEST(LotGenerator, ImpossibleLotIsExpectedUnsolvableAndEndsWithoutAPlan) {
   LotFamilyParams tight = params("perpendicular", 0.8, "park_in", 1);
   tight.aisle_width_m = 4.0;
   TempDir dir("tight");
-  EXPECT_TRUE(generateLotScenario(tight, dir.path).expected_solvable);
+  EXPECT_TRUE(generateLotScenario(tight, dir.out).expected_solvable);
 }
 
 TEST(LotGenerator, ToolWritesAFolderAndRejectsBadFlagsInOneLine) {
@@ -318,18 +319,18 @@ TEST(LotGenerator, ToolWritesAFolderAndRejectsBadFlagsInOneLine) {
     return std::make_pair(WIFEXITED(st) ? WEXITSTATUS(st) : -1, out);
   };
   TempDir dir("tool");
-  const auto ok = run("--layout angled --rows 1 --spaces-per-row 5 --occupancy 0.5 --seed 3 " + dir.path);
+  const auto ok = run("--layout angled --rows 1 --spaces-per-row 5 --occupancy 0.5 --seed 3 " + dir.out);
   EXPECT_EQ(ok.first, 0) << ok.second;
-  EXPECT_TRUE(fs::exists(fs::path(dir.path) / "scenario.pbtxt"));
-  EXPECT_EQ(family(dir.path).at("layout"), "angled");
+  EXPECT_TRUE(fs::exists(fs::path(dir.out) / "scenario.pbtxt"));
+  EXPECT_EQ(family(dir.out).at("layout"), "angled");
   for (const std::string& bad :
        {std::string("--occupancy 2 "), std::string("--layout round "), std::string("--rows x "), std::string("")}) {
-    const auto r = run(bad + (bad.empty() ? "" : dir.path + "_bad"));
+    const auto r = run(bad + (bad.empty() ? "" : dir.out + "_bad"));
     EXPECT_EQ(r.first, 1) << bad << r.second;
     EXPECT_EQ(countOf(r.second, "\n"), 1) << bad << r.second;
     EXPECT_NE(r.second.find("generate_lot: "), std::string::npos) << r.second;
   }
-  const auto occ = run("--occupancy 2 " + dir.path + "_bad");
+  const auto occ = run("--occupancy 2 " + dir.out + "_bad");
   EXPECT_NE(occ.second.find("occupancy"), std::string::npos) << occ.second;
 }
 

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +17,7 @@
 #include "io/tpcap_reader.h"
 #include "sumo/sumo_pose.h"
 #include "sumo/sumo_session.h"
+#include "support/scratch_dir.h"
 #include "support/tpcap_dir.h"
 
 namespace hypark {
@@ -26,19 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 
 /// A fresh temporary folder, removed with everything in it at the end.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("hypark_tpcap_scenario_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
+struct TempDir : test::ScratchDir {
+  TempDir() : ScratchDir("hypark_tpcap_scenario") {}
 };
 
 class TpcapScenario : public ::testing::TestWithParam<int> {};
@@ -47,7 +36,7 @@ TEST_P(TpcapScenario, RunsInSumoWithTheStartPoseObstaclesAndCar) {
   const PlanProblem p = readTpcapFile(test::tpcapCase(GetParam()));
   const CarModel& car = p.car;
   TempDir tmp;
-  const std::string out = (tmp.path / "scenario").string();  // created by the converter
+  const std::string out = tmp.path("scenario");  // created by the converter
   const TpcapScenarioFiles files = writeTpcapScenario(p, out);
   for (const char* f : {"tpcap.nod.xml", "tpcap.edg.xml", "tpcap.net.xml", "tpcap.add.xml", "tpcap.rou.xml",
                         "tpcap.sumocfg", "scenario.pbtxt"})
@@ -133,21 +122,21 @@ bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == std::s
 
 TEST(TpcapScenarioErrors, MissingCaseFileNamesThePath) {
   TempDir tmp;
-  const std::string missing = (tmp.path / "Case999.csv").string();
+  const std::string missing = tmp.path("Case999.csv");
   try {
-    writeTpcapScenario(readTpcapFile(missing), (tmp.path / "out").string());
+    writeTpcapScenario(readTpcapFile(missing), tmp.path("out"));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_TRUE(oneLine(e.what())) << e.what();
     EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
   }
-  EXPECT_FALSE(fs::exists(tmp.path / "out"));
+  EXPECT_FALSE(fs::exists(tmp.path("out")));
 }
 
 TEST(TpcapScenarioErrors, UnwritableOutputFolderNamesThePath) {
   const PlanProblem p = readTpcapFile(test::tpcapCase(1));
   TempDir tmp;
-  const fs::path file = tmp.path / "a_file";
+  const fs::path file = tmp.path("a_file");
   std::ofstream(file) << "not a folder\n";
   // Works as root too: nothing can be created below a regular file.
   for (const fs::path& out : {file / "scenario", file}) {
@@ -166,7 +155,7 @@ TEST(TpcapScenarioErrors, NonFiniteProblemIsAnInputError) {
   p.start.theta = std::nan("");
   TempDir tmp;
   try {
-    writeTpcapScenario(p, (tmp.path / "out").string());
+    writeTpcapScenario(p, tmp.path("out"));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_TRUE(oneLine(e.what())) << e.what();

@@ -22,6 +22,7 @@
 #include "io/log_writer.h"
 #include "io/proto_convert.h"
 #include "io/tpcap_reader.h"
+#include "support/scratch_dir.h"
 #include "support/tpcap_dir.h"
 
 namespace hypark {
@@ -72,15 +73,11 @@ PlanResult sampleResult() {
 class Log : public testing::Test {
  protected:
   void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "hypark_log_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
-    dir_ = tmpl;
     problem_ = readTpcapFile(test::tpcapCase(1));
     config_.k = 4;
     config_.cprm.seed = 7;
     result_ = sampleResult();
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
@@ -97,7 +94,8 @@ class Log : public testing::Test {
     return ends;
   }
 
-  fs::path dir_;
+  test::ScratchDir scratch_{"hypark_log"};
+  fs::path dir_{scratch_.dir()};
   PlanProblem problem_;
   HybridConfig config_;
   PlanResult result_;

@@ -10,6 +10,7 @@
 
 #include "io/input_error.h"
 #include "io/tpcap_reader.h"
+#include "support/scratch_dir.h"
 #include "support/tpcap_dir.h"
 
 namespace hypark {
@@ -19,13 +20,6 @@ namespace fs = std::filesystem;
 
 class ProblemReader : public testing::Test {
  protected:
-  void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "hypark_problem_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   /// Writes `text` to dir/name and returns the path.
   std::string file(const std::string& name, const std::string& text) {
     std::string path = (dir_ / name).string();
@@ -43,7 +37,8 @@ class ProblemReader : public testing::Test {
     return "";
   }
 
-  fs::path dir_;
+  test::ScratchDir scratch_{"hypark_problem"};
+  fs::path dir_{scratch_.dir()};
 };
 
 PlanProblem sampleProblem() {

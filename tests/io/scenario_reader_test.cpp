@@ -1,31 +1,29 @@
 #include "io/scenario_reader.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "io/input_error.h"
+#include "support/scratch_dir.h"
 
 namespace hypark {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ScenarioDir {
-  fs::path dir = fs::temp_directory_path() / ("hypark_scenario_" + std::to_string(::getpid()));
-  ScenarioDir() { fs::create_directories(dir); }
-  ~ScenarioDir() { fs::remove_all(dir); }
-  std::string write(const std::string& text, const std::string& name = "scenario.pbtxt") const {
-    std::ofstream(dir / name) << text;
-    return (dir / name).string();
+/// A scenario's scratch folder; writeScenario puts a scenario.pbtxt (or `name`) in it.
+struct ScenarioDir : test::ScratchDir {
+  ScenarioDir() : ScratchDir("hypark_scenario") {}
+  std::string writeScenario(const std::string& text, const std::string& name = "scenario.pbtxt") const {
+    return write(name, text);
   }
 };
 
 TEST(ScenarioReader, ReadsEveryFieldAndResolvesTheSumocfg) {
   ScenarioDir d;
-  d.write(R"(sumocfg: "lot.sumocfg" ego: "car7"
+  d.writeScenario(R"(sumocfg: "lot.sumocfg" ego: "car7"
 park_in { parking_area: "north" space_index: 3 }
 take_over_at_s: 12.5 seed: 9
 planner { k: 3 objective: "shortest" w_cusp: 20 }
@@ -33,9 +31,9 @@ execution { forward_speed_mps: 1.5 yield_horizon_s: 4 max_replans: 1 }
 ignore_polygon_types: "marking"
 boundary { x: 0 y: 0 } boundary { x: 10 y: 0 } boundary { x: 10 y: 10 }
 sumo_args: "--seed" sumo_args: "4")");
-  const ScenarioSpec s = readScenarioFile(d.dir.string());
-  EXPECT_EQ(s.name, d.dir.filename().string());
-  EXPECT_EQ(s.sumocfg, (d.dir / "lot.sumocfg").string());
+  const ScenarioSpec s = readScenarioFile(d.dir());
+  EXPECT_EQ(s.name, fs::path(d.dir()).filename().string());
+  EXPECT_EQ(s.sumocfg, d.path("lot.sumocfg"));
   EXPECT_EQ(s.ego, "car7");
   ASSERT_TRUE(std::holds_alternative<ParkInGoal>(s.goal));
   EXPECT_EQ(std::get<ParkInGoal>(s.goal).space_index, 3);
@@ -51,7 +49,7 @@ sumo_args: "--seed" sumo_args: "4")");
   EXPECT_EQ(s.boundary.size(), 3u);
   EXPECT_EQ(s.sumo_args, (std::vector<std::string>{"--seed", "4"}));
   // The text form reads back to the same spec.
-  const std::string again = d.write(scenarioText(s), "again.pbtxt");
+  const std::string again = d.writeScenario(scenarioText(s), "again.pbtxt");
   const ScenarioSpec t = readScenarioFile(again);
   EXPECT_EQ(t.sumocfg, s.sumocfg);
   EXPECT_EQ(t.execution.limits.forward_speed_mps, 1.5);
@@ -62,7 +60,7 @@ TEST(ScenarioReader, ErrorsNameTheFileAndTheField) {
   ScenarioDir d;
   auto message = [&](const std::string& text) {
     try {
-      readScenarioFile(d.write(text));
+      readScenarioFile(d.writeScenario(text));
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -89,7 +87,7 @@ TEST(ScenarioReader, ErrorsNameTheFileAndTheField) {
                     "boundary { x: 2 y: 0 } boundary { x: 0 y: 2 }")
                 .find("boundary is self-intersecting"),
             std::string::npos);
-  EXPECT_THROW(readScenarioFile((d.dir / "missing.pbtxt").string()), InputError);
+  EXPECT_THROW(readScenarioFile(d.path("missing.pbtxt")), InputError);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #include "sumo/scenario_files.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "sumo/parking_area_xml.h"
+#include "support/scratch_dir.h"
 
 namespace hypark {
 namespace {
@@ -51,9 +51,8 @@ TEST(SumoConfigFiles, RouteVehiclesKnowWhoParks) {
 }
 
 TEST(SumoConfigFiles, BrokenFilesNameThemselves) {
-  const auto dir = std::filesystem::temp_directory_path() / ("hypark_cfg_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string cfg = (dir / "x.sumocfg").string();
+  const test::ScratchDir dir("hypark_cfg");
+  const std::string cfg = dir.path("x.sumocfg");
   auto message = [&](const std::string& text) {
     std::ofstream(cfg) << text;
     try {
@@ -68,31 +67,26 @@ TEST(SumoConfigFiles, BrokenFilesNameThemselves) {
   EXPECT_NE(message("<configuration><net-file value='gone.net.xml'/></configuration>").find("gone.net.xml"),
             std::string::npos);
   EXPECT_NE(message("<other/>").find("not a SUMO configuration"), std::string::npos);
-  std::filesystem::remove_all(dir);
+  std::filesystem::remove(cfg);
   EXPECT_THROW(readSumoConfig(cfg), SumoInputError);
 }
 
 TEST(SumoConfigFiles, ADirectoryWhereAFileShouldBeSaysSo) {
-  const auto dir = std::filesystem::temp_directory_path() / ("hypark_cfgdir_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir / "x.sumocfg");
+  const test::ScratchDir dir("hypark_cfgdir");
+  std::filesystem::create_directories(dir.path("x.sumocfg"));
   try {
-    readSumoConfig((dir / "x.sumocfg").string());
+    readSumoConfig(dir.path("x.sumocfg"));
     FAIL() << "no error";
   } catch (const SumoInputError& e) {
     EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
   }
-  std::filesystem::remove_all(dir);
 }
 
 /// A copy of the shipped perpendicular lot with one file's text changed.
-struct BrokenLot {
-  std::filesystem::path dir;
-  BrokenLot(const std::string& file, const std::string& from, const std::string& to)
-      : dir(std::filesystem::temp_directory_path() / ("hypark_broken_lot_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(dir);
-    std::filesystem::copy(std::filesystem::path(kLot).parent_path(), dir);
-    std::ifstream in(dir / file);
+struct BrokenLot : test::ScratchDir {
+  BrokenLot(const std::string& file, const std::string& from, const std::string& to) : ScratchDir("hypark_broken_lot") {
+    std::filesystem::copy(std::filesystem::path(kLot).parent_path(), dir());
+    std::ifstream in(path(file));
     std::stringstream text;
     text << in.rdbuf();
     std::string t = text.str();
@@ -100,13 +94,12 @@ struct BrokenLot {
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) t.replace(at, from.size(), to);
     in.close();
-    std::ofstream(dir / file) << t;
+    std::ofstream(path(file)) << t;
   }
-  ~BrokenLot() { std::filesystem::remove_all(dir); }
   /// checkSumoInputs' message, or "no error".
   std::string message() const {
     try {
-      checkSumoInputs(readSumoConfig((dir / "lot.sumocfg").string()), "ego");
+      checkSumoInputs(readSumoConfig(path("lot.sumocfg")), "ego");
     } catch (const SumoInputError& e) {
       return e.what();
     }
@@ -130,7 +123,7 @@ TEST_P(CheckSumoInputsRefuses, NamingTheFileTheElementAndTheValue) {
   const BadSumoInput& c = GetParam();
   const BrokenLot lot(c.file, c.from, c.to);
   const std::string msg = lot.message();
-  EXPECT_NE(msg.find((lot.dir / c.file).string()), std::string::npos) << msg;
+  EXPECT_NE(msg.find(lot.path(c.file)), std::string::npos) << msg;
   for (const std::string& s : c.must_contain) EXPECT_NE(msg.find(s), std::string::npos) << msg << "\nlacks: " << s;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
@@ -185,8 +178,8 @@ TEST(CheckSumoInputs, RepeatedPointsAreOneNotePerFileNotAnError) {
                           "0,0 1,0 1,0 1,1 0,1 0,0\"/>"
                           "<poly id=\"wall\" type=\"kerb\" color=\"gray\" fill=\"0\" shape=\"5,5 5,5 9,5 5,5\"/>"
                           "<poly id=\"mark\" type=\"marking\" color=\"white\" fill=\"0\" shape=\"7,7 7,7 8,8\"/>");
-  const SumoConfigFiles files = readSumoConfig((lot.dir / "lot.sumocfg").string());
-  const std::string add = (lot.dir / "lot.add.xml").string();
+  const SumoConfigFiles files = readSumoConfig(lot.path("lot.sumocfg"));
+  const std::string add = lot.path("lot.add.xml");
   EXPECT_EQ(checkSumoInputs(files, "ego", {"marking"}),
             std::vector<std::string>{add + ": 3 repeated vertices dropped in 2 polygons"});
   EXPECT_EQ(checkSumoInputs(files, "ego"),
