@@ -189,6 +189,8 @@ foreach(layer core collision plan problems scenario io render sumo generate batc
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
   endif()
 endforeach()
+# The lot generator's tests run tools/generate_lot too.
+add_dependencies(test_generate generate_lot)
 
 # The Python log reader, run by Debian's interpreter (which has python3-protobuf).
 add_test(NAME python_log_reader COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/test_hypark_log.py)

@@ -308,7 +308,7 @@ TEST(LotGenerator, ImpossibleLotIsExpectedUnsolvableAndEndsWithoutAPlan) {
 
 TEST(LotGenerator, ToolWritesAFolderAndRejectsBadFlagsInOneLine) {
   const fs::path tool = fs::path(HYPARK_BINARY).parent_path() / "generate_lot";
-  if (!fs::exists(tool)) GTEST_SKIP() << tool << " is not built";
+  ASSERT_TRUE(fs::exists(tool)) << tool << " is not built";
   auto run = [&](const std::string& args) {
     const std::string cmd = tool.string() + " " + args + " 2>&1";
     FILE* pipe = ::popen(cmd.c_str(), "r");
