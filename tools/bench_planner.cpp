@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   hypark::HybridConfig base;
   base.k = 1;
   base.threads = 1;
-  std::string objective = "fewest-reversals";
+  std::string objective{hypark::kDefaultCostPreset};
   std::vector<std::string> examples;
   app.add_option("--tpcap-dir,--dir", dir,
                  "folder of CaseN.csv, every case in it (default $HYPARK_TPCAP_DIR or ../shared/benchmarks/tpcap)");

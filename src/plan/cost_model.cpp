@@ -10,37 +10,59 @@ namespace hypark {
 // The rationale of each preset, in seconds (README, "The cost"): with the
 // default limits forward driving takes 0.5 s/m, reverse 1 s/m, and a cusp's
 // own standstill about 2 s (braking, 0.5 s dwell, starting again).
+const std::vector<CostPreset>& costPresets() {
+  static const std::vector<CostPreset> presets{
+      {"shortest",
+       CostWeights{.time_per_s = 0.0,
+                   .length_per_m = 1.0,
+                   .cusp = 1.0,
+                   .reverse_per_m = 0.0,
+                   .smooth_per_inv_m = 0.0,
+                   .clearance_per_m = 0.0}},
+      {"fewest-reversals", CostWeights{}},
+      {"smooth",
+       CostWeights{.time_per_s = 1.0,
+                   .length_per_m = 0.1,
+                   .cusp = 4.0,
+                   .reverse_per_m = 0.1,
+                   .smooth_per_inv_m = 5.0,
+                   .clearance_per_m = 0.5}},
+      {"safe",
+       CostWeights{.time_per_s = 1.0,
+                   .length_per_m = 0.1,
+                   .cusp = 3.0,
+                   .reverse_per_m = 0.1,
+                   .smooth_per_inv_m = 0.5,
+                   .clearance_per_m = 10.0,
+                   .safe_distance_m = 0.6}},
+  };
+  return presets;
+}
+
 CostWeights costPreset(std::string_view name) {
-  if (name == "fewest-reversals") return CostWeights{};
-  if (name == "shortest")
-    return CostWeights{.time_per_s = 0.0,
-                       .length_per_m = 1.0,
-                       .cusp = 1.0,
-                       .reverse_per_m = 0.0,
-                       .smooth_per_inv_m = 0.0,
-                       .clearance_per_m = 0.0};
-  if (name == "smooth")
-    return CostWeights{.time_per_s = 1.0,
-                       .length_per_m = 0.1,
-                       .cusp = 4.0,
-                       .reverse_per_m = 0.1,
-                       .smooth_per_inv_m = 5.0,
-                       .clearance_per_m = 0.5};
-  if (name == "safe")
-    return CostWeights{.time_per_s = 1.0,
-                       .length_per_m = 0.1,
-                       .cusp = 3.0,
-                       .reverse_per_m = 0.1,
-                       .smooth_per_inv_m = 0.5,
-                       .clearance_per_m = 10.0,
-                       .safe_distance_m = 0.6};
-  throw std::invalid_argument("unknown objective preset '" + std::string(name) +
-                              "' (expected shortest, fewest-reversals, smooth or safe)");
+  for (const CostPreset& p : costPresets())
+    if (p.name == name) return p.weights;
+  throw std::invalid_argument("unknown objective preset '" + std::string(name) + "' (expected one of " +
+                              costPresetNameList() + ")");
 }
 
 const std::vector<std::string>& costPresetNames() {
-  static const std::vector<std::string> names{"shortest", "fewest-reversals", "smooth", "safe"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const CostPreset& p : costPresets()) n.emplace_back(p.name);
+    return n;
+  }();
   return names;
+}
+
+std::string costPresetNameList(std::string_view default_mark) {
+  std::string list;
+  for (const CostPreset& p : costPresets()) {
+    if (!list.empty()) list += ", ";
+    list += p.name;
+    if (p.name == kDefaultCostPreset) list += default_mark;
+  }
+  return list;
 }
 
 void validate(const CostWeights& w) {

@@ -42,11 +42,27 @@ struct CostWeights {
   friend bool operator==(const CostWeights&, const CostWeights&) = default;
 };
 
-/// Named presets: shortest, fewest-reversals (default), smooth, safe.
-/// Throws std::invalid_argument naming the value for an unknown name.
-CostWeights costPreset(std::string_view name);
-const std::vector<std::string>& costPresetNames();
+/// A named set of weights: what `--objective` and a scenario's
+/// `planner.objective` choose.
+struct CostPreset {
+  std::string_view name;
+  CostWeights weights;
+};
+
+/// The one table of presets (shortest, fewest-reversals, smooth, safe), in
+/// the order they are listed to users; every name, help text and message
+/// comes from it.
+const std::vector<CostPreset>& costPresets();
 inline constexpr std::string_view kDefaultCostPreset = "fewest-reversals";
+
+/// The weights of the preset `name`. Throws std::invalid_argument naming the
+/// value and the valid names for an unknown name.
+CostWeights costPreset(std::string_view name);
+/// The presets' names, in table order.
+const std::vector<std::string>& costPresetNames();
+/// "shortest, fewest-reversals, smooth, safe", with `default_mark` (e.g.
+/// " (default)") after the default preset's name.
+std::string costPresetNameList(std::string_view default_mark = "");
 
 /// Throws std::invalid_argument naming the flag for negative or non-finite
 /// weights, and when no term grows with distance (w-time and w-length both 0).
