@@ -97,7 +97,7 @@ target_link_libraries(hypark_proto PUBLIC protobuf::libprotobuf)
 target_compile_options(hypark_proto PRIVATE -w)
 
 hypark_layer(scenario hypark_plan)
-hypark_layer(io hypark_scenario hypark_proto)
+hypark_layer(io hypark_scenario hypark_proto nlohmann_json::nlohmann_json)
 hypark_layer(render hypark_scenario)
 hypark_layer(sumo hypark_scenario libsumo::libsumo pugixml::pugixml)
 hypark_layer(generate hypark_io hypark_sumo)

@@ -65,6 +65,20 @@ Column rowColumn(std::string name, T BatchRow::*field) {
 }
 
 template <typename T>
+Column outcomeColumn(std::string name, T RunOutcome::*field) {
+  return {std::move(name), false, [field](const BatchRow& r) { return format(r.outcome.*field); },
+          [field](BatchRow& r, LotFamilyParams&, std::string_view s) { return parse(s, r.outcome.*field); }};
+}
+
+/// "crashed", "timeout" or the outcome's status.
+Column statusColumn() {
+  return {"status", false, [](const BatchRow& r) { return r.status(); },
+          [](BatchRow& r, LotFamilyParams&, std::string_view s) {
+            return r.setStatus(s) ? std::string() : std::string("is not a run status, crashed or timeout");
+          }};
+}
+
+template <typename T>
 Column paramColumn(std::string name, T LotFamilyParams::*field) {
   return {std::move(name), true, [field](const BatchRow& r) { return r.params ? format(*r.params.*field) : ""; },
           [field](BatchRow&, LotFamilyParams& p, std::string_view s) { return parse(s, p.*field); }};
@@ -91,21 +105,21 @@ const std::vector<Column>& columns() {
     c.push_back(rowColumn("expected_solvable", &BatchRow::expected_solvable));
     c.push_back(rowColumn("seed", &BatchRow::seed));
     c.push_back(rowColumn("config", &BatchRow::config));
-    c.push_back(rowColumn("status", &BatchRow::status));
-    c.push_back(rowColumn("reason", &BatchRow::reason));
-    c.push_back(rowColumn("plan_ms", &BatchRow::plan_ms));
-    c.push_back(rowColumn("length_m", &BatchRow::length_m));
-    c.push_back(rowColumn("cusps", &BatchRow::cusps));
-    c.push_back(rowColumn("maneuver_s", &BatchRow::maneuver_s));
-    c.push_back(rowColumn("duration_s", &BatchRow::duration_s));
-    c.push_back(rowColumn("final_pos_err_m", &BatchRow::final_pos_err_m));
-    c.push_back(rowColumn("final_heading_err_deg", &BatchRow::final_heading_err_deg));
-    c.push_back(rowColumn("min_clearance_m", &BatchRow::min_clearance_m));
-    c.push_back(rowColumn("collisions_hypark", &BatchRow::collisions_hypark));
-    c.push_back(rowColumn("collisions_sumo", &BatchRow::collisions_sumo));
-    c.push_back(rowColumn("yield_s", &BatchRow::yield_s));
-    c.push_back(rowColumn("replans", &BatchRow::replans));
-    c.push_back(rowColumn("lane_blocked_s", &BatchRow::lane_blocked_s));
+    c.push_back(statusColumn());
+    c.push_back(outcomeColumn("reason", &RunOutcome::reason));
+    c.push_back(outcomeColumn("plan_ms", &RunOutcome::plan_ms));
+    c.push_back(outcomeColumn("length_m", &RunOutcome::length_m));
+    c.push_back(outcomeColumn("cusps", &RunOutcome::cusps));
+    c.push_back(outcomeColumn("maneuver_s", &RunOutcome::maneuver_s));
+    c.push_back(outcomeColumn("duration_s", &RunOutcome::duration_s));
+    c.push_back(outcomeColumn("final_pos_err_m", &RunOutcome::final_pos_err_m));
+    c.push_back(outcomeColumn("final_heading_err_deg", &RunOutcome::final_heading_err_deg));
+    c.push_back(outcomeColumn("min_clearance_m", &RunOutcome::min_clearance_m));
+    c.push_back(outcomeColumn("collisions_hypark", &RunOutcome::collisions_hypark));
+    c.push_back(outcomeColumn("collisions_sumo", &RunOutcome::collisions_sumo));
+    c.push_back(outcomeColumn("yield_s", &RunOutcome::yield_s));
+    c.push_back(outcomeColumn("replans", &RunOutcome::replans));
+    c.push_back(outcomeColumn("lane_blocked_s", &RunOutcome::lane_blocked_s));
     c.push_back(rowColumn("wall_s", &BatchRow::wall_s));
     c.push_back(rowColumn("max_rss_kb", &BatchRow::max_rss_kb));
     c.push_back(rowColumn("log_file", &BatchRow::log_file));

@@ -22,8 +22,8 @@ namespace {
 
 // ---- statistics ------------------------------------------------------------------
 
-bool isSuccess(const BatchRow& r) { return r.status == "parked" || r.status == "exited"; }
-bool hasOutcome(const BatchRow& r) { return r.status != "crashed" && r.status != "timeout"; }
+bool hasOutcome(const BatchRow& r) { return r.abort == RunAbort::None; }
+bool isSuccess(const BatchRow& r) { return hasOutcome(r) && succeeded(r.outcome.status); }
 std::string familyOf(const BatchRow& r) { return r.family.empty() ? "scenarios" : r.family; }
 
 std::optional<double> median(std::vector<double> v) {
@@ -54,19 +54,19 @@ struct Stats {
     successes += ok;
     solvable += r.expected_solvable;
     solvable_successes += r.expected_solvable && ok;
-    crashed += r.status == "crashed";
-    timeout += r.status == "timeout";
-    collisions_hypark += r.collisions_hypark;
-    collisions_sumo += r.collisions_sumo;
+    crashed += r.abort == RunAbort::Crashed;
+    timeout += r.abort == RunAbort::Timeout;
+    collisions_hypark += r.outcome.collisions_hypark;
+    collisions_sumo += r.outcome.collisions_sumo;
     auto put = [](std::vector<double>& v, double x) {
       if (std::isfinite(x)) v.push_back(x);
     };
-    if (hasOutcome(r)) put(plan_ms, r.plan_ms);
+    if (hasOutcome(r)) put(plan_ms, r.outcome.plan_ms);
     if (!ok) return;
-    put(length_m, r.length_m);
-    put(cusps, r.cusps);
-    put(maneuver_s, r.maneuver_s);
-    put(yield_s, r.yield_s);
+    put(length_m, r.outcome.length_m);
+    put(cusps, r.outcome.cusps);
+    put(maneuver_s, r.outcome.maneuver_s);
+    put(yield_s, r.outcome.yield_s);
   }
 };
 
@@ -350,7 +350,7 @@ std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string
   std::map<std::string, std::vector<const BatchRow*>> by_family;
   Stats all;
   for (const BatchRow& r : rows) {
-    ++by_status[r.status];
+    ++by_status[r.status()];
     by_config[r.config].add(r);
     by_family[familyOf(r)].push_back(&r);
     all.add(r);
@@ -421,7 +421,7 @@ struct CategoryPlot {
 }  // namespace
 
 std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
-  const auto data = byConfig(rows, hasOutcome, [](const BatchRow& r) { return r.plan_ms; });
+  const auto data = byConfig(rows, hasOutcome, [](const BatchRow& r) { return r.outcome.plan_ms; });
   const std::vector<std::string> configs = keys(data);
   double lo = INFINITY, hi = -INFINITY;
   for (const auto& [c, v] : data)
@@ -475,7 +475,7 @@ std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
 }
 
 std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
-  const auto data = byConfig(rows, isSuccess, [](const BatchRow& r) { return static_cast<double>(r.cusps); });
+  const auto data = byConfig(rows, isSuccess, [](const BatchRow& r) { return static_cast<double>(r.outcome.cusps); });
   const std::vector<std::string> configs = keys(data);
   double hi = 0;
   for (const auto& [c, v] : data)

@@ -16,10 +16,10 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 
 #include "batch/batch_csv.h"
 #include "io/exit_codes.h"
@@ -28,6 +28,8 @@
 #include "io/output_file.h"
 #include "io/batch_spec_reader.h"
 #include "io/input_error.h"
+#include "io/outcome_json.h"
+#include "scenario/planner_setting_fields.h"
 #include "core/number_format.h"
 
 namespace hypark {
@@ -49,26 +51,18 @@ std::string paramsKey(const LotFamilyParams& p) {
   return s.str();
 }
 
-/// The `hypark run` flags of a configuration.
+/// The `hypark run` flags of a configuration: every planner setting it sets,
+/// then its extra arguments.
 std::vector<std::string> configArgs(const BatchConfig& c) {
   std::vector<std::string> a;
-  const PlannerSettings& p = c.planner;
-  auto add = [&](const char* flag, const std::string& v) {
-    a.push_back(flag);
-    a.push_back(v);
-  };
-  if (p.k) add("--k", std::to_string(*p.k));
-  if (p.threads) add("--threads", std::to_string(*p.threads));
-  if (p.objective) add("--objective", *p.objective);
-  if (p.time_budget_ms) add("--budget-ms", shortestNumber(*p.time_budget_ms));
-  if (p.w_length) add("--w-length", shortestNumber(*p.w_length));
-  if (p.w_cusp) add("--w-cusp", shortestNumber(*p.w_cusp));
-  if (p.w_reverse) add("--w-reverse", shortestNumber(*p.w_reverse));
-  if (p.w_smooth) add("--w-smooth", shortestNumber(*p.w_smooth));
-  if (p.w_clearance) add("--w-clearance", shortestNumber(*p.w_clearance));
-  if (p.safe_distance_m) add("--safe-distance", shortestNumber(*p.safe_distance_m));
-  if (p.w_time) add("--w-time", shortestNumber(*p.w_time));
-  if (p.min_stroke_m) add("--min-stroke-m", shortestNumber(*p.min_stroke_m));
+  forEachPlannerSetting([&]<typename T>(const PlannerSettingField<T>& field) {
+    const std::optional<T>& v = c.planner.*field.member;
+    if (!v) return;
+    a.emplace_back(field.flag);
+    if constexpr (std::is_same_v<T, int>) a.push_back(std::to_string(*v));
+    else if constexpr (std::is_same_v<T, double>) a.push_back(shortestNumber(*v));  // every digit: the run gets the value itself
+    else a.push_back(*v);
+  });
   a.insert(a.end(), c.extra_args.begin(), c.extra_args.end());
   return a;
 }
@@ -91,26 +85,6 @@ std::string lastNonEmptyLine(const std::string& text) {
 std::string signalName(int sig) {
   const char* name = ::sigabbrev_np(sig);
   return name ? std::string("SIG") + name : "signal " + std::to_string(sig);
-}
-
-void fillFromOutcome(BatchRow& row, const nlohmann::json& j) {
-  row.status = j.value("status", "error");
-  row.reason = j.value("reason", "");
-  row.plan_ms = j.value("plan_ms", 0.0);
-  row.length_m = j.value("length_m", 0.0);
-  row.cusps = j.value("cusps", 0);
-  row.maneuver_s = j.value("maneuver_s", 0.0);
-  row.duration_s = j.value("duration_s", 0.0);
-  row.final_pos_err_m = j.value("final_pos_err_m", 0.0);
-  row.final_heading_err_deg = j.value("final_heading_err_deg", 0.0);
-  row.min_clearance_m = j.value("min_clearance_m", 0.0);
-  if (j.contains("collisions")) {
-    row.collisions_hypark = j["collisions"].value("hypark", 0);
-    row.collisions_sumo = j["collisions"].value("sumo", 0);
-  }
-  row.yield_s = j.value("yield_s", 0.0);
-  row.replans = j.value("replans", 0);
-  row.lane_blocked_s = j.value("lane_blocked_s", 0.0);
 }
 
 /// results.csv, appended one whole row per write().
@@ -165,7 +139,7 @@ class Progress {
         << rate << " runs/min  ETA " << static_cast<int>(eta_s) << " s   ";
       if (done_ == total_) s << "\n";
     } else {
-      s << "batch: " << done_ << "/" << total_ << " " << row.run_id << ": " << row.status << " (" << rate
+      s << "batch: " << done_ << "/" << total_ << " " << row.run_id << ": " << row.status() << " (" << rate
         << " runs/min, ETA " << static_cast<int>(eta_s) << " s)\n";
     }
     std::cerr << s.str() << std::flush;
@@ -211,35 +185,35 @@ void finishRow(Child& c, int status, const struct rusage& usage, double limit_s,
   c.row.wall_s = std::chrono::duration<double>(Clock::now() - c.started).count();
   c.row.max_rss_kb = usage.ru_maxrss;  // KiB on Linux
   if (timed_out) {
-    c.row.status = "timeout";
-    c.row.reason = "exceeded the time limit of " + shortestNumber(limit_s) + " s";
+    c.row.abort = RunAbort::Timeout;
+    c.row.outcome.reason = "exceeded the time limit of " + shortestNumber(limit_s) + " s";
     return;
   }
   if (WIFSIGNALED(status)) {
-    c.row.status = "crashed";
-    c.row.reason = "killed by " + signalName(WTERMSIG(status));
+    c.row.abort = RunAbort::Crashed;
+    c.row.outcome.reason = "killed by " + signalName(WTERMSIG(status));
     return;
   }
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   // A run stopped by a signal from outside (it exits 128 + the signal) is no
   // result either, as if the signal had killed it.
   if (code == kExitSignalBase + SIGINT || code == kExitSignalBase + SIGTERM) {
-    c.row.status = "crashed";
-    c.row.reason = "killed by " + signalName(code - kExitSignalBase);
+    c.row.abort = RunAbort::Crashed;
+    c.row.outcome.reason = "killed by " + signalName(code - kExitSignalBase);
     return;
   }
   const std::string json_line = lastNonEmptyLine(readFile(c.out_file));
   if ((code == kExitOk || code == kExitNotSolved || code == kExitSimulationError) && !json_line.empty()) {
     try {
-      fillFromOutcome(c.row, nlohmann::json::parse(json_line));
+      c.row.outcome = parseOutcomeJson(json_line);
       return;
-    } catch (const nlohmann::json::exception&) {
+    } catch (const InputError&) {
       // fall through: an unreadable outcome line is an error row
     }
   }
-  c.row.status = "error";
+  c.row.outcome.status = RunStatus::Error;
   const std::string err = lastNonEmptyLine(readFile(c.err_file));
-  c.row.reason = "exit " + std::to_string(code) + (err.empty() ? "" : ": " + err);
+  c.row.outcome.reason = "exit " + std::to_string(code) + (err.empty() ? "" : ": " + err);
 }
 
 void writeResults(const std::string& out, std::vector<BatchRow> rows) {
@@ -380,8 +354,8 @@ std::vector<BatchRow> runBatch(const BatchSpec& spec, const BatchOptions& o) {
         failed.row.params = todo[next]->params;
         failed.row.seed = todo[next]->seed;
         failed.row.config = todo[next]->config->name;
-        failed.row.status = "error";
-        failed.row.reason = e.what();
+        failed.row.outcome.status = RunStatus::Error;
+        failed.row.outcome.reason = e.what();
         record(failed);
       }
       ++next;

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <thread>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "io/exit_codes.h"
@@ -16,6 +15,7 @@
 #include "core/version.h"
 #include "io/input_error.h"
 #include "io/log_writer.h"
+#include "io/outcome_json.h"
 #include "io/scenario_reader.h"
 #include "render/svg_picture.h"
 #include "sumo/parking_area_xml.h"
@@ -152,46 +152,12 @@ ScenarioSpec specFrom(const RunOptions& o) {
   }
   if (o.take_over_at_s) spec.take_over_at_s = o.take_over_at_s;
   if (o.seed) spec.seed = *o.seed;
-  PlannerSettings& p = spec.planner;
-  const PlannerSettings& f = o.planner;
-  for (auto [to, from] : {std::pair{&p.time_budget_ms, &f.time_budget_ms}, {&p.w_length, &f.w_length}, {&p.w_cusp, &f.w_cusp},
-                          {&p.w_reverse, &f.w_reverse}, {&p.w_smooth, &f.w_smooth}, {&p.w_clearance, &f.w_clearance},
-                          {&p.safe_distance_m, &f.safe_distance_m}, {&p.w_time, &f.w_time},
-                          {&p.min_stroke_m, &f.min_stroke_m}})
-    if (*from) *to = *from;
-  if (f.k) p.k = f.k;
-  if (f.threads) p.threads = f.threads;
-  if (f.objective) p.objective = f.objective;
+  spec.planner = mergedPlannerSettings(spec.planner, o.planner);
   validateScenario(spec, o.scenario.empty() ? std::string("hypark run") : o.scenario);
   // Absolute, so a log replays from any folder.
   std::error_code ec;
   if (const auto abs = std::filesystem::absolute(spec.sumocfg, ec); !ec) spec.sumocfg = abs.lexically_normal().string();
   return spec;
-}
-
-nlohmann::json outcomeJson(const ScenarioSpec& spec, const RunOutcome& r) {
-  nlohmann::json j;
-  j["scenario"] = spec.name;
-  j["status"] = toString(r.status);
-  j["reason"] = r.reason;
-  j["goal"] = r.goal_kind;
-  j["seed"] = spec.seed;
-  j["take_over_s"] = r.take_over_s;
-  j["plan_ms"] = r.plan_ms;
-  j["length_m"] = r.length_m;
-  j["cusps"] = r.cusps;
-  j["maneuver_s"] = r.maneuver_s;
-  j["duration_s"] = r.duration_s;
-  j["final_pos_err_m"] = r.final_pos_err_m;
-  j["final_heading_err_deg"] = r.final_heading_err_deg;
-  j["min_clearance_m"] = r.min_clearance_m;
-  j["collisions"] = {{"hypark", r.collisions_hypark}, {"sumo", r.collisions_sumo}};
-  j["yield_s"] = r.yield_s;
-  j["replans"] = r.replans;
-  j["lane_blocked_s"] = r.lane_blocked_s;
-  j["steps"] = r.steps;
-  j["max_command_err_m"] = r.max_command_err_m;
-  return j;
 }
 
 /// Writes what the run reports into the log as it happens, and keeps the
@@ -293,7 +259,7 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     return kExitBadInput;
   }
   if (o.json) {
-    std::cout << outcomeJson(spec, outcome).dump() << std::endl;
+    std::cout << outcomeJsonLine(outcome, spec.name, spec.seed) << std::endl;
   } else {
     std::cout << spec.name << ": " << toString(outcome.status);
     if (succeeded(outcome.status))

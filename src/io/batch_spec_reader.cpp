@@ -144,21 +144,21 @@ pb::BatchResultRow toProto(const BatchRow& r) {
   m.set_expected_solvable(r.expected_solvable);
   m.set_seed(r.seed);
   m.set_config(validUtf8(r.config));
-  m.set_status(validUtf8(r.status));
-  m.set_reason(validUtf8(r.reason));
-  m.set_plan_ms(r.plan_ms);
-  m.set_length_m(r.length_m);
-  m.set_cusps(r.cusps);
-  m.set_maneuver_s(r.maneuver_s);
-  m.set_duration_s(r.duration_s);
-  m.set_final_pos_err_m(r.final_pos_err_m);
-  m.set_final_heading_err_deg(r.final_heading_err_deg);
-  m.set_min_clearance_m(r.min_clearance_m);
-  m.set_collisions_hypark(r.collisions_hypark);
-  m.set_collisions_sumo(r.collisions_sumo);
-  m.set_yield_s(r.yield_s);
-  m.set_replans(r.replans);
-  m.set_lane_blocked_s(r.lane_blocked_s);
+  m.set_status(r.status());
+  m.set_reason(validUtf8(r.outcome.reason));
+  m.set_plan_ms(r.outcome.plan_ms);
+  m.set_length_m(r.outcome.length_m);
+  m.set_cusps(r.outcome.cusps);
+  m.set_maneuver_s(r.outcome.maneuver_s);
+  m.set_duration_s(r.outcome.duration_s);
+  m.set_final_pos_err_m(r.outcome.final_pos_err_m);
+  m.set_final_heading_err_deg(r.outcome.final_heading_err_deg);
+  m.set_min_clearance_m(r.outcome.min_clearance_m);
+  m.set_collisions_hypark(r.outcome.collisions_hypark);
+  m.set_collisions_sumo(r.outcome.collisions_sumo);
+  m.set_yield_s(r.outcome.yield_s);
+  m.set_replans(r.outcome.replans);
+  m.set_lane_blocked_s(r.outcome.lane_blocked_s);
   m.set_wall_s(r.wall_s);
   m.set_max_rss_kb(r.max_rss_kb);
   m.set_log_file(validUtf8(r.log_file));
@@ -178,21 +178,21 @@ BatchRow fromProto(const pb::BatchResultRow& m) {
   r.expected_solvable = m.expected_solvable();
   r.seed = m.seed();
   r.config = m.config();
-  r.status = m.status();
-  r.reason = m.reason();
-  r.plan_ms = m.plan_ms();
-  r.length_m = m.length_m();
-  r.cusps = m.cusps();
-  r.maneuver_s = m.maneuver_s();
-  r.duration_s = m.duration_s();
-  r.final_pos_err_m = m.final_pos_err_m();
-  r.final_heading_err_deg = m.final_heading_err_deg();
-  r.min_clearance_m = m.min_clearance_m();
-  r.collisions_hypark = m.collisions_hypark();
-  r.collisions_sumo = m.collisions_sumo();
-  r.yield_s = m.yield_s();
-  r.replans = m.replans();
-  r.lane_blocked_s = m.lane_blocked_s();
+  if (!r.setStatus(m.status())) throw InputError("batch row " + m.run_id() + ": status \"" + m.status() + "\" is unknown");
+  r.outcome.reason = m.reason();
+  r.outcome.plan_ms = m.plan_ms();
+  r.outcome.length_m = m.length_m();
+  r.outcome.cusps = m.cusps();
+  r.outcome.maneuver_s = m.maneuver_s();
+  r.outcome.duration_s = m.duration_s();
+  r.outcome.final_pos_err_m = m.final_pos_err_m();
+  r.outcome.final_heading_err_deg = m.final_heading_err_deg();
+  r.outcome.min_clearance_m = m.min_clearance_m();
+  r.outcome.collisions_hypark = m.collisions_hypark();
+  r.outcome.collisions_sumo = m.collisions_sumo();
+  r.outcome.yield_s = m.yield_s();
+  r.outcome.replans = m.replans();
+  r.outcome.lane_blocked_s = m.lane_blocked_s();
   r.wall_s = m.wall_s();
   r.max_rss_kb = m.max_rss_kb();
   r.log_file = m.log_file();
@@ -230,7 +230,11 @@ std::vector<BatchRow> readBatchResultsPb(const std::string& path) {
       if (clean_eof) break;
       throw InputError(path + ": corrupt row after row " + std::to_string(rows.size()));
     }
-    rows.push_back(fromProto(m));
+    try {
+      rows.push_back(fromProto(m));
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + e.what());
+    }
   }
   return rows;
 }

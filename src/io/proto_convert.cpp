@@ -1,11 +1,17 @@
 #include "io/proto_convert.h"
 
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/message.h>
+
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "io/input_error.h"
 #include "plan/cost_model.h"
+#include "scenario/planner_setting_fields.h"
 
 namespace hypark {
 
@@ -418,27 +424,35 @@ HybridConfig fromProto(const pb::PlannerConfig& m) {
 
 namespace {
 
-template <typename T, typename P>
-void copyIf(std::optional<T>& to, bool has, const P& value) {
-  if (has) to = static_cast<T>(value);
+/// The field of message PlannerSettings that `field` of the settings table
+/// names; a missing field or one of another type is a bug in the table
+/// (planner_setting_fields.h), caught by its test.
+template <typename T>
+const google::protobuf::FieldDescriptor* protoField(const PlannerSettingField<T>& field) {
+  using Cpp = google::protobuf::FieldDescriptor::CppType;
+  const google::protobuf::FieldDescriptor* d =
+      pb::PlannerSettings::descriptor()->FindFieldByName(std::string(field.name));
+  const Cpp want = std::is_same_v<T, int>      ? Cpp::CPPTYPE_INT32
+                   : std::is_same_v<T, double> ? Cpp::CPPTYPE_DOUBLE
+                                               : Cpp::CPPTYPE_STRING;
+  if (!d || d->cpp_type() != want || !d->has_presence())
+    throw std::logic_error("proto message PlannerSettings has no optional field \"" + std::string(field.name) +
+                           "\" of the planner setting's type");
+  return d;
 }
 
 }  // namespace
 
 PlannerSettings fromProto(const pb::PlannerSettings& p) {
   PlannerSettings s;
-  copyIf(s.k, p.has_k(), p.k());
-  copyIf(s.objective, p.has_objective(), p.objective());
-  copyIf(s.time_budget_ms, p.has_time_budget_ms(), p.time_budget_ms());
-  copyIf(s.threads, p.has_threads(), p.threads());
-  copyIf(s.w_length, p.has_w_length(), p.w_length());
-  copyIf(s.w_cusp, p.has_w_cusp(), p.w_cusp());
-  copyIf(s.w_reverse, p.has_w_reverse(), p.w_reverse());
-  copyIf(s.w_smooth, p.has_w_smooth(), p.w_smooth());
-  copyIf(s.w_clearance, p.has_w_clearance(), p.w_clearance());
-  copyIf(s.safe_distance_m, p.has_safe_distance_m(), p.safe_distance_m());
-  copyIf(s.w_time, p.has_w_time(), p.w_time());
-  copyIf(s.min_stroke_m, p.has_min_stroke_m(), p.min_stroke_m());
+  const google::protobuf::Reflection& r = *p.GetReflection();
+  forEachPlannerSetting([&]<typename T>(const PlannerSettingField<T>& field) {
+    const google::protobuf::FieldDescriptor* d = protoField(field);
+    if (!r.HasField(p, d)) return;
+    if constexpr (std::is_same_v<T, int>) s.*field.member = r.GetInt32(p, d);
+    else if constexpr (std::is_same_v<T, double>) s.*field.member = r.GetDouble(p, d);
+    else s.*field.member = r.GetString(p, d);
+  });
   return s;
 }
 
@@ -477,29 +491,17 @@ ScenarioSpec fromProto(const pb::Scenario& m) {
   return s;
 }
 
-namespace {
-
-template <typename T, typename Set>
-void setIf(const std::optional<T>& v, Set set) {
-  if (v) set(*v);
-}
-
-}  // namespace
-
 pb::PlannerSettings toProto(const PlannerSettings& s) {
   pb::PlannerSettings p;
-  setIf(s.k, [&](int v) { p.set_k(v); });
-  setIf(s.objective, [&](const std::string& v) { p.set_objective(v); });
-  setIf(s.time_budget_ms, [&](double v) { p.set_time_budget_ms(v); });
-  setIf(s.threads, [&](int v) { p.set_threads(v); });
-  setIf(s.w_length, [&](double v) { p.set_w_length(v); });
-  setIf(s.w_cusp, [&](double v) { p.set_w_cusp(v); });
-  setIf(s.w_reverse, [&](double v) { p.set_w_reverse(v); });
-  setIf(s.w_smooth, [&](double v) { p.set_w_smooth(v); });
-  setIf(s.w_clearance, [&](double v) { p.set_w_clearance(v); });
-  setIf(s.safe_distance_m, [&](double v) { p.set_safe_distance_m(v); });
-  setIf(s.w_time, [&](double v) { p.set_w_time(v); });
-  setIf(s.min_stroke_m, [&](double v) { p.set_min_stroke_m(v); });
+  const google::protobuf::Reflection& r = *p.GetReflection();
+  forEachPlannerSetting([&]<typename T>(const PlannerSettingField<T>& field) {
+    const google::protobuf::FieldDescriptor* d = protoField(field);
+    const std::optional<T>& v = s.*field.member;
+    if (!v) return;
+    if constexpr (std::is_same_v<T, int>) r.SetInt32(&p, d, *v);
+    else if constexpr (std::is_same_v<T, double>) r.SetDouble(&p, d, *v);
+    else r.SetString(&p, d, *v);
+  });
   return p;
 }
 
@@ -644,13 +646,6 @@ RunStep fromProto(const pb::Step& m) {
   return s;
 }
 
-RunStatus runStatusFromString(const std::string& s) {
-  for (RunStatus r : {RunStatus::Parked, RunStatus::Exited, RunStatus::NoPlan, RunStatus::Blocked,
-                      RunStatus::Collision, RunStatus::Error, RunStatus::Interrupted})
-    if (s == toString(r)) return r;
-  throw InputError("outcome status \"" + s + "\" is unknown");
-}
-
 pb::Outcome toProto(const RunOutcome& o) {
   pb::Outcome m;
   m.set_status(toString(o.status));
@@ -677,7 +672,9 @@ pb::Outcome toProto(const RunOutcome& o) {
 
 RunOutcome fromProto(const pb::Outcome& m) {
   RunOutcome o;
-  o.status = runStatusFromString(m.status());
+  const std::optional<RunStatus> status = runStatusFromString(m.status());
+  if (!status) throw InputError("outcome status \"" + m.status() + "\" is unknown");
+  o.status = *status;
   o.reason = m.reason();
   o.goal_kind = m.goal_kind();
   o.take_over_s = m.take_over_s();

@@ -108,8 +108,6 @@ pb::Trajectory toProto(const Trajectory& t, double t_s);
 Trajectory fromProto(const pb::Trajectory& m);
 pb::Step toProto(const RunStep& s);
 RunStep fromProto(const pb::Step& m);
-/// "parked", "exited", ... (scenario/run_outcome.h toString) and back.
-RunStatus runStatusFromString(const std::string& s);
 pb::Outcome toProto(const RunOutcome& o);
 RunOutcome fromProto(const pb::Outcome& m);
 

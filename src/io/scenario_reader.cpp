@@ -12,16 +12,12 @@
 #include "io/proto_convert.h"
 #include "io/problem_reader.h"
 #include "io/text_format_errors.h"
-#include "plan/cost_model.h"
+#include "scenario/planner_setting_fields.h"
 #include "proto/hypark.pb.h"
 #include "core/number_format.h"
 #include "io/input_file.h"
 
 namespace hypark {
-
-namespace {
-
-}  // namespace
 
 void validateScenario(const ScenarioSpec& s, const std::string& source) {
   auto fail = [&source](const std::string& what) { return InputError(source + ": " + what); };
@@ -62,21 +58,11 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
     }
   }
   if (s.take_over_at_s) nonNegative(*s.take_over_at_s, "take_over_at_s");
-  const PlannerSettings& p = s.planner;
-  if (p.k && (*p.k < 1 || *p.k > 64)) throw fail("planner.k must be in 1..64, got " + std::to_string(*p.k));
-  if (p.threads && (*p.threads < 1 || *p.threads > 64))
-    throw fail("planner.threads must be in 1..64, got " + std::to_string(*p.threads));
-  if (p.time_budget_ms) positive(*p.time_budget_ms, "planner.time_budget_ms");
-  if (p.objective) {
-    const auto names = costPresetNames();
-    if (std::find(names.begin(), names.end(), *p.objective) == names.end())
-      throw fail("planner.objective \"" + *p.objective + "\" is not one of shortest, fewest-reversals, smooth, safe");
-  }
-  for (const auto& [v, field] : {std::pair{p.w_length, "planner.w_length"}, {p.w_cusp, "planner.w_cusp"},
-                                 {p.w_reverse, "planner.w_reverse"}, {p.w_smooth, "planner.w_smooth"},
-                                 {p.w_clearance, "planner.w_clearance"}, {p.safe_distance_m, "planner.safe_distance_m"},
-                                 {p.w_time, "planner.w_time"}, {p.min_stroke_m, "planner.min_stroke_m"}})
-    if (v) nonNegative(*v, field);
+  forEachPlannerSetting([&](const auto& field) {
+    if (const auto& v = s.planner.*field.member)
+      if (const std::string d = settingDefect(field.range, *v); !d.empty())
+        throw fail("planner." + std::string(field.name) + " " + d);
+  });
   const ExecutionSettings& x = s.execution;
   positive(x.limits.forward_speed_mps, "execution.forward_speed_mps");
   positive(x.limits.reverse_speed_mps, "execution.reverse_speed_mps");

@@ -3,13 +3,24 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "scenario/lot_family.h"
+#include "scenario/run_outcome.h"
 
 namespace hypark {
 
+/// Why a run of a batch has no outcome of its own: its process died of a
+/// signal, or it overran the batch's time limit and was killed.
+enum class RunAbort {
+  None,      ///< the run ended by itself: its outcome is what it reported (or an error)
+  Crashed,   ///< killed by a signal (named in the reason)
+  Timeout,   ///< killed at the time limit
+};
+
 /// One run of a batch and its result: a row of results.csv (and of
-/// results.pb). The outcome fields are those of `hypark run --json`.
+/// results.pb). `outcome` is what the run printed with `hypark run --json`;
+/// around it, what only the batch knows.
 struct BatchRow {
   int index{0};             ///< position in the batch's full, deterministic run list
   std::string run_id;       ///< stable key of the run (what resume and merge match on)
@@ -19,24 +30,20 @@ struct BatchRow {
   bool expected_solvable{true};
   std::uint64_t seed{1};
   std::string config;       ///< the planner configuration's name
-  std::string status;       ///< a run status, or "crashed" (signal in reason) or "timeout"
-  std::string reason;
-  double plan_ms{0.0};
-  double length_m{0.0};
-  int cusps{0};
-  double maneuver_s{0.0};
-  double duration_s{0.0};   ///< the first plan's time-parameterized duration
-  double final_pos_err_m{0.0};
-  double final_heading_err_deg{0.0};
-  double min_clearance_m{0.0};
-  int collisions_hypark{0};
-  int collisions_sumo{0};
-  double yield_s{0.0};
-  int replans{0};
-  double lane_blocked_s{0.0};
+  RunAbort abort{RunAbort::None};
+  /// The run's outcome. A run that exited without a readable one is status
+  /// error, the reason saying why; an aborted run has only the reason set.
+  RunOutcome outcome;
   double wall_s{0.0};       ///< wall time of the child process
   std::int64_t max_rss_kb{0};  ///< the child's peak resident memory in KiB (getrusage's ru_maxrss), 0 when unknown
   std::string log_file;     ///< relative to the output folder
+
+  /// The status column: "crashed" or "timeout" for an aborted run, else the
+  /// outcome's status ("parked", "no_plan", ...).
+  std::string status() const;
+  /// Sets `abort` and the outcome's status from a status column's text;
+  /// false (and the row unchanged) for a text that is neither.
+  bool setStatus(std::string_view text);
 };
 
 }  // namespace hypark

@@ -9,7 +9,8 @@
 namespace hypark {
 
 /// The planner flags of `hypark plan` and `hypark run` (and a scenario's
-/// `planner` block); unset values keep the planner's defaults.
+/// `planner` block); unset values keep the planner's defaults. Every field is
+/// described once, in planner_setting_fields.h: add a field there too.
 struct PlannerSettings {
   std::optional<int> k;
   std::optional<std::string> objective;
@@ -19,6 +20,11 @@ struct PlannerSettings {
   std::optional<double> w_time;
   std::optional<double> min_stroke_m;
 };
+
+/// The settings of `base` with every one that `top` sets taken from `top`:
+/// how a scenario file's `planner` block (base) and the command-line flags
+/// (top) combine. The objective's preset comes after both, in hybridConfigFrom.
+PlannerSettings mergedPlannerSettings(const PlannerSettings& base, const PlannerSettings& top);
 
 /// The planner configuration these settings ask for: the objective's preset
 /// weights with the given ones on top; `limits` is the speed model of the

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace hypark {
 
@@ -28,6 +30,14 @@ inline const char* toString(RunStatus s) {
   return "error";
 }
 
+/// The status whose toString is `text`, or nothing.
+inline std::optional<RunStatus> runStatusFromString(std::string_view text) {
+  for (RunStatus s : {RunStatus::Parked, RunStatus::Exited, RunStatus::NoPlan, RunStatus::Blocked,
+                      RunStatus::Collision, RunStatus::Error, RunStatus::Interrupted})
+    if (text == toString(s)) return s;
+  return std::nullopt;
+}
+
 inline bool succeeded(RunStatus s) { return s == RunStatus::Parked || s == RunStatus::Exited; }
 
 /// The outcome of one run: what `--json` prints and the log's last record.
@@ -52,6 +62,8 @@ struct RunOutcome {
   double lane_blocked_s{0.0};    ///< time the ego's footprint covered a lane during the maneuver
   int steps{0};                  ///< simulation steps hypark commanded the ego
   double max_command_err_m{0.0}; ///< largest distance between a commanded and SUMO's reported position
+
+  friend bool operator==(const RunOutcome&, const RunOutcome&) = default;
 };
 
 }  // namespace hypark

@@ -44,15 +44,16 @@ void expectSame(const BatchRow& a, const BatchRow& b) {
   EXPECT_EQ(a.expected_solvable, b.expected_solvable);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.config, b.config);
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.reason, b.reason);
-  for (const auto f : {&BatchRow::plan_ms, &BatchRow::length_m, &BatchRow::maneuver_s, &BatchRow::duration_s,
-                       &BatchRow::final_pos_err_m,
-                       &BatchRow::final_heading_err_deg, &BatchRow::min_clearance_m, &BatchRow::yield_s,
-                       &BatchRow::lane_blocked_s, &BatchRow::wall_s})
-    EXPECT_TRUE(sameBits(a.*f, b.*f)) << a.*f << " vs " << b.*f;
-  for (const auto f : {&BatchRow::cusps, &BatchRow::collisions_hypark, &BatchRow::collisions_sumo, &BatchRow::replans})
-    EXPECT_EQ(a.*f, b.*f);
+  EXPECT_EQ(a.status(), b.status());
+  EXPECT_EQ(a.outcome.reason, b.outcome.reason);
+  for (const auto f : {&RunOutcome::plan_ms, &RunOutcome::length_m, &RunOutcome::maneuver_s, &RunOutcome::duration_s,
+                       &RunOutcome::final_pos_err_m,
+                       &RunOutcome::final_heading_err_deg, &RunOutcome::min_clearance_m, &RunOutcome::yield_s,
+                       &RunOutcome::lane_blocked_s})
+    EXPECT_TRUE(sameBits(a.outcome.*f, b.outcome.*f)) << a.outcome.*f << " vs " << b.outcome.*f;
+  EXPECT_TRUE(sameBits(a.wall_s, b.wall_s)) << a.wall_s << " vs " << b.wall_s;
+  for (const auto f : {&RunOutcome::cusps, &RunOutcome::collisions_hypark, &RunOutcome::collisions_sumo, &RunOutcome::replans})
+    EXPECT_EQ(a.outcome.*f, b.outcome.*f);
   EXPECT_EQ(a.max_rss_kb, b.max_rss_kb);
   EXPECT_EQ(a.log_file, b.log_file);
 }
@@ -78,21 +79,21 @@ BatchRow awkwardRow() {
   r.expected_solvable = false;
   r.seed = std::numeric_limits<std::uint64_t>::max() - 1;
   r.config = "hybrid A*, reeds-shepp";
-  r.status = "crashed";
-  r.reason = "signal 11 (\"SIGSEGV\"),\ncore dumped";
-  r.plan_ms = 123456789.123456789;
-  r.length_m = 1e-300;
-  r.cusps = -3;
-  r.maneuver_s = std::numeric_limits<double>::infinity();
-  r.duration_s = 2.0 / 7.0;
-  r.final_pos_err_m = -std::numeric_limits<double>::infinity();
-  r.final_heading_err_deg = 2.0 / 3.0;
-  r.min_clearance_m = std::numeric_limits<double>::denorm_min() * 3;
-  r.collisions_hypark = 2147483647;
-  r.collisions_sumo = 0;
-  r.yield_s = 1e21;
-  r.replans = 4;
-  r.lane_blocked_s = 0.30000000000000004;
+  r.abort = RunAbort::Crashed;
+  r.outcome.reason = "signal 11 (\"SIGSEGV\"),\ncore dumped";
+  r.outcome.plan_ms = 123456789.123456789;
+  r.outcome.length_m = 1e-300;
+  r.outcome.cusps = -3;
+  r.outcome.maneuver_s = std::numeric_limits<double>::infinity();
+  r.outcome.duration_s = 2.0 / 7.0;
+  r.outcome.final_pos_err_m = -std::numeric_limits<double>::infinity();
+  r.outcome.final_heading_err_deg = 2.0 / 3.0;
+  r.outcome.min_clearance_m = std::numeric_limits<double>::denorm_min() * 3;
+  r.outcome.collisions_hypark = 2147483647;
+  r.outcome.collisions_sumo = 0;
+  r.outcome.yield_s = 1e21;
+  r.outcome.replans = 4;
+  r.outcome.lane_blocked_s = 0.30000000000000004;
   r.wall_s = 12.5;
   r.max_rss_kb = std::numeric_limits<std::int64_t>::max();
   r.log_file = "logs/run \u00e9 1.pb";
@@ -106,9 +107,9 @@ BatchRow listedRow() {
   r.run_id = "perp/s1/default";
   r.scenario = "scenarios/perp";
   r.config = "default";
-  r.status = "parked";
-  r.plan_ms = 12.25;
-  r.cusps = 2;
+  r.outcome.status = RunStatus::Parked;
+  r.outcome.plan_ms = 12.25;
+  r.outcome.cusps = 2;
   r.log_file = "logs/7.pb";
   return r;
 }
@@ -155,10 +156,10 @@ TEST(BatchCsvTest, RoundTripIsExact) {
 
 TEST(BatchCsvTest, NanReadsBackAsNan) {
   BatchRow r = listedRow();
-  r.plan_ms = std::numeric_limits<double>::quiet_NaN();
+  r.outcome.plan_ms = std::numeric_limits<double>::quiet_NaN();
   const auto back = parseCsv(csvHeader() + csvRow(r), "x.csv");
   ASSERT_EQ(back.size(), 1u);
-  EXPECT_TRUE(std::isnan(back[0].plan_ms));
+  EXPECT_TRUE(std::isnan(back[0].outcome.plan_ms));
 }
 
 TEST(BatchCsvTest, ParameterColumnsWithEmptyStringsStillMakeParams) {

@@ -40,16 +40,16 @@ BatchRow make(const Spec& s) {
   if (!s.family.empty())
     r.params = LotFamilyParams{.aisle_width_m = s.aisle_width_m, .occupancy = s.occupancy, .seed = s.seed};
   r.config = s.config;
-  r.status = s.status;
-  r.plan_ms = s.plan_ms;
-  r.length_m = s.length_m;
-  r.cusps = s.cusps;
-  r.maneuver_s = s.maneuver_s;
-  r.yield_s = s.yield_s;
+  if (!r.setStatus(s.status)) ADD_FAILURE() << "not a batch status: " << s.status;
+  r.outcome.plan_ms = s.plan_ms;
+  r.outcome.length_m = s.length_m;
+  r.outcome.cusps = s.cusps;
+  r.outcome.maneuver_s = s.maneuver_s;
+  r.outcome.yield_s = s.yield_s;
   r.expected_solvable = s.solvable;
   r.seed = s.seed;
-  r.collisions_hypark = s.coll_hypark;
-  r.collisions_sumo = s.coll_sumo;
+  r.outcome.collisions_hypark = s.coll_hypark;
+  r.outcome.collisions_sumo = s.coll_sumo;
   return r;
 }
 

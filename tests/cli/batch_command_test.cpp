@@ -53,7 +53,7 @@ std::map<std::string, BatchRow> byRunId(const std::vector<BatchRow>& rows) {
 std::string withoutWallClock(std::vector<BatchRow> rows) {
   std::string s;
   for (BatchRow& r : rows) {
-    r.plan_ms = 0;
+    r.outcome.plan_ms = 0;
     r.wall_s = 0;
     r.max_rss_kb = 0;
     s += csvRow(r);
@@ -87,7 +87,7 @@ TEST(Batch, ASmallBatchWritesEveryRowTheReportAndThePlots) {
   ASSERT_EQ(rows.size(), 12u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i].index, static_cast<int>(i));  // in run order
-    EXPECT_TRUE(rows[i].status == "parked" || rows[i].status == "exited") << rows[i].run_id << ": " << rows[i].reason;
+    EXPECT_TRUE(rows[i].status() == "parked" || rows[i].status() == "exited") << rows[i].run_id << ": " << rows[i].outcome.reason;
     EXPECT_TRUE(fs::exists(d.out() + "/" + rows[i].log_file)) << rows[i].log_file;
   }
   EXPECT_EQ(rows[0].family, "");
@@ -120,14 +120,14 @@ time_limit_s: 15
   const auto rows = byRunId(readCsvFile(d.out() + "/results.csv"));
   ASSERT_EQ(rows.size(), 3u);
   const std::string base = shippedScenario("angled_lot");
-  EXPECT_EQ(rows.at(base + "|fine|seed=1").status, "parked");
-  EXPECT_EQ(rows.at(base + "|crash|seed=1").status, "crashed");
+  EXPECT_EQ(rows.at(base + "|fine|seed=1").status(), "parked");
+  EXPECT_EQ(rows.at(base + "|crash|seed=1").status(), "crashed");
   // SIGSEGV, or SIGABRT where a sanitizer catches the segfault and aborts.
-  EXPECT_NE(rows.at(base + "|crash|seed=1").reason.find("killed by SIG"), std::string::npos)
-      << rows.at(base + "|crash|seed=1").reason;
+  EXPECT_NE(rows.at(base + "|crash|seed=1").outcome.reason.find("killed by SIG"), std::string::npos)
+      << rows.at(base + "|crash|seed=1").outcome.reason;
   // The limit leaves the fine run room under a sanitizer on a loaded machine
   // (3 s once timed it out there), and still cuts the 60 s sleeper short.
-  EXPECT_EQ(rows.at(base + "|slow|seed=1").status, "timeout");
+  EXPECT_EQ(rows.at(base + "|slow|seed=1").status(), "timeout");
   EXPECT_LT(rows.at(base + "|slow|seed=1").wall_s, 25.0);
 }
 
@@ -163,7 +163,7 @@ jobs: 1
   ASSERT_EQ(after.size(), 6u);
   for (const BatchRow& b : before) {  // kept as they were: not run again
     EXPECT_EQ(after.at(b.run_id).wall_s, b.wall_s) << b.run_id;
-    EXPECT_EQ(after.at(b.run_id).plan_ms, b.plan_ms) << b.run_id;
+    EXPECT_EQ(after.at(b.run_id).outcome.plan_ms, b.outcome.plan_ms) << b.run_id;
   }
 }
 

@@ -74,7 +74,7 @@ TEST(BatchSignal, SigtermKeepsFinishedRowsDropsRunsInFlightAndTheBatchResumesExa
   ASSERT_GE(before.size(), 2u);
   ASSERT_LT(before.size(), 8u) << "the batch finished before it could be stopped";
   for (const BatchRow& r : before)  // a killed run is not a result
-    EXPECT_EQ(r.status, "parked") << r.run_id << ": " << r.status << " " << r.reason;
+    EXPECT_EQ(r.status(), "parked") << r.run_id << ": " << r.status() << " " << r.outcome.reason;
 
   const auto again = runHypark("batch " + spec + " --output " + out);
   ASSERT_EQ(again.status, kExitOk) << again.err;
@@ -84,7 +84,7 @@ TEST(BatchSignal, SigtermKeepsFinishedRowsDropsRunsInFlightAndTheBatchResumesExa
   for (std::size_t i = 0; i < after.size(); ++i) {
     EXPECT_EQ(after[i].index, static_cast<int>(i));
     EXPECT_TRUE(ids.insert(after[i].run_id).second) << "twice: " << after[i].run_id;
-    EXPECT_EQ(after[i].status, "parked") << after[i].run_id << ": " << after[i].reason;
+    EXPECT_EQ(after[i].status(), "parked") << after[i].run_id << ": " << after[i].outcome.reason;
     EXPECT_EQ(after[i].seed, i + 1);
     EXPECT_GT(after[i].max_rss_kb, 10 * 1024) << after[i].run_id;  // a run with SUMO takes tens of MiB
   }
