@@ -8,7 +8,7 @@
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
 #include "plan/trajectory.h"
-#include "scenario/navigation_pose.h"
+#include "scenario/sumo_pose.h"
 #include "scenario/run_outcome.h"
 
 namespace hypark {

@@ -8,7 +8,7 @@
 
 #include "core/pose2.h"
 #include "plan/trajectory.h"
-#include "scenario/navigation_pose.h"
+#include "scenario/sumo_pose.h"
 #include "scenario/planner_settings.h"
 
 namespace hypark {

@@ -2,7 +2,7 @@
 
 #include "core/car_model.h"
 #include "core/pose2.h"
-#include "scenario/navigation_pose.h"
+#include "scenario/sumo_pose.h"
 
 namespace hypark {
 
