@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/output_file.h"
+#include "sumo/ego_car.h"
 #include "sumo/sumo_files_writer.h"
 #include "collision/moving_vehicle.h"
 #include "io/input_error.h"
@@ -548,18 +549,22 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     grow(lot.boundary, lot.ego_front.x - dir * (kLotEgoLength_m + 2.0), 0.0);
 }
 
-const char* kVTypes =
-    "    <!-- The ego: a mid-size car. The hypark.* params give the planner its\n"
-    "         kinematics (wheelbase and overhangs in m, max steering angle in deg). -->\n"
-    "    <vType id=\"ego_car\" length=\"4.689\" width=\"1.942\" minGap=\"1.0\" color=\"0,160,255\">\n"
-    "        <param key=\"hypark.wheelbase\" value=\"2.8\"/>\n"
-    "        <param key=\"hypark.frontOverhang\" value=\"0.96\"/>\n"
-    "        <param key=\"hypark.rearOverhang\" value=\"0.929\"/>\n"
-    "        <param key=\"hypark.maxSteerAngle\" value=\"43\"/>\n"
-    "    </vType>\n"
-    "    <vType id=\"parked_car\" length=\"4.5\" width=\"1.8\" color=\"160,160,160\"/>\n"
-    "    <vType id=\"parked_car_large\" length=\"4.8\" width=\"1.9\" color=\"120,120,120\"/>\n"
-    "    <vType id=\"traffic_car\" length=\"4.5\" width=\"1.8\" color=\"255,200,0\"/>\n";
+/// The vTypes of every generated lot: the ego (a mid-size car) and the others.
+std::string vTypesXml() {
+  return "    <!-- The ego: a mid-size car. The hypark.* params give the planner its\n"
+         "         kinematics (wheelbase and overhangs in m, max steering angle in deg). -->\n" +
+         egoVTypeXml({.id = "ego_car",
+                      .length_m = kLotEgoLength_m,
+                      .width_m = kLotEgoWidth_m,
+                      .attributes = {{"minGap", "1.0"}, {"color", "0,160,255"}},
+                      .wheelbase_m = 2.8,
+                      .front_overhang_m = 0.96,
+                      .rear_overhang_m = 0.929,
+                      .max_steer_deg = 43.0}) +
+         "    <vType id=\"parked_car\" length=\"4.5\" width=\"1.8\" color=\"160,160,160\"/>\n"
+         "    <vType id=\"parked_car_large\" length=\"4.8\" width=\"1.9\" color=\"120,120,120\"/>\n"
+         "    <vType id=\"traffic_car\" length=\"4.5\" width=\"1.8\" color=\"255,200,0\"/>\n";
+}
 
 /// netconvert's first comment line carries the date and time: drop them so
 /// the same parameters give the same file.
@@ -692,7 +697,7 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
       << "<!-- Generated parking lot " << name << ". Departures are in time order\n"
       << "     (libsumo drops vehicles that are not). -->\n"
       << "<routes>\n"
-      << kVTypes << "\n";
+      << vTypesXml() << "\n";
   for (const std::string& r : lot.route_lines) rou << r << "\n";
   const std::string stop_area = rowArea(goal.row);
   std::string ego_xml;
@@ -750,25 +755,10 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   rou << "</routes>\n";
   writeOutputFile((dir / "lot.rou.xml").string(), rou.str());
 
-  writeOutputFile((dir / "lot.sumocfg").string(),
-                  "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                  "<configuration>\n"
-                  "    <input>\n"
-                  "        <net-file value=\"lot.net.xml\"/>\n"
-                  "        <route-files value=\"lot.rou.xml\"/>\n"
-                  "        <additional-files value=\"lot.add.xml\"/>\n"
-                  "    </input>\n"
-                  "    <time>\n"
-                  "        <begin value=\"0\"/>\n"
-                  "        <end value=\"" +
-                      std::to_string(sim_end) +
-                      "\"/>\n"
-                      "        <step-length value=\"0.1\"/>\n"
-                      "    </time>\n"
-                      "    <report>\n"
-                      "        <no-step-log value=\"true\"/>\n"
-                      "    </report>\n"
-                      "</configuration>\n");
+  writeOutputFile((dir / "lot.sumocfg").string(), sumoConfigXml({.net_file = "lot.net.xml",
+                                                                   .route_files = "lot.rou.xml",
+                                                                   .additional_files = "lot.add.xml",
+                                                                   .end_s = sim_end}));
 
   // ---- scenario.pbtxt ----
   int occupied = 0;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "io/output_file.h"
+#include "sumo/ego_car.h"
 #include "sumo/sumo_files_writer.h"
 #include "io/input_error.h"
 #include "sumo/sumo_pose.h"
@@ -131,13 +132,15 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
   // ---- ego ----
   std::ostringstream rou;
   rou << "<routes>\n"
-      << "    <vType id=\"" << kTpcapEgoTypeId << "\" vClass=\"passenger\" length=\"" << shortestNumber(car.length_m())
-      << "\" width=\"" << shortestNumber(car.width_m) << "\" maxSpeed=\"" << shortestNumber(kRoadSpeed_mps) << "\">\n"
-      << "        <param key=\"hypark.wheelbase\" value=\"" << shortestNumber(car.wheelbase_m) << "\"/>\n"
-      << "        <param key=\"hypark.frontOverhang\" value=\"" << shortestNumber(car.front_overhang_m) << "\"/>\n"
-      << "        <param key=\"hypark.rearOverhang\" value=\"" << shortestNumber(car.rear_overhang_m) << "\"/>\n"
-      << "        <param key=\"hypark.maxSteerAngle\" value=\"" << shortestNumber(car.max_steer_rad * kDegPerRad) << "\"/>\n"
-      << "    </vType>\n"
+      << egoVTypeXml({.id = kTpcapEgoTypeId,
+                      .vehicle_class = "passenger",
+                      .length_m = car.length_m(),
+                      .width_m = car.width_m,
+                      .attributes = {{"maxSpeed", shortestNumber(kRoadSpeed_mps)}},
+                      .wheelbase_m = car.wheelbase_m,
+                      .front_overhang_m = car.front_overhang_m,
+                      .rear_overhang_m = car.rear_overhang_m,
+                      .max_steer_deg = car.max_steer_rad * kDegPerRad})
       << "    <vehicle id=\"" << kTpcapEgoId << "\" type=\"" << kTpcapEgoTypeId << "\" depart=\"0\" departPos=\""
       << shortestNumber(files.depart_pos_m) << "\" departSpeed=\"0\" departLane=\"0\">\n"
       << "        <route edges=\"" << kTpcapEdgeId << "\"/>\n"
@@ -145,22 +148,11 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
       << "</routes>\n";
   writeOutputFile((dir / "tpcap.rou.xml").string(), rou.str());
 
-  writeOutputFile(files.sumocfg_file,
-                  "<configuration>\n"
-                  "    <input>\n"
-                  "        <net-file value=\"tpcap.net.xml\"/>\n"
-                  "        <route-files value=\"tpcap.rou.xml\"/>\n"
-                  "        <additional-files value=\"tpcap.add.xml\"/>\n"
-                  "    </input>\n"
-                  "    <time>\n"
-                  "        <begin value=\"0\"/>\n"
-                  "        <end value=\"300\"/>\n"
-                  "        <step-length value=\"0.1\"/>\n"
-                  "    </time>\n"
-                  "    <report>\n"
-                  "        <no-step-log value=\"true\"/>\n"
-                  "    </report>\n"
-                  "</configuration>\n");
+  writeOutputFile(files.sumocfg_file, sumoConfigXml({.net_file = "tpcap.net.xml",
+                                                      .route_files = "tpcap.rou.xml",
+                                                      .additional_files = "tpcap.add.xml",
+                                                      .end_s = 300,
+                                                      .xml_declaration = false}));
 
   // ---- scenario.pbtxt ----
   const SumoPose goal = sumoFromRearAxle({problem.goal.x, problem.goal.y, normalizeAngle(problem.goal.theta)}, car);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/pose2.h"
 
@@ -9,7 +10,21 @@ namespace hypark {
 // Helpers shared by the writers of SUMO scenario folders (tpcap_scenario,
 // lot_generator).
 
-/// Shortest text that reads back as the same double ("-0" becomes "0").
+/// What a scenario folder's `.sumocfg` names: its input files (relative to
+/// it) and the simulated time.
+struct SumoConfigXml {
+  std::string net_file;
+  std::string route_files;
+  std::string additional_files;
+  long begin_s{0};
+  long end_s{0};
+  double step_length_s{0.1};
+  /// Starts the file with `<?xml version="1.0" encoding="UTF-8"?>`.
+  bool xml_declaration{true};
+};
+
+/// The `.sumocfg` text: the inputs, the time (begin, end, step length) and no step log.
+std::string sumoConfigXml(const SumoConfigXml& config);
 
 /// A string literal of the protobuf text format.
 std::string textFormatString(const std::string& s);
