@@ -1,13 +1,13 @@
 #include "sumo/ego_car.h"
 
-#include <libsumo/libsumo.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
 #include <stdexcept>
 
+#include "core/number_format.h"
 #include "sumo/parking_area_xml.h"
+#include "sumo/sumo_bridge.h"
 
 namespace hypark {
 
@@ -56,12 +56,24 @@ CarModel carModelFromVType(double length, double width, const std::function<std:
   return car;
 }
 
-CarModel egoCarModel(const std::string& vehicle_id, const EgoCarDefaults& d) {
-  const std::string type = libsumo::Vehicle::getTypeID(vehicle_id);
+CarModel egoCarModel(const SumoBridge& sumo, const std::string& vehicle_id, const EgoCarDefaults& d) {
+  const std::string type = sumo.vehicleTypeID(vehicle_id);
   return carModelFromVType(
-      libsumo::VehicleType::getLength(type), libsumo::VehicleType::getWidth(type),
-      [&](const char* key) { return libsumo::VehicleType::getParameter(type, key); },
+      sumo.vTypeLength(type), sumo.vTypeWidth(type),
+      [&](const char* key) { return sumo.vTypeParameter(type, key); },
       "vType \"" + type + "\" of the ego \"" + vehicle_id + "\"", d);
+}
+
+std::string egoVTypeXml(const EgoVTypeXml& v, const std::string& indent) {
+  std::string xml = indent + "<vType id=\"" + v.id + "\"";
+  if (!v.vehicle_class.empty()) xml += " vClass=\"" + v.vehicle_class + "\"";
+  xml += " length=\"" + shortestNumber(v.length_m) + "\" width=\"" + shortestNumber(v.width_m) + "\"";
+  for (const XmlAttribute& a : v.attributes) xml += " " + a.name + "=\"" + a.value + "\"";
+  xml += ">\n";
+  for (const auto& [key, value] : {std::pair{kParamWheelbase, v.wheelbase_m}, {kParamFrontOverhang, v.front_overhang_m},
+                                   {kParamRearOverhang, v.rear_overhang_m}, {kParamMaxSteerAngle, v.max_steer_deg}})
+    xml += indent + "    <param key=\"" + key + "\" value=\"" + shortestNumber(value) + "\"/>\n";
+  return xml + indent + "</vType>\n";
 }
 
 }  // namespace hypark

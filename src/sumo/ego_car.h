@@ -2,10 +2,13 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/car_model.h"
 
 namespace hypark {
+
+class SumoBridge;
 
 /// vType `<param>` keys that give the ego's geometry beyond SUMO's length and width.
 inline constexpr const char* kParamWheelbase = "hypark.wheelbase";            ///< metres
@@ -37,6 +40,31 @@ CarModel carModelFromVType(double length_m, double width_m, const std::function<
 /// naming the vType and the key for a param that is not a number, overhangs
 /// that do not add up to the length (within 1 cm), or a geometry that
 /// CarModel::validate refuses.
-CarModel egoCarModel(const std::string& vehicle_id, const EgoCarDefaults& defaults = {});
+CarModel egoCarModel(const SumoBridge& sumo, const std::string& vehicle_id, const EgoCarDefaults& defaults = {});
+
+/// One attribute of an XML element, written as given (e.g. minGap="1.0").
+struct XmlAttribute {
+  std::string name;
+  std::string value;
+};
+
+/// The ego's `<vType>` as the scenario generators write it: what
+/// carModelFromVType reads back (length, width, the hypark.* params) and the
+/// SUMO attributes each generator adds.
+struct EgoVTypeXml {
+  std::string id;
+  std::string vehicle_class;  ///< vClass, written before the length; "" for none
+  double length_m{0.0};
+  double width_m{0.0};
+  std::vector<XmlAttribute> attributes;  ///< written after the width, in this order
+  double wheelbase_m{0.0};
+  double front_overhang_m{0.0};
+  double rear_overhang_m{0.0};
+  double max_steer_deg{0.0};
+};
+
+/// The `<vType>` element with its `<param>`s (numbers in their shortest
+/// round-trip form), each line starting with `indent`, ending in a newline.
+std::string egoVTypeXml(const EgoVTypeXml& vtype, const std::string& indent = "    ");
 
 }  // namespace hypark

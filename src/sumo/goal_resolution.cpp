@@ -1,19 +1,19 @@
 #include "sumo/goal_resolution.h"
 
-#include <libsumo/libsumo.h>
-
 #include <algorithm>
 #include <sstream>
 
+#include "sumo/sumo_bridge.h"
+
 namespace hypark {
 
-LaneGeometry laneGeometry(const std::string& lane_id) {
-  const auto lanes = libsumo::Lane::getIDList();
+LaneGeometry laneGeometry(const SumoBridge& sumo, const std::string& lane_id) {
+  const auto lanes = sumo.laneIDs();
   if (std::find(lanes.begin(), lanes.end(), lane_id) == lanes.end())
     throw SumoInputError("unknown lane \"" + lane_id + "\": the network has no lane with that id");
   LaneGeometry g;
-  for (const libsumo::TraCIPosition& p : libsumo::Lane::getShape(lane_id).value) g.shape.push_back({p.x, p.y});
-  g.width_m = libsumo::Lane::getWidth(lane_id);
+  g.shape = sumo.laneShape(lane_id);
+  g.width_m = sumo.laneWidth(lane_id);
   return g;
 }
 
@@ -33,17 +33,17 @@ const ParkingAreaXml& findParkingLot(const ParkInGoal& goal, const std::vector<P
   return *it;
 }
 
-ResolvedGoal resolveGoal(const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas, const CarModel& car) {
+ResolvedGoal resolveGoal(const SumoBridge& sumo, const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas, const CarModel& car) {
   ResolvedGoal r;
   if (const auto* g = std::get_if<ParkInGoal>(&goal)) {
     const ParkingAreaXml& area = findParkingLot(*g, areas);
-    r.front = parkedFrontPose(area, g->space_index, laneGeometry(area.lane));
+    r.front = parkedFrontPose(area, g->space_index, laneGeometry(sumo, area.lane));
     r.description = g->parking_area + ":" + std::to_string(g->space_index);
   } else if (const auto* g = std::get_if<GoalPose>(&goal)) {
     r.front = {g->x, g->y, g->angle_deg};
     r.description = "pose";
   } else if (const auto* g = std::get_if<ExitToLane>(&goal)) {
-    const LaneGeometry lane = laneGeometry(g->lane);
+    const LaneGeometry lane = laneGeometry(sumo, g->lane);
     if (g->pos_m > lane.length())
       throw SumoInputError("exit_to position " + std::to_string(g->pos_m) + " m is beyond the end of lane \"" +
                            g->lane + "\" (" + std::to_string(lane.length()) + " m long)");

@@ -10,6 +10,8 @@
 
 namespace hypark {
 
+class SumoBridge;
+
 /// A scenario goal as a pose: where SUMO will report the ego (front bumper)
 /// and what the planner aims for (rear axle).
 struct ResolvedGoal {
@@ -20,7 +22,7 @@ struct ResolvedGoal {
 
 /// The lane's centreline and width from the running simulation. Throws
 /// SumoInputError for a lane the network does not have.
-LaneGeometry laneGeometry(const std::string& lane_id);
+LaneGeometry laneGeometry(const SumoBridge& sumo, const std::string& lane_id);
 
 /// Checks a park-in goal against the additional files before SUMO starts:
 /// throws SumoInputError for an unknown parking area (listing the known
@@ -31,6 +33,6 @@ const ParkingAreaXml& findParkingLot(const ParkInGoal& goal, const std::vector<P
 /// park-in lot by SUMO's lot rule, a goal pose as given, an exit lane
 /// position with the lane's heading. Throws SumoInputError for an unknown
 /// parking area, space or lane, or an exit position beyond the lane.
-ResolvedGoal resolveGoal(const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas, const CarModel& car);
+ResolvedGoal resolveGoal(const SumoBridge& sumo, const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas, const CarModel& car);
 
 }  // namespace hypark

@@ -1,7 +1,5 @@
 #include "sumo/run_replay.h"
 
-#include <libsumo/libsumo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -11,7 +9,7 @@
 #include "sumo/ego_commands.h"
 #include "sumo/parking_area_xml.h"
 #include "sumo/sumo_pose.h"
-#include "sumo/sumo_session.h"
+#include "sumo/sumo_bridge.h"
 #include "core/number_format.h"
 
 namespace hypark {
@@ -20,11 +18,6 @@ namespace {
 
 bool has(const std::vector<std::string>& events, const std::string& e) {
   return std::find(events.begin(), events.end(), e) != events.end();
-}
-
-bool present(const std::string& id) {
-  const auto ids = libsumo::Vehicle::getIDList();
-  return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
 /// The logged SUMO options without the FCD output: a replay must not
@@ -46,9 +39,9 @@ class Replay {
   Replay(const RunRecord& log, const ReplayTolerance& tol) : log_(log), tol_(tol), ego_(log.header.scenario->ego) {}
 
   // Compares SUMO's ego pose now with `logged`; false (and the divergence) when off.
-  bool compare(double t, const SumoPose& logged, ReplayReport& r) {
-    const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(ego_);
-    const double angle = libsumo::Vehicle::getAngle(ego_);
+  bool compare(const SumoBridge& sumo, double t, const SumoPose& logged, ReplayReport& r) {
+    const SumoPose p = sumo.pose(ego_);
+    const double angle = p.angle_deg;
     const double dpos = std::hypot(p.x - logged.x, p.y - logged.y);
     const double dang = std::abs(std::remainder(angle - logged.angle_deg, 360.0)) * std::numbers::pi / 180.0;
     r.max_position_err_m = std::max(r.max_position_err_m, dpos);
@@ -62,42 +55,42 @@ class Replay {
   }
 
   // The drivers the run held behind the ego and let go, as it did.
-  static void applyDriverHolds(const std::vector<std::string>& events) {
+  static void applyDriverHolds(SumoBridge& sumo, const std::vector<std::string>& events) {
     for (const std::string& e : events) {
-      if (e.rfind("hold_driver ", 0) == 0) libsumo::Vehicle::setSpeed(e.substr(12), 0.0);
-      if (e.rfind("release_driver ", 0) == 0) libsumo::Vehicle::setSpeed(e.substr(15), -1);
+      if (e.rfind("hold_driver ", 0) == 0) sumo.setSpeed(e.substr(12), 0.0);
+      if (e.rfind("release_driver ", 0) == 0) sumo.setSpeed(e.substr(15), -1);
     }
   }
 
   ReplayReport run(bool gui) {
     ReplayReport r;
-    SumoSession sumo(replayArgs(log_.header.sumo_args), gui);
+    SumoBridge sumo(replayArgs(log_.header.sumo_args), gui);
     const TakeOver& take = *log_.take_over;
     while (sumo.time_s() < take.t_s - 1e-9) sumo.step();
-    if (!present(ego_)) {
+    if (!sumo.hasVehicle(ego_)) {
       r.first_divergence = "t = " + shortestNumber(sumo.time_s()) + " s: the ego \"" + ego_ + "\" is not in the simulation at the take-over";
       return r;
     }
-    if (!compare(take.t_s, take.start_sumo, r)) return r;
+    if (!compare(sumo, take.t_s, take.start_sumo, r)) return r;
     r.steps_compared = 0;  // the take-over pose is not a step
-    const std::vector<std::string> route = libsumo::Vehicle::getRoute(ego_);
+    const std::vector<std::string> route = sumo.route(ego_);
     double length = take.car.length_m();
     int sumo_collisions = 0;
     std::vector<std::string> hits;
     std::optional<SumoPose> last_commanded_report;
     for (const RunStep& s : log_.steps) {
-      applyDriverHolds(s.events);
+      applyDriverHolds(sumo, s.events);
       if (!s.sumo_driven) {
-        sendEgoCommand(ego_, {s.commanded_sumo, s.speed_mps, s.sumo_length_m, has(s.events, "resume")}, length);
+        sendEgoCommand(sumo, ego_, {s.commanded_sumo, s.speed_mps, s.sumo_length_m, has(s.events, "resume")}, length);
       } else if (has(s.events, "hand_back")) {
-        handEgoBack(ego_, route, take.car.length_m());
+        handEgoBack(sumo, ego_, route, take.car.length_m());
       }
       sumo.step();
       if (std::abs(sumo.time_s() - s.t_s) > 1e-9) {
         r.first_divergence = "simulation time " + shortestNumber(sumo.time_s()) + " s where the log has " + shortestNumber(s.t_s) + " s";
         return r;
       }
-      for (const libsumo::TraCICollision& c : libsumo::Simulation::getCollisions()) {
+      for (const SumoCollision& c : sumo.collisions()) {
         if (c.collider != ego_ && c.victim != ego_) continue;
         const std::string other = c.collider == ego_ ? c.victim : c.collider;
         if (std::find(hits.begin(), hits.end(), other) == hits.end()) {
@@ -106,19 +99,19 @@ class Replay {
         }
       }
       if (s.arrived) {
-        const auto arrived = libsumo::Simulation::getArrivedIDList();
+        const auto arrived = sumo.arrivedIDs();
         if (std::find(arrived.begin(), arrived.end(), ego_) == arrived.end()) {
           r.first_divergence = "t = " + shortestNumber(s.t_s) + " s: the log has the ego arriving, SUMO does not";
           return r;
         }
         continue;
       }
-      if (!present(ego_)) {
+      if (!sumo.hasVehicle(ego_)) {
         r.first_divergence = "t = " + shortestNumber(s.t_s) + " s: SUMO lost the ego, the log has it at (" +
                              shortestNumber(s.reported_sumo.x) + ", " + shortestNumber(s.reported_sumo.y) + ")";
         return r;
       }
-      if (!compare(s.t_s, s.reported_sumo, r)) return r;
+      if (!compare(sumo, s.t_s, s.reported_sumo, r)) return r;
       if (!s.sumo_driven) last_commanded_report = s.reported_sumo;
     }
     if (log_.outcome) {

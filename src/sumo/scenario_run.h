@@ -1,12 +1,11 @@
 #pragma once
 
-#include <atomic>
-#include <functional>
 #include <string>
 
 #include "scenario/run_observer.h"
 #include "scenario/run_outcome.h"
 #include "scenario/scenario_spec.h"
+#include "sumo/run_stop.h"
 
 namespace hypark {
 
@@ -15,25 +14,17 @@ struct RunOutputs {
   std::string fcd_file;  ///< SUMO's FCD output (--fcd-output), "" for none
 };
 
-/// Asks a running scenario to stop: returns why (e.g. "SIGTERM"), or "" to go
-/// on. It is asked before every simulation step and after every plan, so a
-/// run stops at the next step boundary.
-using StopCheck = std::function<std::string()>;
-
-/// How a run is stopped from outside (by a signal handler, say).
-struct RunStop {
-  StopCheck check;
-  /// Set when a stop is asked for: a plan in progress gives up at its next
-  /// look at the time budget instead of running to its end (optional).
-  const std::atomic<bool>* cancel_planning{nullptr};
-};
-
 /// Runs one scenario in SUMO: starts the simulation (with collision reports
 /// on), waits for the ego and the parked cars, takes the ego over, extracts
 /// the obstacles, plans, and drives the trajectory step by step, yielding to
 /// the other vehicles and replanning when blocked; then holds the ego in its
 /// space (park in) or hands it back to SUMO's driver until it arrives (park
 /// out). Everything that happens goes to `observer` as it happens.
+///
+/// The steps are their own pieces: readRunInputs and sumoArgs (run_inputs.h),
+/// waitForTakeOver, waitForParkedCars and takeOverEgo (take_over.h), RunPlanner
+/// (run_planning.h) and ManeuverExecutor (maneuver_executor.h), all talking to
+/// SUMO through one SumoBridge.
 ///
 /// Throws SumoInputError (a file, id, lot, lane or vType param is wrong) and
 /// SumoError (SUMO refused to start) before the run begins; what goes wrong

@@ -1,11 +1,10 @@
 #include "sumo/traffic_view.h"
 
-#include <libsumo/libsumo.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "core/polygon.h"
+#include "sumo/sumo_bridge.h"
 #include "sumo/sumo_pose.h"
 #include "sumo/world_extraction.h"
 
@@ -43,20 +42,20 @@ double segmentFootprintDistance(const Point2& a, const Point2& b, const Footprin
 
 }  // namespace
 
-std::vector<MovingVehicle> vehiclesNear(const Point2& centre, double radius_m, const std::string& ego_id,
+std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m, const std::string& ego_id,
                                         const std::set<std::string>& static_ids, bool trust_following) {
   std::vector<MovingVehicle> out;
-  for (const std::string& id : libsumo::Vehicle::getIDList()) {
+  for (const std::string& id : sumo.vehicleIDs()) {
     if (id == ego_id || static_ids.count(id)) continue;
-    const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(id);
+    const SumoPose p = sumo.pose(id);
     if (std::hypot(p.x - centre.x, p.y - centre.y) > radius_m) continue;
-    const double theta = mathHeadingFromNavigation(libsumo::Vehicle::getAngle(id));
-    const double v = libsumo::Vehicle::getSpeed(id);
-    MovingVehicle m{id, vehicleFootprint(id), v * std::cos(theta), v * std::sin(theta)};
-    m.accel_mps2 = libsumo::Vehicle::getAccel(id);
-    m.max_speed_mps = libsumo::Vehicle::getAllowedSpeed(id);
+    const double theta = mathHeadingFromNavigation(p.angle_deg);
+    const double v = sumo.speed(id);
+    MovingVehicle m{id, vehicleFootprint(sumo, id), v * std::cos(theta), v * std::sin(theta)};
+    m.accel_mps2 = sumo.accel(id);
+    m.max_speed_mps = sumo.allowedSpeed(id);
     if (trust_following) {
-      const std::pair<std::string, double> leader = libsumo::Vehicle::getLeader(id, radius_m);
+      const std::pair<std::string, double> leader = sumo.leader(id, radius_m);
       if (leader.first == ego_id) m.max_travel_m = std::max(0.0, leader.second);
     }
     out.push_back(std::move(m));
@@ -70,11 +69,11 @@ std::vector<NearbyVehicle> asNearby(const std::vector<MovingVehicle>& vehicles) 
   return out;
 }
 
-LaneStrips::LaneStrips(const Point2& centre, double radius_m) {
-  for (const std::string& id : libsumo::Lane::getIDList()) {
-    Strip s{{}, 0.5 * libsumo::Lane::getWidth(id)};
+LaneStrips::LaneStrips(const SumoBridge& sumo, const Point2& centre, double radius_m) {
+  for (const std::string& id : sumo.laneIDs()) {
+    Strip s{{}, 0.5 * sumo.laneWidth(id)};
     bool near = false;
-    for (const libsumo::TraCIPosition& p : libsumo::Lane::getShape(id).value) {
+    for (const Point2& p : sumo.laneShape(id)) {
       s.centreline.push_back({p.x, p.y});
       near = near || std::hypot(p.x - centre.x, p.y - centre.y) <= radius_m;
     }

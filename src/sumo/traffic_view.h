@@ -9,12 +9,20 @@
 
 namespace hypark {
 
+class SumoBridge;
+
+/// Vehicles farther than this from the ego cannot reach it within the yield
+/// horizon at urban speeds; they are not looked at.
+inline constexpr double kNearbyRadius_m = 60.0;
+/// How often the other vehicles' predicted motion is sampled.
+inline constexpr double kPredictionSample_s = 0.25;
+
 /// The other vehicles within `radius_m` of `centre` (front-bumper distance),
 /// except the ego and those already in the static world (`static_ids`):
 /// their footprints and velocities as SUMO reports them now, and how they
 /// may move: speeding up to their allowed speed, or, for a driver whose
 /// leader is the ego when `trust_following` holds, no farther than its gap.
-std::vector<MovingVehicle> vehiclesNear(const Point2& centre, double radius_m, const std::string& ego_id,
+std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m, const std::string& ego_id,
                                         const std::set<std::string>& static_ids, bool trust_following = true);
 
 /// The same vehicles as the log and the step records keep them.
@@ -27,7 +35,7 @@ class LaneStrips {
  public:
   /// Reads every lane from the running simulation whose shape comes within
   /// `radius_m` of `centre`.
-  LaneStrips(const Point2& centre, double radius_m);
+  LaneStrips(const SumoBridge& sumo, const Point2& centre, double radius_m);
   /// Whether the footprint overlaps any lane strip.
   bool covers(const Footprint& footprint) const;
   /// Whether the point lies on a lane (SUMO maps a vehicle whose front bumper

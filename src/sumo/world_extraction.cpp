@@ -1,30 +1,19 @@
 #include "sumo/world_extraction.h"
 
-#include <libsumo/libsumo.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "core/polygon.h"
 #include "sumo/parking_area_xml.h"
+#include "sumo/sumo_bridge.h"
 #include "sumo/sumo_pose.h"
 
 namespace hypark {
 
-namespace {
-
-std::vector<Point2> planar(const libsumo::TraCIPositionVector& shape) {
-  std::vector<Point2> pts;
-  for (const libsumo::TraCIPosition& p : shape.value) pts.push_back({p.x, p.y});
-  return pts;
-}
-
-}  // namespace
-
-Footprint vehicleFootprint(const std::string& id) {
-  const libsumo::TraCIPosition front = libsumo::Vehicle::getPosition(id);
-  const double theta = mathHeadingFromNavigation(libsumo::Vehicle::getAngle(id));
-  const double length = libsumo::Vehicle::getLength(id), half = 0.5 * libsumo::Vehicle::getWidth(id);
+Footprint vehicleFootprint(const SumoBridge& sumo, const std::string& id) {
+  const SumoPose front = sumo.pose(id);
+  const double theta = mathHeadingFromNavigation(front.angle_deg);
+  const double length = sumo.length(id), half = 0.5 * sumo.width(id);
   const double c = std::cos(theta), s = std::sin(theta);
   Footprint f;
   std::size_t k = 0;
@@ -33,14 +22,14 @@ Footprint vehicleFootprint(const std::string& id) {
   return f;
 }
 
-WorldSpec extractWorld(const WorldExtractionOptions& o) {
+WorldSpec extractWorld(const SumoBridge& sumo, const WorldExtractionOptions& o) {
   WorldSpec world;
-  for (const std::string& id : libsumo::Polygon::getIDList()) {
-    const std::string type = libsumo::Polygon::getType(id);
+  for (const std::string& id : sumo.polygonIDs()) {
+    const std::string type = sumo.polygonType(id);
     if (std::find(o.ignore_polygon_types.begin(), o.ignore_polygon_types.end(), type) != o.ignore_polygon_types.end())
       continue;
-    bool filled = libsumo::Polygon::getFilled(id);
-    std::vector<Point2> pts = planar(libsumo::Polygon::getShape(id));
+    bool filled = sumo.polygonFilled(id);
+    std::vector<Point2> pts = sumo.polygonShape(id);
     // SUMO takes NaN in a shape and draws a filled outline that crosses
     // itself; neither is an obstacle anyone can plan around. (checkSumoInputs
     // names the file for shapes in x,y; these are the ones SUMO converted.)
@@ -71,15 +60,15 @@ WorldSpec extractWorld(const WorldExtractionOptions& o) {
       world.obstacles.push_back({.kind = ObstacleKind::Wall,
                                  .id = id,
                                  .points = std::move(pts),
-                                 .width_m = std::max(0.01, libsumo::Polygon::getLineWidth(id))});
+                                 .width_m = std::max(0.01, sumo.polygonLineWidth(id))});
     }
   }
-  for (const std::string& id : libsumo::Vehicle::getIDList()) {
+  for (const std::string& id : sumo.vehicleIDs()) {
     if (id == o.ego_id) continue;
-    const bool parked = (libsumo::Vehicle::getStopState(id) & 2) != 0;
-    if (!parked && libsumo::Vehicle::getSpeed(id) >= o.standing_speed_mps) continue;
+    const bool parked = (sumo.stopState(id) & 2) != 0;
+    if (!parked && sumo.speed(id) >= o.standing_speed_mps) continue;
     Obstacle car{.kind = ObstacleKind::Car, .id = id, .points = {}, .width_m = 0.0};
-    const Footprint f = vehicleFootprint(id);
+    const Footprint f = vehicleFootprint(sumo, id);
     car.points.assign(f.begin(), f.end());
     world.obstacles.push_back(std::move(car));
   }
@@ -90,7 +79,7 @@ WorldSpec extractWorld(const WorldExtractionOptions& o) {
       world.bounds = {std::min(world.bounds.min_x, p.x), std::min(world.bounds.min_y, p.y),
                       std::max(world.bounds.max_x, p.x), std::max(world.bounds.max_y, p.y)};
   } else {
-    const std::vector<Point2> box = planar(libsumo::Simulation::getNetBoundary());
+    const std::vector<Point2> box = sumo.netBoundary();
     if (box.size() >= 2) world.bounds = {box[0].x, box[0].y, box[1].x, box[1].y};
   }
   return world;

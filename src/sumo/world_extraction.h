@@ -9,6 +9,8 @@
 
 namespace hypark {
 
+class SumoBridge;
+
 /// What to take from the running simulation as the ego's static world.
 struct WorldExtractionOptions {
   std::string ego_id;
@@ -22,10 +24,10 @@ struct WorldExtractionOptions {
 
 /// The footprint rectangle of a SUMO vehicle from its front-bumper pose,
 /// length and width (corners counter-clockwise from rear-right).
-Footprint vehicleFootprint(const std::string& vehicle_id);
+Footprint vehicleFootprint(const SumoBridge& sumo, const std::string& vehicle_id);
 
-/// Reads the obstacles of the running SUMO simulation (a SumoSession must be
-/// open): filled polygons as solid obstacles, unfilled ones and lines as walls
+/// Reads the obstacles of the running SUMO simulation (through the bridge
+/// to it): filled polygons as solid obstacles, unfilled ones and lines as walls
 /// of their line width, and every parked or standing vehicle but the ego as
 /// its footprint rectangle (from its front-bumper pose, length and width).
 /// Obstacle ids are the SUMO ids. z is ignored. Repeated points are dropped
@@ -35,6 +37,6 @@ Footprint vehicleFootprint(const std::string& vehicle_id);
 /// points, or all on one line) is a wall along its points. Throws
 /// SumoInputError naming the polygon for a shape with a non-finite
 /// coordinate, fewer than 2 distinct points, or a filled one that crosses itself.
-WorldSpec extractWorld(const WorldExtractionOptions& options);
+WorldSpec extractWorld(const SumoBridge& sumo, const WorldExtractionOptions& options);
 
 }  // namespace hypark

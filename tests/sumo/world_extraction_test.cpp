@@ -7,7 +7,7 @@
 
 #include "core/polygon.h"
 #include "sumo/parking_area_xml.h"
-#include "sumo/sumo_session.h"
+#include "sumo/sumo_bridge.h"
 #include "support/lot_scenario.h"
 
 namespace hypark {
@@ -24,12 +24,12 @@ TEST(WorldExtraction, ParkedCarsAndPolygonsBecomeObstacles) {
       "  <poly id='building' type='building' color='red' fill='1' shape='150,-30 170,-30 170,-20 150,-20'/>\n"
       "  <poly id='kerb' type='kerb' color='gray' fill='0' lineWidth='0.3' shape='0,-16 200,-16'/>\n"
       "  <poly id='marking' type='parking' color='white' fill='0' shape='100,-5 140,-5'/>\n");
-  SumoSession sumo(sc.sumoArgs());
-  ASSERT_TRUE(test::stepUntilParked(sumo, sc)) << "not every car parked";
+  SumoBridge bridge(sc.sumoArgs());
+  ASSERT_TRUE(test::stepUntilParked(bridge.session(), sc)) << "not every car parked";
   WorldExtractionOptions options;
   options.ego_id = "s1";
   options.ignore_polygon_types = {"parking"};
-  const WorldSpec w = extractWorld(options);
+  const WorldSpec w = extractWorld(bridge, options);
 
   // Every parked car but the ego is a 4.5 m × 1.8 m footprint whose front edge
   // is centred on SUMO's front-bumper position.
@@ -62,7 +62,7 @@ TEST(WorldExtraction, ParkedCarsAndPolygonsBecomeObstacles) {
   EXPECT_DOUBLE_EQ(w.bounds.min_x, nb[0].x);
   EXPECT_DOUBLE_EQ(w.bounds.max_x, nb[1].x);
   options.boundary = std::vector<Point2>{{-5, -40}, {210, 10}};
-  const WorldSpec boxed = extractWorld(options);
+  const WorldSpec boxed = extractWorld(bridge, options);
   EXPECT_DOUBLE_EQ(boxed.bounds.min_y, -40.0);
   EXPECT_DOUBLE_EQ(boxed.bounds.max_x, 210.0);
 }
@@ -74,9 +74,9 @@ TEST(WorldExtraction, AFilledPolygonOfZeroAreaIsAWallAlongItsPoints) {
       "  <poly id='line_kerb' type='kerb' color='gray' fill='1' lineWidth='0.25' "
       "shape='10,-16 50,-16 50,-16 90,-16 10,-16'/>\n"
       "  <poly id='post' type='pillar' color='gray' fill='1' shape='120,-20 121,-20 121,-19 121,-19 120,-19'/>\n");
-  SumoSession sumo(sc.sumoArgs());
-  ASSERT_TRUE(test::stepUntilParked(sumo, sc));
-  const WorldSpec w = extractWorld({});
+  SumoBridge bridge(sc.sumoArgs());
+  ASSERT_TRUE(test::stepUntilParked(bridge.session(), sc));
+  const WorldSpec w = extractWorld(bridge, {});
   const Obstacle* kerb = find(w, "line_kerb");
   ASSERT_NE(kerb, nullptr);
   EXPECT_EQ(kerb->kind, ObstacleKind::Wall);
@@ -96,9 +96,9 @@ TEST(WorldExtraction, RepeatedPointsOfAWallAreDroppedButItsReturnToTheStartStays
   const test::LotScenario sc = test::makeLotScenario(
       "  <poly id='fence' type='kerb' color='gray' fill='0' lineWidth='0.2' "
       "shape='120,-20 120,-20 130,-20 130,-20 130,-25 120,-20'/>\n");
-  SumoSession sumo(sc.sumoArgs());
-  ASSERT_TRUE(test::stepUntilParked(sumo, sc));
-  const WorldSpec w = extractWorld({});
+  SumoBridge bridge(sc.sumoArgs());
+  ASSERT_TRUE(test::stepUntilParked(bridge.session(), sc));
+  const WorldSpec w = extractWorld(bridge, {});
   const Obstacle* fence = find(w, "fence");
   ASSERT_NE(fence, nullptr);
   EXPECT_EQ(fence->kind, ObstacleKind::Wall);
@@ -108,10 +108,10 @@ TEST(WorldExtraction, RepeatedPointsOfAWallAreDroppedButItsReturnToTheStartStays
 TEST(WorldExtraction, AShapeOfOneDistinctPointIsAnInputErrorNamingIt) {
   const test::LotScenario sc =
       test::makeLotScenario("  <poly id='dot' type='pillar' color='gray' fill='1' shape='120,-20 120,-20 120,-20'/>\n");
-  SumoSession sumo(sc.sumoArgs());
-  ASSERT_TRUE(test::stepUntilParked(sumo, sc));
+  SumoBridge bridge(sc.sumoArgs());
+  ASSERT_TRUE(test::stepUntilParked(bridge.session(), sc));
   try {
-    extractWorld({});
+    extractWorld(bridge, {});
     FAIL() << "no error";
   } catch (const SumoInputError& e) {
     EXPECT_NE(std::string(e.what()).find("\"dot\""), std::string::npos) << e.what();
@@ -124,10 +124,10 @@ TEST(WorldExtraction, AFilledPolygonThatCrossesItselfIsAnInputErrorNamingIt) {
   // file check names the file first; this is the guard for converted shapes.)
   const test::LotScenario sc = test::makeLotScenario(
       "  <poly id='bow_tie' type='pillar' color='gray' fill='1' shape='120,-20 122,-18 122,-20 120,-18'/>\n");
-  SumoSession sumo(sc.sumoArgs());
-  ASSERT_TRUE(test::stepUntilParked(sumo, sc));
+  SumoBridge bridge(sc.sumoArgs());
+  ASSERT_TRUE(test::stepUntilParked(bridge.session(), sc));
   try {
-    extractWorld({});
+    extractWorld(bridge, {});
     FAIL() << "no error";
   } catch (const SumoInputError& e) {
     EXPECT_NE(std::string(e.what()).find("\"bow_tie\""), std::string::npos) << e.what();

@@ -1,0 +1,64 @@
+#include "sumo/follower_holds.h"
+
+#include <cmath>
+
+#include "sumo/sumo_bridge.h"
+#include "sumo/sumo_pose.h"
+#include "sumo/traffic_view.h"
+
+namespace hypark {
+
+FollowerHolds::FollowerHolds(SumoBridge& sumo, const std::string& ego_id, const CarModel& car,
+                             const ExecutionSettings& execution, const LaneStrips& lanes)
+    : sumo_(&sumo), ego_id_(ego_id), car_(&car), execution_(&execution), lanes_(&lanes) {}
+
+void FollowerHolds::update(std::vector<MovingVehicle>& around, bool needed, const Pose2& ego, const Path& rest,
+                           RunStep& step) {
+  SumoBridge& sumo = *sumo_;
+  auto hold = [&](const std::string& id) {
+    sumo.setSpeed(id, 0.0);
+    held_.insert(id);
+    step.events.push_back("hold_driver " + id);
+  };
+  if (needed)
+    for (const MovingVehicle& v : around)
+      if (!held_.count(v.id) && sumo.leader(v.id, kNearbyRadius_m).first == ego_id_) hold(v.id);
+  const SumoPose front = sumoFromRearAxle(ego, *car_);
+  // Backing out across a lane with its bumper off it, the ego is invisible to
+  // SUMO's drivers although its body is in their way: a real driver coming
+  // there would see it and stop, so one that can reach it is held.
+  const Footprint body = car_->footprint(ego);
+  if (!lanes_->contains({front.x, front.y}) && lanes_->covers(body))
+    for (const MovingVehicle& v : around) {
+      if (held_.count(v.id) || !firstConflict({body}, {v}, execution_->yield_horizon_s, kPredictionSample_s,
+                                              execution_->yield_margin_m))
+        continue;
+      hold(v.id);
+      needed = true;
+    }
+  // Let go only once the ego is off the lanes, or visible with no reversing left.
+  bool reversing_left = false;
+  for (const Segment& seg : rest.segments()) reversing_left |= seg.gear == Gear::Reverse;
+  if (!held_.empty() && !needed &&
+      (!lanes_->covers(car_->footprint(ego)) || (lanes_->contains({front.x, front.y}) && !reversing_left))) {
+    releaseAll(step.events);
+    return;
+  }
+  for (MovingVehicle& v : around)
+    if (held_.count(v.id)) {
+      v.accel_mps2 = 0.0;  // it only brakes now
+      const double speed = std::hypot(v.vx_mps, v.vy_mps);
+      v.max_travel_m = speed * speed / (2 * sumo.decel(v.id));
+    }
+}
+
+void FollowerHolds::releaseAll(std::vector<std::string>& events) {
+  for (const std::string& id : held_) {
+    if (!sumo_->hasVehicle(id)) continue;
+    sumo_->setSpeed(id, -1);
+    events.push_back("release_driver " + id);
+  }
+  held_.clear();
+}
+
+}  // namespace hypark

@@ -1,0 +1,111 @@
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/run_observer.h"
+#include "scenario/run_outcome.h"
+#include "scenario/scenario_spec.h"
+#include "sumo/collision_tally.h"
+#include "sumo/follower_holds.h"
+#include "sumo/lane_frame.h"
+#include "sumo/run_planning.h"
+#include "sumo/run_stop.h"
+#include "sumo/run_world.h"
+#include "sumo/take_over.h"
+#include "sumo/traffic_view.h"
+
+namespace hypark {
+
+/// How a run ended, as the executor sees it.
+struct RunEnd {
+  RunStatus status{RunStatus::Error};
+  std::string reason;  ///< "" for none
+};
+
+/// Drives a planned maneuver through SUMO, one trajectory point per step:
+/// moveToXY at the front-bumper pose (keepRoute 2), speed mode 0 and
+/// setSpeed(|v|), with the ego's SUMO length set to what its footprint
+/// covers along its lane. Before each step it predicts the vehicles around
+/// and yields (brakes, holds, goes on once the way has been clear a while,
+/// replans when blocked too long), holds the SUMO drivers that cannot see
+/// the ego (FollowerHolds), and after it checks the reported pose for
+/// collisions (hypark's and SUMO's) and records the step. At the goal it
+/// holds the ego in its space (park in) or hands it back to SUMO's driver
+/// until it arrives (park out).
+///
+/// Throws SumoError when SUMO loses the ego or refuses a command,
+/// SumoCallError for a libsumo call SUMO refuses, StopRequested when the
+/// run is asked to stop.
+class ManeuverExecutor {
+ public:
+  /// Plans again from `from` (rear axle, standing): none when there is no way.
+  using Replan = std::function<std::optional<ManeuverPlan>(const Pose2& from)>;
+
+  /// `world` is read at every step (a replan replaces it); `outcome` gets the
+  /// driven length, cusps, steps, collisions, yield and lane times.
+  ManeuverExecutor(RunStepper& stepper, const ScenarioSpec& spec, const TakenOverEgo& ego, const RunWorld& world,
+                   RunObserver& observer, RunOutcome& outcome, Replan replan);
+  // Its FollowerHolds point at its LaneStrips.
+  ManeuverExecutor(const ManeuverExecutor&) = delete;
+  ManeuverExecutor& operator=(const ManeuverExecutor&) = delete;
+
+  /// Drives `plan` (its first point is where the ego is) and what follows it.
+  /// Throws SumoError when the trajectory's step is not the simulation's.
+  RunEnd run(const ManeuverPlan& plan);
+
+  /// Over the executed poses, to the static world; infinity before the first.
+  double minClearance_m() const { return min_clearance_m_; }
+
+ private:
+  /// One timed stretch of driving: a trajectory over (what is left of) the
+  /// current path, `s_offset` metres into it, and how far it has been driven.
+  struct Timed {
+    Trajectory trajectory;
+    double s_offset{0.0};
+    std::size_t index{0};
+    const TrajectoryPoint& now() const { return trajectory.points[index]; }
+    double pathS() const { return s_offset + now().s_m; }
+    bool finished() const { return index + 1 >= trajectory.points.size(); }
+  };
+
+  RunEnd drive();
+  RunEnd holdAtGoal();
+  RunEnd handBack();
+  void command(const TrajectoryPoint& p, RunStep& step);
+  double sumoBodyLength(const SumoPose& front, const Pose2& rear_axle);
+  void afterStep(RunStep& step, bool maneuvering);
+  std::string egoLeft(const std::string& when) const;
+  bool simulationEndsBefore(double t_s) const;
+
+  RunStepper* stepper_;
+  SumoBridge* sumo_;
+  const ScenarioSpec* spec_;
+  const TakenOverEgo* ego_;
+  const RunWorld* world_;
+  RunObserver* observer_;
+  RunOutcome* outcome_;
+  Replan replan_;
+  double dt_;
+  double end_s_;  // SUMO's end time (sumocfg <end> or --end), < 0 for none
+
+  LaneStrips lanes_;
+  LaneFrames lane_frames_;
+  FollowerHolds followers_;
+  CollisionTally collisions_;
+  Path path_;
+  Timed timed_;
+  double min_clearance_m_{std::numeric_limits<double>::infinity()};
+  bool resumed_{false};
+  double sumo_length_m_;
+  std::optional<Pose2> last_driven_;  // for the driven length and gear changes
+  Gear driven_gear_{Gear::Forward};
+  bool driven_moved_{false};
+  std::string committed_to_;                 // the vehicle the ego is clearing the way for
+  std::vector<std::string> pending_events_;  // for the next commanded step
+};
+
+}  // namespace hypark

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <vector>
+
+#include "plan/trajectory.h"
+#include "scenario/run_observer.h"
+#include "scenario/run_outcome.h"
+#include "scenario/scenario_spec.h"
+#include "sumo/lane_frame.h"
+#include "sumo/parking_area_xml.h"
+#include "sumo/run_world.h"
+#include "sumo/take_over.h"
+
+namespace hypark {
+
+class SumoBridge;
+
+/// A planned maneuver: the path from where the ego is, and its trajectory
+/// sampled at SUMO's step.
+struct ManeuverPlan {
+  Path path;
+  Trajectory trajectory;
+};
+
+/// Plans the ego's maneuver in the running simulation: extracts the world
+/// (obstacles, the area the ego may use, the lanes that followers keep),
+/// plans with the scenario's planner settings, and time-parameterizes the
+/// path. Every plan, with its world and trajectory, goes to the observer.
+class RunPlanner {
+ public:
+  RunPlanner(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas,
+             const TakenOverEgo& ego, RunObserver& observer, const std::atomic<bool>* cancel_planning);
+
+  /// Plans from `start` (rear axle) moving at `speed_mps` (a moving ego first
+  /// brakes straight ahead). Replaces world() whether or not a path is found.
+  /// Adds the plan time to `outcome` and, for the first plan (no replans
+  /// yet), its duration; the seed is the scenario's plus the replans so far.
+  /// None, with outcome.reason set, when there is no maneuver (the goal
+  /// space is occupied, the planner found no path).
+  std::optional<ManeuverPlan> plan(const Pose2& start, double speed_mps, RunOutcome& outcome);
+
+  const RunWorld& world() const { return world_; }
+
+ private:
+  WorldSpec worldNow(const Pose2& start) const;
+
+  const SumoBridge* sumo_;
+  const ScenarioSpec* spec_;
+  const std::vector<ParkingAreaXml>* areas_;
+  const TakenOverEgo* ego_;
+  RunObserver* observer_;
+  const std::atomic<bool>* cancel_planning_;
+  LaneFrames lanes_;
+  RunWorld world_;
+};
+
+}  // namespace hypark

@@ -1,0 +1,119 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/pose2.h"
+#include "scenario/sumo_pose.h"
+#include "sumo/sumo_session.h"
+
+namespace hypark {
+
+/// A libsumo call SUMO refused (libsumo's TraCIException), with libsumo's
+/// message: an unknown vehicle, a command it cannot carry out.
+class SumoCallError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One collision SUMO reported in the last step.
+struct SumoCollision {
+  std::string collider;
+  std::string victim;
+};
+
+/// Where a point lies on the network, as SUMO maps it (convertRoad).
+struct SumoRoadPosition {
+  std::string edge_id;  ///< "" when the point is on no edge
+  double pos_m{0.0};
+  int lane_index{-1};
+};
+
+/// The bridge to libsumo: the simulation of this process (started by the
+/// constructor, closed by the destructor, see SumoSession) and every query
+/// and command hypark makes of it, with libsumo's names and plain types
+/// (points without z, SumoPose for a vehicle's front bumper and navigation
+/// angle). A call SUMO refuses throws SumoCallError.
+///
+/// libsumo is included by sumo_bridge.cpp, sumo_session.cpp (the start and
+/// close with SUMO's stderr captured) and sumo_version.cpp (the version
+/// without a simulation) only: everything else in sumo/ goes through here.
+class SumoBridge {
+ public:
+  /// Starts SUMO with `args` (what follows `sumo` on a command line); see SumoSession.
+  explicit SumoBridge(const std::vector<std::string>& args, bool gui = false);
+
+  /// The simulation itself: stepping, time, step length.
+  SumoSession& session() { return session_; }
+  void step() { session_.step(); }
+  double time_s() const { return session_.time_s(); }
+  double stepLength_s() const { return session_.stepLength_s(); }
+
+  // ---- Simulation ----
+  /// SUMO's end time (sumocfg <end> or --end), < 0 for none.
+  double endTime_s() const;
+  std::vector<Point2> netBoundary() const;
+  std::vector<SumoCollision> collisions() const;
+  std::vector<std::string> arrivedIDs() const;
+  SumoRoadPosition convertRoad(const Point2& p) const;
+
+  // ---- Vehicle: queries ----
+  std::vector<std::string> vehicleIDs() const;
+  /// Whether `id` is in the simulation now (getIDList holds it).
+  bool hasVehicle(const std::string& id) const;
+  int stopState(const std::string& id) const;
+  /// In the simulation and standing at a parking stop (stop state bit 2).
+  bool isParked(const std::string& id) const;
+  /// Front-bumper centre and navigation angle (getPosition, getAngle).
+  SumoPose pose(const std::string& id) const;
+  double speed(const std::string& id) const;
+  double accel(const std::string& id) const;
+  double decel(const std::string& id) const;
+  double allowedSpeed(const std::string& id) const;
+  double length(const std::string& id) const;
+  double width(const std::string& id) const;
+  double minGap(const std::string& id) const;
+  /// The vehicle ahead within `distance_m` and the gap to it (without minGap); ("", -1) for none.
+  std::pair<std::string, double> leader(const std::string& id, double distance_m) const;
+  std::vector<std::string> route(const std::string& id) const;
+  int routeIndex(const std::string& id) const;
+  std::string roadID(const std::string& id) const;
+  std::string laneID(const std::string& id) const;
+  double lanePosition(const std::string& id) const;
+  std::string vehicleTypeID(const std::string& id) const;
+
+  // ---- Vehicle: commands ----
+  void resume(const std::string& id);
+  void setLength(const std::string& id, double length_m);
+  void setSpeedMode(const std::string& id, int mode);
+  /// moveToXY(id, "", -1, x, y, angle, keepRoute 2): exactly there at the next step, on or off any lane.
+  void moveToXY(const std::string& id, const SumoPose& front);
+  /// |v|, or -1 to give the speed back to SUMO's driver.
+  void setSpeed(const std::string& id, double speed_mps);
+  void setRoute(const std::string& id, const std::vector<std::string>& edges);
+
+  // ---- VehicleType ----
+  double vTypeLength(const std::string& type_id) const;
+  double vTypeWidth(const std::string& type_id) const;
+  /// A `<param>` value, "" when the key is not set.
+  std::string vTypeParameter(const std::string& type_id, const std::string& key) const;
+
+  // ---- Lane ----
+  std::vector<std::string> laneIDs() const;
+  std::vector<Point2> laneShape(const std::string& lane_id) const;
+  double laneWidth(const std::string& lane_id) const;
+  double laneLength(const std::string& lane_id) const;
+
+  // ---- Polygon ----
+  std::vector<std::string> polygonIDs() const;
+  std::string polygonType(const std::string& id) const;
+  bool polygonFilled(const std::string& id) const;
+  std::vector<Point2> polygonShape(const std::string& id) const;
+  double polygonLineWidth(const std::string& id) const;
+
+ private:
+  SumoSession session_;
+};
+
+}  // namespace hypark
