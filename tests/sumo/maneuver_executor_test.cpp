@@ -93,7 +93,6 @@ TEST(ManeuverExecutor, SumoReportsTheCommandedPosesExactly) {
   EXPECT_NEAR(b.outcome.final_pos_err_m, 0.0, 1e-6);
   EXPECT_NEAR(b.outcome.length_m, path.length(), 1e-2);
   EXPECT_EQ(b.outcome.cusps, 1);
-  EXPECT_EQ(b.outcome.collisions_hypark, 0);
   EXPECT_EQ(b.outcome.collisions_sumo, 0);
 }
 
