@@ -17,11 +17,11 @@
 #include <thread>
 #include <vector>
 
-#include "problems/example_problems.h"
-#include "problems/problem_classes.h"
 #include "core/sample_quantile.h"
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
+#include "problems/example_problems.h"
+#include "problems/problem_classes.h"
 
 namespace {
 

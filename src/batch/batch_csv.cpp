@@ -32,9 +32,12 @@ std::string parse(std::string_view s, std::string& v) {
 }
 
 std::string parse(std::string_view s, bool& v) {
-  if (s == "true") v = true;
-  else if (s == "false") v = false;
-  else return "is not true or false";
+  if (s == "true")
+    v = true;
+  else if (s == "false")
+    v = false;
+  else
+    return "is not true or false";
   return "";
 }
 
@@ -221,8 +224,7 @@ std::string fields(std::string_view rec, std::vector<std::string>& out) {
     } else {
       const std::size_t end = std::min(rec.find(',', i), rec.size());
       field = std::string(rec.substr(i, end - i));
-      if (field.find('"') != std::string::npos)
-        return "quote inside unquoted field " + std::to_string(out.size() + 1);
+      if (field.find('"') != std::string::npos) return "quote inside unquoted field " + std::to_string(out.size() + 1);
       i = end;
     }
     out.push_back(std::move(field));

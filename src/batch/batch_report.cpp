@@ -1,5 +1,4 @@
 #include "batch/batch_report.h"
-#include "core/sample_quantile.h"
 
 #include <algorithm>
 #include <charconv>
@@ -13,10 +12,11 @@
 #include <sstream>
 #include <utility>
 
+#include "core/number_format.h"
+#include "core/sample_quantile.h"
 #include "io/output_file.h"
 #include "render/svg_chart.h"
 #include "render/svg_draw.h"
-#include "core/number_format.h"
 
 namespace hypark {
 namespace {
@@ -84,9 +84,12 @@ std::string rate(int num, int den) {
 std::string cell(const std::string& s) {
   std::string out;
   for (const char c : s) {
-    if (c == '|' || c == '<') out += '\\', out += c;  // CommonMark escapes: no cell break, no HTML tag
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
+    if (c == '|' || c == '<')
+      out += '\\', out += c;  // CommonMark escapes: no cell break, no HTML tag
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
   }
   return out.empty() ? "(none)" : out;
 }
@@ -98,9 +101,10 @@ void configTable(std::ostringstream& md, const std::map<std::string, Stats>& by_
   for (const auto& [config, s] : by_config)
     md << "| " << cell(config) << " | " << s.runs << " | " << rate(s.successes, s.runs) << " | "
        << rate(s.solvable_successes, s.solvable) << " | " << fixedOrDash(median(s.plan_ms), 2) << " | "
-       << fixedOrDash(p95(s.plan_ms), 2) << " | " << fixedOrDash(median(s.length_m), 2) << " | " << fixedOrDash(median(s.cusps), 1)
-       << " | " << fixedOrDash(median(s.maneuver_s), 2) << " | " << fixedOrDash(median(s.yield_s), 2) << " | "
-       << s.collisions_hypark << " | " << s.collisions_sumo << " | " << s.crashed << " | " << s.timeout << " |\n";
+       << fixedOrDash(p95(s.plan_ms), 2) << " | " << fixedOrDash(median(s.length_m), 2) << " | "
+       << fixedOrDash(median(s.cusps), 1) << " | " << fixedOrDash(median(s.maneuver_s), 2) << " | "
+       << fixedOrDash(median(s.yield_s), 2) << " | " << s.collisions_hypark << " | " << s.collisions_sumo << " | "
+       << s.crashed << " | " << s.timeout << " |\n";
 }
 
 /// Sorted distinct values: numbers by value, text by text (sort key, label).
@@ -114,7 +118,8 @@ struct ParamField {
 const std::vector<ParamField>& paramFields() {
   auto num = [](auto field) {
     return [field](const LotFamilyParams& p) {
-      return std::pair<double, std::string>{static_cast<double>(p.*field), shortestNumber(static_cast<double>(p.*field))};
+      return std::pair<double, std::string>{static_cast<double>(p.*field),
+                                            shortestNumber(static_cast<double>(p.*field))};
     };
   };
   auto text = [](std::string LotFamilyParams::*field) {
@@ -132,7 +137,8 @@ const std::vector<ParamField>& paramFields() {
       {"maneuver", text(&LotFamilyParams::maneuver)},
       {"traffic_per_hour", num(&LotFamilyParams::traffic_per_hour)},
       // A seed beyond 2^53 sorts approximately; its label stays exact.
-      {"family_seed", [](const LotFamilyParams& p) {
+      {"family_seed",
+       [](const LotFamilyParams& p) {
          return std::pair<double, std::string>{static_cast<double>(p.seed), std::to_string(p.seed)};
        }},
   };
@@ -325,7 +331,8 @@ std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
       o << "<text x='" << cx << "' y='" << y.p0 - 8 << "' text-anchor='middle' fill='#555'>no data</text>\n</g>\n";
       continue;
     }
-    const double q1 = y.map(sampleQuantile(v, 0.25)), q2 = y.map(sampleQuantile(v, 0.5)), q3 = y.map(sampleQuantile(v, 0.75));
+    const double q1 = y.map(sampleQuantile(v, 0.25)), q2 = y.map(sampleQuantile(v, 0.5)),
+                 q3 = y.map(sampleQuantile(v, 0.75));
     o << "<line x1='" << cx << "' y1='" << y.map(v.front()) << "' x2='" << cx << "' y2='" << y.map(v.back())
       << "' stroke='" << colour(i) << "'/>\n";
     o << "<rect x='" << cx - bw / 2 << "' y='" << q3 << "' width='" << bw << "' height='" << q1 - q3 << "' fill='"
@@ -364,8 +371,8 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
     o << "<g class='series' data-config='" << svg::escape(configs[i]) << "'>\n<title>" << svg::escape(configs[i])
       << ": " << v.size() << " successful runs";
     if (!v.empty())
-      o << ", mean " << fixedNumber(mean, 2) << ", median " << fixedOrDash(median(v), 1) << ", min " << fixedNumber(v.front(), 0)
-        << ", max " << fixedNumber(v.back(), 0);
+      o << ", mean " << fixedNumber(mean, 2) << ", median " << fixedOrDash(median(v), 1) << ", min "
+        << fixedNumber(v.front(), 0) << ", max " << fixedNumber(v.back(), 0);
     o << "</title>\n";
     if (v.empty()) {
       o << "<text x='" << cx << "' y='" << y.p0 - 8 << "' text-anchor='middle' fill='#555'>no successful run</text>\n"
@@ -373,8 +380,8 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
       continue;
     }
     const double top = y.map(mean);
-    o << "<rect x='" << cx - bw / 2 << "' y='" << top << "' width='" << bw << "' height='" << y.p0 - top
-      << "' fill='" << colour(i) << "' fill-opacity='0.7'/>\n";
+    o << "<rect x='" << cx - bw / 2 << "' y='" << top << "' width='" << bw << "' height='" << y.p0 - top << "' fill='"
+      << colour(i) << "' fill-opacity='0.7'/>\n";
     o << "<line x1='" << cx << "' y1='" << y.map(v.front()) << "' x2='" << cx << "' y2='" << y.map(v.back())
       << "' stroke='#333'/>\n";
     for (const double w : {v.front(), v.back()})
@@ -409,8 +416,7 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
     return o.str();
   }
   double lo = 0, hi = 1;
-  for (const auto& [key, pts] : series)
-    lo = std::min(lo, pts.begin()->first), hi = std::max(hi, pts.rbegin()->first);
+  for (const auto& [key, pts] : series) lo = std::min(lo, pts.begin()->first), hi = std::max(hi, pts.rbegin()->first);
   Axis x = svg::linearAxis(lo, hi);
   const double plot_w = 460;
   x.p0 = kLeft, x.p1 = kLeft + plot_w;

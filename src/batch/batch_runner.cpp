@@ -22,15 +22,15 @@
 #include <type_traits>
 
 #include "batch/batch_csv.h"
-#include "io/exit_codes.h"
 #include "batch/batch_report.h"
+#include "core/number_format.h"
 #include "generate/lot_generator.h"
-#include "io/output_file.h"
 #include "io/batch_spec_reader.h"
+#include "io/exit_codes.h"
 #include "io/input_error.h"
 #include "io/outcome_json.h"
+#include "io/output_file.h"
 #include "scenario/planner_setting_fields.h"
-#include "core/number_format.h"
 
 namespace hypark {
 
@@ -59,9 +59,12 @@ std::vector<std::string> configArgs(const BatchConfig& c) {
     const std::optional<T>& v = c.planner.*field.member;
     if (!v) return;
     a.emplace_back(field.flag);
-    if constexpr (std::is_same_v<T, int>) a.push_back(std::to_string(*v));
-    else if constexpr (std::is_same_v<T, double>) a.push_back(shortestNumber(*v));  // every digit: the run gets the value itself
-    else a.push_back(*v);
+    if constexpr (std::is_same_v<T, int>)
+      a.push_back(std::to_string(*v));
+    else if constexpr (std::is_same_v<T, double>)
+      a.push_back(shortestNumber(*v));  // every digit: the run gets the value itself
+    else
+      a.push_back(*v);
   });
   a.insert(a.end(), c.extra_args.begin(), c.extra_args.end());
   return a;
@@ -135,8 +138,8 @@ class Progress {
     if (tty_) {
       const int width = 30, filled = total_ > 0 ? width * done_ / total_ : width;
       s << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-        << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << done_ << "/" << total_ << "  "
-        << rate << " runs/min  ETA " << static_cast<int>(eta_s) << " s   ";
+        << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << done_ << "/" << total_ << "  " << rate
+        << " runs/min  ETA " << static_cast<int>(eta_s) << " s   ";
       if (done_ == total_) s << "\n";
     } else {
       s << "batch: " << done_ << "/" << total_ << " " << row.run_id << ": " << row.status() << " (" << rate
@@ -242,9 +245,10 @@ std::vector<BatchRunPlan> planBatchRuns(const BatchSpec& spec) {
       const std::vector<LotFamilyParams> grid = expandFamily(family, seed);
       for (std::size_t combo = 0; combo < grid.size(); ++combo)
         for (const BatchConfig& config : spec.configs)
-          runs.push_back({index++,
-                          family.name + "|" + paramsKey(grid[combo]) + "|" + config.name + "|seed=" + std::to_string(seed),
-                          "", family.name, grid[combo], static_cast<int>(combo), seed, &config});
+          runs.push_back(
+              {index++,
+               family.name + "|" + paramsKey(grid[combo]) + "|" + config.name + "|seed=" + std::to_string(seed), "",
+               family.name, grid[combo], static_cast<int>(combo), seed, &config});
     }
   return runs;
 }
@@ -288,7 +292,8 @@ std::vector<BatchRow> runBatch(const BatchSpec& spec, const BatchOptions& o) {
   struct sigaction sa {};
   sa.sa_handler = onStopSignal;
   sigemptyset(&sa.sa_mask);
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old_int {
+  }, old_term{};
   ::sigaction(SIGINT, &sa, &old_int);
   ::sigaction(SIGTERM, &sa, &old_term);
 
@@ -326,7 +331,12 @@ std::vector<BatchRow> runBatch(const BatchSpec& spec, const BatchOptions& o) {
     c.row.log_file = log_rel;
     c.out_file = (fs::path(o.output) / "work" / (std::to_string(r.index) + ".out")).string();
     c.err_file = (fs::path(o.output) / "work" / (std::to_string(r.index) + ".err")).string();
-    std::vector<std::string> args{"run", scenario_path, "--seed", std::to_string(r.seed), "--json", "--log",
+    std::vector<std::string> args{"run",
+                                  scenario_path,
+                                  "--seed",
+                                  std::to_string(r.seed),
+                                  "--json",
+                                  "--log",
                                   (fs::path(o.output) / log_rel).string()};
     const std::vector<std::string> extra = configArgs(*r.config);
     args.insert(args.end(), extra.begin(), extra.end());

@@ -34,11 +34,11 @@ struct BatchShard {
 
 /// How `hypark batch` runs.
 struct BatchOptions {
-  std::string output;           ///< the output folder
+  std::string output;  ///< the output folder
   int jobs{1};
   double time_limit_s{300.0};
   BatchShard shard;
-  std::string hypark_binary;    ///< the program each run is a child process of
+  std::string hypark_binary;  ///< the program each run is a child process of
 };
 
 /// Runs the batch into `options.output`: each run is its own child process

@@ -6,15 +6,16 @@
 #include <iostream>
 
 #include "batch/batch_runner.h"
-#include "io/exit_codes.h"
 #include "io/batch_spec_reader.h"
+#include "io/exit_codes.h"
 #include "io/input_error.h"
 
 namespace hypark {
 
 CLI::App* addBatchCommand(CLI::App& app, BatchCommandOptions& o) {
   CLI::App* cmd = app.add_subcommand("batch", "Run many scenarios, seeds and planner settings; one results table");
-  cmd->add_option("spec", o.spec_file, "the batch spec (protobuf text format, message hypark.pb.BatchSpec)")->required();
+  cmd->add_option("spec", o.spec_file, "the batch spec (protobuf text format, message hypark.pb.BatchSpec)")
+      ->required();
   cmd->add_option("--output", o.output, "the output folder (overrides the spec's)");
   cmd->add_option("--jobs", o.jobs, "runs at a time (overrides the spec's)")->check(CLI::Range(1, 256));
   cmd->add_option("--shard", o.shard, "I/N: run only the runs whose index % N == I (0 <= I < N)");

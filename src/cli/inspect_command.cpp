@@ -11,8 +11,9 @@ namespace hypark {
 
 CLI::App* addInspectCommand(CLI::App& app, InspectOptions& o) {
   CLI::App* cmd = app.add_subcommand(
-      "inspect", "Show what a hypark log holds: the header, the count of each record kind, the take-over, the plans, "
-                 "the steps' events and the outcome");
+      "inspect",
+      "Show what a hypark log holds: the header, the count of each record kind, the take-over, the plans, "
+      "the steps' events and the outcome");
   cmd->add_option("log", o.log_file, "the log file")->required();
   cmd->add_flag("--json", o.json, "print every record as JSON (protobuf's JSON printer), one per line");
   return cmd;

@@ -5,13 +5,13 @@
 #include <vector>
 
 #include "cli/batch_command.h"
-#include "io/exit_codes.h"
 #include "cli/inspect_command.h"
 #include "cli/plan_command.h"
 #include "cli/render_command.h"
 #include "cli/replay_command.h"
 #include "cli/run_command.h"
 #include "core/version.h"
+#include "io/exit_codes.h"
 
 int main(int argc, char** argv) {
   const std::vector<std::string> command_line(argv, argv + argc);

@@ -5,17 +5,17 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "problems/example_problems.h"
-#include "io/exit_codes.h"
-#include "io/output_file.h"
 #include "cli/planner_flags.h"
-#include "core/version.h"
 #include "core/polygon.h"
+#include "core/version.h"
+#include "io/exit_codes.h"
 #include "io/input_error.h"
 #include "io/log_writer.h"
+#include "io/output_file.h"
 #include "io/problem_reader.h"
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
+#include "problems/example_problems.h"
 #include "render/svg_picture.h"
 #include "sumo/sumo_version.h"
 

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "io/exit_codes.h"
-#include "io/output_file.h"
 #include "io/input_error.h"
+#include "io/output_file.h"
 #include "io/run_log.h"
 #include "render/run_picture.h"
 

@@ -5,17 +5,17 @@
 #include <cmath>
 #include <csignal>
 #include <cstring>
-#include <thread>
 #include <iostream>
 #include <optional>
+#include <thread>
 
-#include "io/exit_codes.h"
-#include "io/output_file.h"
 #include "cli/planner_flags.h"
 #include "core/version.h"
+#include "io/exit_codes.h"
 #include "io/input_error.h"
 #include "io/log_writer.h"
 #include "io/outcome_json.h"
+#include "io/output_file.h"
 #include "io/scenario_reader.h"
 #include "render/svg_picture.h"
 #include "sumo/parking_area_xml.h"
@@ -97,7 +97,8 @@ class StopSignals {
   }
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 // "A:B" split at the last colon (ids may contain colons, numbers do not).
@@ -127,11 +128,13 @@ ScenarioSpec specFrom(const RunOptions& o) {
   if (!o.ego.empty()) spec.ego = o.ego;
   if (spec.name.empty() && !spec.sumocfg.empty()) spec.name = std::filesystem::path(spec.sumocfg).stem().string();
   if (!o.goal.empty()) {
-    const auto [area, index] = o.goal.find(':') == std::string::npos ? std::pair{o.goal, std::string()} : splitLast(o.goal);
+    const auto [area, index] =
+        o.goal.find(':') == std::string::npos ? std::pair{o.goal, std::string()} : splitLast(o.goal);
     ParkInGoal g{area, -1};
     if (!index.empty()) {
       const double i = parseNumber(index, "--goal", o.goal);
-      if (i != std::floor(i) || i < 0 || i > 1e6) throw InputError("--goal \"" + o.goal + "\": the space index must be a whole number >= 0");
+      if (i != std::floor(i) || i < 0 || i > 1e6)
+        throw InputError("--goal \"" + o.goal + "\": the space index must be a whole number >= 0");
       g.space_index = static_cast<int>(i);
     }
     spec.goal = g;
@@ -142,8 +145,9 @@ ScenarioSpec specFrom(const RunOptions& o) {
     std::istringstream in(o.goal_pose);
     while (std::getline(in, item, ',')) parts.push_back(item);
     if (parts.size() != 3) throw InputError("--goal-pose \"" + o.goal_pose + "\": expected X,Y,ANGLE_DEG");
-    spec.goal = GoalPose{parseNumber(parts[0], "--goal-pose", o.goal_pose), parseNumber(parts[1], "--goal-pose", o.goal_pose),
-                         parseNumber(parts[2], "--goal-pose", o.goal_pose)};
+    spec.goal =
+        GoalPose{parseNumber(parts[0], "--goal-pose", o.goal_pose), parseNumber(parts[1], "--goal-pose", o.goal_pose),
+                 parseNumber(parts[2], "--goal-pose", o.goal_pose)};
   }
   if (!o.exit_to.empty()) {
     const auto [lane, pos] = splitLast(o.exit_to);
@@ -244,7 +248,8 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
   RunOutcome outcome;
   const StopSignals stop_signals;
   try {
-    outcome = runScenario(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
+    outcome =
+        runScenario(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
   } catch (const SumoInputError& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitBadInput;
@@ -284,7 +289,8 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     if (!o.svg_file.empty()) std::cout << "svg: " << o.svg_file << "\n";
     if (!o.fcd_file.empty()) std::cout << "fcd: " << o.fcd_file << "\n";
   }
-  if (outcome.status == RunStatus::Interrupted && stop_signals.signal() != 0) return kExitSignalBase + stop_signals.signal();
+  if (outcome.status == RunStatus::Interrupted && stop_signals.signal() != 0)
+    return kExitSignalBase + stop_signals.signal();
   if (outcome.status == RunStatus::Error) return kExitSimulationError;
   return succeeded(outcome.status) ? kExitOk : kExitNotSolved;
 }

@@ -154,7 +154,8 @@ double ClearanceGrid::lowerBoundDistance(const Point2& p) const {
 
 bool ClearanceGrid::discMayTravel(const Point2& a, const Point2& b, double r) const {
   auto cellOf = [&](const Point2& p) {
-    return std::pair{static_cast<int>(std::lround((p.x - x0_) / cell_)), static_cast<int>(std::lround((p.y - y0_) / cell_))};
+    return std::pair{static_cast<int>(std::lround((p.x - x0_) / cell_)),
+                     static_cast<int>(std::lround((p.y - y0_) / cell_))};
   };
   const auto [ax, ay] = cellOf(a);
   const auto [bx, by] = cellOf(b);

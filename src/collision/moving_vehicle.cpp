@@ -66,7 +66,8 @@ std::optional<std::string> firstConflict(const std::vector<Footprint>& ego_upcom
       for (Point2& p : at) p = {p.x + ux * d, p.y + uy * d};
       for (const Footprint& e : ego_upcoming)
         if (footprintsOverlap(e, at, margin_m)) return v.id;
-      if (d >= v.max_travel_m || (v.vx_mps == 0.0 && v.vy_mps == 0.0 && v.accel_mps2 == 0.0)) break;  // it goes no farther
+      if (d >= v.max_travel_m || (v.vx_mps == 0.0 && v.vy_mps == 0.0 && v.accel_mps2 == 0.0))
+        break;  // it goes no farther
     }
   }
   return std::nullopt;

@@ -11,14 +11,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "collision/moving_vehicle.h"
+#include "core/number_format.h"
+#include "io/input_error.h"
+#include "io/input_file.h"
 #include "io/output_file.h"
+#include "plan/random.h"
 #include "sumo/ego_car.h"
 #include "sumo/sumo_files_writer.h"
-#include "collision/moving_vehicle.h"
-#include "io/input_error.h"
-#include "plan/random.h"
-#include "core/number_format.h"
-#include "io/input_file.h"
 
 namespace hypark {
 
@@ -164,7 +164,8 @@ std::string polyLine(const std::string& id, const std::string& type, const std::
 }
 
 std::string parkedStop(const std::string& area, double duration_s) {
-  return "        <stop parkingArea=\"" + area + "\" parking=\"true\" duration=\"" + roundedNumber(duration_s, kFileDecimals) + "\"/>\n";
+  return "        <stop parkingArea=\"" + area + "\" parking=\"true\" duration=\"" +
+         roundedNumber(duration_s, kFileDecimals) + "\"/>\n";
 }
 
 // ---- validation and expectation ----
@@ -173,7 +174,8 @@ void requireSize(double v, const char* name) {
   if (!std::isfinite(v)) throw InputError(std::string(name) + ": " + shortestNumber(v) + " is not a finite number");
   if (v <= 0.0) throw InputError(std::string(name) + ": " + shortestNumber(v) + " m is not positive");
   if (v > kMaxSize_m)
-    throw InputError(std::string(name) + ": " + shortestNumber(v) + " m is more than " + roundedNumber(kMaxSize_m, kFileDecimals) + " m");
+    throw InputError(std::string(name) + ": " + shortestNumber(v) + " m is more than " +
+                     roundedNumber(kMaxSize_m, kFileDecimals) + " m");
 }
 
 // ---- the seeded choices ----
@@ -253,10 +255,11 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   lot.edg_comment = "The aisle: one-way eastbound, a single " + roundedNumber(lot.lane_width, kFileDecimals) +
                     " m lane centred on y = 0 (spreadType center); the exit road goes on east.";
   lot.edg_lines = {"    <edge id=\"aisle\" from=\"aisle_w\" to=\"aisle_e\" numLanes=\"1\" width=\"" +
-                       roundedNumber(lot.lane_width, kFileDecimals) + "\" speed=\"" + roundedNumber(kAisleSpeed_mps, kFileDecimals) + "\" spreadType=\"center\"/>",
+                       roundedNumber(lot.lane_width, kFileDecimals) + "\" speed=\"" +
+                       roundedNumber(kAisleSpeed_mps, kFileDecimals) + "\" spreadType=\"center\"/>",
                    "    <edge id=\"exit\" from=\"aisle_e\" to=\"exit_e\" numLanes=\"1\" width=\"" +
-                       roundedNumber(std::min(lot.lane_width, 3.5), kFileDecimals) + "\" speed=\"" + roundedNumber(kAisleSpeed_mps, kFileDecimals) +
-                       "\" spreadType=\"center\"/>"};
+                       roundedNumber(std::min(lot.lane_width, 3.5), kFileDecimals) + "\" speed=\"" +
+                       roundedNumber(kAisleSpeed_mps, kFileDecimals) + "\" spreadType=\"center\"/>"};
   lot.ego_lane = "aisle_0";
   lot.ego_route = "aisle exit";
   lot.traffic_route = "aisle exit";
@@ -268,15 +271,17 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     for (Role r : {Role::Ego, Role::Occupied, Role::Free})
       for (Space& s : lot.spaces)
         if (s.row == row && s.role == r) order.push_back(&s);
-    add << "    <parkingArea id=\"" << rowArea(row) << "\" lane=\"aisle_0\" startPos=\"" << roundedNumber(kFirstSpaceX_m - 1, kFileDecimals)
-        << "\" endPos=\"" << roundedNumber(x_end + 1, kFileDecimals) << "\" roadsideCapacity=\"0\">\n";
+    add << "    <parkingArea id=\"" << rowArea(row) << "\" lane=\"aisle_0\" startPos=\""
+        << roundedNumber(kFirstSpaceX_m - 1, kFileDecimals) << "\" endPos=\"" << roundedNumber(x_end + 1, kFileDecimals)
+        << "\" roadsideCapacity=\"0\">\n";
     for (std::size_t i = 0; i < order.size(); ++i) {
       Space& s = *order[i];
       s.lot = static_cast<int>(i);
-      add << "        <space x=\"" << roundedNumber(s.x, kFileDecimals) << "\" y=\"" << roundedNumber(s.y, kFileDecimals) << "\" angle=\"" << roundedNumber(s.angle, kFileDecimals) << "\" width=\""
-          << roundedNumber(w, kFileDecimals) << "\" length=\"" << roundedNumber(L, kFileDecimals) << "\"/> <!-- lot " << i << ": space " << spaceName(s) << " (goal_space "
-          << s.index << "), " << roleText(s.role) << (s.index == goal.index && s.role != Role::Ego ? ", the goal" : "")
-          << " -->\n";
+      add << "        <space x=\"" << roundedNumber(s.x, kFileDecimals) << "\" y=\""
+          << roundedNumber(s.y, kFileDecimals) << "\" angle=\"" << roundedNumber(s.angle, kFileDecimals)
+          << "\" width=\"" << roundedNumber(w, kFileDecimals) << "\" length=\"" << roundedNumber(L, kFileDecimals)
+          << "\"/> <!-- lot " << i << ": space " << spaceName(s) << " (goal_space " << s.index << "), "
+          << roleText(s.role) << (s.index == goal.index && s.role != Role::Ego ? ", the goal" : "") << " -->\n";
     }
     add << "    </parkingArea>";
     lot.add_lines.push_back(add.str());
@@ -324,10 +329,11 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   }
   lot.add_comment =
       std::string(p.rows == 2 ? "Two rows" : "One row") + " of " + std::to_string(n) +
-      (angled ? " 45 degree" : " perpendicular") + " spaces (" + roundedNumber(w, kFileDecimals) + " m x " + roundedNumber(L, kFileDecimals) + " m), " +
-      (p.rows == 2 ? "on either side of" : "south of") + " the aisle, from x = " + roundedNumber(kFirstSpaceX_m, kFileDecimals) + " to " +
-      roundedNumber(x_end, kFileDecimals) + "; " + roundedNumber(a, kFileDecimals) + " m stay free between the spaces' aisle-side ends" +
-      (p.rows == 2 ? "" : " and the kerb across") +
+      (angled ? " 45 degree" : " perpendicular") + " spaces (" + roundedNumber(w, kFileDecimals) + " m x " +
+      roundedNumber(L, kFileDecimals) + " m), " + (p.rows == 2 ? "on either side of" : "south of") +
+      " the aisle, from x = " + roundedNumber(kFirstSpaceX_m, kFileDecimals) + " to " +
+      roundedNumber(x_end, kFileDecimals) + "; " + roundedNumber(a, kFileDecimals) +
+      " m stay free between the spaces' aisle-side ends" + (p.rows == 2 ? "" : " and the kerb across") +
       ".\n     A <space> puts a parked car's front bumper at (x, y) with navigation heading 180 - angle" +
       (angled ? ": angle 45 = nose south-east (row s), 135 = nose north-east (row n), both nose in."
               : ": angle 0 = nose south, 180 = nose north.") +
@@ -411,11 +417,13 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   lot.edg_comment = "A two-way street, one " + roundedNumber(h, kFileDecimals) +
                     " m lane per direction. With an opposite edge netconvert puts each lane right of the centre "
                     "line: the eastbound lane is centred on y = " +
-                    roundedNumber(-0.5 * h, kFileDecimals) + ", the westbound one on y = " + roundedNumber(0.5 * h, kFileDecimals) + ".";
-  lot.edg_lines = {"    <edge id=\"eastbound\" from=\"street_w\" to=\"street_e\" numLanes=\"1\" width=\"" + roundedNumber(h, kFileDecimals) +
-                       "\" speed=\"" + roundedNumber(kStreetSpeed_mps, kFileDecimals) + "\"/>",
-                   "    <edge id=\"westbound\" from=\"street_e\" to=\"street_w\" numLanes=\"1\" width=\"" + roundedNumber(h, kFileDecimals) +
-                       "\" speed=\"" + roundedNumber(kStreetSpeed_mps, kFileDecimals) + "\"/>"};
+                    roundedNumber(-0.5 * h, kFileDecimals) +
+                    ", the westbound one on y = " + roundedNumber(0.5 * h, kFileDecimals) + ".";
+  lot.edg_lines = {
+      "    <edge id=\"eastbound\" from=\"street_w\" to=\"street_e\" numLanes=\"1\" width=\"" +
+          roundedNumber(h, kFileDecimals) + "\" speed=\"" + roundedNumber(kStreetSpeed_mps, kFileDecimals) + "\"/>",
+      "    <edge id=\"westbound\" from=\"street_e\" to=\"street_w\" numLanes=\"1\" width=\"" +
+          roundedNumber(h, kFileDecimals) + "\" speed=\"" + roundedNumber(kStreetSpeed_mps, kFileDecimals) + "\"/>"};
   const bool south = goal.row == 0;
   lot.ego_lane = south ? "eastbound_0" : "westbound_0";
   lot.ego_route = south ? "eastbound" : "westbound";
@@ -437,8 +445,9 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     std::sort(order.begin(), order.end(), [](const Space* x, const Space* y) { return x->lot < y->lot; });
     for (const Space* s : order)
       lot.add_lines.push_back("    <!-- " + rowArea(row) + " lot " + std::to_string(s->lot) + ": space " +
-                              spaceName(*s) + " (goal_space " + std::to_string(s->index) + "), x = " + roundedNumber(s->min_x, kFileDecimals) +
-                              ".." + roundedNumber(s->max_x, kFileDecimals) + ", " + roleText(s->role) +
+                              spaceName(*s) + " (goal_space " + std::to_string(s->index) +
+                              "), x = " + roundedNumber(s->min_x, kFileDecimals) + ".." +
+                              roundedNumber(s->max_x, kFileDecimals) + ", " + roleText(s->role) +
                               (s->index == goal.index && s->role != Role::Ego ? ", the goal" : "") + " -->");
   }
   const double kerb_y = h + depth + 0.5 * kStreetKerbWidth_m;
@@ -451,11 +460,12 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
     lot.add_lines.push_back(
         polyLine("kerb_north", "kerb", "gray", kStreetKerbWidth_m, {{0.0, kerb_y}, {street_end, kerb_y}}, false));
   lot.add_comment =
-      std::string(p.rows == 2 ? "Parallel parking strips" : "A parallel parking strip") + " (" + roundedNumber(depth, kFileDecimals) +
-      " m deep) right of " + (p.rows == 2 ? "each lane" : "the eastbound lane") + ": " + std::to_string(n) +
-      " roadside lots of " + shortestNumber(len) + " m from lane position " + shortestNumber(S) + " to " +
-      shortestNumber(strip_end) + ". Lot i holds a car with its front bumper at lane position " + shortestNumber(S) +
-      " + " + shortestNumber(len) + "*(i+1), half the lane plus half the strip right of the lane centre." +
+      std::string(p.rows == 2 ? "Parallel parking strips" : "A parallel parking strip") + " (" +
+      roundedNumber(depth, kFileDecimals) + " m deep) right of " + (p.rows == 2 ? "each lane" : "the eastbound lane") +
+      ": " + std::to_string(n) + " roadside lots of " + shortestNumber(len) + " m from lane position " +
+      shortestNumber(S) + " to " + shortestNumber(strip_end) +
+      ". Lot i holds a car with its front bumper at lane position " + shortestNumber(S) + " + " + shortestNumber(len) +
+      "*(i+1), half the lane plus half the strip right of the lane centre." +
       (p.rows == 2 ? " The westbound lane runs from x = " + roundedNumber(street_end, kFileDecimals) +
                          ", so its lot i is the (n-1-i)-th space from the west."
                    : "") +
@@ -511,7 +521,8 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
       const long until = release + 10 * static_cast<long>(rank);
       v.xml = "    <vehicle id=\"keeper_" + spaceName(*k.space) + "\" type=\"traffic_car\" route=\"" +
               (row == 0 ? "eastbound" : "westbound") + "\" depart=\"" + tenths(v.depart) +
-              "\" departPos=\"stop\" arrivalPos=\"" + roundedNumber(S + (k.space->lot + 1) * len + kKeeperArrivalPast_m, kFileDecimals) + "\">\n" +
+              "\" departPos=\"stop\" arrivalPos=\"" +
+              roundedNumber(S + (k.space->lot + 1) * len + kKeeperArrivalPast_m, kFileDecimals) + "\">\n" +
               "        <stop parkingArea=\"" + rowArea(row) + "\" parking=\"true\" until=\"" + tenths(until) +
               "\"/>\n" + "    </vehicle>\n";
       ready = std::max(ready, until + 30);
@@ -716,7 +727,8 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   } else {
     ego_xml = "    <!-- The ego, standing on " + lot.ego_lane + " with its front bumper at lane position " +
               roundedNumber(keep_ego, kFileDecimals) + ", before the goal space " + spaceName(goal) + " (goal_space " +
-              std::to_string(goal.index) + ", x = " + roundedNumber(goal.min_x, kFileDecimals) + ".." + roundedNumber(goal.max_x, kFileDecimals) +
+              std::to_string(goal.index) + ", x = " + roundedNumber(goal.min_x, kFileDecimals) + ".." +
+              roundedNumber(goal.max_x, kFileDecimals) +
               "). -->\n"
               "    <vehicle id=\"ego\" type=\"ego_car\" depart=\"" +
               tenths(lot.ego_depart) + "\" departPos=\"" + roundedNumber(keep_ego, kFileDecimals) +
@@ -756,9 +768,9 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   writeOutputFile((dir / "lot.rou.xml").string(), rou.str());
 
   writeOutputFile((dir / "lot.sumocfg").string(), sumoConfigXml({.net_file = "lot.net.xml",
-                                                                   .route_files = "lot.rou.xml",
-                                                                   .additional_files = "lot.add.xml",
-                                                                   .end_s = sim_end}));
+                                                                 .route_files = "lot.rou.xml",
+                                                                 .additional_files = "lot.add.xml",
+                                                                 .end_s = sim_end}));
 
   // ---- scenario.pbtxt ----
   int occupied = 0;
@@ -784,7 +796,8 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
      << "sumocfg: \"lot.sumocfg\"\n"
      << "ego: \"ego\"\n";
   if (goal.role == Role::Ego)
-    sc << "exit_to { lane: " << textFormatString(lot.ego_lane) << " pos_m: " << roundedNumber(keep_exit, kFileDecimals) << " }\n"
+    sc << "exit_to { lane: " << textFormatString(lot.ego_lane) << " pos_m: " << roundedNumber(keep_exit, kFileDecimals)
+       << " }\n"
        << "take_over_at_s: " << tenths(lot.take_over) << "\n";
   else
     sc << "park_in { parking_area: " << textFormatString(stop_area) << " space_index: " << goal.lot << " }\n";
@@ -793,9 +806,11 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   const Box& b = lot.boundary;
   sc << "# The area the ego may use: the "
      << (lot.parallel ? "street and the strips" : "aisle, the rows and their kerbs") << ".\n"
-     << "boundary { x: " << roundedNumber(b.min_x, kFileDecimals) << " y: " << roundedNumber(b.min_y, kFileDecimals) << " } boundary { x: " << roundedNumber(b.max_x, kFileDecimals)
-     << " y: " << roundedNumber(b.min_y, kFileDecimals) << " } boundary { x: " << roundedNumber(b.max_x, kFileDecimals) << " y: " << roundedNumber(b.max_y, kFileDecimals)
-     << " } boundary { x: " << roundedNumber(b.min_x, kFileDecimals) << " y: " << roundedNumber(b.max_y, kFileDecimals) << " }\n";
+     << "boundary { x: " << roundedNumber(b.min_x, kFileDecimals) << " y: " << roundedNumber(b.min_y, kFileDecimals)
+     << " } boundary { x: " << roundedNumber(b.max_x, kFileDecimals) << " y: " << roundedNumber(b.min_y, kFileDecimals)
+     << " } boundary { x: " << roundedNumber(b.max_x, kFileDecimals) << " y: " << roundedNumber(b.max_y, kFileDecimals)
+     << " } boundary { x: " << roundedNumber(b.min_x, kFileDecimals) << " y: " << roundedNumber(b.max_y, kFileDecimals)
+     << " }\n";
   writeOutputFile((dir / "scenario.pbtxt").string(), sc.str());
 
   // ---- family.txt ----

@@ -7,12 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/number_format.h"
+#include "io/input_error.h"
 #include "io/output_file.h"
 #include "sumo/ego_car.h"
 #include "sumo/sumo_files_writer.h"
-#include "io/input_error.h"
 #include "sumo/sumo_pose.h"
-#include "core/number_format.h"
 
 namespace hypark {
 
@@ -22,7 +22,6 @@ namespace fs = std::filesystem;
 
 constexpr double kRoadSpeed_mps = 5.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
 
 void validate(const PlanProblem& p, const std::string& what) {
   auto finite = [&](double v, const std::string& field) {
@@ -60,11 +59,11 @@ void validate(const PlanProblem& p, const std::string& what) {
 
 /// Runs netconvert; throws naming it and its first error line when it fails.
 void runTpcapNetconvert(const fs::path& nod, const fs::path& edg, const fs::path& net) {
-  hypark::runNetconvert("--precision 8 --no-warnings --no-turnarounds --offset.disable-normalization"
-                        " --xml-validation never -n " +
-                            shellQuote(nod.string()) + " -e " + shellQuote(edg.string()) + " -o " +
-                            shellQuote(net.string()),
-                        edg.string());
+  hypark::runNetconvert(
+      "--precision 8 --no-warnings --no-turnarounds --offset.disable-normalization"
+      " --xml-validation never -n " +
+          shellQuote(nod.string()) + " -e " + shellQuote(edg.string()) + " -o " + shellQuote(net.string()),
+      edg.string());
 }
 
 }  // namespace
@@ -78,7 +77,8 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create scenario folder " + out_dir + ": " + ec.message());
-  if (!fs::is_directory(dir, ec)) throw std::runtime_error("cannot create scenario folder " + out_dir + ": not a directory");
+  if (!fs::is_directory(dir, ec))
+    throw std::runtime_error("cannot create scenario folder " + out_dir + ": not a directory");
 
   TpcapScenarioFiles files;
   files.dir = dir.string();
@@ -96,10 +96,10 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
   // ---- road network ----
   std::ostringstream nod;
   nod << "<nodes>\n"
-      << "    <node id=\"road_begin\" x=\"" << shortestNumber(front.x - L * cx) << "\" y=\"" << shortestNumber(front.y - L * sy)
-      << "\" type=\"dead_end\"/>\n"
-      << "    <node id=\"road_end\" x=\"" << shortestNumber(front.x + L * cx) << "\" y=\"" << shortestNumber(front.y + L * sy)
-      << "\" type=\"dead_end\"/>\n"
+      << "    <node id=\"road_begin\" x=\"" << shortestNumber(front.x - L * cx) << "\" y=\""
+      << shortestNumber(front.y - L * sy) << "\" type=\"dead_end\"/>\n"
+      << "    <node id=\"road_end\" x=\"" << shortestNumber(front.x + L * cx) << "\" y=\""
+      << shortestNumber(front.y + L * sy) << "\" type=\"dead_end\"/>\n"
       << "</nodes>\n";
   std::ostringstream edg;
   edg << "<edges>\n"
@@ -110,7 +110,8 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
   writeOutputFile(nod_file.string(), nod.str());
   writeOutputFile(edg_file.string(), edg.str());
   runTpcapNetconvert(nod_file, edg_file, files.net_file);
-  files.depart_pos_m = lanePosition(files.net_file, files.lane_id, {front.x, front.y}, 1e-4, "the start's front bumper");
+  files.depart_pos_m =
+      lanePosition(files.net_file, files.lane_id, {front.x, front.y}, 1e-4, "the start's front bumper");
 
   // ---- obstacles ----
   std::ostringstream add;
@@ -149,23 +150,25 @@ TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::str
   writeOutputFile((dir / "tpcap.rou.xml").string(), rou.str());
 
   writeOutputFile(files.sumocfg_file, sumoConfigXml({.net_file = "tpcap.net.xml",
-                                                      .route_files = "tpcap.rou.xml",
-                                                      .additional_files = "tpcap.add.xml",
-                                                      .end_s = 300,
-                                                      .xml_declaration = false}));
+                                                     .route_files = "tpcap.rou.xml",
+                                                     .additional_files = "tpcap.add.xml",
+                                                     .end_s = 300,
+                                                     .xml_declaration = false}));
 
   // ---- scenario.pbtxt ----
   const SumoPose goal = sumoFromRearAxle({problem.goal.x, problem.goal.y, normalizeAngle(problem.goal.theta)}, car);
   const Bounds& b = problem.world.bounds;
   std::ostringstream sc;
   std::string source = problem.name;
-  std::replace_if(source.begin(), source.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }, ' ');
+  std::replace_if(
+      source.begin(), source.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }, ' ');
   sc << "# hypark run scenario, generated by tools/tpcap_to_sumo from TPCAP " << source << ".\n"
      << "# goal_pose: the TPCAP goal's front bumper in SUMO's convention (navigation degrees).\n"
      << "name: " << textFormatString(name) << "\n"
      << "sumocfg: \"tpcap.sumocfg\"\n"
      << "ego: " << textFormatString(kTpcapEgoId) << "\n"
-     << "goal_pose { x: " << shortestNumber(goal.x) << " y: " << shortestNumber(goal.y) << " angle_deg: " << shortestNumber(goal.angle_deg) << " }\n"
+     << "goal_pose { x: " << shortestNumber(goal.x) << " y: " << shortestNumber(goal.y)
+     << " angle_deg: " << shortestNumber(goal.angle_deg) << " }\n"
      << "seed: 1\n"
      << "boundary { x: " << shortestNumber(b.min_x) << " y: " << shortestNumber(b.min_y) << " }\n"
      << "boundary { x: " << shortestNumber(b.max_x) << " y: " << shortestNumber(b.min_y) << " }\n"

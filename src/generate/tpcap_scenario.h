@@ -7,9 +7,9 @@
 namespace hypark {
 
 /// Names used in the SUMO scenario written by writeTpcapScenario.
-inline constexpr const char* kTpcapEdgeId = "start_road";   ///< the one edge (lane "start_road_0")
-inline constexpr const char* kTpcapEgoId = "ego";           ///< the ego vehicle
-inline constexpr const char* kTpcapEgoTypeId = "ego_car";   ///< its vType
+inline constexpr const char* kTpcapEdgeId = "start_road";            ///< the one edge (lane "start_road_0")
+inline constexpr const char* kTpcapEgoId = "ego";                    ///< the ego vehicle
+inline constexpr const char* kTpcapEgoTypeId = "ego_car";            ///< its vType
 inline constexpr const char* kTpcapObstacleType = "tpcap_obstacle";  ///< type of the obstacle polygons
 /// Length of the road before and after the start's front bumper, m.
 inline constexpr double kTpcapRoadHalfLength_m = 50.0;

@@ -15,10 +15,10 @@
 #include <sstream>
 
 #include "io/input_error.h"
+#include "io/input_file.h"
 #include "io/proto_convert.h"
 #include "io/text_format_errors.h"
 #include "proto/hypark.pb.h"
-#include "io/input_file.h"
 
 namespace hypark {
 
@@ -87,8 +87,10 @@ BatchSpec parseBatchSpec(const std::string& text, const std::string& path) {
     g.traffic_per_hour.assign(f.traffic_per_hour().begin(), f.traffic_per_hour().end());
     // Out-of-range values make a row that says why (the batch goes on); a
     // value that is no number at all is a broken spec.
-    for (const auto& [values, field] : {std::pair{&g.space_width_m, "space_width_m"}, {&g.space_length_m, "space_length_m"},
-                                        {&g.aisle_width_m, "aisle_width_m"}, {&g.occupancy, "occupancy"},
+    for (const auto& [values, field] : {std::pair{&g.space_width_m, "space_width_m"},
+                                        {&g.space_length_m, "space_length_m"},
+                                        {&g.aisle_width_m, "aisle_width_m"},
+                                        {&g.occupancy, "occupancy"},
                                         {&g.traffic_per_hour, "traffic_per_hour"}})
       for (std::size_t k = 0; k < values->size(); ++k)
         if (!std::isfinite((*values)[k]))
@@ -172,13 +174,15 @@ BatchRow fromProto(const pb::BatchResultRow& m) {
   r.scenario = m.scenario();
   r.family = m.family();
   if (m.generated())
-    r.params = LotFamilyParams{m.layout(),    m.rows(),      m.spaces_per_row(), m.space_width_m(),
-                               m.space_length_m(), m.aisle_width_m(), m.occupancy(), m.goal_space(),
-                               m.maneuver(),  m.traffic_per_hour(), m.seed()};
+    r.params =
+        LotFamilyParams{m.layout(),        m.rows(),      m.spaces_per_row(), m.space_width_m(), m.space_length_m(),
+                        m.aisle_width_m(), m.occupancy(), m.goal_space(),     m.maneuver(),      m.traffic_per_hour(),
+                        m.seed()};
   r.expected_solvable = m.expected_solvable();
   r.seed = m.seed();
   r.config = m.config();
-  if (!r.setStatus(m.status())) throw InputError("batch row " + m.run_id() + ": status \"" + m.status() + "\" is unknown");
+  if (!r.setStatus(m.status()))
+    throw InputError("batch row " + m.run_id() + ": status \"" + m.status() + "\" is unknown");
   r.outcome.reason = m.reason();
   r.outcome.plan_ms = m.plan_ms();
   r.outcome.length_m = m.length_m();

@@ -1,10 +1,11 @@
 #include "io/log_json.h"
-#include "core/number_format.h"
 
 #include <google/protobuf/util/json_util.h>
 
 #include <cstdio>
 #include <stdexcept>
+
+#include "core/number_format.h"
 
 namespace hypark {
 
@@ -73,8 +74,8 @@ std::string summarizeLog(const LogReadResult& log) {
                (sumo_driven > 0 ? " (" + std::to_string(sumo_driven) + " driven by SUMO after the hand-back)" : "") +
                "\n";
     if (!events.empty() || events_more > 0)
-      details += "  events: " + events + (events_more > 0 ? ", and " + std::to_string(events_more) + " more" : "") +
-                 "\n";
+      details +=
+          "  events: " + events + (events_more > 0 ? ", and " + std::to_string(events_more) + " more" : "") + "\n";
     steps = sumo_driven = events_listed = events_more = 0;
     events.clear();
   };
@@ -107,8 +108,8 @@ std::string summarizeLog(const LogReadResult& log) {
         details += ": " + orDash(res.status());
         // An unsolved query has no path: a length of 0 would read as a result.
         if (res.solved())
-          details +=
-              ", length " + fixedNumber(res.metrics().length_m(), 2) + " m, cusps " + std::to_string(res.metrics().cusps());
+          details += ", length " + fixedNumber(res.metrics().length_m(), 2) + " m, cusps " +
+                     std::to_string(res.metrics().cusps());
         else
           details += ", length -, cusps -";
         details += ", plan " + fixedNumber(res.plan_ms(), 1) + " ms";

@@ -5,8 +5,8 @@
 #include <cstdint>
 
 #include "io/input_error.h"
-#include "io/log_writer.h"
 #include "io/input_file.h"
+#include "io/log_writer.h"
 
 namespace hypark {
 

@@ -1,9 +1,9 @@
 #include "io/log_writer.h"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/stubs/common.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>

@@ -12,12 +12,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/number_format.h"
 #include "core/polygon.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 #include "io/proto_convert.h"
 #include "io/text_format_errors.h"
-#include "core/number_format.h"
-#include "io/input_file.h"
 
 namespace hypark {
 
@@ -43,14 +43,16 @@ std::string distinctPoints(std::size_t n) {
 std::string obstacleDefect(const Obstacle& o) {
   for (std::size_t k = 0; k < o.points.size(); ++k)
     if (!std::isfinite(o.points[k].x) || !std::isfinite(o.points[k].y))
-      return "point " + std::to_string(k) + " (" + shortestNumber(o.points[k].x) + ", " + shortestNumber(o.points[k].y) + ") is not finite";
+      return "point " + std::to_string(k) + " (" + shortestNumber(o.points[k].x) + ", " +
+             shortestNumber(o.points[k].y) + ") is not finite";
   if (!std::isfinite(o.width_m)) return "width_m " + shortestNumber(o.width_m) + " is not finite";
   switch (o.kind) {
     case ObstacleKind::Polygon:
       return polygonDefect(o.points);
     case ObstacleKind::Wall:
       if (o.points.size() < 2) return "has " + distinctPoints(o.points.size()) + ", a WALL needs at least 2";
-      if (!std::isfinite(o.width_m) || o.width_m <= 0.0) return "a WALL needs width_m > 0, got " + shortestNumber(o.width_m);
+      if (!std::isfinite(o.width_m) || o.width_m <= 0.0)
+        return "a WALL needs width_m > 0, got " + shortestNumber(o.width_m);
       return "";
     case ObstacleKind::Car:
       if (o.points.size() != 4) return "has " + distinctPoints(o.points.size()) + ", a CAR needs exactly 4";
@@ -143,9 +145,11 @@ void validateProblem(const PlanProblem& p, const std::string& source) {
     throw fail(e.what());
   }
   if (!finitePose(p.start))
-    throw fail("start (" + shortestNumber(p.start.x) + ", " + shortestNumber(p.start.y) + ", " + shortestNumber(p.start.theta) + ") is not finite");
+    throw fail("start (" + shortestNumber(p.start.x) + ", " + shortestNumber(p.start.y) + ", " +
+               shortestNumber(p.start.theta) + ") is not finite");
   if (!finitePose(p.goal))
-    throw fail("goal (" + shortestNumber(p.goal.x) + ", " + shortestNumber(p.goal.y) + ", " + shortestNumber(p.goal.theta) + ") is not finite");
+    throw fail("goal (" + shortestNumber(p.goal.x) + ", " + shortestNumber(p.goal.y) + ", " +
+               shortestNumber(p.goal.theta) + ") is not finite");
   // Obstacles before the bounds: default bounds are grown around the
   // obstacles, and an infinite vertex would show as "non-finite bounds".
   for (std::size_t i = 0; i < p.world.obstacles.size(); ++i) {
@@ -156,14 +160,15 @@ void validateProblem(const PlanProblem& p, const std::string& source) {
   if (!std::isfinite(b.min_x) || !std::isfinite(b.min_y) || !std::isfinite(b.max_x) || !std::isfinite(b.max_y))
     throw fail("world.bounds has a non-finite value");
   if (!(b.min_x < b.max_x) || !(b.min_y < b.max_y))
-    throw fail("world.bounds is empty: [" + shortestNumber(b.min_x) + ", " + shortestNumber(b.max_x) + "] x [" + shortestNumber(b.min_y) + ", " +
-               shortestNumber(b.max_y) + "]");
+    throw fail("world.bounds is empty: [" + shortestNumber(b.min_x) + ", " + shortestNumber(b.max_x) + "] x [" +
+               shortestNumber(b.min_y) + ", " + shortestNumber(b.max_y) + "]");
   // A footprint that pokes out of the bounds is a plan outcome (start or goal
   // in collision); a reference point outside them is a file that contradicts itself.
   for (const auto& [pose, field] : {std::pair{&p.start, "start"}, {&p.goal, "goal"}})
     if (!b.contains({pose->x, pose->y}))
-      throw fail(std::string(field) + " (" + shortestNumber(pose->x) + ", " + shortestNumber(pose->y) + ") is outside world.bounds [" +
-                 shortestNumber(b.min_x) + ", " + shortestNumber(b.max_x) + "] x [" + shortestNumber(b.min_y) + ", " + shortestNumber(b.max_y) + "]");
+      throw fail(std::string(field) + " (" + shortestNumber(pose->x) + ", " + shortestNumber(pose->y) +
+                 ") is outside world.bounds [" + shortestNumber(b.min_x) + ", " + shortestNumber(b.max_x) + "] x [" +
+                 shortestNumber(b.min_y) + ", " + shortestNumber(b.max_y) + "]");
 }
 
 PlanProblem readProblemFile(const std::string& path, DroppedVertices* dropped) {

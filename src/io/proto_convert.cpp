@@ -449,9 +449,12 @@ PlannerSettings fromProto(const pb::PlannerSettings& p) {
   forEachPlannerSetting([&]<typename T>(const PlannerSettingField<T>& field) {
     const google::protobuf::FieldDescriptor* d = protoField(field);
     if (!r.HasField(p, d)) return;
-    if constexpr (std::is_same_v<T, int>) s.*field.member = r.GetInt32(p, d);
-    else if constexpr (std::is_same_v<T, double>) s.*field.member = r.GetDouble(p, d);
-    else s.*field.member = r.GetString(p, d);
+    if constexpr (std::is_same_v<T, int>)
+      s.*field.member = r.GetInt32(p, d);
+    else if constexpr (std::is_same_v<T, double>)
+      s.*field.member = r.GetDouble(p, d);
+    else
+      s.*field.member = r.GetString(p, d);
   });
   return s;
 }
@@ -462,12 +465,17 @@ ScenarioSpec fromProto(const pb::Scenario& m) {
   s.sumocfg = m.sumocfg();
   s.ego = m.ego();
   switch (m.goal_case()) {
-    case pb::Scenario::kParkIn: s.goal = ParkInGoal{m.park_in().parking_area(), m.park_in().space_index()}; break;
+    case pb::Scenario::kParkIn:
+      s.goal = ParkInGoal{m.park_in().parking_area(), m.park_in().space_index()};
+      break;
     case pb::Scenario::kGoalPose:
       s.goal = GoalPose{m.goal_pose().x(), m.goal_pose().y(), m.goal_pose().angle_deg()};
       break;
-    case pb::Scenario::kExitTo: s.goal = ExitToLane{m.exit_to().lane(), m.exit_to().pos_m()}; break;
-    case pb::Scenario::GOAL_NOT_SET: break;
+    case pb::Scenario::kExitTo:
+      s.goal = ExitToLane{m.exit_to().lane(), m.exit_to().pos_m()};
+      break;
+    case pb::Scenario::GOAL_NOT_SET:
+      break;
   }
   if (m.has_take_over_at_s()) s.take_over_at_s = m.take_over_at_s();
   if (m.has_seed()) s.seed = m.seed();
@@ -498,9 +506,12 @@ pb::PlannerSettings toProto(const PlannerSettings& s) {
     const google::protobuf::FieldDescriptor* d = protoField(field);
     const std::optional<T>& v = s.*field.member;
     if (!v) return;
-    if constexpr (std::is_same_v<T, int>) r.SetInt32(&p, d, *v);
-    else if constexpr (std::is_same_v<T, double>) r.SetDouble(&p, d, *v);
-    else r.SetString(&p, d, *v);
+    if constexpr (std::is_same_v<T, int>)
+      r.SetInt32(&p, d, *v);
+    else if constexpr (std::is_same_v<T, double>)
+      r.SetDouble(&p, d, *v);
+    else
+      r.SetString(&p, d, *v);
   });
   return p;
 }
@@ -548,7 +559,6 @@ pb::Scenario toProto(const ScenarioSpec& s) {
   return m;
 }
 
-
 pb::SumoPose toProto(const SumoPose& p) {
   pb::SumoPose m;
   m.set_x(p.x);
@@ -574,9 +584,8 @@ pb::TakeOver toProto(const TakeOver& t) {
 }
 
 TakeOver fromProto(const pb::TakeOver& m) {
-  return {m.t_s(),         fromProto(m.vehicle()),    fromProto(m.start()), fromProto(m.start_sumo()),
-          m.speed_mps(),   m.was_parked(),            fromProto(m.goal()),  fromProto(m.goal_sumo()),
-          m.goal_description()};
+  return {m.t_s(),        fromProto(m.vehicle()), fromProto(m.start()),     fromProto(m.start_sumo()), m.speed_mps(),
+          m.was_parked(), fromProto(m.goal()),    fromProto(m.goal_sumo()), m.goal_description()};
 }
 
 pb::Trajectory toProto(const Trajectory& t, double t_s) {

@@ -30,18 +30,27 @@ RunRecord toRunRecord(const LogReadResult& raw, const std::string& path) {
           o.seed = h.seed();
           break;
         }
-        case pb::LogRecord::kWorld: log.worlds.push_back({r.world().t_s(), fromProto(r.world())}); break;
+        case pb::LogRecord::kWorld:
+          log.worlds.push_back({r.world().t_s(), fromProto(r.world())});
+          break;
         case pb::LogRecord::kPlan:
           log.plans.push_back({r.plan().t_s(), fromProto(r.plan().request()), fromProto(r.plan().config()),
                                fromProto(r.plan().result())});
           break;
-        case pb::LogRecord::kTakeOver: log.take_over = fromProto(r.take_over()); break;
+        case pb::LogRecord::kTakeOver:
+          log.take_over = fromProto(r.take_over());
+          break;
         case pb::LogRecord::kTrajectory:
           log.trajectories.push_back({r.trajectory().t_s(), fromProto(r.trajectory())});
           break;
-        case pb::LogRecord::kStep: log.steps.push_back(fromProto(r.step())); break;
-        case pb::LogRecord::kOutcome: log.outcome = fromProto(r.outcome()); break;
-        case pb::LogRecord::RECORD_NOT_SET: break;  // a record kind of a newer minor version: skipped
+        case pb::LogRecord::kStep:
+          log.steps.push_back(fromProto(r.step()));
+          break;
+        case pb::LogRecord::kOutcome:
+          log.outcome = fromProto(r.outcome());
+          break;
+        case pb::LogRecord::RECORD_NOT_SET:
+          break;  // a record kind of a newer minor version: skipped
       }
     } catch (const InputError& e) {
       throw InputError(path + ": record " + std::to_string(i + 1) + ": " + e.what());

@@ -7,15 +7,15 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/number_format.h"
 #include "core/polygon.h"
 #include "io/input_error.h"
-#include "io/proto_convert.h"
-#include "io/problem_reader.h"
-#include "io/text_format_errors.h"
-#include "scenario/planner_setting_fields.h"
-#include "proto/hypark.pb.h"
-#include "core/number_format.h"
 #include "io/input_file.h"
+#include "io/problem_reader.h"
+#include "io/proto_convert.h"
+#include "io/text_format_errors.h"
+#include "proto/hypark.pb.h"
+#include "scenario/planner_setting_fields.h"
 
 namespace hypark {
 
@@ -35,12 +35,14 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
     if (v < 0.0) throw fail(field + " must be >= 0, got " + shortestNumber(v));
   };
   switch (s.goal.index()) {
-    case 0: throw fail("no goal: give park_in, goal_pose or exit_to");
+    case 0:
+      throw fail("no goal: give park_in, goal_pose or exit_to");
     case 1: {
       const auto& g = std::get<ParkInGoal>(s.goal);
       if (g.parking_area.empty()) throw fail("park_in.parking_area is empty");
       if (g.space_index < -1)
-        throw fail("park_in.space_index must be >= 0 (or -1: the first free lot), got " + std::to_string(g.space_index));
+        throw fail("park_in.space_index must be >= 0 (or -1: the first free lot), got " +
+                   std::to_string(g.space_index));
       break;
     }
     case 2: {

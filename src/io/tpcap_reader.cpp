@@ -10,8 +10,8 @@
 
 #include "core/polygon.h"
 #include "io/input_error.h"
-#include "io/problem_reader.h"
 #include "io/input_file.h"
+#include "io/problem_reader.h"
 
 namespace hypark {
 
@@ -164,8 +164,9 @@ PlanProblem parseTpcap(std::string_view text, const std::string& src, DroppedVer
   const Bounds& b = p.world.bounds;
   if (!(b.min_x < std::min(p.start.x, p.goal.x) && b.max_x > std::max(p.start.x, p.goal.x) &&
         b.min_y < std::min(p.start.y, p.goal.y) && b.max_y > std::max(p.start.y, p.goal.y)))
-    throw InputError(src + ": " + pos(1) + ".." + pos(5) + " (the start and goal positions) are too far from the origin: " +
-                     "the " + count(kBoundsMargin_m) + " m workspace margin around them is lost to rounding");
+    throw InputError(src + ": " + pos(1) + ".." + pos(5) +
+                     " (the start and goal positions) are too far from the origin: " + "the " + count(kBoundsMargin_m) +
+                     " m workspace margin around them is lost to rounding");
   std::size_t at = first_coord - 1;  // 0-based cursor
   DroppedVertices repeats;
   for (std::size_t i = 0; i < m; ++i) {

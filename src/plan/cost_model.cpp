@@ -12,29 +12,26 @@ namespace hypark {
 // own standstill about 2 s (braking, 0.5 s dwell, starting again).
 const std::vector<CostPreset>& costPresets() {
   static const std::vector<CostPreset> presets{
-      {"shortest",
-       CostWeights{.time_per_s = 0.0,
-                   .length_per_m = 1.0,
-                   .cusp = 1.0,
-                   .reverse_per_m = 0.0,
-                   .smooth_per_inv_m = 0.0,
-                   .clearance_per_m = 0.0}},
+      {"shortest", CostWeights{.time_per_s = 0.0,
+                               .length_per_m = 1.0,
+                               .cusp = 1.0,
+                               .reverse_per_m = 0.0,
+                               .smooth_per_inv_m = 0.0,
+                               .clearance_per_m = 0.0}},
       {"fewest-reversals", CostWeights{}},
-      {"smooth",
-       CostWeights{.time_per_s = 1.0,
-                   .length_per_m = 0.1,
-                   .cusp = 4.0,
-                   .reverse_per_m = 0.1,
-                   .smooth_per_inv_m = 5.0,
-                   .clearance_per_m = 0.5}},
-      {"safe",
-       CostWeights{.time_per_s = 1.0,
-                   .length_per_m = 0.1,
-                   .cusp = 3.0,
-                   .reverse_per_m = 0.1,
-                   .smooth_per_inv_m = 0.5,
-                   .clearance_per_m = 10.0,
-                   .safe_distance_m = 0.6}},
+      {"smooth", CostWeights{.time_per_s = 1.0,
+                             .length_per_m = 0.1,
+                             .cusp = 4.0,
+                             .reverse_per_m = 0.1,
+                             .smooth_per_inv_m = 5.0,
+                             .clearance_per_m = 0.5}},
+      {"safe", CostWeights{.time_per_s = 1.0,
+                           .length_per_m = 0.1,
+                           .cusp = 3.0,
+                           .reverse_per_m = 0.1,
+                           .smooth_per_inv_m = 0.5,
+                           .clearance_per_m = 10.0,
+                           .safe_distance_m = 0.6}},
   };
   return presets;
 }
@@ -94,8 +91,7 @@ double costPerMetreLowerBound(const CostWeights& w) {
 
 double segmentCost(const Segment& s, const CostWeights& w) {
   const bool reverse = s.gear == Gear::Reverse;
-  return s.length_m *
-         (w.length_per_m + (reverse ? w.reverse_per_m : 0.0) + w.time_per_s / w.limits.speed_mps(s.gear));
+  return s.length_m * (w.length_per_m + (reverse ? w.reverse_per_m : 0.0) + w.time_per_s / w.limits.speed_mps(s.gear));
 }
 
 double endCost(Gear g, const CostWeights& w) {

@@ -95,8 +95,7 @@ double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceF
 
 /// Cost of `p`'s segments and internal joints (and, when given, clearance),
 /// without the start and end terms: the cost of `p` as one edge of a route.
-double motionCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance = {},
-                  double body_radius_m = -1.0);
+double motionCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance = {}, double body_radius_m = -1.0);
 
 /// Full cost of a path as a maneuver: motionCost plus starting and stopping.
 double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance = {}, double body_radius_m = -1.0);

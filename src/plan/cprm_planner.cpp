@@ -265,9 +265,9 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
   while (true) {
     if (deadline.passed()) {
       out.status = PlanStatus::BudgetExhausted;
-      out.reason = (deadline.cancelled() ? std::string("cancelled")
-                                         : "wall-clock safety stop of " + std::to_string(config_.time_budget_ms) +
-                                               " ms reached") +
+      out.reason = (deadline.cancelled()
+                        ? std::string("cancelled")
+                        : "wall-clock safety stop of " + std::to_string(config_.time_budget_ms) + " ms reached") +
                    " after " + std::to_string(out.stats.lazy_iterations) + " lazy iterations";
       break;
     }

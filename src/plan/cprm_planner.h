@@ -44,8 +44,7 @@ class CprmPlanner {
   /// a Reeds–Shepp curve. When no route exists, escape maneuvers from tight
   /// starts and goals are added and the search runs again.
   /// `escapes` belong to this start and goal (shared between runs).
-  CprmOutcome query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes,
-                    Deadline deadline) const;
+  CprmOutcome query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes, Deadline deadline) const;
 
   const ControlRoadmap& controlRoadmap() const { return control_; }
   const ApproximateRoadmap& approximateRoadmap() const { return approx_; }

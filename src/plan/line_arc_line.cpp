@@ -19,7 +19,7 @@ struct Geometry {
   double radius{0};
   bool straight{false};
   double length{0};
-  double line_m{0};  // the straight part, ||a| − |b||
+  double line_m{0};        // the straight part, ||a| − |b||
   bool line_first{false};  // |a| > |b|: the straight part comes before the arc
 };
 

@@ -99,7 +99,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
   requireFinite("start", problem.start);
   requireFinite("goal", problem.goal);
   const Deadline deadline(t0 + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double, std::milli>(config.cprm.time_budget_ms)),
+                                   std::chrono::duration<double, std::milli>(config.cprm.time_budget_ms)),
                           cancel);
 
   if (std::hypot(problem.goal.x - problem.start.x, problem.goal.y - problem.start.y) < 1e-9 &&

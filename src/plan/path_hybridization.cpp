@@ -66,9 +66,7 @@ class HGraph {
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
     // Starting and stopping are charged on the first and last edge.
-    auto ends = [&](const HEdge& ed) {
-      return ed.to == goal ? endCost(ed.motion.segments().back().gear, w) : 0.0;
-    };
+    auto ends = [&](const HEdge& ed) { return ed.to == goal ? endCost(ed.motion.segments().back().gear, w) : 0.0; };
     for (const int e : out(start)) {
       if (edge(e).status == EdgeStatus::Invalid) continue;
       const double c = endCost(edge(e).motion.segments().front().gear, w) + edge(e).cost + ends(edge(e));

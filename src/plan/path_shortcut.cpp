@@ -19,7 +19,8 @@ std::vector<Segment> cutIntoPieces(const Path& p, double spacing) {
     const int n = std::max(1, static_cast<int>(std::ceil(seg.length_m / spacing)));
     for (int k = 0; k < n; ++k) {
       const double a = seg.length_m * k / n, b = seg.length_m * (k + 1) / n;
-      pieces.push_back(Segment{.start = seg.poseAt(a), .length_m = b - a, .curvature = seg.curvature, .gear = seg.gear});
+      pieces.push_back(
+          Segment{.start = seg.poseAt(a), .length_m = b - a, .curvature = seg.curvature, .gear = seg.gear});
     }
   }
   return pieces;
@@ -70,7 +71,8 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
         const Pose2 pb = j < n ? pieces[static_cast<std::size_t>(j)].start : out.path.end();
         // The stretch as driven now, with its joints at both ends.
         const double current = prefix[static_cast<std::size_t>(j)] - prefix[static_cast<std::size_t>(i) + 1] +
-                               piece_cost[static_cast<std::size_t>(i)] + before(i, pieces[static_cast<std::size_t>(i)]) +
+                               piece_cost[static_cast<std::size_t>(i)] +
+                               before(i, pieces[static_cast<std::size_t>(i)]) +
                                after(j, pieces[static_cast<std::size_t>(j) - 1]);
         if (per_m * std::hypot(pb.x - pa.x, pb.y - pa.y) >= current - kMinGain) continue;  // no curve can be cheaper
         std::vector<Path> candidates;

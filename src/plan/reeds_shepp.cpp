@@ -398,8 +398,8 @@ void validate(const char* fn, const Pose2& from, const Pose2& to, double radius)
   // Not a NaN test: an overflowing difference is +inf and fails it too.
   const double radii = std::hypot(to.x - from.x, to.y - from.y) / radius;
   if (!(radii <= kReedsSheppMaxRadii))
-    throw std::invalid_argument(std::string(fn) + ": the poses are " + format(radii) + " turning radii apart, more than " +
-                                format(kReedsSheppMaxRadii));
+    throw std::invalid_argument(std::string(fn) + ": the poses are " + format(radii) +
+                                " turning radii apart, more than " + format(kReedsSheppMaxRadii));
   if (!std::isfinite((radii + kReedsSheppTurnsRadii) * radius))
     throw std::invalid_argument(std::string(fn) + ": turning_radius_m " + format(radius) +
                                 " is so large that the path's length in metres overflows");

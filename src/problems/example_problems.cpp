@@ -1,10 +1,10 @@
 #include "problems/example_problems.h"
 
-#include "problems/problem_classes.h"
-
 #include <algorithm>
 #include <numbers>
 #include <stdexcept>
+
+#include "problems/problem_classes.h"
 
 namespace hypark {
 

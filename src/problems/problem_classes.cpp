@@ -44,8 +44,7 @@ PlanProblem parkOutFacingWall(std::uint64_t seed) {
     if (i != ego_space && rng.uniform(0, 1) < 0.7)
       p.world.obstacles.push_back(parkedInSpace("row_" + std::to_string(i), cx, -space_l, 0.0));
     if (rng.uniform(0, 1) < 0.6)
-      p.world.obstacles.push_back(
-          parkedInSpace("opposite_" + std::to_string(i), cx, far_wall, far_wall + space_l));
+      p.world.obstacles.push_back(parkedInSpace("opposite_" + std::to_string(i), cx, far_wall, far_wall + space_l));
   }
   p.world.bounds = {0.0, far_wall, length, 0.0};
   const double nose_gap = rng.uniform(0.3, 0.6);
@@ -72,13 +71,13 @@ PlanProblem openSpaceBehind(std::uint64_t seed) {
   const double row_y = 0.5 * aisle;  // the row's aisle edge
   for (int i = 0; i < spaces; ++i)
     if (i != goal_space)
-      p.world.obstacles.push_back(parkedInSpace("row_" + std::to_string(i), row_x0 + (i + 0.5) * space_w, row_y,
-                                                row_y + space_l));
+      p.world.obstacles.push_back(
+          parkedInSpace("row_" + std::to_string(i), row_x0 + (i + 0.5) * space_w, row_y, row_y + space_l));
   const double row_end = row_x0 + spaces * space_w;
   p.world.obstacles.push_back(
       box("row_kerb", ObstacleKind::Polygon, row_x0, row_y + space_l, row_end, row_y + space_l + 0.3));
-  p.world.obstacles.push_back(box("far_side", ObstacleKind::Polygon, row_x0, -0.5 * aisle - 0.3, row_end + 6.0,
-                                  -0.5 * aisle));
+  p.world.obstacles.push_back(
+      box("far_side", ObstacleKind::Polygon, row_x0, -0.5 * aisle - 0.3, row_end + 6.0, -0.5 * aisle));
   p.world.bounds = {0.0, -0.5 * aisle - 0.3, row_end + 6.0, row_y + space_l + 0.3};
   const double gx = row_x0 + (goal_space + 0.5) * space_w;
   // Nose out of the space (reverse-in), rear bumper 0.3 m short of the kerb.
@@ -122,8 +121,8 @@ PlanProblem angledDividers(std::uint64_t seed) {
       // A parked car centred in its space.
       const Point2 mouth{x0 + (i + 0.5) * pitch, side * half};
       const Point2 back{mouth.x + 0.3 * std::cos(h), mouth.y + 0.3 * std::sin(h)};
-      p.world.obstacles.push_back(strip((side > 0 ? "car_n" : "car_s") + std::to_string(i), ObstacleKind::Car,
-                                        back, h, 4.4, 1.8));
+      p.world.obstacles.push_back(
+          strip((side > 0 ? "car_n" : "car_s") + std::to_string(i), ObstacleKind::Car, back, h, 4.4, 1.8));
     }
   }
   // A round island in the turning area (the car turns round it).
@@ -172,8 +171,8 @@ PlanProblem largeLot(std::uint64_t seed) {
                                                 x0 + (i + 0.5) * space_w, row_y[r], row_y[r] + depth));
     }
   for (int b = 0; b < blocks; ++b)  // the kerb between the two halves of a double row
-    p.world.obstacles.push_back(box("kerb_" + std::to_string(b), ObstacleKind::Polygon, x0,
-                                    row_y[2 * b] + depth - 0.1, x1, row_y[2 * b] + depth + 0.1));
+    p.world.obstacles.push_back(box("kerb_" + std::to_string(b), ObstacleKind::Polygon, x0, row_y[2 * b] + depth - 0.1,
+                                    x1, row_y[2 * b] + depth + 0.1));
   p.world.bounds = {0.0, 0.0, width, height};
   // Start in the bottom aisle at the left; goal reversed into a space of the
   // top row at the right: round the ends of every double row.

@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "render/svg_draw.h"
 #include "core/number_format.h"
+#include "render/svg_draw.h"
 
 namespace hypark {
 
@@ -242,7 +242,8 @@ std::string planText(const RunRecord& run, const LoggedPlan* plan) {
 
 std::string timeText(const RunRecord& run, double t_s) {
   const RunSpan span = runSpan(run);
-  std::string text = "t = " + fixedNumber(t_s, 2) + " s (run " + fixedNumber(span.begin_s, 2) + "–" + fixedNumber(span.end_s, 2) + " s)";
+  std::string text = "t = " + fixedNumber(t_s, 2) + " s (run " + fixedNumber(span.begin_s, 2) + "–" +
+                     fixedNumber(span.end_s, 2) + " s)";
   const RunStep* step = lastAtOrBefore(run.steps, t_s);
   if (step && step->holding) text += ", holding for traffic";
   if (step && step->arrived) text += ", the ego has arrived";
@@ -504,7 +505,8 @@ RunSpan runSpan(const RunRecord& run) {
 }
 
 std::vector<double> frameTimes(const RunSpan& span, double interval_s) {
-  if (!(interval_s > 0)) throw std::invalid_argument("frame interval " + fixedNumber(interval_s, 3) + " s is not positive");
+  if (!(interval_s > 0))
+    throw std::invalid_argument("frame interval " + fixedNumber(interval_s, 3) + " s is not positive");
   std::vector<double> times;
   // Counted in whole intervals so that rounding does not drift over long runs.
   for (long i = 0; span.begin_s + static_cast<double>(i) * interval_s <= span.end_s + kTimeEps; ++i)
@@ -516,8 +518,8 @@ std::vector<double> frameTimes(const RunSpan& span, double interval_s) {
 std::string renderRunSvg(const RunRecord& run, double t_s, const RunPictureOptions& options) {
   const RunSpan span = runSpan(run);
   if (!span.contains(t_s))
-    throw std::invalid_argument("time " + fixedNumber(t_s, 2) + " s is outside the run (" + fixedNumber(span.begin_s, 2) + "–" +
-                                fixedNumber(span.end_s, 2) + " s)");
+    throw std::invalid_argument("time " + fixedNumber(t_s, 2) + " s is outside the run (" +
+                                fixedNumber(span.begin_s, 2) + "–" + fixedNumber(span.end_s, 2) + " s)");
   const View view = viewOf(run, options.pixels_per_m);
   const Canvas& cv = view.canvas;
   const CarModel car = egoCar(run);

@@ -55,7 +55,8 @@ ValueAxis logAxis(double lo, double hi) {
 std::vector<Tick> ticks(const ValueAxis& a) {
   std::vector<Tick> out;
   if (a.log) {
-    const int k0 = static_cast<int>(std::lround(std::log10(a.lo))), k1 = static_cast<int>(std::lround(std::log10(a.hi)));
+    const int k0 = static_cast<int>(std::lround(std::log10(a.lo))),
+              k1 = static_cast<int>(std::lround(std::log10(a.hi)));
     for (int k = k0; k <= k1; ++k)
       for (const double m : {1.0, 2.0, 5.0}) {
         if (m != 1 && k1 - k0 > 2) continue;  // intermediate ticks only over a few decades

@@ -11,9 +11,12 @@ constexpr std::string_view kTimeout = "timeout";
 
 std::string BatchRow::status() const {
   switch (abort) {
-    case RunAbort::Crashed: return std::string(kCrashed);
-    case RunAbort::Timeout: return std::string(kTimeout);
-    case RunAbort::None: break;
+    case RunAbort::Crashed:
+      return std::string(kCrashed);
+    case RunAbort::Timeout:
+      return std::string(kTimeout);
+    case RunAbort::None:
+      break;
   }
   return toString(outcome.status);
 }

@@ -13,30 +13,30 @@ namespace hypark {
 /// Why a run of a batch has no outcome of its own: its process died of a
 /// signal, or it overran the batch's time limit and was killed.
 enum class RunAbort {
-  None,      ///< the run ended by itself: its outcome is what it reported (or an error)
-  Crashed,   ///< killed by a signal (named in the reason)
-  Timeout,   ///< killed at the time limit
+  None,     ///< the run ended by itself: its outcome is what it reported (or an error)
+  Crashed,  ///< killed by a signal (named in the reason)
+  Timeout,  ///< killed at the time limit
 };
 
 /// One run of a batch and its result: a row of results.csv (and of
 /// results.pb). `outcome` is what the run printed with `hypark run --json`;
 /// around it, what only the batch knows.
 struct BatchRow {
-  int index{0};             ///< position in the batch's full, deterministic run list
-  std::string run_id;       ///< stable key of the run (what resume and merge match on)
-  std::string scenario;     ///< scenario folder, or the generated scenario's name
-  std::string family;       ///< the generator family's name, "" for a listed scenario
+  int index{0};                           ///< position in the batch's full, deterministic run list
+  std::string run_id;                     ///< stable key of the run (what resume and merge match on)
+  std::string scenario;                   ///< scenario folder, or the generated scenario's name
+  std::string family;                     ///< the generator family's name, "" for a listed scenario
   std::optional<LotFamilyParams> params;  ///< the family parameters of a generated scenario
   bool expected_solvable{true};
   std::uint64_t seed{1};
-  std::string config;       ///< the planner configuration's name
+  std::string config;  ///< the planner configuration's name
   RunAbort abort{RunAbort::None};
   /// The run's outcome. A run that exited without a readable one is status
   /// error, the reason saying why; an aborted run has only the reason set.
   RunOutcome outcome;
-  double wall_s{0.0};       ///< wall time of the child process
+  double wall_s{0.0};          ///< wall time of the child process
   std::int64_t max_rss_kb{0};  ///< the child's peak resident memory in KiB (getrusage's ru_maxrss), 0 when unknown
-  std::string log_file;     ///< relative to the output folder
+  std::string log_file;        ///< relative to the output folder
 
   /// The status column: "crashed" or "timeout" for an aborted run, else the
   /// outcome's status ("parked", "no_plan", ...).

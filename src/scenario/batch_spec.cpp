@@ -29,8 +29,8 @@ std::vector<LotFamilyParams> expandFamily(const LotFamilyGrid& g, std::uint64_t 
                 each(g.goal_space, d.goal_space, [&](int goal) {
                   each(g.maneuver, d.maneuver, [&](const std::string& maneuver) {
                     each(g.traffic_per_hour, d.traffic_per_hour, [&](double traffic) {
-                      out.push_back({layout, rows, spaces, width, length, aisle, occupancy, goal, maneuver, traffic,
-                                     seed});
+                      out.push_back(
+                          {layout, rows, spaces, width, length, aisle, occupancy, goal, maneuver, traffic, seed});
                     });
                   });
                 });

@@ -11,14 +11,14 @@ struct LotFamilyParams {
   std::string layout{"perpendicular"};  ///< perpendicular, angled (45°) or parallel (roadside)
   int rows{2};                          ///< rows of spaces along the aisle (1 or 2)
   int spaces_per_row{10};
-  double space_width_m{2.6};            ///< across the space (parallel: the lot length along the kerb)
+  double space_width_m{2.6};  ///< across the space (parallel: the lot length along the kerb)
   double space_length_m{5.3};
-  double aisle_width_m{6.5};            ///< free width between the rows' space ends
-  double occupancy{0.7};                ///< fraction of the other spaces taken, in [0, 1]
-  int goal_space{-1};                   ///< the goal's index among all spaces, -1: chosen from the seed
-  std::string maneuver{"park_in"};      ///< park_in or park_out
-  double traffic_per_hour{0.0};         ///< passing vehicles per hour on the aisle or street
-  std::uint64_t seed{1};                ///< which spaces are taken, which is the goal, traffic times
+  double aisle_width_m{6.5};        ///< free width between the rows' space ends
+  double occupancy{0.7};            ///< fraction of the other spaces taken, in [0, 1]
+  int goal_space{-1};               ///< the goal's index among all spaces, -1: chosen from the seed
+  std::string maneuver{"park_in"};  ///< park_in or park_out
+  double traffic_per_hour{0.0};     ///< passing vehicles per hour on the aisle or street
+  std::uint64_t seed{1};            ///< which spaces are taken, which is the goal, traffic times
 };
 
 /// What the generator wrote.

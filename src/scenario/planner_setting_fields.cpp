@@ -16,8 +16,10 @@ std::string settingDefect(const PlannerSettingRange& range, int value) {
                std::to_string(value);
       return "";
     case K::NonNegative:
-    case K::Positive: return settingDefect(range, static_cast<double>(value));
-    case K::CostPreset: return "is not a cost preset name";
+    case K::Positive:
+      return settingDefect(range, static_cast<double>(value));
+    case K::CostPreset:
+      return "is not a cost preset name";
   }
   return "";
 }
@@ -26,14 +28,17 @@ std::string settingDefect(const PlannerSettingRange& range, double value) {
   using K = PlannerSettingRange::Kind;
   if (!std::isfinite(value)) return shortestNumber(value) + " is not finite";
   switch (range.kind) {
-    case K::NonNegative: return value < 0.0 ? "must be >= 0, got " + shortestNumber(value) : "";
-    case K::Positive: return value <= 0.0 ? "must be > 0, got " + shortestNumber(value) : "";
+    case K::NonNegative:
+      return value < 0.0 ? "must be >= 0, got " + shortestNumber(value) : "";
+    case K::Positive:
+      return value <= 0.0 ? "must be > 0, got " + shortestNumber(value) : "";
     case K::WholeRange:
       if (value != std::floor(value) || value < range.min || value > range.max)
-        return "must be a whole number in " + std::to_string(range.min) + ".." + std::to_string(range.max) +
-               ", got " + shortestNumber(value);
+        return "must be a whole number in " + std::to_string(range.min) + ".." + std::to_string(range.max) + ", got " +
+               shortestNumber(value);
       return "";
-    case K::CostPreset: return "is not a cost preset name";
+    case K::CostPreset:
+      return "is not a cost preset name";
   }
   return "";
 }

@@ -54,41 +54,77 @@ void forEachPlannerSetting(Visit&& visit) {
   using K = Range::Kind;
   using S = PlannerSettings;
   visit(PlannerSettingField<double>{
-      "time_budget_ms", "--budget-ms", &S::time_budget_ms,
+      "time_budget_ms",
+      "--budget-ms",
+      &S::time_budget_ms,
       "wall-clock safety stop of a plan in milliseconds (default 30000); what the planner tries is "
       "counted in work, so the plan does not depend on the machine's load",
-      {K::Positive}, [](HybridConfig& c, const double& v) { c.cprm.time_budget_ms = v; }});
-  visit(PlannerSettingField<int>{"k", "--k", &S::k,
+      {K::Positive},
+      [](HybridConfig& c, const double& v) { c.cprm.time_budget_ms = v; }});
+  visit(PlannerSettingField<int>{"k",
+                                 "--k",
+                                 &S::k,
                                  "number of C-PRM paths to hybridize, 1 = plain C-PRM (default 6)",
-                                 {K::WholeRange, 1, 64}, [](HybridConfig& c, const int& v) { c.k = v; }});
-  visit(PlannerSettingField<int>{"threads", "--threads", &S::threads,
+                                 {K::WholeRange, 1, 64},
+                                 [](HybridConfig& c, const int& v) { c.k = v; }});
+  visit(PlannerSettingField<int>{"threads",
+                                 "--threads",
+                                 &S::threads,
                                  "worker threads for the k C-PRM runs; the plan does not depend on it (default 2)",
-                                 {K::WholeRange, 1, 64}, [](HybridConfig& c, const int& v) { c.threads = v; }});
-  visit(PlannerSettingField<std::string>{
-      "objective", "--objective", &S::objective, "cost preset: " + costPresetNameList(" (default)"),
-      {K::CostPreset}, [](HybridConfig& c, const std::string& v) { c.cprm.weights = costPreset(v); }});
-  visit(PlannerSettingField<double>{"w_time", "--w-time", &S::w_time,
-                                    "cost per second the maneuver takes (the cost's unit)", {K::NonNegative},
+                                 {K::WholeRange, 1, 64},
+                                 [](HybridConfig& c, const int& v) { c.threads = v; }});
+  visit(
+      PlannerSettingField<std::string>{"objective",
+                                       "--objective",
+                                       &S::objective,
+                                       "cost preset: " + costPresetNameList(" (default)"),
+                                       {K::CostPreset},
+                                       [](HybridConfig& c, const std::string& v) { c.cprm.weights = costPreset(v); }});
+  visit(PlannerSettingField<double>{"w_time",
+                                    "--w-time",
+                                    &S::w_time,
+                                    "cost per second the maneuver takes (the cost's unit)",
+                                    {K::NonNegative},
                                     [](HybridConfig& c, const double& v) { c.cprm.weights.time_per_s = v; }});
-  visit(PlannerSettingField<double>{"w_length", "--w-length", &S::w_length, "cost per metre driven",
+  visit(PlannerSettingField<double>{"w_length",
+                                    "--w-length",
+                                    &S::w_length,
+                                    "cost per metre driven",
                                     {K::NonNegative},
                                     [](HybridConfig& c, const double& v) { c.cprm.weights.length_per_m = v; }});
-  visit(PlannerSettingField<double>{"w_cusp", "--w-cusp", &S::w_cusp,
+  visit(PlannerSettingField<double>{"w_cusp",
+                                    "--w-cusp",
+                                    &S::w_cusp,
                                     "cost per reverse motion (gear change), on top of its standstill time",
-                                    {K::NonNegative}, [](HybridConfig& c, const double& v) { c.cprm.weights.cusp = v; }});
-  visit(PlannerSettingField<double>{"w_reverse", "--w-reverse", &S::w_reverse,
-                                    "extra cost per metre driven in reverse", {K::NonNegative},
+                                    {K::NonNegative},
+                                    [](HybridConfig& c, const double& v) { c.cprm.weights.cusp = v; }});
+  visit(PlannerSettingField<double>{"w_reverse",
+                                    "--w-reverse",
+                                    &S::w_reverse,
+                                    "extra cost per metre driven in reverse",
+                                    {K::NonNegative},
                                     [](HybridConfig& c, const double& v) { c.cprm.weights.reverse_per_m = v; }});
-  visit(PlannerSettingField<double>{"w_smooth", "--w-smooth", &S::w_smooth, "cost per 1/m of curvature jump",
+  visit(PlannerSettingField<double>{"w_smooth",
+                                    "--w-smooth",
+                                    &S::w_smooth,
+                                    "cost per 1/m of curvature jump",
                                     {K::NonNegative},
                                     [](HybridConfig& c, const double& v) { c.cprm.weights.smooth_per_inv_m = v; }});
-  visit(PlannerSettingField<double>{"w_clearance", "--w-clearance", &S::w_clearance,
-                                    "cost per metre driven closer than the safe distance", {K::NonNegative},
+  visit(PlannerSettingField<double>{"w_clearance",
+                                    "--w-clearance",
+                                    &S::w_clearance,
+                                    "cost per metre driven closer than the safe distance",
+                                    {K::NonNegative},
                                     [](HybridConfig& c, const double& v) { c.cprm.weights.clearance_per_m = v; }});
-  visit(PlannerSettingField<double>{"safe_distance_m", "--safe-distance", &S::safe_distance_m,
-                                    "safe distance to obstacles in metres", {K::NonNegative},
+  visit(PlannerSettingField<double>{"safe_distance_m",
+                                    "--safe-distance",
+                                    &S::safe_distance_m,
+                                    "safe distance to obstacles in metres",
+                                    {K::NonNegative},
                                     [](HybridConfig& c, const double& v) { c.cprm.weights.safe_distance_m = v; }});
-  visit(PlannerSettingField<double>{"min_stroke_m", "--min-stroke-m", &S::min_stroke_m,
+  visit(PlannerSettingField<double>{"min_stroke_m",
+                                    "--min-stroke-m",
+                                    &S::min_stroke_m,
                                     "shortest stroke (run in one gear) a plan may have, in metres (default 0: any)",
                                     {K::NonNegative},
                                     [](HybridConfig& c, const double& v) { c.cprm.min_stroke_m = v; }});

@@ -28,8 +28,7 @@ HybridConfig hybridConfigFrom(const PlannerSettings& s, std::uint64_t seed, cons
   w.limits = limits;
   validate(w);
   if (s.min_stroke_m) {
-    if (!std::isfinite(*s.min_stroke_m) || *s.min_stroke_m < 0.0)
-    {
+    if (!std::isfinite(*s.min_stroke_m) || *s.min_stroke_m < 0.0) {
       std::ostringstream o;
       o << "min-stroke-m must be a finite number >= 0, got " << *s.min_stroke_m;
       throw std::invalid_argument(o.str());

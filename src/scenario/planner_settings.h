@@ -30,7 +30,6 @@ PlannerSettings mergedPlannerSettings(const PlannerSettings& base, const Planner
 /// weights with the given ones on top; `limits` is the speed model of the
 /// cost's time term (how the ego will drive). Throws std::invalid_argument
 /// (from validate(CostWeights)) for unusable weights or a negative stroke.
-HybridConfig hybridConfigFrom(const PlannerSettings& settings, std::uint64_t seed,
-                              const TrajectoryLimits& limits = {});
+HybridConfig hybridConfigFrom(const PlannerSettings& settings, std::uint64_t seed, const TrajectoryLimits& limits = {});
 
 }  // namespace hypark

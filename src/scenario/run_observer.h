@@ -8,8 +8,8 @@
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
 #include "plan/trajectory.h"
-#include "scenario/sumo_pose.h"
 #include "scenario/run_outcome.h"
+#include "scenario/sumo_pose.h"
 
 namespace hypark {
 
@@ -37,7 +37,7 @@ struct RunStep {
   bool arrived{false};
   double speed_mps{0.0};  ///< commanded |v| (SUMO's speed is never negative)
   Gear gear{Gear::Forward};
-  bool holding{false};    ///< held or braking for another vehicle
+  bool holding{false};  ///< held or braking for another vehicle
   std::vector<NearbyVehicle> nearby;
   std::vector<std::string> events;  ///< "yield <id>", "replan", "collision <id>", "sumo_collision <id>", ...
 };
@@ -45,12 +45,12 @@ struct RunStep {
 /// The moment hypark takes the ego over.
 struct TakeOver {
   double t_s{0.0};
-  CarModel car;          ///< from the ego's vType
-  Pose2 start;           ///< rear axle
+  CarModel car;  ///< from the ego's vType
+  Pose2 start;   ///< rear axle
   SumoPose start_sumo;
   double speed_mps{0.0};
   bool was_parked{false};
-  Pose2 goal;            ///< rear axle
+  Pose2 goal;  ///< rear axle
   SumoPose goal_sumo;
   std::string goal_description;
 };

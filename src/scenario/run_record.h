@@ -22,7 +22,7 @@ struct LogHeader {
   std::string protobuf_version;
   std::string sumo_version;
   std::vector<std::string> command_line;
-  std::string created_utc;  ///< wall clock
+  std::string created_utc;               ///< wall clock
   std::optional<ScenarioSpec> scenario;  ///< `hypark run` logs
   std::vector<std::string> sumo_args;
   std::uint64_t seed{0};

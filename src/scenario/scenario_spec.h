@@ -8,8 +8,8 @@
 
 #include "core/pose2.h"
 #include "plan/trajectory.h"
-#include "scenario/sumo_pose.h"
 #include "scenario/planner_settings.h"
+#include "scenario/sumo_pose.h"
 
 namespace hypark {
 
@@ -71,10 +71,14 @@ struct ScenarioSpec {
 /// The goal's kind as the outcome and the log name it.
 inline std::string goalKind(const ScenarioGoal& goal) {
   switch (goal.index()) {
-    case 1: return "park_in";
-    case 2: return "goal_pose";
-    case 3: return "exit_to";
-    default: return "none";
+    case 1:
+      return "park_in";
+    case 2:
+      return "goal_pose";
+    case 3:
+      return "exit_to";
+    default:
+      return "none";
   }
 }
 

@@ -59,8 +59,7 @@ CarModel carModelFromVType(double length, double width, const std::function<std:
 CarModel egoCarModel(const SumoBridge& sumo, const std::string& vehicle_id, const EgoCarDefaults& d) {
   const std::string type = sumo.vehicleTypeID(vehicle_id);
   return carModelFromVType(
-      sumo.vTypeLength(type), sumo.vTypeWidth(type),
-      [&](const char* key) { return sumo.vTypeParameter(type, key); },
+      sumo.vTypeLength(type), sumo.vTypeWidth(type), [&](const char* key) { return sumo.vTypeParameter(type, key); },
       "vType \"" + type + "\" of the ego \"" + vehicle_id + "\"", d);
 }
 
@@ -70,8 +69,10 @@ std::string egoVTypeXml(const EgoVTypeXml& v, const std::string& indent) {
   xml += " length=\"" + shortestNumber(v.length_m) + "\" width=\"" + shortestNumber(v.width_m) + "\"";
   for (const XmlAttribute& a : v.attributes) xml += " " + a.name + "=\"" + a.value + "\"";
   xml += ">\n";
-  for (const auto& [key, value] : {std::pair{kParamWheelbase, v.wheelbase_m}, {kParamFrontOverhang, v.front_overhang_m},
-                                   {kParamRearOverhang, v.rear_overhang_m}, {kParamMaxSteerAngle, v.max_steer_deg}})
+  for (const auto& [key, value] : {std::pair{kParamWheelbase, v.wheelbase_m},
+                                   {kParamFrontOverhang, v.front_overhang_m},
+                                   {kParamRearOverhang, v.rear_overhang_m},
+                                   {kParamMaxSteerAngle, v.max_steer_deg}})
     xml += indent + "    <param key=\"" + key + "\" value=\"" + shortestNumber(value) + "\"/>\n";
   return xml + indent + "</vType>\n";
 }

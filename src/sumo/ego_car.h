@@ -11,10 +11,10 @@ namespace hypark {
 class SumoBridge;
 
 /// vType `<param>` keys that give the ego's geometry beyond SUMO's length and width.
-inline constexpr const char* kParamWheelbase = "hypark.wheelbase";            ///< metres
-inline constexpr const char* kParamFrontOverhang = "hypark.frontOverhang";    ///< metres, front axle to bumper
-inline constexpr const char* kParamRearOverhang = "hypark.rearOverhang";      ///< metres, rear axle to bumper
-inline constexpr const char* kParamMaxSteerAngle = "hypark.maxSteerAngle";    ///< degrees
+inline constexpr const char* kParamWheelbase = "hypark.wheelbase";          ///< metres
+inline constexpr const char* kParamFrontOverhang = "hypark.frontOverhang";  ///< metres, front axle to bumper
+inline constexpr const char* kParamRearOverhang = "hypark.rearOverhang";    ///< metres, rear axle to bumper
+inline constexpr const char* kParamMaxSteerAngle = "hypark.maxSteerAngle";  ///< degrees
 
 /// Defaults for a vType without the params, as fractions of its length.
 struct EgoCarDefaults {

@@ -12,10 +12,10 @@ class SumoBridge;
 /// What hypark tells SUMO about the ego in one step, exactly as a run and
 /// its replay both send it.
 struct EgoCommand {
-  SumoPose front;          ///< moveToXY target (keepRoute 2)
-  double speed_mps{0.0};   ///< setSpeed (|v|)
-  double length_m{0.0};    ///< setLength when it differs from `current_length_m`
-  bool resume{false};      ///< a parked ego is resumed first (it ignores moveToXY otherwise)
+  SumoPose front;         ///< moveToXY target (keepRoute 2)
+  double speed_mps{0.0};  ///< setSpeed (|v|)
+  double length_m{0.0};   ///< setLength when it differs from `current_length_m`
+  bool resume{false};     ///< a parked ego is resumed first (it ignores moveToXY otherwise)
 };
 
 /// Sends `command` for vehicle `ego`: resume if asked, setLength if the length

@@ -30,8 +30,8 @@ void FollowerHolds::update(std::vector<MovingVehicle>& around, bool needed, cons
   const Footprint body = car_->footprint(ego);
   if (!lanes_->contains({front.x, front.y}) && lanes_->covers(body))
     for (const MovingVehicle& v : around) {
-      if (held_.count(v.id) || !firstConflict({body}, {v}, execution_->yield_horizon_s, kPredictionSample_s,
-                                              execution_->yield_margin_m))
+      if (held_.count(v.id) ||
+          !firstConflict({body}, {v}, execution_->yield_horizon_s, kPredictionSample_s, execution_->yield_margin_m))
         continue;
       hold(v.id);
       needed = true;

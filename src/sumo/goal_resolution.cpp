@@ -18,8 +18,8 @@ LaneGeometry laneGeometry(const SumoBridge& sumo, const std::string& lane_id) {
 }
 
 const ParkingAreaXml& findParkingLot(const ParkInGoal& goal, const std::vector<ParkingAreaXml>& areas) {
-  const auto it = std::find_if(areas.begin(), areas.end(),
-                               [&](const ParkingAreaXml& a) { return a.id == goal.parking_area; });
+  const auto it =
+      std::find_if(areas.begin(), areas.end(), [&](const ParkingAreaXml& a) { return a.id == goal.parking_area; });
   if (it == areas.end()) {
     std::ostringstream known;
     for (std::size_t i = 0; i < areas.size(); ++i) known << (i ? ", " : "") << areas[i].id;
@@ -33,7 +33,8 @@ const ParkingAreaXml& findParkingLot(const ParkInGoal& goal, const std::vector<P
   return *it;
 }
 
-ResolvedGoal resolveGoal(const SumoBridge& sumo, const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas, const CarModel& car) {
+ResolvedGoal resolveGoal(const SumoBridge& sumo, const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas,
+                         const CarModel& car) {
   ResolvedGoal r;
   if (const auto* g = std::get_if<ParkInGoal>(&goal)) {
     const ParkingAreaXml& area = findParkingLot(*g, areas);

@@ -33,6 +33,7 @@ const ParkingAreaXml& findParkingLot(const ParkInGoal& goal, const std::vector<P
 /// park-in lot by SUMO's lot rule, a goal pose as given, an exit lane
 /// position with the lane's heading. Throws SumoInputError for an unknown
 /// parking area, space or lane, or an exit position beyond the lane.
-ResolvedGoal resolveGoal(const SumoBridge& sumo, const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas, const CarModel& car);
+ResolvedGoal resolveGoal(const SumoBridge& sumo, const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas,
+                         const CarModel& car);
 
 }  // namespace hypark

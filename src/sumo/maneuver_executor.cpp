@@ -112,8 +112,8 @@ void ManeuverExecutor::afterStep(RunStep& step, bool maneuvering) {
   // hypark's own check: the static world, then the vehicles around.
   const bool hit = world_->checker->collidesExact(step.reported);
   const Footprint ego = car.footprint(step.reported);
-  const std::vector<MovingVehicle> around = vehiclesNear(*sumo_, {step.reported.x, step.reported.y}, kNearbyRadius_m,
-                                                          spec_->ego, world_->static_ids);
+  const std::vector<MovingVehicle> around =
+      vehiclesNear(*sumo_, {step.reported.x, step.reported.y}, kNearbyRadius_m, spec_->ego, world_->static_ids);
   collisions_.checkOwn(hit, ego, around, outcome, step);
   collisions_.countSumo(sumo_->collisions(), spec_->ego, outcome, step);
   step.nearby = asNearby(around);
@@ -146,7 +146,8 @@ RunEnd ManeuverExecutor::drive() {
     const double t = sumo_->time_s();
     if (t - start_t > x.max_maneuver_s)
       return {RunStatus::Blocked, "the maneuver did not finish within " + std::to_string(x.max_maneuver_s) +
-                                      " s of simulation time" + (blocker.empty() ? "" : " (held by \"" + blocker + "\")")};
+                                      " s of simulation time" +
+                                      (blocker.empty() ? "" : " (held by \"" + blocker + "\")")};
     if (simulationEndsBefore(t + dt_))
       return {RunStatus::Error, "the simulation ends at t = " + std::to_string(end_s_) +
                                     " s (SUMO's end time) before the maneuver finished"};
@@ -158,7 +159,8 @@ RunEnd ManeuverExecutor::drive() {
     std::vector<Footprint> upcoming;
     bool leaves_sumo_view = false;  // its bumper leaves every lane while its body still covers one
     const double reach = std::max(2.0, x.limits.forward_speed_mps * x.yield_horizon_s);
-    for (double s = kUpcomingSpacing_m; s <= reach && timed_.pathS() + s <= path_.length() + 1e-9; s += kUpcomingSpacing_m) {
+    for (double s = kUpcomingSpacing_m; s <= reach && timed_.pathS() + s <= path_.length() + 1e-9;
+         s += kUpcomingSpacing_m) {
       const Pose2 pose = poseAlong(path_, timed_.pathS() + s);
       upcoming.push_back(car.footprint(pose));
       const SumoPose front = sumoFromRearAxle(pose, car);
@@ -204,7 +206,10 @@ RunEnd ManeuverExecutor::drive() {
       }
     // Resume only after the way has been clear for a while, not the first
     // step a prediction flickers off.
-    if (conflict) clear_s = 0.0; else clear_s += dt_;
+    if (conflict)
+      clear_s = 0.0;
+    else
+      clear_s += dt_;
     if (!conflict && mode != Mode::Following && clear_s < kResumeAfterClear_s) conflict = blocker;
 
     if (conflict) {
@@ -225,8 +230,8 @@ RunEnd ManeuverExecutor::drive() {
       if (blocked_s >= x.replan_after_s) {
         blocked_s = 0.0;
         if (outcome.replans >= x.max_replans)
-          return {RunStatus::Blocked, "still held by \"" + blocker + "\" after " + std::to_string(outcome.replans) +
-                                          " replans"};
+          return {RunStatus::Blocked,
+                  "still held by \"" + blocker + "\" after " + std::to_string(outcome.replans) + " replans"};
         ++outcome.replans;
         step.events.push_back("replan");
         // From where it stands, with the vehicles standing around it now as
@@ -328,14 +333,15 @@ RunEnd ManeuverExecutor::handBack() {
     const auto arrived = sumo.arrivedIDs();
     if (std::find(arrived.begin(), arrived.end(), ego) != arrived.end()) {
       if (!near_route_end)
-        return {RunStatus::Error,
-                egoLeft("on edge \"" + last_edge + "\", short of the end of its route (SUMO removed it after the hand-back)")};
+        return {RunStatus::Error, egoLeft("on edge \"" + last_edge +
+                                          "\", short of the end of its route (SUMO removed it after the hand-back)")};
       step.arrived = true;
       step.events.push_back("arrived");
       observer_->onStep(step);
       return {RunStatus::Exited, ""};
     }
-    if (!sumo.hasVehicle(ego)) return {RunStatus::Error, egoLeft("without arriving (SUMO removed it after the hand-back)")};
+    if (!sumo.hasVehicle(ego))
+      return {RunStatus::Error, egoLeft("without arriving (SUMO removed it after the hand-back)")};
     step.reported_sumo = sumo.pose(ego);
     step.reported = rearAxleFromSumo(step.reported_sumo, ego_->car);
     step.commanded = step.reported;

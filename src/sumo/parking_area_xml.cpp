@@ -41,8 +41,9 @@ std::vector<ParkingAreaXml> readParkingAreas(const std::string& file) {
     a.roadside_capacity = static_cast<int>(capacity);
     a.width_m = xmlNumber(pa, "width", 3.2, file);
     for (const pugi::xml_node sp : pa.children("space"))
-      a.spaces.push_back({xmlNumber(sp, "x", 0.0, file), xmlNumber(sp, "y", 0.0, file), xmlNumber(sp, "angle", 0.0, file),
-                          xmlNumber(sp, "width", a.width_m, file), xmlNumber(sp, "length", 5.0, file)});
+      a.spaces.push_back({xmlNumber(sp, "x", 0.0, file), xmlNumber(sp, "y", 0.0, file),
+                          xmlNumber(sp, "angle", 0.0, file), xmlNumber(sp, "width", a.width_m, file),
+                          xmlNumber(sp, "length", 5.0, file)});
     out.push_back(std::move(a));
   }
   return out;

@@ -36,8 +36,8 @@ RunInputs readRunInputs(const ScenarioSpec& spec, RunObserver& observer) {
 }
 
 std::vector<std::string> sumoArgs(const ScenarioSpec& spec, const RunInputs& inputs, const std::string& fcd_file) {
-  std::vector<std::string> args{"-c", spec.sumocfg, "--collision.action", "warn", "--collision.mingap-factor", "0",
-                                "--no-step-log", "true"};
+  std::vector<std::string> args{
+      "-c", spec.sumocfg, "--collision.action", "warn", "--collision.mingap-factor", "0", "--no-step-log", "true"};
   if (!inputs.files.step_length_s && !hasOption(spec.sumo_args, "--step-length")) {
     args.push_back("--step-length");
     args.push_back("0.1");

@@ -5,12 +5,12 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/number_format.h"
 #include "plan/maneuver_planner.h"
 #include "sumo/ego_commands.h"
 #include "sumo/parking_area_xml.h"
-#include "sumo/sumo_pose.h"
 #include "sumo/sumo_bridge.h"
-#include "core/number_format.h"
+#include "sumo/sumo_pose.h"
 
 namespace hypark {
 
@@ -48,8 +48,9 @@ class Replay {
     r.max_angle_err_rad = std::max(r.max_angle_err_rad, dang);
     ++r.steps_compared;
     if (dpos <= tol_.position_m && dang <= tol_.angle_rad) return true;
-    r.first_divergence = "t = " + shortestNumber(t) + " s: SUMO reports the ego at (" + shortestNumber(p.x) + ", " + shortestNumber(p.y) + ", " +
-                         shortestNumber(angle) + " deg), the log has (" + shortestNumber(logged.x) + ", " + shortestNumber(logged.y) + ", " +
+    r.first_divergence = "t = " + shortestNumber(t) + " s: SUMO reports the ego at (" + shortestNumber(p.x) + ", " +
+                         shortestNumber(p.y) + ", " + shortestNumber(angle) + " deg), the log has (" +
+                         shortestNumber(logged.x) + ", " + shortestNumber(logged.y) + ", " +
                          shortestNumber(logged.angle_deg) + " deg)";
     return false;
   }
@@ -68,7 +69,8 @@ class Replay {
     const TakeOver& take = *log_.take_over;
     while (sumo.time_s() < take.t_s - 1e-9) sumo.step();
     if (!sumo.hasVehicle(ego_)) {
-      r.first_divergence = "t = " + shortestNumber(sumo.time_s()) + " s: the ego \"" + ego_ + "\" is not in the simulation at the take-over";
+      r.first_divergence = "t = " + shortestNumber(sumo.time_s()) + " s: the ego \"" + ego_ +
+                           "\" is not in the simulation at the take-over";
       return r;
     }
     if (!compare(sumo, take.t_s, take.start_sumo, r)) return r;
@@ -87,7 +89,8 @@ class Replay {
       }
       sumo.step();
       if (std::abs(sumo.time_s() - s.t_s) > 1e-9) {
-        r.first_divergence = "simulation time " + shortestNumber(sumo.time_s()) + " s where the log has " + shortestNumber(s.t_s) + " s";
+        r.first_divergence =
+            "simulation time " + shortestNumber(sumo.time_s()) + " s where the log has " + shortestNumber(s.t_s) + " s";
         return r;
       }
       for (const SumoCollision& c : sumo.collisions()) {
@@ -126,7 +129,8 @@ class Replay {
         const double err = std::hypot(end.x - take.goal.x, end.y - take.goal.y);
         if ((o.status == RunStatus::Parked || o.status == RunStatus::Exited) &&
             std::abs(err - o.final_pos_err_m) > tol_.position_m) {
-          r.first_divergence = "final position error " + shortestNumber(err) + " m, the log has " + shortestNumber(o.final_pos_err_m) + " m";
+          r.first_divergence = "final position error " + shortestNumber(err) + " m, the log has " +
+                               shortestNumber(o.final_pos_err_m) + " m";
           return r;
         }
       }
@@ -146,7 +150,8 @@ class Replay {
 ReplayReport replayRun(const RunRecord& log, bool gui, const ReplayTolerance& tolerance) {
   if (!log.header.scenario) throw SumoInputError("the log is not a hypark run log (its header has no scenario)");
   if (log.header.sumo_args.empty()) throw SumoInputError("the log does not say how SUMO was started (no sumo_args)");
-  if (!log.take_over) throw SumoInputError("the log has no take-over record: the run ended before hypark took the ego over");
+  if (!log.take_over)
+    throw SumoInputError("the log has no take-over record: the run ended before hypark took the ego over");
   Replay replay(log, tolerance);
   return replay.run(gui);
 }

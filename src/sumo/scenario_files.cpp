@@ -91,7 +91,8 @@ SumoConfigFiles readSumoConfig(const std::string& sumocfg) {
   c.route_files = fileList(optionValue(root, "route-files"), folder);
   c.additional_files = fileList(optionValue(root, "additional-files"), folder);
   std::error_code ec;
-  for (const std::vector<std::string>* list : std::initializer_list<const std::vector<std::string>*>{&nets, &c.route_files, &c.additional_files})
+  for (const std::vector<std::string>* list :
+       std::initializer_list<const std::vector<std::string>*>{&nets, &c.route_files, &c.additional_files})
     for (const std::string& f : *list)
       if (const std::string why = unreadable(f); !why.empty())
         throw SumoInputError(sumocfg + ": cannot read the listed file " + f + ": " + why);

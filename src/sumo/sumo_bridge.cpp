@@ -28,7 +28,9 @@ std::vector<Point2> planar(const libsumo::TraCIPositionVector& shape) {
 
 SumoBridge::SumoBridge(const std::vector<std::string>& args, bool gui) : session_(args, gui) {}
 
-double SumoBridge::endTime_s() const { return call([] { return libsumo::Simulation::getEndTime(); }); }
+double SumoBridge::endTime_s() const {
+  return call([] { return libsumo::Simulation::getEndTime(); });
+}
 std::vector<Point2> SumoBridge::netBoundary() const {
   return call([] { return planar(libsumo::Simulation::getNetBoundary()); });
 }
@@ -49,7 +51,9 @@ SumoRoadPosition SumoBridge::convertRoad(const Point2& p) const {
   });
 }
 
-std::vector<std::string> SumoBridge::vehicleIDs() const { return call([] { return libsumo::Vehicle::getIDList(); }); }
+std::vector<std::string> SumoBridge::vehicleIDs() const {
+  return call([] { return libsumo::Vehicle::getIDList(); });
+}
 bool SumoBridge::hasVehicle(const std::string& id) const {
   const std::vector<std::string> ids = vehicleIDs();
   return std::find(ids.begin(), ids.end(), id) != ids.end();
@@ -64,15 +68,27 @@ SumoPose SumoBridge::pose(const std::string& id) const {
     return SumoPose{p.x, p.y, libsumo::Vehicle::getAngle(id)};
   });
 }
-double SumoBridge::speed(const std::string& id) const { return call([&] { return libsumo::Vehicle::getSpeed(id); }); }
-double SumoBridge::accel(const std::string& id) const { return call([&] { return libsumo::Vehicle::getAccel(id); }); }
-double SumoBridge::decel(const std::string& id) const { return call([&] { return libsumo::Vehicle::getDecel(id); }); }
+double SumoBridge::speed(const std::string& id) const {
+  return call([&] { return libsumo::Vehicle::getSpeed(id); });
+}
+double SumoBridge::accel(const std::string& id) const {
+  return call([&] { return libsumo::Vehicle::getAccel(id); });
+}
+double SumoBridge::decel(const std::string& id) const {
+  return call([&] { return libsumo::Vehicle::getDecel(id); });
+}
 double SumoBridge::allowedSpeed(const std::string& id) const {
   return call([&] { return libsumo::Vehicle::getAllowedSpeed(id); });
 }
-double SumoBridge::length(const std::string& id) const { return call([&] { return libsumo::Vehicle::getLength(id); }); }
-double SumoBridge::width(const std::string& id) const { return call([&] { return libsumo::Vehicle::getWidth(id); }); }
-double SumoBridge::minGap(const std::string& id) const { return call([&] { return libsumo::Vehicle::getMinGap(id); }); }
+double SumoBridge::length(const std::string& id) const {
+  return call([&] { return libsumo::Vehicle::getLength(id); });
+}
+double SumoBridge::width(const std::string& id) const {
+  return call([&] { return libsumo::Vehicle::getWidth(id); });
+}
+double SumoBridge::minGap(const std::string& id) const {
+  return call([&] { return libsumo::Vehicle::getMinGap(id); });
+}
 std::pair<std::string, double> SumoBridge::leader(const std::string& id, double distance_m) const {
   return call([&] { return libsumo::Vehicle::getLeader(id, distance_m); });
 }
@@ -95,7 +111,9 @@ std::string SumoBridge::vehicleTypeID(const std::string& id) const {
   return call([&] { return libsumo::Vehicle::getTypeID(id); });
 }
 
-void SumoBridge::resume(const std::string& id) { call([&] { libsumo::Vehicle::resume(id); }); }
+void SumoBridge::resume(const std::string& id) {
+  call([&] { libsumo::Vehicle::resume(id); });
+}
 void SumoBridge::setLength(const std::string& id, double length_m) {
   call([&] { libsumo::Vehicle::setLength(id, length_m); });
 }
@@ -122,7 +140,9 @@ std::string SumoBridge::vTypeParameter(const std::string& type_id, const std::st
   return call([&] { return libsumo::VehicleType::getParameter(type_id, key); });
 }
 
-std::vector<std::string> SumoBridge::laneIDs() const { return call([] { return libsumo::Lane::getIDList(); }); }
+std::vector<std::string> SumoBridge::laneIDs() const {
+  return call([] { return libsumo::Lane::getIDList(); });
+}
 std::vector<Point2> SumoBridge::laneShape(const std::string& lane_id) const {
   return call([&] { return planar(libsumo::Lane::getShape(lane_id)); });
 }
@@ -133,7 +153,9 @@ double SumoBridge::laneLength(const std::string& lane_id) const {
   return call([&] { return libsumo::Lane::getLength(lane_id); });
 }
 
-std::vector<std::string> SumoBridge::polygonIDs() const { return call([] { return libsumo::Polygon::getIDList(); }); }
+std::vector<std::string> SumoBridge::polygonIDs() const {
+  return call([] { return libsumo::Polygon::getIDList(); });
+}
 std::string SumoBridge::polygonType(const std::string& id) const {
   return call([&] { return libsumo::Polygon::getType(id); });
 }

@@ -1,5 +1,4 @@
 #include "sumo/sumo_files_writer.h"
-#include "core/number_format.h"
 
 #include <sys/wait.h>
 
@@ -13,20 +12,34 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/number_format.h"
+
 namespace hypark {
 
 std::string sumoConfigXml(const SumoConfigXml& c) {
   return std::string(c.xml_declaration ? "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" : "") +
          "<configuration>\n"
          "    <input>\n"
-         "        <net-file value=\"" + c.net_file + "\"/>\n"
-         "        <route-files value=\"" + c.route_files + "\"/>\n"
-         "        <additional-files value=\"" + c.additional_files + "\"/>\n"
+         "        <net-file value=\"" +
+         c.net_file +
+         "\"/>\n"
+         "        <route-files value=\"" +
+         c.route_files +
+         "\"/>\n"
+         "        <additional-files value=\"" +
+         c.additional_files +
+         "\"/>\n"
          "    </input>\n"
          "    <time>\n"
-         "        <begin value=\"" + std::to_string(c.begin_s) + "\"/>\n"
-         "        <end value=\"" + std::to_string(c.end_s) + "\"/>\n"
-         "        <step-length value=\"" + shortestNumber(c.step_length_s) + "\"/>\n"
+         "        <begin value=\"" +
+         std::to_string(c.begin_s) +
+         "\"/>\n"
+         "        <end value=\"" +
+         std::to_string(c.end_s) +
+         "\"/>\n"
+         "        <step-length value=\"" +
+         shortestNumber(c.step_length_s) +
+         "\"/>\n"
          "    </time>\n"
          "    <report>\n"
          "        <no-step-log value=\"true\"/>\n"

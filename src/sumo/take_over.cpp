@@ -12,7 +12,8 @@ namespace hypark {
 std::optional<std::string> waitForTakeOver(RunStepper& stepper, const ScenarioSpec& spec,
                                            const std::vector<RouteVehicle>& vehicles) {
   const SumoBridge& sumo = stepper.sumo();
-  const auto ego = std::find_if(vehicles.begin(), vehicles.end(), [&](const RouteVehicle& v) { return v.id == spec.ego; });
+  const auto ego =
+      std::find_if(vehicles.begin(), vehicles.end(), [&](const RouteVehicle& v) { return v.id == spec.ego; });
   const double due = spec.take_over_at_s.value_or(std::isfinite(ego->depart_s) ? ego->depart_s : 0.0);
   const double deadline = due + spec.execution.parked_wait_s;
   while (!(sumo.hasVehicle(spec.ego) && sumo.time_s() >= (spec.take_over_at_s ? *spec.take_over_at_s - 1e-9 : 0.0))) {

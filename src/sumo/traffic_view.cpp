@@ -42,8 +42,9 @@ double segmentFootprintDistance(const Point2& a, const Point2& b, const Footprin
 
 }  // namespace
 
-std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m, const std::string& ego_id,
-                                        const std::set<std::string>& static_ids, bool trust_following) {
+std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m,
+                                        const std::string& ego_id, const std::set<std::string>& static_ids,
+                                        bool trust_following) {
   std::vector<MovingVehicle> out;
   for (const std::string& id : sumo.vehicleIDs()) {
     if (id == ego_id || static_ids.count(id)) continue;

@@ -22,8 +22,9 @@ inline constexpr double kPredictionSample_s = 0.25;
 /// their footprints and velocities as SUMO reports them now, and how they
 /// may move: speeding up to their allowed speed, or, for a driver whose
 /// leader is the ego when `trust_following` holds, no farther than its gap.
-std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m, const std::string& ego_id,
-                                        const std::set<std::string>& static_ids, bool trust_following = true);
+std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m,
+                                        const std::string& ego_id, const std::set<std::string>& static_ids,
+                                        bool trust_following = true);
 
 /// The same vehicles as the log and the step records keep them.
 std::vector<NearbyVehicle> asNearby(const std::vector<MovingVehicle>& vehicles);

@@ -47,12 +47,12 @@ void expectSame(const BatchRow& a, const BatchRow& b) {
   EXPECT_EQ(a.status(), b.status());
   EXPECT_EQ(a.outcome.reason, b.outcome.reason);
   for (const auto f : {&RunOutcome::plan_ms, &RunOutcome::length_m, &RunOutcome::maneuver_s, &RunOutcome::duration_s,
-                       &RunOutcome::final_pos_err_m,
-                       &RunOutcome::final_heading_err_deg, &RunOutcome::min_clearance_m, &RunOutcome::yield_s,
-                       &RunOutcome::lane_blocked_s})
+                       &RunOutcome::final_pos_err_m, &RunOutcome::final_heading_err_deg, &RunOutcome::min_clearance_m,
+                       &RunOutcome::yield_s, &RunOutcome::lane_blocked_s})
     EXPECT_TRUE(sameBits(a.outcome.*f, b.outcome.*f)) << a.outcome.*f << " vs " << b.outcome.*f;
   EXPECT_TRUE(sameBits(a.wall_s, b.wall_s)) << a.wall_s << " vs " << b.wall_s;
-  for (const auto f : {&RunOutcome::cusps, &RunOutcome::collisions_hypark, &RunOutcome::collisions_sumo, &RunOutcome::replans})
+  for (const auto f :
+       {&RunOutcome::cusps, &RunOutcome::collisions_hypark, &RunOutcome::collisions_sumo, &RunOutcome::replans})
     EXPECT_EQ(a.outcome.*f, b.outcome.*f);
   EXPECT_EQ(a.max_rss_kb, b.max_rss_kb);
   EXPECT_EQ(a.log_file, b.log_file);
@@ -229,8 +229,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
 
   std::string after_quote = ok;
   after_quote.replace(after_quote.find(",default,") + 1, 7, "\"default\"x");
-  EXPECT_EQ(errorOf(h + after_quote),
-            "out/results.csv:2: unexpected character after the closing quote of field 18");
+  EXPECT_EQ(errorOf(h + after_quote), "out/results.csv:2: unexpected character after the closing quote of field 18");
 
   // Some family parameters but not all: the empty numbers do not parse.
   std::string partial = ok;

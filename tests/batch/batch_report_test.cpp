@@ -58,31 +58,99 @@ BatchRow make(const Spec& s) {
 std::vector<BatchRow> sampleRows() {
   std::vector<Spec> s{
       // lotA / fast
-      {.family = "lotA", .config = "fast", .status = "parked", .plan_ms = 10, .length_m = 12, .cusps = 1,
-       .maneuver_s = 20, .yield_s = 0, .occupancy = 0.3, .seed = 1},
-      {.family = "lotA", .config = "fast", .status = "parked", .plan_ms = 20, .length_m = 14, .cusps = 3,
-       .maneuver_s = 30, .yield_s = 2, .occupancy = 0.3, .seed = 2},
+      {.family = "lotA",
+       .config = "fast",
+       .status = "parked",
+       .plan_ms = 10,
+       .length_m = 12,
+       .cusps = 1,
+       .maneuver_s = 20,
+       .yield_s = 0,
+       .occupancy = 0.3,
+       .seed = 1},
+      {.family = "lotA",
+       .config = "fast",
+       .status = "parked",
+       .plan_ms = 20,
+       .length_m = 14,
+       .cusps = 3,
+       .maneuver_s = 30,
+       .yield_s = 2,
+       .occupancy = 0.3,
+       .seed = 2},
       {.family = "lotA", .config = "fast", .status = "no_plan", .plan_ms = 100, .occupancy = 0.7, .seed = 1},
       {.family = "lotA", .config = "fast", .status = "crashed", .occupancy = 0.7, .seed = 2},
       // lotA / slow
-      {.family = "lotA", .config = "slow", .status = "parked", .plan_ms = 40, .length_m = 11, .cusps = 2,
-       .maneuver_s = 25, .yield_s = 1, .occupancy = 0.3, .seed = 1, .coll_hypark = 1},
-      {.family = "lotA", .config = "slow", .status = "collision", .plan_ms = 50, .length_m = 99, .cusps = 9,
-       .occupancy = 0.3, .seed = 2, .coll_hypark = 2, .coll_sumo = 1},
-      {.family = "lotA", .config = "slow", .status = "parked", .plan_ms = 60, .length_m = 13, .cusps = 0,
-       .maneuver_s = 22, .yield_s = 3, .occupancy = 0.7, .solvable = false, .seed = 1},
+      {.family = "lotA",
+       .config = "slow",
+       .status = "parked",
+       .plan_ms = 40,
+       .length_m = 11,
+       .cusps = 2,
+       .maneuver_s = 25,
+       .yield_s = 1,
+       .occupancy = 0.3,
+       .seed = 1,
+       .coll_hypark = 1},
+      {.family = "lotA",
+       .config = "slow",
+       .status = "collision",
+       .plan_ms = 50,
+       .length_m = 99,
+       .cusps = 9,
+       .occupancy = 0.3,
+       .seed = 2,
+       .coll_hypark = 2,
+       .coll_sumo = 1},
+      {.family = "lotA",
+       .config = "slow",
+       .status = "parked",
+       .plan_ms = 60,
+       .length_m = 13,
+       .cusps = 0,
+       .maneuver_s = 22,
+       .yield_s = 3,
+       .occupancy = 0.7,
+       .solvable = false,
+       .seed = 1},
       {.family = "lotA", .config = "slow", .status = "timeout", .occupancy = 0.7, .solvable = false, .seed = 2},
       // listed scenarios
-      {.scenario = "perp_lot", .config = "fast", .status = "exited", .plan_ms = 5, .length_m = 8, .cusps = 0,
-       .maneuver_s = 10, .yield_s = 0.5},
-      {.scenario = "tight_lot", .config = "fast", .status = "parked", .plan_ms = 7, .length_m = 9, .cusps = 4,
-       .maneuver_s = 12, .yield_s = 1.5},
+      {.scenario = "perp_lot",
+       .config = "fast",
+       .status = "exited",
+       .plan_ms = 5,
+       .length_m = 8,
+       .cusps = 0,
+       .maneuver_s = 10,
+       .yield_s = 0.5},
+      {.scenario = "tight_lot",
+       .config = "fast",
+       .status = "parked",
+       .plan_ms = 7,
+       .length_m = 9,
+       .cusps = 4,
+       .maneuver_s = 12,
+       .yield_s = 1.5},
       {.scenario = "perp_lot", .config = "slow", .status = "blocked", .plan_ms = 3.25},
       // lotB / fast
-      {.family = "lotB", .config = "fast", .status = "parked", .plan_ms = 1, .length_m = 6, .cusps = 2,
-       .maneuver_s = 8, .occupancy = 0.5, .aisle_width_m = 5.0},
-      {.family = "lotB", .config = "fast", .status = "parked", .plan_ms = 2, .length_m = 7, .cusps = 2,
-       .maneuver_s = 9, .occupancy = 0.5, .aisle_width_m = 6.5},
+      {.family = "lotB",
+       .config = "fast",
+       .status = "parked",
+       .plan_ms = 1,
+       .length_m = 6,
+       .cusps = 2,
+       .maneuver_s = 8,
+       .occupancy = 0.5,
+       .aisle_width_m = 5.0},
+      {.family = "lotB",
+       .config = "fast",
+       .status = "parked",
+       .plan_ms = 2,
+       .length_m = 7,
+       .cusps = 2,
+       .maneuver_s = 9,
+       .occupancy = 0.5,
+       .aisle_width_m = 6.5},
   };
   std::vector<BatchRow> rows;
   for (const Spec& x : s) rows.push_back(make(x));
@@ -125,23 +193,25 @@ TEST(BatchReportTest, AllFamiliesTableByConfiguration) {
   // successful lengths 6 7 8 9 12 14 -> 8.5; cusps 0 1 2 2 3 4 -> 2; maneuver 8 9 10 12 20 30 -> 11;
   // yield 0 0 0 0.5 1.5 2 -> 0.25.
   // slow: plan 3.25 40 50 60 -> median 45, p95 rank 4 -> 60; solvable runs: 3, one succeeded.
-  EXPECT_EQ(section(md, "## All families"),
-            "## All families\n\n" + kTableHead +
-                "| fast | 8 | 6/8 (75.0%) | 6/8 (75.0%) | 7.00 | 100.00 | 8.50 | 2.0 | 11.00 | 0.25 | 0 | 0 | 1 | 0 |\n"
-                "| slow | 5 | 2/5 (40.0%) | 1/3 (33.3%) | 45.00 | 60.00 | 12.00 | 1.0 | 23.50 | 2.00 | 3 | 1 | 0 | 1 |\n\n");
+  EXPECT_EQ(
+      section(md, "## All families"),
+      "## All families\n\n" + kTableHead +
+          "| fast | 8 | 6/8 (75.0%) | 6/8 (75.0%) | 7.00 | 100.00 | 8.50 | 2.0 | 11.00 | 0.25 | 0 | 0 | 1 | 0 |\n"
+          "| slow | 5 | 2/5 (40.0%) | 1/3 (33.3%) | 45.00 | 60.00 | 12.00 | 1.0 | 23.50 | 2.00 | 3 | 1 | 0 | 1 |\n\n");
 }
 
 TEST(BatchReportTest, GeneratedFamilySectionListsVaryingParameters) {
   const std::string md = summaryMarkdown(sampleRows(), "t");
-  EXPECT_EQ(section(md, "## Family lotA"),
-            "## Family lotA\n\n"
-            "- runs: 8 over 2 scenarios and 2 seeds\n"
-            "- varying: occupancy 0.3, 0.7; family_seed 1, 2\n"
-            "- fixed: layout perpendicular; rows 2; spaces_per_row 10; space_width_m 2.6; space_length_m 5.3; "
-            "aisle_width_m 6.5; goal_space -1; maneuver park_in; traffic_per_hour 0\n\n" +
-                kTableHead +
-                "| fast | 4 | 2/4 (50.0%) | 2/4 (50.0%) | 20.00 | 100.00 | 13.00 | 2.0 | 25.00 | 1.00 | 0 | 0 | 1 | 0 |\n"
-                "| slow | 4 | 2/4 (50.0%) | 1/2 (50.0%) | 50.00 | 60.00 | 12.00 | 1.0 | 23.50 | 2.00 | 3 | 1 | 0 | 1 |\n\n");
+  EXPECT_EQ(
+      section(md, "## Family lotA"),
+      "## Family lotA\n\n"
+      "- runs: 8 over 2 scenarios and 2 seeds\n"
+      "- varying: occupancy 0.3, 0.7; family_seed 1, 2\n"
+      "- fixed: layout perpendicular; rows 2; spaces_per_row 10; space_width_m 2.6; space_length_m 5.3; "
+      "aisle_width_m 6.5; goal_space -1; maneuver park_in; traffic_per_hour 0\n\n" +
+          kTableHead +
+          "| fast | 4 | 2/4 (50.0%) | 2/4 (50.0%) | 20.00 | 100.00 | 13.00 | 2.0 | 25.00 | 1.00 | 0 | 0 | 1 | 0 |\n"
+          "| slow | 4 | 2/4 (50.0%) | 1/2 (50.0%) | 50.00 | 60.00 | 12.00 | 1.0 | 23.50 | 2.00 | 3 | 1 | 0 | 1 |\n\n");
   EXPECT_NE(section(md, "## Family lotB").find("- varying: aisle_width_m 5, 6.5\n"), std::string::npos) << md;
 }
 
@@ -215,7 +285,8 @@ TEST(BatchReportTest, PlanTimePlotHasOneSeriesPerConfiguration) {
   EXPECT_EQ(texts(doc, "//*[@data-config='fast']/title"),
             std::vector<std::string>{"fast: 7 runs, median 7.00 ms, p95 100.00 ms"});
   EXPECT_EQ(texts(doc, "//*[@class='legend-entry']/text"), (std::vector<std::string>{"fast", "slow"}));
-  EXPECT_EQ(texts(doc, "//*[@class='y-axis']/text"), (std::vector<std::string>{"1", "2", "5", "10", "20", "50", "100"}));
+  EXPECT_EQ(texts(doc, "//*[@class='y-axis']/text"),
+            (std::vector<std::string>{"1", "2", "5", "10", "20", "50", "100"}));
 }
 
 TEST(BatchReportTest, PlanTimePlotUsesALinearAxisForANarrowRange) {

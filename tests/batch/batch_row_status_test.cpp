@@ -1,20 +1,19 @@
 // Tests of a batch row's status column: a run's own status, or crashed /
 // timeout for a run the batch had to stop; read back exactly as written.
-#include "scenario/batch_row.h"
-
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "batch/batch_csv.h"
 #include "io/input_error.h"
+#include "scenario/batch_row.h"
 
 namespace hypark {
 namespace {
 
 TEST(BatchRowStatus, EveryStatusReadsBack) {
-  for (const std::string text : {"parked", "exited", "no_plan", "blocked", "collision", "error", "interrupted",
-                                 "crashed", "timeout"}) {
+  for (const std::string text :
+       {"parked", "exited", "no_plan", "blocked", "collision", "error", "interrupted", "crashed", "timeout"}) {
     BatchRow r;
     ASSERT_TRUE(r.setStatus(text)) << text;
     EXPECT_EQ(r.status(), text);
@@ -47,7 +46,8 @@ TEST(BatchRowStatus, AnUnknownStatusInTheCsvNamesTheLineAndColumn) {
     parseCsv(csvHeader() + row, "out/results.csv");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "out/results.csv:2: column status: 'landed' is not a run status, crashed or timeout");
+    EXPECT_EQ(std::string(e.what()),
+              "out/results.csv:2: column status: 'landed' is not a run status, crashed or timeout");
   }
 }
 

@@ -51,9 +51,7 @@ struct Scratch : test::ScratchDir {
 /// A scratch copy of the shipped angled lot (files angled.sumocfg,
 /// angled.net.xml, angled.add.xml, angled.rou.xml, scenario.pbtxt).
 struct Lot : Scratch {
-  Lot() : Scratch("lot") {
-    fs::copy(shippedScenario("angled_lot"), dir(), fs::copy_options::recursive);
-  }
+  Lot() : Scratch("lot") { fs::copy(shippedScenario("angled_lot"), dir(), fs::copy_options::recursive); }
   void replace(const std::string& f, const std::string& from, const std::string& to) const {
     std::string s = slurp(path(f));
     const auto at = s.find(from);
@@ -259,7 +257,8 @@ TEST(BadInput, TpcapSelfIntersectingObstacle) {
 TEST(BadInput, EmptyLog) {
   Scratch s("log_empty");
   const std::string log = s.write("run.log", "");
-  for (const std::string& cmd : std::vector<std::string>{"inspect ", "replay ", "render --svg " + s.path("x.svg") + " "})
+  for (const std::string& cmd :
+       std::vector<std::string>{"inspect ", "replay ", "render --svg " + s.path("x.svg") + " "})
     expectOneLineError(runHypark(cmd + log), 1, {log, "log is empty"});
   EXPECT_FALSE(fs::exists(s.path("x.svg")));
 }
@@ -298,28 +297,30 @@ TEST(BadInput, NegativeEgoWheelbase) {
 TEST(BadInput, MaximumSteeringAngleZero) {
   Lot lot;
   lot.replace("angled.rou.xml", "value=\"43\"", "value=\"0\"");
-  expectOneLineError(lot.run(), 1, {lot.path("angled.rou.xml"), "hypark.maxSteerAngle", "value=\"0\"", "(0, 90) degrees"});
+  expectOneLineError(lot.run(), 1,
+                     {lot.path("angled.rou.xml"), "hypark.maxSteerAngle", "value=\"0\"", "(0, 90) degrees"});
 }
 
 TEST(BadInput, MaximumSteeringAngleNinety) {
   Lot lot;
   lot.replace("angled.rou.xml", "value=\"43\"", "value=\"90\"");
-  expectOneLineError(lot.run(), 1, {lot.path("angled.rou.xml"), "hypark.maxSteerAngle", "value=\"90\"", "(0, 90) degrees"});
+  expectOneLineError(lot.run(), 1,
+                     {lot.path("angled.rou.xml"), "hypark.maxSteerAngle", "value=\"90\"", "(0, 90) degrees"});
 }
 
 TEST(BadInput, ProblemFileSteeringNinetyDegrees) {
   Scratch s("problem_steer");
-  const std::string problem =
-      s.write("p.pbtxt", "start { x: 0 y: 0 } goal { x: 5 y: 0 }\n"
-                         "vehicle { wheelbase_m: 2.8 width_m: 1.9 max_steer_rad: 1.5707963267948966 }\n");
+  const std::string problem = s.write("p.pbtxt",
+                                      "start { x: 0 y: 0 } goal { x: 5 y: 0 }\n"
+                                      "vehicle { wheelbase_m: 2.8 width_m: 1.9 max_steer_rad: 1.5707963267948966 }\n");
   expectOneLineError(runHypark("plan --problem " + problem), 1, {problem, "vehicle.max_steer_rad"});
 }
 
 TEST(BadInput, ProblemFileZeroWidth) {
   Scratch s("problem_width");
-  const std::string problem =
-      s.write("p.pbtxt", "start { x: 0 y: 0 } goal { x: 5 y: 0 }\n"
-                         "vehicle { wheelbase_m: 2.8 width_m: 0 max_steer_rad: 0.6 }\n");
+  const std::string problem = s.write("p.pbtxt",
+                                      "start { x: 0 y: 0 } goal { x: 5 y: 0 }\n"
+                                      "vehicle { wheelbase_m: 2.8 width_m: 0 max_steer_rad: 0.6 }\n");
   expectOneLineError(runHypark("plan --problem " + problem), 1, {problem, "vehicle.width_m"});
 }
 
@@ -361,9 +362,10 @@ TEST(BadInput, AZeroAreaFilledSumoPolygonIsAWallTheEgoPlansAround) {
 
 TEST(BadInput, SelfIntersectingScenarioBoundary) {
   Lot lot;
-  lot.replace("scenario.pbtxt",
-              "boundary { x: 12 y: -10.5 } boundary { x: 53 y: -10.5 } boundary { x: 53 y: 4.5 } boundary { x: 12 y: 4.5 }",
-              "boundary { x: 12 y: -10.5 } boundary { x: 53 y: 4.5 } boundary { x: 53 y: -10.5 } boundary { x: 12 y: 4.5 }");
+  lot.replace(
+      "scenario.pbtxt",
+      "boundary { x: 12 y: -10.5 } boundary { x: 53 y: -10.5 } boundary { x: 53 y: 4.5 } boundary { x: 12 y: 4.5 }",
+      "boundary { x: 12 y: -10.5 } boundary { x: 53 y: 4.5 } boundary { x: 53 y: -10.5 } boundary { x: 12 y: 4.5 }");
   expectOneLineError(lot.run(), 1, {lot.path("scenario.pbtxt"), "boundary is self-intersecting"});
 }
 
@@ -399,10 +401,11 @@ TEST(BadInput, ATpcapCaseFarFromTheOriginPlansAsNearIt) {
 TEST(BadInput, StartInCollisionIsNoManeuverNamingTheStart) {
   Scratch s("start_hit");
   const std::string problem =
-      s.write("hit.pbtxt", "start { x: 0 y: 0 theta: 0 } goal { x: 12 y: 0 theta: 0 }\n"
-                           "world { bounds { min_x: -10 min_y: -10 max_x: 30 max_y: 10 }\n"
-                           "  obstacles { kind: POLYGON id: 'post' points { x: 1 y: -0.2 } points { x: 1.4 y: -0.2 }\n"
-                           "              points { x: 1.4 y: 0.2 } points { x: 1 y: 0.2 } } }\n");
+      s.write("hit.pbtxt",
+              "start { x: 0 y: 0 theta: 0 } goal { x: 12 y: 0 theta: 0 }\n"
+              "world { bounds { min_x: -10 min_y: -10 max_x: 30 max_y: 10 }\n"
+              "  obstacles { kind: POLYGON id: 'post' points { x: 1 y: -0.2 } points { x: 1.4 y: -0.2 }\n"
+              "              points { x: 1.4 y: 0.2 } points { x: 1 y: 0.2 } } }\n");
   const CommandRun r = runHypark("plan --problem " + problem);
   // An outcome, not an error: one line on stdout, nothing on stderr.
   EXPECT_EQ(r.status, 2) << r.err;
@@ -416,8 +419,9 @@ TEST(BadInput, StartInCollisionIsNoManeuverNamingTheStart) {
 TEST(BadInput, GoalFootprintOutOfTheBoundsIsNoManeuverSayingSo) {
   // The goal position is inside the bounds, the car at it is not.
   Scratch s("goal_edge");
-  const std::string problem = s.write("edge.pbtxt", "start { x: 0 y: 0 } goal { x: 29 y: 0 }\n"
-                                                    "world { bounds { min_x: -10 min_y: -10 max_x: 30 max_y: 10 } }\n");
+  const std::string problem = s.write("edge.pbtxt",
+                                      "start { x: 0 y: 0 } goal { x: 29 y: 0 }\n"
+                                      "world { bounds { min_x: -10 min_y: -10 max_x: 30 max_y: 10 } }\n");
   const CommandRun r = runHypark("plan --problem " + problem);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(r.err, "");
@@ -428,8 +432,9 @@ TEST(BadInput, GoalFootprintOutOfTheBoundsIsNoManeuverSayingSo) {
 
 TEST(BadInput, GoalOutsideTheProblemBounds) {
   Scratch s("goal_out");
-  const std::string problem = s.write("out.pbtxt", "start { x: 0 y: 0 } goal { x: 45 y: 0 }\n"
-                                                   "world { bounds { min_x: -10 min_y: -10 max_x: 30 max_y: 10 } }\n");
+  const std::string problem = s.write("out.pbtxt",
+                                      "start { x: 0 y: 0 } goal { x: 45 y: 0 }\n"
+                                      "world { bounds { min_x: -10 min_y: -10 max_x: 30 max_y: 10 } }\n");
   expectOneLineError(runHypark("plan --problem " + problem), 1, {problem, "goal (45, 0) is outside world.bounds"});
 }
 
@@ -524,8 +529,7 @@ TEST(BadOutput, BatchOutputUnderARegularFile) {
   Scratch s("batch_notdir");
   const std::string spec = s.write("spec.pbtxt", "scenarios: \"" + shippedScenario("angled_lot") + "\"\n");
   const std::string file = s.write("file", "x");
-  expectOneLineError(runHypark("batch " + spec + " --output " + file + "/out"), 3,
-                     {file + "/out", "Not a directory"});
+  expectOneLineError(runHypark("batch " + spec + " --output " + file + "/out"), 3, {file + "/out", "Not a directory"});
 }
 
 TEST(BadOutput, MergeOutputUnderARegularFile) {

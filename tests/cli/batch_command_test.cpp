@@ -28,7 +28,6 @@ using test::runHypark;
 using test::shippedScenario;
 using test::tempPath;
 
-
 /// A batch's scratch folder: its spec and its output folder.
 struct BatchDir : test::ScratchDir {
   explicit BatchDir(const std::string& name) : ScratchDir("hypark_batch_" + name) {}
@@ -81,7 +80,8 @@ TEST(Batch, ASmallBatchWritesEveryRowTheReportAndThePlots) {
   ASSERT_EQ(rows.size(), 12u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i].index, static_cast<int>(i));  // in run order
-    EXPECT_TRUE(rows[i].status() == "parked" || rows[i].status() == "exited") << rows[i].run_id << ": " << rows[i].outcome.reason;
+    EXPECT_TRUE(rows[i].status() == "parked" || rows[i].status() == "exited")
+        << rows[i].run_id << ": " << rows[i].outcome.reason;
     EXPECT_TRUE(fs::exists(d.out() + "/" + rows[i].log_file)) << rows[i].log_file;
   }
   EXPECT_EQ(rows[0].family, "");

@@ -50,10 +50,11 @@ TEST(BatchSignal, SigtermKeepsFinishedRowsDropsRunsInFlightAndTheBatchResumesExa
   const std::string out = dir + "/out", spec = dir + "/spec.pbtxt";
   // 8 runs, two at a time; 10 ms of wall time after every simulation step
   // makes each run last a few seconds, so runs are in flight at the signal.
-  std::ofstream(spec) << "scenarios: \"" << shippedScenario("angled_lot") << "\"\n"
-                      << "seeds: 1 seeds: 2 seeds: 3 seeds: 4 seeds: 5 seeds: 6 seeds: 7 seeds: 8\n"
-                      << "configs { name: \"cprm\" planner { k: 1 } extra_args: \"--test-step-delay-ms\" extra_args: \"10\" }\n"
-                      << "jobs: 2\n";
+  std::ofstream(spec)
+      << "scenarios: \"" << shippedScenario("angled_lot") << "\"\n"
+      << "seeds: 1 seeds: 2 seeds: 3 seeds: 4 seeds: 5 seeds: 6 seeds: 7 seeds: 8\n"
+      << "configs { name: \"cprm\" planner { k: 1 } extra_args: \"--test-step-delay-ms\" extra_args: \"10\" }\n"
+      << "jobs: 2\n";
   const std::string csv = out + "/results.csv";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "core/number_format.h"
 #include "io/log_reader.h"
 #include "support/hypark_command.h"
-#include "core/number_format.h"
 
 namespace hypark {
 namespace {
@@ -27,7 +27,8 @@ using test::tempPath;
 
 std::string pose(const pb::Pose2& p) {
   std::string out = "(";  // not `"(" + std::string`: GCC 12's -Wrestrict false positive
-  out += fixedNumber(p.x(), 2) + ", " + fixedNumber(p.y(), 2) + ", " + fixedNumber(p.theta() * 180.0 / M_PI, 1) + " deg)";
+  out +=
+      fixedNumber(p.x(), 2) + ", " + fixedNumber(p.y(), 2) + ", " + fixedNumber(p.theta() * 180.0 / M_PI, 1) + " deg)";
   return out;
 }
 
@@ -95,18 +96,18 @@ TEST_F(InspectRunLog, SummaryShowsHeaderCountsTakeOverPlansAndOutcome) {
   EXPECT_NE(lineStarting(out, "  command line: ").find("run "), std::string::npos);
   EXPECT_EQ(lineStarting(out, "  scenario: "), "  scenario: garage, seed 1");
   EXPECT_NE(lineStarting(out, "  sumo options: ").find("--collision.action warn"), std::string::npos);
-  EXPECT_EQ(lineStarting(out, "records: "),
-            "records: " + std::to_string(log.records.size()) + " (1 header, " + std::to_string(counts[R::kWorld]) +
-                " world, " + std::to_string(counts[R::kPlan]) + " plan, 1 take_over, " +
-                std::to_string(counts[R::kTrajectory]) + " trajectory, " + std::to_string(counts[R::kStep]) +
-                " step, 1 outcome)");
+  EXPECT_EQ(lineStarting(out, "records: "), "records: " + std::to_string(log.records.size()) + " (1 header, " +
+                                                std::to_string(counts[R::kWorld]) + " world, " +
+                                                std::to_string(counts[R::kPlan]) + " plan, 1 take_over, " +
+                                                std::to_string(counts[R::kTrajectory]) + " trajectory, " +
+                                                std::to_string(counts[R::kStep]) + " step, 1 outcome)");
 
   const pb::TakeOver& t = log.records[1].take_over();
   ASSERT_TRUE(log.records[1].has_take_over());
-  EXPECT_EQ(lineStarting(out, "  take_over "),
-            "  take_over at t " + fixedNumber(t.t_s(), 2) + " s: start " + pose(t.start()) + ", " +
-                fixedNumber(t.speed_mps(), 2) + " m/s" + (t.was_parked() ? ", parked" : "") + "; goal " + pose(t.goal()) +
-                " " + t.goal_description());
+  EXPECT_EQ(lineStarting(out, "  take_over "), "  take_over at t " + fixedNumber(t.t_s(), 2) + " s: start " +
+                                                   pose(t.start()) + ", " + fixedNumber(t.speed_mps(), 2) + " m/s" +
+                                                   (t.was_parked() ? ", parked" : "") + "; goal " + pose(t.goal()) +
+                                                   " " + t.goal_description());
   EXPECT_TRUE(t.was_parked());  // the garage's ego starts in its space
   EXPECT_NE(t.goal_description().find("garage_aisle_0"), std::string::npos) << t.goal_description();
 
@@ -124,8 +125,8 @@ TEST_F(InspectRunLog, SummaryShowsHeaderCountsTakeOverPlansAndOutcome) {
   EXPECT_EQ(o.status(), "exited");
   EXPECT_EQ(lineStarting(out, "  outcome: "),
             "  outcome: exited, length " + fixedNumber(o.length_m(), 2) + " m, cusps " + std::to_string(o.cusps()) +
-                ", maneuver " + fixedNumber(o.maneuver_s(), 2) + " s, yield " + fixedNumber(o.yield_s(), 2) + " s, replans " +
-                std::to_string(o.replans()) + ", collisions 0 hypark / 0 sumo, final error " +
+                ", maneuver " + fixedNumber(o.maneuver_s(), 2) + " s, yield " + fixedNumber(o.yield_s(), 2) +
+                " s, replans " + std::to_string(o.replans()) + ", collisions 0 hypark / 0 sumo, final error " +
                 fixedNumber(o.final_pos_err_m(), 2) + " m / " + fixedNumber(o.final_heading_err_deg(), 1) + " deg");
   EXPECT_EQ(out.find("warning"), std::string::npos) << out;
   // The order: header, counts, then the records' lines in file order.
@@ -150,8 +151,8 @@ TEST_F(InspectRunLog, JsonPrintsOneLinePerRecord) {
   EXPECT_EQ(outcome["status"], "exited");
   EXPECT_DOUBLE_EQ(outcome["length_m"].get<double>(), log.records.back().outcome().length_m());
   // Every field is printed, defaults included (.proto names).
-  for (const char* key : {"reason", "cusps", "maneuver_s", "yield_s", "replans", "collisions_hypark",
-                          "collisions_sumo", "final_pos_err_m", "final_heading_err_deg"})
+  for (const char* key : {"reason", "cusps", "maneuver_s", "yield_s", "replans", "collisions_hypark", "collisions_sumo",
+                          "final_pos_err_m", "final_heading_err_deg"})
     EXPECT_TRUE(outcome.contains(key)) << key;
   const nlohmann::json step = nlohmann::json::parse(json[json.size() / 2])["step"];
   for (const char* key : {"t_s", "commanded", "reported", "speed_mps", "gear", "holding", "events", "nearby"})

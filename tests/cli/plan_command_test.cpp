@@ -31,9 +31,9 @@ TEST(PlanCommand, ExampleWithJsonSvgAndLog) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["solved"].get<bool>());
   EXPECT_EQ(j["status"], "solved");
-  for (const char* key : {"plan_ms", "length_m", "cusps", "reverse_length_m", "min_clearance_m", "max_curvature", "k",
-                          "input_lengths_m", "input_cusps", "best_input_cost", "hybrid_cost", "duration_s",
-                          "min_stroke_m", "shortcut"})
+  for (const char* key :
+       {"plan_ms", "length_m", "cusps", "reverse_length_m", "min_clearance_m", "max_curvature", "k", "input_lengths_m",
+        "input_cusps", "best_input_cost", "hybrid_cost", "duration_s", "min_stroke_m", "shortcut"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["k"], 3);
   EXPECT_EQ(j["input_lengths_m"].size(), 3u);
@@ -111,7 +111,8 @@ TEST(PlanCommand, BadFlagsExitOne) {
   EXPECT_EQ(hypark("plan --example reverse-in --w-cusp -3").status, 1);
   EXPECT_EQ(hypark("plan").status, 1);  // no problem given
   // Weights that leave no cost per metre, and a negative stroke: one line naming the flag.
-  for (const auto& [flags, name] : {std::pair{"--w-time 0 --w-length 0", "w-time"}, {"--w-time nan", "w-time"},
+  for (const auto& [flags, name] : {std::pair{"--w-time 0 --w-length 0", "w-time"},
+                                    {"--w-time nan", "w-time"},
                                     {"--min-stroke-m -0.5", "min-stroke-m"}}) {
     const CommandRun r = hypark(std::string("plan --example reverse-in ") + flags);
     EXPECT_EQ(r.status, 1) << flags;

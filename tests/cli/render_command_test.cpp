@@ -69,8 +69,7 @@ class RenderCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     log_ = tempPath("render_run.log");
-    const auto r =
-        runHypark("run " + test::shippedScenario("perpendicular_lot") + " --log " + log_);
+    const auto r = runHypark("run " + test::shippedScenario("perpendicular_lot") + " --log " + log_);
     // Whatever the outcome (parked, or blocked by traffic: exit 2), the log is what is drawn.
     ASSERT_TRUE(r.status == 0 || r.status == 2) << r.err;
     run_ = readRunLog(log_);

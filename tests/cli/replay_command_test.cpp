@@ -2,9 +2,9 @@
 // bit and replans identically; a tampered log diverges at the tampered step;
 // two runs with the same inputs and seed write the same log apart from the
 // wall-clock fields.
-#include <gtest/gtest.h>
 #include <google/protobuf/io/zero_copy_stream_impl.h>
 #include <google/protobuf/util/delimited_message_util.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
@@ -23,7 +23,6 @@ namespace fs = std::filesystem;
 using test::runHypark;
 using test::shippedScenario;
 using test::tempPath;
-
 
 void writeLog(const std::string& path, const std::vector<pb::LogRecord>& records) {
   std::ofstream out(path, std::ios::binary);

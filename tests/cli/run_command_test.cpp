@@ -21,7 +21,6 @@ using test::runHypark;
 using test::shippedScenario;
 using test::tempPath;
 
-
 /// A scratch copy of a shipped scenario folder, removed afterwards.
 struct ScenarioCopy : test::ScratchDir {
   explicit ScenarioCopy(const std::string& name) : ScratchDir("hypark_run_" + name) {
@@ -43,13 +42,14 @@ bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size
 
 TEST(RunCommand, ScenarioFolderWithJsonLogSvgAndFcd) {
   const std::string log = tempPath("run.log"), svg = tempPath("run.svg"), fcd = tempPath("run.fcd.xml");
-  const auto r = runHypark("run " + shippedScenario("angled_lot") + " --json --log " + log + " --svg " + svg + " --fcd " + fcd);
+  const auto r =
+      runHypark("run " + shippedScenario("angled_lot") + " --json --log " + log + " --svg " + svg + " --fcd " + fcd);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "parked");
-  for (const char* key : {"status", "reason", "plan_ms", "length_m", "cusps", "maneuver_s", "final_pos_err_m",
-                          "final_heading_err_deg", "min_clearance_m", "collisions", "yield_s", "replans",
-                          "lane_blocked_s"})
+  for (const char* key :
+       {"status", "reason", "plan_ms", "length_m", "cusps", "maneuver_s", "final_pos_err_m", "final_heading_err_deg",
+        "min_clearance_m", "collisions", "yield_s", "replans", "lane_blocked_s"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["collisions"]["hypark"], 0);
   EXPECT_EQ(j["collisions"]["sumo"], 0);

@@ -71,10 +71,14 @@ void expectLogEndsWithOutcome(const std::string& log, const std::string& status)
 std::string pythonLastRecord(const std::string& log) {
   const std::string proto_py = (fs::path(HYPARK_BINARY).parent_path() / "generated" / "python").string();
   const std::string out = tempPath("hypark_faults_py.out");
-  const std::string cmd = "HYPARK_PROTO_PY=" + proto_py + " PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -c '"
-                          "import sys; sys.path.insert(0, \"" + std::string(HYPARK_SOURCE_DIR) + "/tools\"); "
+  const std::string cmd = "HYPARK_PROTO_PY=" + proto_py +
+                          " PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -c '"
+                          "import sys; sys.path.insert(0, \"" +
+                          std::string(HYPARK_SOURCE_DIR) +
+                          "/tools\"); "
                           "from hypark_log import read_log; l = read_log(sys.argv[1]); r = l.records[-1]; "
-                          "print(r.WhichOneof(\"record\"), r.outcome.status, l.truncated_tail)' " + log + " >" + out;
+                          "print(r.WhichOneof(\"record\"), r.outcome.status, l.truncated_tail)' " +
+                          log + " >" + out;
   const int st = std::system(cmd.c_str());
   const std::string text = readText(out);
   fs::remove(out);
@@ -91,7 +95,8 @@ class RunSignal : public ::testing::TestWithParam<int> {};
 TEST_P(RunSignal, StopsAtAStepBoundaryWithAnInterruptedOutcome) {
   const int sig = GetParam();
   const std::string tag = std::to_string(sig);
-  const std::string log = tempPath("hypark_faults_sig" + tag + ".log"), fcd = tempPath("hypark_faults_sig" + tag + ".fcd.xml");
+  const std::string log = tempPath("hypark_faults_sig" + tag + ".log"),
+                    fcd = tempPath("hypark_faults_sig" + tag + ".fcd.xml");
   const std::string scenario = shippedScenario("angled_lot");
   // 20 ms of wall time after every step: the ~200 steps of the maneuver last
   // seconds, so the signal lands in the middle of it.
@@ -136,7 +141,8 @@ TEST_P(RunSignal, StopsAtAStepBoundaryWithAnInterruptedOutcome) {
   EXPECT_EQ(pythonLastRecord(log), "outcome interrupted False\n");
   // SUMO was closed, not abandoned: it finished its FCD file.
   const std::string trace = readText(fcd);
-  EXPECT_NE(trace.find("</fcd-export>"), std::string::npos) << trace.substr(trace.size() > 200 ? trace.size() - 200 : 0);
+  EXPECT_NE(trace.find("</fcd-export>"), std::string::npos)
+      << trace.substr(trace.size() > 200 ? trace.size() - 200 : 0);
   fs::remove(log);
   fs::remove(fcd);
 }
@@ -214,7 +220,8 @@ TEST(RunFaults, TheSimulationEndingBeforeTheEgoArrivesAfterTheHandBackIsAnErrorO
   EXPECT_EQ(r.status, kExitSimulationError) << r.out << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "error");
-  EXPECT_EQ(j["reason"], "the simulation ends at t = 25.000000 s (SUMO's end time) before the ego arrived after the hand-back");
+  EXPECT_EQ(j["reason"],
+            "the simulation ends at t = 25.000000 s (SUMO's end time) before the ego arrived after the hand-back");
   const RunRecord run = readRunLog(log);
   ASSERT_FALSE(run.steps.empty());
   EXPECT_TRUE(run.steps.back().sumo_driven);  // it was handed back
@@ -230,7 +237,8 @@ TEST(RunFaults, AnEgoVaporizedAfterTheHandBackIsAnErrorNotAnArrival) {
   // vaporizer on the exit edge removes it. SUMO lists it as arrived; it did
   // not get to the end of its route.
   ScenarioCopy sc("garage", "vaporized");
-  sc.replace("garage.add.xml", "</additional>", "    <vaporizer id=\"garage_exit\" begin=\"0\" end=\"1000\"/>\n</additional>");
+  sc.replace("garage.add.xml", "</additional>",
+             "    <vaporizer id=\"garage_exit\" begin=\"0\" end=\"1000\"/>\n</additional>");
   const std::string log = tempPath("hypark_faults_vaporized.log");
   const auto r = runHypark("run " + sc.dir() + " --json --log " + log);
   EXPECT_EQ(r.status, kExitSimulationError) << r.out << r.err;

@@ -105,7 +105,8 @@ TEST(ClearanceGrid, ADiscMayTravelThroughAGapButNotThroughAWall) {
   WorldSpec world;
   world.bounds = {-10, -10, 10, 10};
   // A wall across the whole box at x = 0.
-  world.obstacles.push_back({.kind = ObstacleKind::Wall, .id = "across", .points = {{0, -11}, {0, 11}}, .width_m = 0.2});
+  world.obstacles.push_back(
+      {.kind = ObstacleKind::Wall, .id = "across", .points = {{0, -11}, {0, 11}}, .width_m = 0.2});
   const ClearanceGrid closed(world, kCell_m);
   EXPECT_FALSE(closed.discMayTravel({-5, 0}, {5, 0}, 0.5));
   EXPECT_TRUE(closed.discMayTravel({-5, 0}, {-5, 8}, 0.5));  // same side

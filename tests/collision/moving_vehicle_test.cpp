@@ -8,7 +8,10 @@ namespace hypark {
 namespace {
 
 Footprint box(double cx, double cy, double half_x, double half_y) {
-  return {Point2{cx - half_x, cy - half_y}, {cx + half_x, cy - half_y}, {cx + half_x, cy + half_y}, {cx - half_x, cy + half_y}};
+  return {Point2{cx - half_x, cy - half_y},
+          {cx + half_x, cy - half_y},
+          {cx + half_x, cy + half_y},
+          {cx - half_x, cy + half_y}};
 }
 
 TEST(FootprintOverlap, SeparatedBoxesTouchOnlyWithinTheMargin) {

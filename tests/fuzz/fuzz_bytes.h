@@ -40,11 +40,16 @@ class FuzzBytes {
   double length(double typical_m) {
     const std::uint8_t tag = byte();
     switch (tag % 8) {
-      case 0: return rawDouble();
-      case 1: return static_cast<std::int8_t>(byte());  // exact small integers, 0 included
-      case 6: return int32() * 1e-12;                    // next to zero
-      case 7: return unit() * 1e9;                       // far from the origin
-      default: return unit() * typical_m * std::pow(10.0, (tag % 8) - 3);  // 0.1x .. 100x typical
+      case 0:
+        return rawDouble();
+      case 1:
+        return static_cast<std::int8_t>(byte());  // exact small integers, 0 included
+      case 6:
+        return int32() * 1e-12;  // next to zero
+      case 7:
+        return unit() * 1e9;  // far from the origin
+      default:
+        return unit() * typical_m * std::pow(10.0, (tag % 8) - 3);  // 0.1x .. 100x typical
     }
   }
 
@@ -56,10 +61,14 @@ class FuzzBytes {
     constexpr double kQuarter = std::numbers::pi / 4;
     const std::uint8_t tag = byte();
     switch (tag % 4) {
-      case 0: return rawDouble();
-      case 1: return static_cast<std::int8_t>(byte()) * kQuarter;
-      case 2: return static_cast<std::int8_t>(byte()) * kQuarter + int32() * 1e-15;
-      default: return unit() * std::numbers::pi;
+      case 0:
+        return rawDouble();
+      case 1:
+        return static_cast<std::int8_t>(byte()) * kQuarter;
+      case 2:
+        return static_cast<std::int8_t>(byte()) * kQuarter + int32() * 1e-15;
+      default:
+        return unit() * std::numbers::pi;
     }
   }
 

@@ -172,8 +172,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Where Reeds–Shepp must refuse the input, and where it may (documented in
   // reeds_shepp.h); everything else must give a path.
   const double radii = std::hypot(to.x - from.x, to.y - from.y) / radius;
-  const bool in_range = std::max({std::abs(from.x), std::abs(from.y), std::abs(to.x), std::abs(to.y)}) <=
-                        kLocalPlannerMaxCoordinate_m;
+  const bool in_range =
+      std::max({std::abs(from.x), std::abs(from.y), std::abs(to.x), std::abs(to.y)}) <= kLocalPlannerMaxCoordinate_m;
   const bool must_refuse = !finite(from) || !finite(to) || !in_range || !(radii <= kReedsSheppMaxRadii);
   const bool may_refuse = must_refuse || !std::isfinite((radii + kReedsSheppTurnsRadii) * radius);
   if (!finite(from) || !finite(to) || !in_range)

@@ -27,7 +27,9 @@ struct RemovingLogger : RunObserver {
   int steps{0};
   bool removed{false};
   RemovingLogger(const std::string& path, const ScenarioSpec& s, double at) : log(path), spec(s), remove_at_s(at) {}
-  void onSumoStart(const std::vector<std::string>& args) override { log.writeRunHeader({"test"}, "test", "", spec, args); }
+  void onSumoStart(const std::vector<std::string>& args) override {
+    log.writeRunHeader({"test"}, "test", "", spec, args);
+  }
   void onTakeOver(const TakeOver& t) override { log.writeTakeOver(t); }
   void onWorld(double t, const WorldSpec& w) override { log.writeWorld(w, t); }
   void onPlan(double t, const PlanProblem& p, const HybridConfig& c, const PlanResult& r) override {

@@ -2,6 +2,8 @@
 // runScenario: each must finish its maneuver with the ego where it belongs,
 // SUMO reporting exactly the commanded poses, no collision by either checker,
 // and every planned path passing the independent path checker.
+#include "sumo/scenario_run.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,7 +16,6 @@
 #include "io/scenario_reader.h"
 #include "io/tpcap_reader.h"
 #include "sumo/parking_area_xml.h"
-#include "sumo/scenario_run.h"
 #include "support/hypark_command.h"
 #include "support/path_checker.h"
 #include "support/tpcap_dir.h"
@@ -139,7 +140,8 @@ TEST(ScenarioRun, ADriverBehindTheEgoIsHeldWhileTheEgoTurnsOffItsLane) {
 }
 
 TEST(ScenarioRun, ConvertedTpcapCaseRunsInSumo) {
-  const std::string dir = (std::filesystem::temp_directory_path() / ("hypark_tpcap_run_" + std::to_string(::getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("hypark_tpcap_run_" + std::to_string(::getpid()))).string();
   const TpcapScenarioFiles files = writeTpcapScenario(readTpcapFile(test::tpcapCase(1)), dir);
   const ScenarioSpec spec = readScenarioFile(files.dir);
   Recorder rec;

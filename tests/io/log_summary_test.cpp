@@ -110,15 +110,17 @@ TEST(LogSummary, RunLogLines) {
   expectLine(s, "  scenario: perpendicular_lot, seed 7");
   expectLine(s, "  sumo options: -c lot.sumocfg");
   expectLine(s, "records: 11 (1 header, 1 world, 2 plan, 1 take_over, 1 trajectory, 4 step, 1 outcome)");
-  expectLine(s, "  take_over at t 3.10 s: start (20.24, 0.00, 0.0 deg), 1.50 m/s; goal (34.30, 7.01, -90.0 deg) "
-                "north_row:7");
+  expectLine(s,
+             "  take_over at t 3.10 s: start (20.24, 0.00, 0.0 deg), 1.50 m/s; goal (34.30, 7.01, -90.0 deg) "
+             "north_row:7");
   expectLine(s, "  plan lot at t 3.10 s: solved, length 23.32 m, cusps 2, plan 140.5 ms");
   expectLine(s, "  plan lot at t 21.70 s: no_path, length -, cusps -, plan 140.5 ms (boxed in)");
   expectLine(s, "  steps: 4, t 3.20 to 21.90 s (1 driven by SUMO after the hand-back)");
   expectLine(s, "  events: 3.20 resume, 12.80 yield through_1, 21.80 replan, 21.80 collision static");
-  expectLine(s, "  outcome: collision, length 24.29 m, cusps 4, maneuver 32.10 s, yield 9.10 s, replans 1, "
-                "collisions 2 hypark / 1 sumo, final error 0.03 m / 1.3 deg "
-                "(2 collision(s) by hypark's checker, 1 reported by SUMO)");
+  expectLine(s,
+             "  outcome: collision, length 24.29 m, cusps 4, maneuver 32.10 s, yield 9.10 s, replans 1, "
+             "collisions 2 hypark / 1 sumo, final error 0.03 m / 1.3 deg "
+             "(2 collision(s) by hypark's checker, 1 reported by SUMO)");
   EXPECT_EQ(s.find("warning"), std::string::npos) << s;
   // Header and counts first, then the records in file order, the outcome last.
   EXPECT_LT(s.find("records: "), s.find("  take_over"));

@@ -397,7 +397,8 @@ TEST_F(Log, SummaryNamesHeaderCountsAndPlans) {
   spit(path("cut.hlog"), slurp(file).substr(0, ends[2] - 3));
   std::string summary = summarizeLog(readLog(file));
   for (const char* s : {"format 1", "hypark 0.1.0", "sumo 1.15.0", "hypark plan --tpcap Case1.csv",
-                        "3 (1 header, 1 world, 1 plan, 0 take_over, 0 trajectory, 0 step, 0 outcome)", "plan Case1: solved", "cusps 1", "plan 12.8 ms"})
+                        "3 (1 header, 1 world, 1 plan, 0 take_over, 0 trajectory, 0 step, 0 outcome)",
+                        "plan Case1: solved", "cusps 1", "plan 12.8 ms"})
     EXPECT_NE(summary.find(s), std::string::npos) << summary << "\nlacks: " << s;
   const std::string length = "length " + std::to_string(result_.metrics.length_m).substr(0, 4) + " m";
   EXPECT_NE(summary.find(length), std::string::npos) << summary;

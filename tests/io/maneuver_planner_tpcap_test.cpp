@@ -1,9 +1,8 @@
 // The maneuver planner on the public TPCAP cases, read by the io layer.
-#include "plan/maneuver_planner.h"
-
 #include <gtest/gtest.h>
 
 #include "io/tpcap_reader.h"
+#include "plan/maneuver_planner.h"
 #include "support/planner_runs.h"
 #include "support/tpcap_dir.h"
 

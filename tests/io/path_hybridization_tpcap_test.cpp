@@ -1,12 +1,11 @@
 // Hybridization on the public TPCAP cases, read by the io layer.
-#include "plan/path_hybridization.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
+#include "plan/path_hybridization.h"
 #include "support/path_checker.h"
 #include "support/planner_runs.h"
 #include "support/tpcap_dir.h"

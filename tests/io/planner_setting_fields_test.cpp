@@ -22,9 +22,12 @@ namespace {
 /// A value of each type that no default has.
 template <typename T>
 T sampleValue(int i) {
-  if constexpr (std::is_same_v<T, int>) return 3 + i;
-  else if constexpr (std::is_same_v<T, double>) return 0.1 * (i + 1) + 1e-13;
-  else return costPresetNames().back();
+  if constexpr (std::is_same_v<T, int>)
+    return 3 + i;
+  else if constexpr (std::is_same_v<T, double>)
+    return 0.1 * (i + 1) + 1e-13;
+  else
+    return costPresetNames().back();
 }
 
 PlannerSettings everySettingSet() {

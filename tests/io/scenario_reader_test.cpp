@@ -78,7 +78,8 @@ TEST(ScenarioReader, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" goal_pose {} boundary { x: 0 } boundary { x: 1 } boundary { x: 2 }")
                 .find("boundary"),
             std::string::npos);
-  const std::string square = "boundary { x: 0 y: 0 } boundary { x: 10 y: 0 } boundary { x: 10 y: 10 } boundary { x: 0 y: 10 }";
+  const std::string square =
+      "boundary { x: 0 y: 0 } boundary { x: 10 y: 0 } boundary { x: 10 y: 10 } boundary { x: 0 y: 10 }";
   EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" goal_pose { x: 20 y: 5 } " + square)
                 .find("goal_pose (20, 5) lies outside the boundary"),
             std::string::npos);

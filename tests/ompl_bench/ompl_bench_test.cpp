@@ -14,12 +14,12 @@
 
 #include "io/problem_reader.h"
 #include "io/tpcap_reader.h"
-#include "ompl_bench/best_paths.h"
 #include "ompl_bench/bench_rows.h"
-#include "ompl_bench/preset_report.h"
+#include "ompl_bench/best_paths.h"
 #include "ompl_bench/isolated_run.h"
 #include "ompl_bench/ompl_car_space.h"
 #include "ompl_bench/ompl_planners.h"
+#include "ompl_bench/preset_report.h"
 #include "support/path_checker.h"
 #include "support/tpcap_dir.h"
 
@@ -41,7 +41,8 @@ TEST(OmplCarSpace, ValidityIsHyparksCollisionWorldIncludingHeadingPi) {
     // Every tenth pose faces exactly west: hypark's θ = π is OMPL's −π.
     const Pose2 pose{x(rng), y(rng), i % 10 == 0 ? std::numbers::pi : th(rng)};
     const auto s = space.state(pose);
-    const bool ompl_valid = space.spaceInformation()->isValid(s.get()) && space.spaceInformation()->satisfiesBounds(s.get());
+    const bool ompl_valid =
+        space.spaceInformation()->isValid(s.get()) && space.spaceInformation()->satisfiesBounds(s.get());
     ASSERT_EQ(ompl_valid, !space.world().collides(pose)) << pose.x << ", " << pose.y << ", " << pose.theta;
     (ompl_valid ? valid : invalid) += 1;
   }
@@ -115,10 +116,20 @@ TEST(OmplPlanners, EveryConfigurationReturnsACheckedPath) {
 }
 
 TEST(IsolatedRun, ReportsACrashAndAnOverrunInsteadOfDying) {
-  const PlannerRun crashed = runIsolated([]() -> PlannerRun { std::raise(SIGSEGV); return {}; }, 10);
+  const PlannerRun crashed = runIsolated(
+      []() -> PlannerRun {
+        std::raise(SIGSEGV);
+        return {};
+      },
+      10);
   EXPECT_FALSE(crashed.solved);
   EXPECT_NE(crashed.note.find("crashed"), std::string::npos) << crashed.note;
-  const PlannerRun slow = runIsolated([]() -> PlannerRun { ::sleep(30); return {}; }, 0.5);
+  const PlannerRun slow = runIsolated(
+      []() -> PlannerRun {
+        ::sleep(30);
+        return {};
+      },
+      0.5);
   EXPECT_FALSE(slow.solved);
   EXPECT_NE(slow.note.find("killed"), std::string::npos) << slow.note;
 }
@@ -150,9 +161,9 @@ TEST(PresetReport, JudgesTheDefaultSeedBySeedAgainstShortest) {
     return r;
   };
   const std::vector<RunRow> rows{
-      row("hypark_hybrid_fr", 1, 20.0, 1, 5.0, 16.0),      // within every bound
+      row("hypark_hybrid_fr", 1, 20.0, 1, 5.0, 16.0),  // within every bound
       row("hypark_hybrid_short", 1, 19.0, 1, 5.0, 16.5),
-      row("hypark_hybrid_fr", 2, 30.0, 0, 30.0, 33.0),     // the reverse loop: too long, too much reverse
+      row("hypark_hybrid_fr", 2, 30.0, 0, 30.0, 33.0),  // the reverse loop: too long, too much reverse
       row("hypark_hybrid_short", 2, 19.0, 1, 5.0, 16.5),
       row("ompl_rrtc6_ph", 1, 18.5, 1, 5.0, 16.0),
   };
@@ -183,7 +194,8 @@ TEST(BenchRows, CsvAndBestPathsReadBackExactly) {
   EXPECT_EQ(rows[0].problem, r.problem);
   EXPECT_EQ(rows[0].checker_failure, r.checker_failure);
 
-  const PlannerRun run = runIsolated([] { return runOmplPlanner(case1(), OmplPlanner::RrtConnectSimplified, 5000, 1); }, 60);
+  const PlannerRun run =
+      runIsolated([] { return runOmplPlanner(case1(), OmplPlanner::RrtConnectSimplified, 5000, 1); }, 60);
   ASSERT_TRUE(run.solved);
   BestPaths best;
   best["Case1"]["ompl_rrtc_simplify"] = BestPath{"13.84 m, 2 cusps (seed 1)", run.path};
@@ -231,7 +243,8 @@ TEST(BenchOmpl, SmallRunWritesEveryOutput) {
   // Rerun only C-PRM and take the rest from the first run: same rows for them.
   const fs::path again = out.string() + "_reuse";
   const std::string cmd2 = std::string(BENCH_OMPL_BINARY) + " --family tpcap --only Case1 --seeds 2 --planner" +
-                           " hypark_cprm --reuse " + out.string() + " --output " + again.string() + " 2>/dev/null >/dev/null";
+                           " hypark_cprm --reuse " + out.string() + " --output " + again.string() +
+                           " 2>/dev/null >/dev/null";
   ASSERT_EQ(std::system(cmd2.c_str()), 0) << cmd2;
   const auto first = readCsvRows((out / "runs.csv").string()), second = readCsvRows((again / "runs.csv").string());
   ASSERT_EQ(first.size(), second.size());

@@ -25,7 +25,8 @@ WorldSpec lot() {
   auto box = [](const char* id, double x0, double y0, double x1, double y1) {
     return Obstacle{.kind = ObstacleKind::Car, .id = id, .points = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
   };
-  w.obstacles = {box("car_a", -8, -2, -6, 3), box("car_b", 6, -2, 8, 3),
+  w.obstacles = {box("car_a", -8, -2, -6, 3),
+                 box("car_b", 6, -2, 8, 3),
                  {.kind = ObstacleKind::Polygon, .id = "island", .points = {{-2, -6}, {3, -6}, {0, 4}}}};
   return w;
 }

@@ -98,7 +98,7 @@ TEST(CostModel, TheHeuristicSlopeNeverExceedsTheCostOfAMetre) {
 // driver would take.
 TEST(CostModel, TheDefaultPrefersOneCuspToALongReverseLoop) {
   const CostWeights w = costPreset(kDefaultCostPreset);
-  const double loop = pathCost(strokes({-30.0}), w);          // 30 m all in reverse, no cusp
+  const double loop = pathCost(strokes({-30.0}), w);           // 30 m all in reverse, no cusp
   const double one_cusp = pathCost(strokes({-6.0, 13.0}), w);  // out backwards, then forward
   EXPECT_LT(one_cusp, loop);
   // ...but a cusp is worth a few metres of forward driving.

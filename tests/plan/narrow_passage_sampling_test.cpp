@@ -16,8 +16,10 @@ WorldSpec wallWithGap(double gap_m) {
   WorldSpec w;
   w.bounds = {-20, -20, 20, 20};
   const double h = 0.5 * gap_m;
-  w.obstacles.push_back(Obstacle{.kind = ObstacleKind::Wall, .id = "low", .points = {{0, -20}, {0, -h}}, .width_m = 0.3});
-  w.obstacles.push_back(Obstacle{.kind = ObstacleKind::Wall, .id = "high", .points = {{0, h}, {0, 20}}, .width_m = 0.3});
+  w.obstacles.push_back(
+      Obstacle{.kind = ObstacleKind::Wall, .id = "low", .points = {{0, -20}, {0, -h}}, .width_m = 0.3});
+  w.obstacles.push_back(
+      Obstacle{.kind = ObstacleKind::Wall, .id = "high", .points = {{0, h}, {0, 20}}, .width_m = 0.3});
   return w;
 }
 
@@ -55,8 +57,8 @@ TEST(NarrowPassageSampling, SamplesAimedAtNarrowPassagesFillAGapUniformSamplesMi
   const double uniform_share = static_cast<double>(uniform.in_gap) / uniform.nodes;
   const double bridge_share = static_cast<double>(bridge.in_gap) / std::max(1, bridge.nodes);
   EXPECT_GT(bridge.in_gap, 0);
-  EXPECT_GT(bridge_share, 4.0 * uniform_share) << bridge.in_gap << "/" << bridge.nodes << " against "
-                                               << uniform.in_gap << "/" << uniform.nodes;
+  EXPECT_GT(bridge_share, 4.0 * uniform_share)
+      << bridge.in_gap << "/" << bridge.nodes << " against " << uniform.in_gap << "/" << uniform.nodes;
 }
 
 TEST(NarrowPassageSampling, TheSameSeedGivesTheSameRoadmap) {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "problems/example_problems.h"
 #include "plan/line_arc_line.h"
+#include "problems/example_problems.h"
 
 namespace hypark {
 namespace {

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "problems/problem_classes.h"
 #include "plan/maneuver_planner.h"
+#include "problems/problem_classes.h"
 #include "support/path_checker.h"
 
 namespace hypark {

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "problems/example_problems.h"
 #include "plan/maneuver_planner.h"
 #include "plan/reeds_shepp.h"
+#include "problems/example_problems.h"
 #include "support/path_checker.h"
 
 namespace hypark {
@@ -50,8 +50,8 @@ TEST(PathShortcut, GoesAroundWhatIsInTheWay) {
   problem.start = {0, 0, 0};
   problem.goal = {15, 0, 0};
   // A post on the straight line: the way round it, through a pose 4.5 m aside.
-  problem.world.obstacles.push_back(
-      Obstacle{.kind = ObstacleKind::Polygon, .id = "post", .points = {{7.3, -0.3}, {7.9, -0.3}, {7.9, 0.3}, {7.3, 0.3}}});
+  problem.world.obstacles.push_back(Obstacle{
+      .kind = ObstacleKind::Polygon, .id = "post", .points = {{7.3, -0.3}, {7.9, -0.3}, {7.9, 0.3}, {7.3, 0.3}}});
   const double rmin = problem.car.minTurningRadius_m();
   const Pose2 aside{7.5, 4.5, 0.0};
   Path p = reedsSheppShortest(problem.start, aside, rmin);
@@ -93,7 +93,8 @@ TEST(PathShortcut, WorkIsCountedNotTimed) {
   const Path p = zigZag();
   const PlanProblem problem = openPlane(p);
   const CollisionWorld world(problem.world, problem.car);
-  const ShortcutOutcome none = shortcutPath(p, world, CostWeights{}, {}, ShortcutConfig{.max_candidates = 0}, kNoDeadline);
+  const ShortcutOutcome none =
+      shortcutPath(p, world, CostWeights{}, {}, ShortcutConfig{.max_candidates = 0}, kNoDeadline);
   EXPECT_EQ(none.improvements, 0);
   EXPECT_EQ(none.path.segments(), p.segments());
   const ShortcutOutcome a = shortcutPath(p, world, CostWeights{}, {}, ShortcutConfig{}, kNoDeadline);

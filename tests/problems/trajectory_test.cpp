@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "problems/example_problems.h"
 #include "plan/maneuver_planner.h"
+#include "problems/example_problems.h"
 
 namespace hypark {
 namespace {

@@ -84,7 +84,8 @@ TEST(HybridConfigFrom, AnObjectiveIsItsPresetAndGivenWeightsGoOnTop) {
 }
 
 TEST(HybridConfigFrom, TheLimitsAreTheSpeedModelOfTheTimeTerm) {
-  const TrajectoryLimits limits{.forward_speed_mps = 3.0, .reverse_speed_mps = 0.5, .accel_mps2 = 0.8, .cusp_dwell_s = 1.0};
+  const TrajectoryLimits limits{
+      .forward_speed_mps = 3.0, .reverse_speed_mps = 0.5, .accel_mps2 = 0.8, .cusp_dwell_s = 1.0};
   EXPECT_EQ(hybridConfigFrom(PlannerSettings{}, 1, limits).cprm.weights.limits, limits);
 }
 

@@ -83,8 +83,10 @@ TEST(WorldExtraction, AFilledPolygonOfZeroAreaIsAWallAlongItsPoints) {
   EXPECT_DOUBLE_EQ(kerb->width_m, 0.25);
   ASSERT_GE(kerb->points.size(), 2u);
   for (const Point2& p : kerb->points) EXPECT_EQ(p.y, -16.0);
-  EXPECT_EQ(std::min_element(kerb->points.begin(), kerb->points.end(), [](auto& a, auto& b) { return a.x < b.x; })->x, 10.0);
-  EXPECT_EQ(std::max_element(kerb->points.begin(), kerb->points.end(), [](auto& a, auto& b) { return a.x < b.x; })->x, 90.0);
+  EXPECT_EQ(std::min_element(kerb->points.begin(), kerb->points.end(), [](auto& a, auto& b) { return a.x < b.x; })->x,
+            10.0);
+  EXPECT_EQ(std::max_element(kerb->points.begin(), kerb->points.end(), [](auto& a, auto& b) { return a.x < b.x; })->x,
+            90.0);
   const Obstacle* post = find(w, "post");
   ASSERT_NE(post, nullptr);
   EXPECT_EQ(post->kind, ObstacleKind::Polygon);

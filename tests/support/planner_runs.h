@@ -24,9 +24,7 @@ inline HybridConfig hybridRuns(std::uint64_t seed, int k, int threads = 2) {
 }
 
 /// One C-PRM run, no hybridization.
-inline HybridConfig cprmOnly(std::uint64_t seed) {
-  return hybridRuns(seed, 1);
-}
+inline HybridConfig cprmOnly(std::uint64_t seed) { return hybridRuns(seed, 1); }
 
 /// A solved plan whose path the independent checker accepts and whose
 /// metrics agree with the path.

@@ -13,6 +13,8 @@
 // `hypark plan --problem` and `bench_ompl --problem` read back.
 // `--planner ID --reuse OLD_DIR` runs only those planners and takes every other
 // planner's rows and paths from OLD_DIR (e.g. the 10 s reference).
+#include <ompl/config.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -22,26 +24,25 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <ompl/config.h>
 #include <sstream>
 #include <thread>
 
-#include "problems/problem_classes.h"
-#include "core/version.h"
 #include "collision/collision_world.h"
 #include "core/path_metrics.h"
-#include "io/problem_reader.h"
 #include "core/sample_quantile.h"
+#include "core/version.h"
+#include "io/problem_reader.h"
 #include "ompl_bench/bench_problems.h"
-#include "ompl_bench/best_paths.h"
 #include "ompl_bench/bench_report.h"
 #include "ompl_bench/bench_rows.h"
+#include "ompl_bench/best_paths.h"
 #include "ompl_bench/isolated_run.h"
 #include "ompl_bench/ompl_planners.h"
 #include "ompl_bench/preset_report.h"
 #include "plan/maneuver_planner.h"
 #include "plan/reeds_shepp.h"
 #include "plan/trajectory.h"
+#include "problems/problem_classes.h"
 #include "support/path_checker.h"
 
 namespace fs = std::filesystem;
@@ -216,8 +217,9 @@ int main(int argc, char** argv) {
           if (r.problem == problem.name && r.planner == pl.id) csv << csvLine(r) << "\n", rows.push_back(r), ++taken;
         if (taken > 0 && reused_best[problem.name].count(pl.id))
           best[problem.name][pl.id] = reused_best[problem.name][pl.id];
-        if (taken > 0) std::fprintf(stderr, "%-28s %-22s %d rows from %s\n", problem.name.c_str(), pl.id.c_str(), taken,
-                                    o.reuse.c_str());
+        if (taken > 0)
+          std::fprintf(stderr, "%-28s %-22s %d rows from %s\n", problem.name.c_str(), pl.id.c_str(), taken,
+                       o.reuse.c_str());
         continue;
       }
       const bool reference = pl.id == "ompl_bitstar_10s";
@@ -235,11 +237,16 @@ int main(int argc, char** argv) {
       for (int i = 0; i < seeds; ++i) {
         const auto seed = static_cast<std::uint32_t>(o.first_seed + i);
         PlannerRun run;
-        if (pl.id == "hypark_cprm") run = runHypark(problem, 1, "fewest-reversals", seed, o.hypark_threads);
-        else if (pl.id == "hypark_hybrid_fr") run = runHypark(problem, 6, "fewest-reversals", seed, o.hypark_threads);
-        else if (pl.id == "hypark_hybrid_short") run = runHypark(problem, 6, "shortest", seed, o.hypark_threads);
-        else if (pl.id == "hypark_hybrid_smooth") run = runHypark(problem, 6, "smooth", seed, o.hypark_threads);
-        else if (pl.id == "hypark_hybrid_safe") run = runHypark(problem, 6, "safe", seed, o.hypark_threads);
+        if (pl.id == "hypark_cprm")
+          run = runHypark(problem, 1, "fewest-reversals", seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_fr")
+          run = runHypark(problem, 6, "fewest-reversals", seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_short")
+          run = runHypark(problem, 6, "shortest", seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_smooth")
+          run = runHypark(problem, 6, "smooth", seed, o.hypark_threads);
+        else if (pl.id == "hypark_hybrid_safe")
+          run = runHypark(problem, 6, "safe", seed, o.hypark_threads);
         else {
           const OmplPlanner which = pl.id == "ompl_rrtc_simplify"    ? OmplPlanner::RrtConnectSimplified
                                     : pl.id == "ompl_rrtstar_eqtime" ? OmplPlanner::RrtStar
@@ -255,8 +262,8 @@ int main(int argc, char** argv) {
           const test::PathCheck check = test::checkPath(run.path, problem, o.checker_spacing_m);
           r.checker_ok = check.ok;
           r.checker_failure = check.failure;
-          const PathMetrics m =
-              computeMetrics(run.path, [&](const Pose2& p) { return metrics_world.clearance(p); }, 0.05);
+          const PathMetrics m = computeMetrics(
+              run.path, [&](const Pose2& p) { return metrics_world.clearance(p); }, 0.05);
           r.length_m = m.length_m, r.cusps = m.cusps, r.reverse_length_m = m.reverse_length_m;
           r.min_clearance_m = m.min_clearance_m;
           r.duration_s = maneuverDuration_s(run.path, TrajectoryLimits{}), r.min_stroke_m = m.min_stroke_m;
@@ -296,18 +303,19 @@ int main(int argc, char** argv) {
   pre << "# hypark against OMPL\n\n"
       << "- machine: " << cpuModel() << ", " << std::thread::hardware_concurrency() << " cores; one run at a time; "
       << "OMPL single-threaded, hypark's k runs on " << o.hypark_threads << " thread(s)\n"
-      << "- hypark " << hyparkVersion() << ", OMPL " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.' << OMPL_PATCH_VERSION
-      << " (Debian libompl-dev), " << date << "\n"
-      << "- seeds " << o.first_seed << "–" << o.first_seed + o.seeds - 1 << " per planner and problem (reference: "
-      << o.reference_seeds << "); first-solution budget " << o.budget_ms << " ms; reference budget "
-      << o.reference_ms << " ms\n"
+      << "- hypark " << hyparkVersion() << ", OMPL " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.'
+      << OMPL_PATCH_VERSION << " (Debian libompl-dev), " << date << "\n"
+      << "- seeds " << o.first_seed << "–" << o.first_seed + o.seeds - 1
+      << " per planner and problem (reference: " << o.reference_seeds << "); first-solution budget " << o.budget_ms
+      << " ms; reference budget " << o.reference_ms << " ms\n"
       << "- every path checked by hypark's independent checker, footprint every " << o.checker_spacing_m << " m\n"
       << "- command:";
   for (int i = 0; i < argc; ++i) pre << ' ' << argv[i];
   pre << "\n";
   const auto summaries = summarize(rows);
-  std::ofstream(fs::path(o.output) / "results.md") << markdownReport(summaries, planners, TargetPlanners{}, pre.str())
-                                                    << "\n" << presetReport(rows, planners);
+  std::ofstream(fs::path(o.output) / "results.md")
+      << markdownReport(summaries, planners, TargetPlanners{}, pre.str()) << "\n"
+      << presetReport(rows, planners);
   fs::create_directories(fs::path(o.output) / "tradeoff");
   for (const BenchProblem& bp : problems)
     std::ofstream(fs::path(o.output) / "tradeoff" / (fileName(bp.problem.name) + ".svg"))

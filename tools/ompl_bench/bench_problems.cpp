@@ -63,8 +63,8 @@ std::vector<BenchProblem> shippedScenarioSnapshots(const std::string& scenarios_
       if (e.path().extension() == ".pbtxt") variants.push_back(e.path());
     std::sort(variants.begin(), variants.end());
     for (const fs::path& v : variants) {
-      const std::string name = folder.filename().string() +
-                               (v.filename() == "scenario.pbtxt" ? "" : "/" + v.stem().string());
+      const std::string name =
+          folder.filename().string() + (v.filename() == "scenario.pbtxt" ? "" : "/" + v.stem().string());
       BenchProblem p = scenarioSnapshot(v.string(), name);
       p.family = "scenario";
       out.push_back(std::move(p));

@@ -6,10 +6,10 @@
 #include <optional>
 #include <sstream>
 
+#include "core/number_format.h"
 #include "core/sample_quantile.h"
 #include "render/svg_chart.h"
 #include "render/svg_draw.h"
-#include "core/number_format.h"
 
 namespace hypark::bench {
 
@@ -68,10 +68,10 @@ std::string markdownReport(const std::vector<PlannerSummary>& all, const std::ve
     for (const std::string& id : t.ompl)
       if (const PlannerSummary* o = find(all, p, id); o && o->successes > 0)
         ompl_cusps = std::isfinite(ompl_cusps) ? std::min(ompl_cusps, o->median_cusps) : o->median_cusps;
-    const Verdict v2 = h->successes == 0 ? Verdict::Missed
-                       : !std::isfinite(ompl_cusps) ? Verdict::Undecided
+    const Verdict v2 = h->successes == 0               ? Verdict::Missed
+                       : !std::isfinite(ompl_cusps)    ? Verdict::Undecided
                        : h->median_cusps <= ompl_cusps ? Verdict::Met
-                                                        : Verdict::Missed;
+                                                       : Verdict::Missed;
     // 3. median length ≤ 0.9 × RRT* at equal time and ≤ 1.15 × the long-budget reference
     auto lengthTarget = [&](const PlannerSummary* other, double factor) {
       if (h->successes == 0) return Verdict::Missed;
@@ -80,8 +80,8 @@ std::string markdownReport(const std::vector<PlannerSummary>& all, const std::ve
     };
     const Verdict v3a = lengthTarget(rs, 0.9), v3b = lengthTarget(ref, 1.15);
     // 4. median wall time below RRTConnect + simplifier
-    const Verdict v4 = h->successes == 0 ? Verdict::Missed
-                       : !rc || rc->successes == 0 ? Verdict::Undecided
+    const Verdict v4 = h->successes == 0              ? Verdict::Missed
+                       : !rc || rc->successes == 0    ? Verdict::Undecided
                        : h->median_ms < rc->median_ms ? Verdict::Met
                                                       : Verdict::Missed;
     solves.add(v1), cusps.add(v2), vs_rrt_star.add(v3a), vs_reference.add(v3b), speed.add(v4);
@@ -91,9 +91,9 @@ std::string markdownReport(const std::vector<PlannerSummary>& all, const std::ve
     auto len = [](const PlannerSummary* s) { return s && s->successes ? tableNumber(s->median_length_m, 2) : "—"; };
     auto ms = [](const PlannerSummary* s) { return s && s->successes ? tableNumber(s->median_ms, 0) : "—"; };
     rows << "| " << p << " | " << succ(h) << " / " << succ(rc) << " " << mark(v1) << " | "
-         << (h->successes ? tableNumber(h->median_cusps, 1) : "—") << " / " << tableNumber(ompl_cusps, 1) << " " << mark(v2) << " | "
-         << len(h) << " (" << len(hs) << ") / " << len(rs) << " " << mark(v3a) << " | " << len(ref) << " "
-         << mark(v3b) << " | " << ms(h) << " / " << ms(rc) << " " << mark(v4) << " |\n";
+         << (h->successes ? tableNumber(h->median_cusps, 1) : "—") << " / " << tableNumber(ompl_cusps, 1) << " "
+         << mark(v2) << " | " << len(h) << " (" << len(hs) << ") / " << len(rs) << " " << mark(v3a) << " | " << len(ref)
+         << " " << mark(v3b) << " | " << ms(h) << " / " << ms(rc) << " " << mark(v4) << " |\n";
   }
   md << "## Targets\n\n"
      << "hypark hybrid = k = 6, `fewest-reversals` (its `shortest` preset's length in brackets); each cell gives "
@@ -123,11 +123,13 @@ std::string markdownReport(const std::vector<PlannerSummary>& all, const std::ve
     md << "| " << p << " | " << (any ? tableNumber(any->rs_bound_m, 2) : "—") << " |";
     for (const PlannerLabel& pl : planners) {
       const PlannerSummary* s = find(all, p, pl.id);
-      if (!s) md << " — |";
-      else if (s->successes == 0) md << " 0/" << s->runs << " |";
+      if (!s)
+        md << " — |";
+      else if (s->successes == 0)
+        md << " 0/" << s->runs << " |";
       else
-        md << ' ' << tableNumber(s->median_length_m, 2) << " / " << tableNumber(s->median_cusps, 1) << " (" << s->successes << '/'
-           << s->runs << ") |";
+        md << ' ' << tableNumber(s->median_length_m, 2) << " / " << tableNumber(s->median_cusps, 1) << " ("
+           << s->successes << '/' << s->runs << ") |";
     }
     md << "\n";
   }
@@ -143,9 +145,10 @@ std::string markdownReport(const std::vector<PlannerSummary>& all, const std::ve
       if (!s) continue;
       const bool any = s->successes > 0;
       md << "| " << p << " | " << pl.label << " | " << s->successes << "/" << s->runs << " | " << s->checker_failures
-         << " | " << (any ? tableNumber(s->median_ms, 0) : "—") << " | " << (any ? tableNumber(s->p95_ms, 0) : "—") << " | "
-         << (any ? tableNumber(s->median_length_m, 2) : "—") << " | " << (any ? tableNumber(s->median_length_ratio, 2) : "—")
-         << " | " << (any ? tableNumber(s->median_cusps, 1) : "—") << " | " << (any ? tableNumber(s->median_reverse_m, 2) : "—")
+         << " | " << (any ? tableNumber(s->median_ms, 0) : "—") << " | " << (any ? tableNumber(s->p95_ms, 0) : "—")
+         << " | " << (any ? tableNumber(s->median_length_m, 2) : "—") << " | "
+         << (any ? tableNumber(s->median_length_ratio, 2) : "—") << " | "
+         << (any ? tableNumber(s->median_cusps, 1) : "—") << " | " << (any ? tableNumber(s->median_reverse_m, 2) : "—")
          << " | " << (any ? tableNumber(s->median_clearance_m, 2) : "—") << " |\n";
     }
   return md.str();
@@ -162,7 +165,8 @@ std::string metricPlotSvg(const std::vector<RunRow>& rows, const std::vector<Pla
   struct Mark {
     double q1, q2, q3;
   };
-  std::vector<std::vector<std::optional<Mark>>> marks(problems.size(), std::vector<std::optional<Mark>>(planners.size()));
+  std::vector<std::vector<std::optional<Mark>>> marks(problems.size(),
+                                                      std::vector<std::optional<Mark>>(planners.size()));
   double y_max = metric == "cusps" ? 1.0 : 1.25;
   for (std::size_t i = 0; i < problems.size(); ++i)
     for (std::size_t j = 0; j < planners.size(); ++j) {
@@ -226,10 +230,10 @@ std::string problemPictureSvg(const PlanProblem& problem, const std::vector<Plan
     << ": each planner's shortest checked path</text>\n";
   for (std::size_t j = 0; j < planners.size(); ++j) {
     const double x0 = pad + panel_w * (j % columns), y0 = title_h + panel_h * (j / columns);
-    o << "<g class='panel' data-planner='" << planners[j].id << "' transform='translate(" << x0 << ' ' << y0
-      << ")'>\n";
+    o << "<g class='panel' data-planner='" << planners[j].id << "' transform='translate(" << x0 << ' ' << y0 << ")'>\n";
     const auto b = best.find(planners[j].id);
-    o << "<text x='0' y='14' font-weight='bold'>" << svg::escape(planners[j].label) << "</text>\n"
+    o << "<text x='0' y='14' font-weight='bold'>" << svg::escape(planners[j].label)
+      << "</text>\n"
       // A nested <svg> clips what lies outside the panel (obstacles beyond the area).
       << "<svg x='0' y='" << caption_h << "' width='" << cv.width() << "' height='" << cv.height()
       << "' overflow='hidden'>\n";

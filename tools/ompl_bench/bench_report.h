@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "ompl_bench/bench_rows.h"
 #include "core/path.h"
+#include "ompl_bench/bench_rows.h"
 #include "ompl_bench/best_paths.h"
 #include "plan/plan_problem.h"
 

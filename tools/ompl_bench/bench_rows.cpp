@@ -1,14 +1,14 @@
 #include "ompl_bench/bench_rows.h"
 
-#include "core/sample_quantile.h"
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <stdexcept>
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+
+#include "core/sample_quantile.h"
 
 namespace hypark::bench {
 
@@ -72,8 +72,10 @@ std::string csvLine(const RunRow& r) {
   o << r.rs_bound_m << ',';
   if (r.solved && r.rs_bound_m > 0) o << r.length_m / r.rs_bound_m;
   o << ',';
-  if (r.solved) o << r.duration_s << ',' << r.min_stroke_m;
-  else o << ',';
+  if (r.solved)
+    o << r.duration_s << ',' << r.min_stroke_m;
+  else
+    o << ',';
   o << ',' << quoted(r.checker_failure) << ',' << quoted(r.note);
   return o.str();
 }
@@ -87,9 +89,12 @@ std::vector<std::string> csvFields(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted_field) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-      else if (c == '"') quoted_field = false;
-      else out.back() += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        out.back() += '"', ++i;
+      else if (c == '"')
+        quoted_field = false;
+      else
+        out.back() += c;
     } else if (c == '"') {
       quoted_field = true;
     } else if (c == ',') {

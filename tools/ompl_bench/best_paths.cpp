@@ -16,8 +16,8 @@ void writeBestPaths(const std::string& file, const BestPaths& best) {
     for (const auto& [planner, b] : planners) {
       out << problem << '\t' << planner << '\t' << b.caption << '\t' << b.path.size();
       for (const Segment& s : b.path.segments())
-        out << ' ' << s.start.x << ' ' << s.start.y << ' ' << s.start.theta << ' ' << s.length_m << ' '
-            << s.curvature << ' ' << sign(s.gear);
+        out << ' ' << s.start.x << ' ' << s.start.y << ' ' << s.start.theta << ' ' << s.length_m << ' ' << s.curvature
+            << ' ' << sign(s.gear);
       out << '\n';
     }
   if (!out) throw std::runtime_error("cannot write " + file);

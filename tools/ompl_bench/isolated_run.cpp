@@ -42,7 +42,8 @@ PlannerRun decode(const std::string& bytes) {
   std::vector<Segment> path;
   for (std::size_t k = 0; k < segments; ++k) {
     const std::size_t b = 4 + 6 * k;
-    path.push_back({{at(b), at(b + 1), at(b + 2)}, at(b + 3), at(b + 4), at(b + 5) > 0 ? Gear::Forward : Gear::Reverse});
+    path.push_back(
+        {{at(b), at(b + 1), at(b + 2)}, at(b + 3), at(b + 4), at(b + 5) > 0 ? Gear::Forward : Gear::Reverse});
   }
   r.path = Path(std::move(path));
   const std::size_t note_at = (4 + 6 * segments) * sizeof(double);
@@ -87,7 +88,8 @@ PlannerRun runIsolated(const std::function<PlannerRun()>& run, double timeout_s)
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   char buf[65536];
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       timed_out = true;
       break;

@@ -1,9 +1,9 @@
 #include "ompl_bench/ompl_car_space.h"
 
-#include <cmath>
-
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
+
+#include <cmath>
 
 namespace hypark::bench {
 

@@ -1,11 +1,11 @@
 #pragma once
 
-#include <memory>
-
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+
+#include <memory>
 
 #include "collision/collision_world.h"
 #include "core/path.h"

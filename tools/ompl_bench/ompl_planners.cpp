@@ -1,9 +1,5 @@
 #include "ompl_bench/ompl_planners.h"
 
-#include <chrono>
-#include <memory>
-#include <vector>
-
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathHybridization.h>
@@ -13,6 +9,10 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <memory>
+#include <vector>
 
 #include "ompl_bench/ompl_car_space.h"
 
@@ -25,9 +25,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 ob::ProblemDefinitionPtr problemDefinition(const OmplCarSpace& space, const PlanProblem& problem) {
   auto pdef = std::make_shared<ob::ProblemDefinition>(space.spaceInformation());

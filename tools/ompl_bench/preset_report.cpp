@@ -66,8 +66,8 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
       lowest_duration = std::min(lowest_duration, d);
       md << ' ' << tableNumber(median(problem, id, [](const RunRow& r) { return r.length_m; }), 2) << " / "
          << tableNumber(median(problem, id, [](const RunRow& r) { return double(r.cusps); }), 1) << " / "
-         << tableNumber(median(problem, id, [](const RunRow& r) { return r.reverse_length_m; }), 2) << " / " << tableNumber(d, 1)
-         << " |";
+         << tableNumber(median(problem, id, [](const RunRow& r) { return r.reverse_length_m; }), 2) << " / "
+         << tableNumber(d, 1) << " |";
     }
     // Seed by seed.
     int met = 0, n = 0;
@@ -83,9 +83,10 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
       if (len_ok && cusp_ok && rev_ok) {
         ++met;
       } else if (first_miss.empty()) {
-        first_miss = "seed " + std::to_string(seed) + ": " + tableNumber(d->length_m, 1) + " m/" + std::to_string(d->cusps) +
-                     " c/" + tableNumber(d->reverse_length_m, 1) + " m rev vs " + tableNumber(sh.length_m, 1) + "/" +
-                     std::to_string(sh.cusps) + "/" + tableNumber(sh.reverse_length_m, 1);
+        first_miss = "seed " + std::to_string(seed) + ": " + tableNumber(d->length_m, 1) + " m/" +
+                     std::to_string(d->cusps) + " c/" + tableNumber(d->reverse_length_m, 1) + " m rev vs " +
+                     tableNumber(sh.length_m, 1) + "/" + std::to_string(sh.cusps) + "/" +
+                     tableNumber(sh.reverse_length_m, 1);
       }
     }
     pairs_met += met, pairs += n;
@@ -94,7 +95,8 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
     if (std::isfinite(def_d) && std::isfinite(lowest_duration)) {
       const bool yes = def_d <= 1.1 * lowest_duration + 1e-9;
       ++duration_n, duration_met += yes;
-      md << ' ' << tableNumber(def_d, 1) << " / " << tableNumber(lowest_duration, 1) << (yes ? " yes" : " **no**") << " |";
+      md << ' ' << tableNumber(def_d, 1) << " / " << tableNumber(lowest_duration, 1) << (yes ? " yes" : " **no**")
+         << " |";
     } else {
       md << " n/a |";
     }
@@ -108,7 +110,8 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
     if (std::isfinite(sh_len) && std::isfinite(best_other)) {
       const bool yes = sh_len <= best_other + 1e-9;
       ++length_n, length_met += yes;
-      md << ' ' << tableNumber(sh_len, 2) << " / " << tableNumber(best_other, 2) << (yes ? " yes" : " **no**") << " |\n";
+      md << ' ' << tableNumber(sh_len, 2) << " / " << tableNumber(best_other, 2) << (yes ? " yes" : " **no**")
+         << " |\n";
     } else {
       md << " n/a |\n";
     }
@@ -116,8 +119,8 @@ std::string presetReport(const std::vector<RunRow>& rows, const std::vector<Plan
   md << "\n- default vs shortest, seed by seed: " << pairs_met << " of " << pairs << " seeds meet all three bounds\n"
      << "- default median duration within 10 % of the lowest preset median: " << duration_met << " of " << duration_n
      << " problems\n"
-     << "- shortest median length ≤ the best any other planner found (OMPL's, the reference): " << length_met
-     << " of " << length_n << " problems\n";
+     << "- shortest median length ≤ the best any other planner found (OMPL's, the reference): " << length_met << " of "
+     << length_n << " problems\n";
   return md.str();
 }
 
@@ -148,8 +151,8 @@ std::string tradeoffSvg(const std::vector<RunRow>& rows, const std::string& prob
   svg::drawXTicks(o, x, y.p0);
   svg::drawXAxisLine(o, left, left + w, y.p0, "path length m", 40);
   for (const RunRow* r : runs) {
-    const auto j = static_cast<std::size_t>(
-        std::find(presets.all.begin(), presets.all.end(), r->planner) - presets.all.begin());
+    const auto j =
+        static_cast<std::size_t>(std::find(presets.all.begin(), presets.all.end(), r->planner) - presets.all.begin());
     o << "<circle class='run' data-planner='" << r->planner << "' data-seed='" << r->seed << "' data-cusps='"
       << r->cusps << "' cx='" << x.map(r->length_m) << "' cy='" << y.map(r->duration_s) << "' r='"
       << 3.0 + 1.5 * r->cusps << "' fill='" << svg::seriesColour(j) << "' fill-opacity='0.35' stroke='"
