@@ -3,9 +3,12 @@
 # test suite; exits non-zero on any failure.
 #   tools/test.sh              Release build in build/
 #   tools/test.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/
+# Both first check that every C++ file is as clang-format makes it (tools/check_format.sh).
 set -euo pipefail
 source "$(dirname "$0")/setup.sh"
 hypark_install_dependencies "${HYPARK_PACKAGES[@]}" "${HYPARK_BENCH_PACKAGES[@]}"
+# Formatting first: a difference fails in seconds, before the build.
+"$HYPARK_ROOT/tools/check_format.sh"
 build="$HYPARK_ROOT/build"
 if [ "${1:-}" = "--sanitize" ]; then
   build="$HYPARK_ROOT/build-sanitize"
