@@ -631,13 +631,7 @@ std::string lotScenarioName(const LotFamilyParams& p) {
 
 GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::string& out_dir) {
   const std::string name = lotScenarioName(p);  // validates
-  if (out_dir.empty()) throw std::runtime_error("no output folder given");
-  const fs::path dir = fs::absolute(fs::path(out_dir));
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create scenario folder " + out_dir + ": " + ec.message());
-  if (!fs::is_directory(dir, ec))
-    throw std::runtime_error("cannot create scenario folder " + out_dir + ": not a directory");
+  const fs::path dir = createOutputFolder(out_dir, "scenario folder");
 
   Rng rng(p.seed);
   Lot lot;

@@ -71,14 +71,7 @@ void runTpcapNetconvert(const fs::path& nod, const fs::path& edg, const fs::path
 TpcapScenarioFiles writeTpcapScenario(const PlanProblem& problem, const std::string& out_dir) {
   const std::string name = problem.name.empty() ? "tpcap" : "tpcap_" + problem.name;
   validate(problem, problem.name.empty() ? "TPCAP problem" : problem.name);
-  if (out_dir.empty()) throw std::runtime_error("no output folder given");
-
-  const fs::path dir = fs::absolute(fs::path(out_dir));
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create scenario folder " + out_dir + ": " + ec.message());
-  if (!fs::is_directory(dir, ec))
-    throw std::runtime_error("cannot create scenario folder " + out_dir + ": not a directory");
+  const fs::path dir = createOutputFolder(out_dir, "scenario folder");
 
   TpcapScenarioFiles files;
   files.dir = dir.string();

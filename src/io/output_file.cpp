@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 namespace hypark {
@@ -49,6 +50,17 @@ void checkOutputWritable(const std::string& path) {
   if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   ::close(fd);
   if (!existed) std::remove(path.c_str());
+}
+
+std::string createOutputFolder(const std::string& dir, const std::string& what) {
+  if (dir.empty()) throw std::runtime_error("no output folder given");
+  const std::filesystem::path abs = std::filesystem::absolute(std::filesystem::path(dir));
+  std::error_code ec;
+  std::filesystem::create_directories(abs, ec);
+  if (ec) throw std::runtime_error("cannot create " + what + " " + dir + ": " + ec.message());
+  if (!std::filesystem::is_directory(abs, ec))
+    throw std::runtime_error("cannot create " + what + " " + dir + ": not a directory");
+  return abs.string();
 }
 
 }  // namespace hypark

@@ -18,4 +18,10 @@ void writeOutputFile(const std::string& path, const std::string& content);
 /// opens fine and is found only when written.
 void checkOutputWritable(const std::string& path);
 
+/// Creates the folder `dir` (and its parents) unless it exists, and returns
+/// its absolute path. Throws std::runtime_error "cannot create WHAT DIR:
+/// <reason>" when it cannot be made or is not a folder, and "no output
+/// folder given" for an empty `dir`.
+std::string createOutputFolder(const std::string& dir, const std::string& what);
+
 }  // namespace hypark
