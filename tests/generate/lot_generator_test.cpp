@@ -1,4 +1,4 @@
-// The parking-lot generator (src/app/lot_generator.h): same parameters give
+// The parking-lot generator (src/generate/lot_generator.h): same parameters give
 // the same files, bad parameters name themselves, the occupancy is what was
 // asked for, and the generated folders run in `hypark run` (park in, park out,
 // traffic, and an impossible one that ends without a plan rather than a crash).
@@ -80,7 +80,7 @@ LotFamilyParams params(const std::string& layout, double occupancy, const std::s
 
 nlohmann::json runJson(const std::string& dir) {
   const auto r = runHypark("run " + dir + " --json");
-  // 0: solved, 2: not solved (src/app/exit_codes.h); 1 would be broken input.
+  // 0: solved, 2: not solved (src/io/exit_codes.h); 1 would be broken input.
   EXPECT_TRUE(r.status == 0 || r.status == 2) << "exit " << r.status << ": " << r.err;
   const auto start = r.out.find('{');
   if (start == std::string::npos) {
