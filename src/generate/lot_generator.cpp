@@ -809,7 +809,8 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
 
   // ---- family.txt ----
   std::ostringstream fam;
-  fam << "# Parameters of this generated lot (src/generate/lot_generator.h), what the seed chose, and the expectation.\n"
+  fam << "# Parameters of this generated lot (src/generate/lot_generator.h), what the seed chose, and the "
+         "expectation.\n"
       << "name: " << name << "\n"
       << "layout: " << p.layout << "\n"
       << "rows: " << p.rows << "\n"

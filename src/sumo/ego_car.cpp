@@ -39,10 +39,16 @@ CarModel carModelFromVType(double length, double width, const std::function<std:
   if (!lookup(kParamRearOverhang).empty()) check(kParamRearOverhang, rear, rear >= 0.0, "must be >= 0 (metres)");
   car.rear_overhang_m = rear;
   const double steer_deg = param(kParamMaxSteerAngle, d.max_steer_deg);
-  if (!(steer_deg > 0.0 && steer_deg < 90.0))
-    throw fail(std::string("<param key=\"") + kParamMaxSteerAngle + "\" value=\"" +
-               (lookup(kParamMaxSteerAngle).empty() ? std::to_string(steer_deg) : lookup(kParamMaxSteerAngle)) +
-               "\">: the maximum steering angle must be in (0, 90) degrees");
+  if (!(steer_deg >= kMinMaxSteerAngle_deg && steer_deg <= kMaxMaxSteerAngle_deg)) {
+    std::string what = std::string("<param key=\"") + kParamMaxSteerAngle + "\" value=\"" +
+                       (lookup(kParamMaxSteerAngle).empty() ? shortestNumber(steer_deg) : lookup(kParamMaxSteerAngle)) +
+                       "\">: the maximum steering angle must be in [" + shortestNumber(kMinMaxSteerAngle_deg) + ", " +
+                       shortestNumber(kMaxMaxSteerAngle_deg) + "] degrees";
+    if (steer_deg > 0.0 && steer_deg <= 0.5 * std::numbers::pi)
+      what += " (degrees expected; " + shortestNumber(steer_deg) + " looks like radians, " +
+              fixedNumber(steer_deg * 180.0 / std::numbers::pi, 1) + " degrees)";
+    throw fail(what);
+  }
   car.max_steer_rad = steer_deg * std::numbers::pi / 180.0;
   if (std::abs(car.length_m() - length) > 0.01)
     throw fail("rear overhang " + std::to_string(car.rear_overhang_m) + " + wheelbase " +

@@ -15,6 +15,13 @@ inline constexpr const char* kParamWheelbase = "hypark.wheelbase";          ///<
 inline constexpr const char* kParamFrontOverhang = "hypark.frontOverhang";  ///< metres, front axle to bumper
 inline constexpr const char* kParamRearOverhang = "hypark.rearOverhang";    ///< metres, rear axle to bumper
 inline constexpr const char* kParamMaxSteerAngle = "hypark.maxSteerAngle";  ///< degrees
+/// Every `hypark.*` key hypark reads; any other is a misspelling.
+inline constexpr const char* kEgoParamKeys[] = {kParamWheelbase, kParamFrontOverhang, kParamRearOverhang,
+                                                kParamMaxSteerAngle};
+/// A road car steers its front wheels 30–45°; outside this range a value is
+/// a mistake (radians given for degrees, a typo), not a car.
+inline constexpr double kMinMaxSteerAngle_deg = 10.0;
+inline constexpr double kMaxMaxSteerAngle_deg = 80.0;
 
 /// Defaults for a vType without the params, as fractions of its length.
 struct EgoCarDefaults {
@@ -27,7 +34,8 @@ struct EgoCarDefaults {
 /// `<param>` values ("" when a key is not set). `where` starts every message
 /// (e.g. `FILE: <vType id="ego_car">`). Throws SumoInputError naming the key
 /// and value for a param that is not a finite number, a wheelbase that is not
-/// > 0, an overhang < 0, a maximum steering angle not in (0, 90) degrees,
+/// > 0, an overhang < 0, a maximum steering angle not in [10, 80] degrees
+/// (saying so when the value looks like radians),
 /// lengths that do not add up to the vType's length (within 1 cm), or a
 /// geometry that CarModel::validate refuses.
 CarModel carModelFromVType(double length_m, double width_m, const std::function<std::string(const char*)>& param,

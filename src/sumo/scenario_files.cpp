@@ -1,6 +1,7 @@
 #include "sumo/scenario_files.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -8,9 +9,11 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <pugixml.hpp>
 #include <sstream>
 
+#include "core/number_format.h"
 #include "core/polygon.h"
 #include "sumo/ego_car.h"
 #include "sumo/parking_area_xml.h"
@@ -169,6 +172,35 @@ std::size_t checkPoly(const pugi::xml_node& poly, const std::string& file) {
   return dropped;
 }
 
+/// The ego's `hypark.*` param keys: an unknown one (a misspelling such as
+/// "hypark.maxSteer") or a known one without its prefix ("wheelbase") is an
+/// error naming the keys hypark reads, since the default car would otherwise
+/// be used without a word. Returns whether any hypark.* key is given.
+bool checkEgoParamKeys(const pugi::xml_node& vtype, const std::string& where) {
+  std::string known;
+  for (const char* k : kEgoParamKeys) known += std::string(known.empty() ? "" : ", ") + k;
+  auto lower = [](std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
+  bool any = false;
+  for (const pugi::xml_node p : vtype.children("param")) {
+    const std::string key = p.attribute("key").value();
+    const bool is_known =
+        std::any_of(std::begin(kEgoParamKeys), std::end(kEgoParamKeys), [&](const char* k) { return key == k; });
+    if (key.rfind("hypark.", 0) == 0) {
+      if (!is_known) throw SumoInputError(where + ": unknown <param key=\"" + key + "\"> (hypark reads " + known + ")");
+      any = true;
+      continue;
+    }
+    for (const char* k : kEgoParamKeys)
+      if (lower(key) == lower(std::string(k).substr(7)))
+        throw SumoInputError(where + ": <param key=\"" + key + "\"> is read only as " + k + " (hypark reads " + known +
+                             ")");
+  }
+  return any;
+}
+
 }  // namespace
 
 std::vector<std::string> checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id,
@@ -198,14 +230,21 @@ std::vector<std::string> checkSumoInputs(const SumoConfigFiles& files, const std
       const pugi::xml_node t = x.node();
       checkVType(t, file);
       if (ego_type.empty() || t.attribute("id").value() != ego_type || !t.attribute("length")) continue;
-      carModelFromVType(
+      const std::string where = file + ": " + element(t) + " (the ego's vType)";
+      const bool any_hypark_param = checkEgoParamKeys(t, where);
+      const CarModel car = carModelFromVType(
           xmlNumber(t, "length", 0.0, file), xmlNumber(t, "width", 1.8, file),
           [&t](const char* key) -> std::string {
             for (const pugi::xml_node p : t.children("param"))
               if (std::string(p.attribute("key").value()) == key) return p.attribute("value").value();
             return "";
           },
-          file + ": " + element(t) + " (the ego's vType)");
+          where);
+      if (!any_hypark_param)
+        notes.push_back(where + " has no hypark.* params: default geometry used (wheelbase " +
+                        fixedNumber(car.wheelbase_m, 2) + " m, front overhang " + fixedNumber(car.front_overhang_m, 2) +
+                        " m, rear overhang " + fixedNumber(car.rear_overhang_m, 2) + " m, maximum steering angle " +
+                        fixedNumber(car.max_steer_rad * 180.0 / std::numbers::pi, 1) + " degrees)");
     }
     DroppedVertices dropped;
     for (const pugi::xpath_node x : doc.select_nodes("//poly")) {

@@ -298,14 +298,14 @@ TEST(BadInput, MaximumSteeringAngleZero) {
   Lot lot;
   lot.replace("angled.rou.xml", "value=\"43\"", "value=\"0\"");
   expectOneLineError(lot.run(), 1,
-                     {lot.path("angled.rou.xml"), "hypark.maxSteerAngle", "value=\"0\"", "(0, 90) degrees"});
+                     {lot.path("angled.rou.xml"), "hypark.maxSteerAngle", "value=\"0\"", "[10, 80] degrees"});
 }
 
 TEST(BadInput, MaximumSteeringAngleNinety) {
   Lot lot;
   lot.replace("angled.rou.xml", "value=\"43\"", "value=\"90\"");
   expectOneLineError(lot.run(), 1,
-                     {lot.path("angled.rou.xml"), "hypark.maxSteerAngle", "value=\"90\"", "(0, 90) degrees"});
+                     {lot.path("angled.rou.xml"), "hypark.maxSteerAngle", "value=\"90\"", "[10, 80] degrees"});
 }
 
 TEST(BadInput, ProblemFileSteeringNinetyDegrees) {

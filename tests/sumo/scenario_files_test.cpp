@@ -152,13 +152,29 @@ INSTANTIATE_TEST_SUITE_P(
                      "lot.rou.xml",
                      "value=\"43\"",
                      "value=\"0\"",
-                     {"hypark.maxSteerAngle", "value=\"0\"", "(0, 90) degrees"}},
+                     {"hypark.maxSteerAngle", "value=\"0\"", "[10, 80] degrees"}},
         BadSumoInput{"steering 90",
                      "lot.rou.xml",
                      "value=\"43\"",
                      "value=\"90\"",
-                     {"hypark.maxSteerAngle", "value=\"90\"", "(0, 90) degrees"}},
+                     {"hypark.maxSteerAngle", "value=\"90\"", "[10, 80] degrees"}},
         BadSumoInput{"steering 120", "lot.rou.xml", "value=\"43\"", "value=\"120\"", {"value=\"120\""}},
+        BadSumoInput{"steering in radians",
+                     "lot.rou.xml",
+                     "value=\"43\"",
+                     "value=\"0.6\"",
+                     {"hypark.maxSteerAngle", "[10, 80] degrees", "0.6 looks like radians, 34.4 degrees"}},
+        BadSumoInput{"steering 5 degrees", "lot.rou.xml", "value=\"43\"", "value=\"5\"", {"value=\"5\"", "[10, 80]"}},
+        BadSumoInput{"misspelled hypark key",
+                     "lot.rou.xml",
+                     "key=\"hypark.maxSteerAngle\"",
+                     "key=\"hypark.maxSteer\"",
+                     {"<vType id=\"ego_car\">", "unknown <param key=\"hypark.maxSteer\">", "hypark.maxSteerAngle"}},
+        BadSumoInput{"key without the hypark prefix",
+                     "lot.rou.xml",
+                     "key=\"hypark.wheelbase\"",
+                     "key=\"wheelbase\"",
+                     {"<param key=\"wheelbase\"> is read only as hypark.wheelbase"}},
         BadSumoInput{"NaN steering",
                      "lot.rou.xml",
                      "value=\"43\"",
@@ -215,6 +231,21 @@ TEST(CheckSumoInputs, RepeatedPointsAreOneNotePerFileNotAnError) {
   EXPECT_EQ(checkSumoInputs(files, "ego"),
             std::vector<std::string>{add + ": 4 repeated vertices dropped in 3 polygons"});
   EXPECT_TRUE(checkSumoInputs(readSumoConfig(kLot), "ego").empty()) << "the shipped lot has no repeats";
+}
+
+TEST(CheckSumoInputs, AnEgoVTypeWithoutHyparkParamsIsOneNoteWithTheDefaults) {
+  std::string params;
+  for (const char* line : {"        <param key=\"hypark.wheelbase\" value=\"2.8\"/>\n",
+                           "        <param key=\"hypark.frontOverhang\" value=\"0.96\"/>\n",
+                           "        <param key=\"hypark.rearOverhang\" value=\"0.929\"/>\n",
+                           "        <param key=\"hypark.maxSteerAngle\" value=\"43\"/>\n"})
+    params += line;
+  const BrokenLot lot("lot.rou.xml", params, "");
+  const std::vector<std::string> notes = checkSumoInputs(readSumoConfig(lot.path("lot.sumocfg")), "ego");
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find(lot.path("lot.rou.xml")), std::string::npos) << notes[0];
+  EXPECT_NE(notes[0].find("has no hypark.* params: default geometry used"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[0].find("maximum steering angle 40.0 degrees"), std::string::npos) << notes[0];
 }
 
 TEST(CheckSumoInputs, AFilledLineAndAnUnfilledCrossingAreFine) {
