@@ -1,5 +1,6 @@
 #include "cli/run_command.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -31,7 +32,7 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& o) {
   cmd->add_option("--sumocfg", o.sumocfg, "the SUMO configuration (.sumocfg)");
   cmd->add_option("--ego", o.ego, "id of the vehicle hypark drives");
   auto* goal = cmd->add_option_group("goal", "one goal (overrides the scenario file's)");
-  goal->add_option("--goal", o.goal, "park in: PARKING_AREA[:SPACE_INDEX] (no index: the first free lot)");
+  goal->add_option("--goal", o.goal, "park in: PARKING_AREA[:SPACE_INDEX] (no index or -1: the first free lot)");
   goal->add_option("--goal-pose", o.goal_pose, "X,Y,ANGLE_DEG: front bumper, net coordinates, navigation degrees");
   goal->add_option("--exit-to", o.exit_to, "park out: LANE_ID:POS, where the ego is handed back to SUMO's driver");
   goal->require_option(0, 1);
@@ -131,11 +132,16 @@ ScenarioSpec specFrom(const RunOptions& o) {
     const auto [area, index] =
         o.goal.find(':') == std::string::npos ? std::pair{o.goal, std::string()} : splitLast(o.goal);
     ParkInGoal g{area, -1};
-    if (!index.empty()) {
-      const double i = parseNumber(index, "--goal", o.goal);
-      if (i != std::floor(i) || i < 0 || i > 1e6)
-        throw InputError("--goal \"" + o.goal + "\": the space index must be a whole number >= 0");
-      g.space_index = static_cast<int>(i);
+    if (o.goal.find(':') != std::string::npos) {
+      // Digits only, as scenario.pbtxt's space_index: "1e1" or "2.0" is a
+      // typo, not lot 10 or 2; -1 is the first free lot there and here.
+      const bool digits = !index.empty() && std::all_of(index.begin() + (index[0] == '-' ? 1 : 0), index.end(),
+                                                        [](char c) { return c >= '0' && c <= '9'; });
+      const bool minus_one = index == "-1";
+      if (!digits || (index[0] == '-' && !minus_one) || (!minus_one && index.size() > 7))
+        throw InputError("--goal \"" + o.goal + "\": the space index must be a whole number >= 0, or -1 for " +
+                         "the first free lot (got \"" + index + "\")");
+      g.space_index = std::stoi(index);
     }
     spec.goal = g;
   }

@@ -458,6 +458,19 @@ TEST(BadInput, UnknownSpaceNamesTheIndexAndTheRange) {
   expectOneLineError(lot.run("--goal angled_row:99"), 1, {"\"angled_row\"", "space index 99"});
 }
 
+TEST(BadInput, ASpaceIndexIsWrittenAsAWholeNumber) {
+  // No SUMO needed: the flag is refused before the run starts.
+  for (const char* index : {"", "1e1", "2.0", "-2", "-", "x1", "12345678"})
+    expectOneLineError(runHypark(std::string("run ") + shippedScenario("angled_lot") + " --goal angled_row:" + index),
+                       1, {"--goal \"angled_row:" + std::string(index) + "\"", "whole number >= 0, or -1"});
+}
+
+TEST(BadInput, SpaceIndexMinusOneIsTheFirstFreeLotAsInScenarioFiles) {
+  const CommandRun r = runHypark("run " + shippedScenario("angled_lot") + " --goal angled_row:-1 --json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("space index"), std::string::npos) << r.err;
+}
+
 // ---- outputs ------------------------------------------------------------
 
 TEST(BadOutput, PlanLogToAFullDevice) {
