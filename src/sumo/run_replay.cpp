@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 
@@ -29,6 +30,12 @@ std::vector<std::string> replayArgs(const std::vector<std::string>& logged) {
       ++i;
       continue;
     }
+    // SUMO names a configuration it cannot find only as "Process Error": a
+    // scenario folder moved since the run is said here, with its path.
+    if ((logged[i] == "-c" || logged[i] == "--configuration-file") && i + 1 < logged.size() &&
+        !std::filesystem::is_regular_file(logged[i + 1]))
+      throw SumoInputError("the logged sumocfg " + logged[i + 1] +
+                           " is not there (was the scenario folder moved or removed since the run?)");
     out.push_back(logged[i]);
   }
   return out;

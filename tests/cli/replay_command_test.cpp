@@ -6,6 +6,7 @@
 #include <google/protobuf/util/delimited_message_util.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,6 +15,7 @@
 #include "io/log_reader.h"
 #include "io/tpcap_reader.h"
 #include "support/hypark_command.h"
+#include "support/scratch_dir.h"
 #include "support/tpcap_dir.h"
 
 namespace hypark {
@@ -113,6 +115,20 @@ TEST(Replay, LogsThatCannotBeReplayedAreOneLineErrors) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("/nonexistent.log"), std::string::npos) << r.err;
   fs::remove(plan_log);
+}
+
+TEST(Replay, AMovedScenarioFolderIsNamed) {
+  const test::ScratchDir dir("replay_moved");
+  fs::copy(shippedScenario("garage"), dir.path("garage"), fs::copy_options::recursive);
+  const std::string log = dir.path("garage.hlog");
+  ASSERT_EQ(runHypark("run " + dir.path("garage") + " --log " + log).status, 0);
+  fs::rename(dir.path("garage"), dir.path("moved"));
+  const auto r = runHypark("replay " + log);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find(dir.path("garage")), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is not there"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("Process Error"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 TEST(Replay, GuiWithoutADisplaySaysSo) {
