@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <numbers>
 #include <sstream>
 
@@ -10,6 +9,7 @@
 #include "plan/maneuver_planner.h"
 #include "sumo/ego_commands.h"
 #include "sumo/parking_area_xml.h"
+#include "sumo/scenario_files.h"
 #include "sumo/sumo_bridge.h"
 #include "sumo/sumo_pose.h"
 
@@ -30,12 +30,6 @@ std::vector<std::string> replayArgs(const std::vector<std::string>& logged) {
       ++i;
       continue;
     }
-    // SUMO names a configuration it cannot find only as "Process Error": a
-    // scenario folder moved since the run is said here, with its path.
-    if ((logged[i] == "-c" || logged[i] == "--configuration-file") && i + 1 < logged.size() &&
-        !std::filesystem::is_regular_file(logged[i + 1]))
-      throw SumoInputError("the logged sumocfg " + logged[i + 1] +
-                           " is not there (was the scenario folder moved or removed since the run?)");
     out.push_back(logged[i]);
   }
   return out;
@@ -72,6 +66,10 @@ class Replay {
 
   ReplayReport run(bool gui) {
     ReplayReport r;
+    // The run's own check of its configuration, before SUMO starts: SUMO
+    // names a sumocfg it cannot find (a scenario folder moved since the run)
+    // only as "Process Error".
+    readSumoConfig(log_.header.scenario->sumocfg);
     SumoBridge sumo(replayArgs(log_.header.sumo_args), gui);
     const TakeOver& take = *log_.take_over;
     while (sumo.time_s() < take.t_s - 1e-9) sumo.step();

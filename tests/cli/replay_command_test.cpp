@@ -125,8 +125,8 @@ TEST(Replay, AMovedScenarioFolderIsNamed) {
   fs::rename(dir.path("garage"), dir.path("moved"));
   const auto r = runHypark("replay " + log);
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find(dir.path("garage")), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("is not there"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(dir.path("garage") + "/garage.sumocfg: cannot read SUMO configuration"), std::string::npos)
+      << r.err;
   EXPECT_EQ(r.err.find("Process Error"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
