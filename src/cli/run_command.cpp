@@ -1,7 +1,7 @@
 #include "cli/run_command.h"
 
-#include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -129,19 +129,19 @@ ScenarioSpec specFrom(const RunOptions& o) {
   if (!o.ego.empty()) spec.ego = o.ego;
   if (spec.name.empty() && !spec.sumocfg.empty()) spec.name = std::filesystem::path(spec.sumocfg).stem().string();
   if (!o.goal.empty()) {
-    const auto [area, index] =
-        o.goal.find(':') == std::string::npos ? std::pair{o.goal, std::string()} : splitLast(o.goal);
+    const bool has_index = o.goal.find(':') != std::string::npos;
+    const auto [area, index] = has_index ? splitLast(o.goal) : std::pair{o.goal, std::string()};
     ParkInGoal g{area, -1};
-    if (o.goal.find(':') != std::string::npos) {
-      // Digits only, as scenario.pbtxt's space_index: "1e1" or "2.0" is a
-      // typo, not lot 10 or 2; -1 is the first free lot there and here.
-      const bool digits = !index.empty() && std::all_of(index.begin() + (index[0] == '-' ? 1 : 0), index.end(),
-                                                        [](char c) { return c >= '0' && c <= '9'; });
-      const bool minus_one = index == "-1";
-      if (!digits || (index[0] == '-' && !minus_one) || (!minus_one && index.size() > 7))
+    if (has_index) {
+      // An integer and nothing else, as scenario.pbtxt's space_index: "1e1"
+      // or "2.0" is a typo, not lot 10 or 2; -1 is the first free lot there
+      // and here. (from_chars takes no '+', no blanks.)
+      int i = 0;
+      const auto [end, ec] = std::from_chars(index.data(), index.data() + index.size(), i);
+      if (ec != std::errc() || end != index.data() + index.size() || i < -1 || i > 1000000)
         throw InputError("--goal \"" + o.goal + "\": the space index must be a whole number >= 0, or -1 for " +
                          "the first free lot (got \"" + index + "\")");
-      g.space_index = std::stoi(index);
+      g.space_index = i;
     }
     spec.goal = g;
   }
