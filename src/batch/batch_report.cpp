@@ -193,10 +193,8 @@ constexpr double kLeft = 80, kTop = 56, kPlotH = 300;
 const std::array<const char*, 4> kDashes{"", "8,4", "2,3", "10,3,2,3"};
 
 using svg::LegendEntry;
+using svg::seriesColour;
 using svg::ValueAxis;
-using Axis = ValueAxis;
-
-const char* colour(std::size_t i) { return svg::seriesColour(i); }
 
 /// Values by configuration, configurations sorted.
 std::map<std::string, std::vector<double>> byConfig(const std::vector<BatchRow>& rows,
@@ -277,13 +275,13 @@ struct CategoryPlot {
   std::string note;
   std::ostringstream svg;
 
-  CategoryPlot(const std::vector<std::string>& configs, const Axis& y, const std::string& title,
+  CategoryPlot(const std::vector<std::string>& configs, const ValueAxis& y, const std::string& title,
                const std::string& y_label, const std::string& x_label, std::string legend_note)
       : column_w(std::max(90.0, 420.0 / std::max<double>(1, configs.size()))),
         plot_w(column_w * std::max<double>(1, configs.size())),
         legend_x(kLeft + plot_w + 30),
         note(std::move(legend_note)) {
-    for (std::size_t i = 0; i < configs.size(); ++i) legend.push_back({configs[i], colour(i), ""});
+    for (std::size_t i = 0; i < configs.size(); ++i) legend.push_back({configs[i], seriesColour(i), ""});
     svg = svg::openChart(legend_x + svg::legendWidth(legend, note), kTop + kPlotH + 80, title);
     svg::drawYAxis(svg, y, kLeft, kLeft + plot_w, y_label);
     svg::drawXAxisLine(svg, kLeft, kLeft + plot_w, y.p0, x_label);
@@ -305,7 +303,7 @@ std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
   for (const auto& [c, v] : data)
     if (!v.empty()) lo = std::min(lo, v.front()), hi = std::max(hi, v.back());
   const bool any = lo <= hi;
-  Axis y;
+  ValueAxis y;
   if (any && lo > 0 && hi / lo >= 10) {
     y = svg::logAxis(lo, hi);
   } else {
@@ -334,15 +332,15 @@ std::string planTimePlotSvg(const std::vector<BatchRow>& rows) {
     const double q1 = y.map(sampleQuantile(v, 0.25)), q2 = y.map(sampleQuantile(v, 0.5)),
                  q3 = y.map(sampleQuantile(v, 0.75));
     o << "<line x1='" << cx << "' y1='" << y.map(v.front()) << "' x2='" << cx << "' y2='" << y.map(v.back())
-      << "' stroke='" << colour(i) << "'/>\n";
+      << "' stroke='" << seriesColour(i) << "'/>\n";
     o << "<rect x='" << cx - bw / 2 << "' y='" << q3 << "' width='" << bw << "' height='" << q1 - q3 << "' fill='"
-      << colour(i) << "' fill-opacity='0.2' stroke='" << colour(i) << "'/>\n";
+      << seriesColour(i) << "' fill-opacity='0.2' stroke='" << seriesColour(i) << "'/>\n";
     o << "<line x1='" << cx - bw / 2 << "' y1='" << q2 << "' x2='" << cx + bw / 2 << "' y2='" << q2 << "' stroke='"
-      << colour(i) << "' stroke-width='3'/>\n";
+      << seriesColour(i) << "' stroke-width='3'/>\n";
     for (std::size_t k = 0; k < v.size(); ++k) {
       // Deterministic jitter by rank (golden-ratio sequence), so points of equal value stay apart.
       const double jitter = std::fmod(static_cast<double>(k) * 0.6180339887, 1.0) - 0.5;
-      o << "<circle cx='" << cx + jitter * bw * 0.8 << "' cy='" << y.map(v[k]) << "' r='2.5' fill='" << colour(i)
+      o << "<circle cx='" << cx + jitter * bw * 0.8 << "' cy='" << y.map(v[k]) << "' r='2.5' fill='" << seriesColour(i)
         << "' fill-opacity='0.6'/>\n";
     }
     o << "</g>\n";
@@ -356,7 +354,7 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
   double hi = 0;
   for (const auto& [c, v] : data)
     if (!v.empty()) hi = std::max(hi, v.back());
-  Axis y = svg::linearAxis(0, std::max(hi, 1.0), true);
+  ValueAxis y = svg::linearAxis(0, std::max(hi, 1.0), true);
   y.p0 = kTop + kPlotH, y.p1 = kTop;
 
   CategoryPlot frame(configs, y, "Cusps per configuration", "cusps (gear changes) per run",
@@ -381,7 +379,7 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
     }
     const double top = y.map(mean);
     o << "<rect x='" << cx - bw / 2 << "' y='" << top << "' width='" << bw << "' height='" << y.p0 - top << "' fill='"
-      << colour(i) << "' fill-opacity='0.7'/>\n";
+      << seriesColour(i) << "' fill-opacity='0.7'/>\n";
     o << "<line x1='" << cx << "' y1='" << y.map(v.front()) << "' x2='" << cx << "' y2='" << y.map(v.back())
       << "' stroke='#333'/>\n";
     for (const double w : {v.front(), v.back()})
@@ -417,10 +415,10 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
   }
   double lo = 0, hi = 1;
   for (const auto& [key, pts] : series) lo = std::min(lo, pts.begin()->first), hi = std::max(hi, pts.rbegin()->first);
-  Axis x = svg::linearAxis(lo, hi);
+  ValueAxis x = svg::linearAxis(lo, hi);
   const double plot_w = 460;
   x.p0 = kLeft, x.p1 = kLeft + plot_w;
-  Axis y = svg::linearAxis(0, 100);
+  ValueAxis y = svg::linearAxis(0, 100);
   y.p0 = kTop + kPlotH, y.p1 = kTop;
 
   auto indexIn = [](const std::set<std::string>& s, const std::string& k) {
@@ -428,7 +426,7 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
   };
   std::vector<LegendEntry> legend;
   for (const auto& [key, pts] : series)
-    legend.push_back({key.first + " / " + key.second, colour(indexIn(configs, key.second)),
+    legend.push_back({key.first + " / " + key.second, seriesColour(indexIn(configs, key.second)),
                       kDashes[indexIn(families, key.first) % kDashes.size()]});
   const std::string note = "colour: configuration, dashes: family";
   const double legend_x = kLeft + plot_w + 30;

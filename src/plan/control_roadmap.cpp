@@ -22,7 +22,7 @@ ControlRoadmap ControlRoadmap::build(const CollisionWorld& world, const CprmConf
   };
   for (int i = 0; i < samples - narrow; ++i) {
     const Point2 p{rng.uniform(b.min_x, b.max_x), rng.uniform(b.min_y, b.max_y)};
-    if (!world.discCollides(p, radius)) rm.nodes_.push_back(p);
+    if (!blocked(p)) rm.nodes_.push_back(p);
   }
   // Pairs a normal step apart, the step about the width of a gap the disc
   // just passes: one free and one blocked keeps the free one, next to an
