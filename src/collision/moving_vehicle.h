@@ -19,14 +19,18 @@ using Footprint = std::array<Point2, 4>;
 bool footprintsOverlap(const Footprint& a, const Footprint& b, double margin_m = 0.0);
 
 /// Another road user as seen at one instant: its footprint and velocity.
-/// Its future is predicted along its heading, at its speed or speeding up
-/// to its limit: SUMO's drivers do not see an ego that is off their lane, so
-/// they will not brake for it.
+/// Its future is predicted along its route (or its heading), at its speed or
+/// speeding up to its limit: SUMO's drivers do not see an ego that is off
+/// their lane, so they will not brake for it.
 struct MovingVehicle {
   std::string id;
   Footprint footprint;
   double vx_mps{0.0};
   double vy_mps{0.0};
+  /// The line its front bumper follows from where it is (its lane and the
+  /// lanes its route continues on), straight on past the last point; empty:
+  /// straight along its heading.
+  std::vector<Point2> route{};
   /// It may speed up along its heading at this rate up to `max_speed_mps`
   /// (a driver that does not see the ego will); 0 keeps its velocity.
   double accel_mps2{0.0};

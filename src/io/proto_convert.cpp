@@ -493,6 +493,10 @@ ScenarioSpec fromProto(const pb::Scenario& m) {
   if (e.has_max_maneuver_s()) x.max_maneuver_s = e.max_maneuver_s();
   if (e.has_settle_s()) x.settle_s = e.settle_s();
   if (e.has_parked_wait_s()) x.parked_wait_s = e.parked_wait_s();
+  if (e.has_gap_time_margin_s()) x.gap_time_margin_s = e.gap_time_margin_s();
+  if (e.has_prediction_speed_share()) x.prediction_speed_share = e.prediction_speed_share();
+  if (e.has_prediction_accel_mps2()) x.prediction_accel_mps2 = e.prediction_accel_mps2();
+  if (e.has_force_gap_after_s()) x.force_gap_after_s = e.force_gap_after_s();
   s.ignore_polygon_types.assign(m.ignore_polygon_types().begin(), m.ignore_polygon_types().end());
   for (const pb::Point2& q : m.boundary()) s.boundary.push_back({q.x(), q.y()});
   s.sumo_args.assign(m.sumo_args().begin(), m.sumo_args().end());
@@ -549,6 +553,10 @@ pb::Scenario toProto(const ScenarioSpec& s) {
   e->set_max_maneuver_s(x.max_maneuver_s);
   e->set_settle_s(x.settle_s);
   e->set_parked_wait_s(x.parked_wait_s);
+  e->set_gap_time_margin_s(x.gap_time_margin_s);
+  e->set_prediction_speed_share(x.prediction_speed_share);
+  e->set_prediction_accel_mps2(x.prediction_accel_mps2);
+  e->set_force_gap_after_s(x.force_gap_after_s);
   for (const std::string& t : s.ignore_polygon_types) m.add_ignore_polygon_types(t);
   for (const Point2& q : s.boundary) {
     pb::Point2* o = m.add_boundary();

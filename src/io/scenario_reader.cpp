@@ -77,6 +77,10 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
   positive(x.max_maneuver_s, "execution.max_maneuver_s");
   nonNegative(x.settle_s, "execution.settle_s");
   nonNegative(x.parked_wait_s, "execution.parked_wait_s");
+  nonNegative(x.gap_time_margin_s, "execution.gap_time_margin_s");
+  nonNegative(x.prediction_speed_share, "execution.prediction_speed_share");
+  nonNegative(x.prediction_accel_mps2, "execution.prediction_accel_mps2");
+  positive(x.force_gap_after_s, "execution.force_gap_after_s");
   if (!s.boundary.empty()) {
     if (const std::string d = polygonDefect(s.boundary); !d.empty()) throw fail("boundary " + d);
     if (const auto* g = std::get_if<GoalPose>(&s.goal); g && !containsPoint(s.boundary, {g->x, g->y}))

@@ -6,6 +6,7 @@
 #include <variant>
 #include <vector>
 
+#include "collision/timed_conflict.h"
 #include "core/pose2.h"
 #include "plan/trajectory.h"
 #include "scenario/planner_settings.h"
@@ -35,11 +36,31 @@ using ScenarioGoal = std::variant<std::monostate, ParkInGoal, GoalPose, ExitToLa
 /// How the ego drives its maneuver among the traffic; in-class values are the defaults.
 struct ExecutionSettings {
   TrajectoryLimits limits;
-  /// The conflict check looks this far ahead along the ego's path and the
-  /// other vehicles' motion.
-  double yield_horizon_s{5.0};
+  /// The conflict check compares the ego's timed trajectory with the other
+  /// vehicles' predicted motion this far ahead.
+  double yield_horizon_s{8.0};
   /// Grown around other vehicles' footprints in the conflict check.
   double yield_margin_m{0.5};
+  /// The ego's own timing may be off by this much either way: a gap must
+  /// cover a phase of the maneuver with this to spare at both ends.
+  double gap_time_margin_s{0.5};
+  /// Another driver's speed may be off by this share, and change by this
+  /// much, over the horizon: how fast the predictions' margins grow.
+  double prediction_speed_share{0.05};
+  double prediction_accel_mps2{0.5};
+  /// Waiting this long for a gap in moving traffic, the ego goes when the
+  /// drivers it would meet can all stop for it (as a driver edging out
+  /// into a busy street makes the others let it in).
+  double force_gap_after_s{20.0};
+
+  PredictionMargins prediction() const {
+    PredictionMargins m;
+    m.speed_share = prediction_speed_share;
+    m.accel_mps2 = prediction_accel_mps2;
+    m.lateral_m = yield_margin_m;
+    m.ego_time_s = gap_time_margin_s;
+    return m;
+  }
   /// Blocked this long: plan again from where the ego stands.
   double replan_after_s{8.0};
   int max_replans{3};

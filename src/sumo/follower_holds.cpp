@@ -16,8 +16,9 @@ void FollowerHolds::update(std::vector<MovingVehicle>& around, bool needed, cons
                            RunStep& step) {
   SumoBridge& sumo = *sumo_;
   auto hold = [&](const std::string& id) {
-    sumo.setSpeed(id, 0.0);
     held_.insert(id);
+    if (yielding_.count(id)) return;  // already stopped for the ego
+    sumo.setSpeed(id, 0.0);
     step.events.push_back("hold_driver " + id);
   };
   if (needed)
@@ -45,16 +46,43 @@ void FollowerHolds::update(std::vector<MovingVehicle>& around, bool needed, cons
     return;
   }
   for (MovingVehicle& v : around)
-    if (held_.count(v.id)) {
-      v.accel_mps2 = 0.0;  // it only brakes now
-      const double speed = std::hypot(v.vx_mps, v.vy_mps);
-      v.max_travel_m = speed * speed / (2 * sumo.decel(v.id));
+    if (held_.count(v.id) || yielding_.count(v.id)) predictBraking(v, sumo.decel(v.id));
+}
+
+void FollowerHolds::predictBraking(MovingVehicle& v, double decel_mps2) {
+  v.accel_mps2 = 0.0;  // it only brakes now
+  const double speed = std::hypot(v.vx_mps, v.vy_mps);
+  v.max_travel_m = std::min(v.max_travel_m, speed * speed / (2 * decel_mps2));
+}
+
+void FollowerHolds::holdYielding(const std::string& id, std::vector<MovingVehicle>& around, RunStep& step) {
+  if (!yielding_.insert(id).second) return;
+  if (!held_.count(id)) {
+    sumo_->setSpeed(id, 0.0);
+    step.events.push_back("hold_driver " + id);
+  }
+  for (MovingVehicle& v : around)
+    if (v.id == id) predictBraking(v, sumo_->decel(id));
+}
+
+void FollowerHolds::releaseYielding(const std::function<bool(const std::string&)>& clear,
+                                    std::vector<std::string>& events) {
+  for (auto it = yielding_.begin(); it != yielding_.end();) {
+    const std::string id = *it;
+    if (sumo_->hasVehicle(id) && !clear(id)) {
+      ++it;
+      continue;
     }
+    it = yielding_.erase(it);
+    if (held_.count(id) || !sumo_->hasVehicle(id)) continue;
+    sumo_->setSpeed(id, -1);
+    events.push_back("release_driver " + id);
+  }
 }
 
 void FollowerHolds::releaseAll(std::vector<std::string>& events) {
   for (const std::string& id : held_) {
-    if (!sumo_->hasVehicle(id)) continue;
+    if (!sumo_->hasVehicle(id) || yielding_.count(id)) continue;
     sumo_->setSpeed(id, -1);
     events.push_back("release_driver " + id);
   }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -35,13 +36,25 @@ class FollowerHolds {
   /// Lets every held driver go (those still in the simulation), each an event in `events`.
   void releaseAll(std::vector<std::string>& events);
 
- private:
+  /// A driver the ego, committed in its way, makes stop (as a real one
+  /// seeing it would: braking at its own deceleration); it stays held until
+  /// releaseYielding. Predicted as braking in `around` from then on.
+  void holdYielding(const std::string& id, std::vector<MovingVehicle>& around, RunStep& step);
+  /// Lets the drivers held by holdYielding go for which `clear` holds (they
+  /// can no longer meet the ego), each an event in `events`.
+  void releaseYielding(const std::function<bool(const std::string&)>& clear, std::vector<std::string>& events);
+  const std::set<std::string>& yielding() const { return yielding_; }
+
+  /// `v` predicted as braking to a stop at `decel_mps2` from now on.
+  static void predictBraking(MovingVehicle& v, double decel_mps2);
+
   SumoBridge* sumo_;
   std::string ego_id_;
   const CarModel* car_;
   const ExecutionSettings* execution_;
   const LaneStrips* lanes_;
   std::set<std::string> held_;
+  std::set<std::string> yielding_;
 };
 
 }  // namespace hypark

@@ -14,12 +14,39 @@ namespace {
 
 /// Spacing of the ego's upcoming footprints in the conflict check.
 constexpr double kUpcomingSpacing_m = 0.25;
-/// After yielding, the way must be clear this long before the ego moves again.
-constexpr double kResumeAfterClear_s = 1.0;
+/// Starting from a standstill towards a conflict, the ego moves on only when
+/// it could drive this many steps and still stop clear: no creeping forward a
+/// centimetre at a time.
+constexpr std::size_t kCreepSteps = 10;
+/// A vehicle slower than this stands: waiting will not get it out of the way.
+constexpr double kStandingSpeed_mps = 0.1;
 /// Yielding brakes this many times harder than the maneuver's acceleration limit.
 constexpr double kYieldBrakeFactor = 2.0;
 /// Backing up farther than this along the lane holds the drivers behind.
 constexpr double kBackingHold_m = 0.05;
+
+/// The ego's footprints every kPredictionSample_s along `traj` from point
+/// `from` on (times from then), standing at its last pose after it ends, up
+/// to `horizon_s`.
+std::vector<TimedFootprint> timelineOf(const std::vector<TrajectoryPoint>& pts, std::size_t from, double horizon_s,
+                                       const CarModel& car, double t_shift_s = 0.0) {
+  std::vector<TimedFootprint> out;
+  if (from >= pts.size()) return out;
+  const double t0 = pts[from].t_s;
+  double next_t = 0.0;
+  for (std::size_t i = from; i < pts.size(); ++i) {
+    const double t = pts[i].t_s - t0 + t_shift_s;
+    if (t > horizon_s) return out;
+    if (t + 1e-9 >= next_t || i + 1 == pts.size()) {
+      out.push_back({t, car.footprint(pts[i].pose)});
+      next_t = t + kPredictionSample_s;
+    }
+  }
+  for (double t = std::max(next_t, out.empty() ? 0.0 : out.back().t_s + kPredictionSample_s); t <= horizon_s;
+       t += kPredictionSample_s)
+    out.push_back({t, car.footprint(pts.back().pose)});
+  return out;
+}
 
 double headingErrorDeg(double a, double b) { return std::abs(normalizeAngle(a - b)) * 180.0 / std::numbers::pi; }
 
@@ -134,12 +161,52 @@ void ManeuverExecutor::afterStep(RunStep& step, bool maneuvering) {
   observer_->onStep(step);
 }
 
+std::vector<TimedFootprint> ManeuverExecutor::egoTimeline(const Trajectory& go, std::size_t from,
+                                                          double horizon_s) const {
+  return timelineOf(go.points, from, horizon_s, ego_->car);
+}
+
+std::vector<TimedFootprint> ManeuverExecutor::stopTimeline(const Trajectory& go, std::size_t from, std::size_t ahead,
+                                                           double path_s, double horizon_s) const {
+  const std::vector<TrajectoryPoint>& pts = go.points;
+  std::vector<TrajectoryPoint> driven(pts.begin() + static_cast<std::ptrdiff_t>(from),
+                                      pts.begin() + static_cast<std::ptrdiff_t>(ahead) + 1);
+  const TrajectoryPoint& last = pts[ahead];
+  const Path rest = pathFrom(path_, path_s + last.s_m - pts[from].s_m);
+  const Trajectory brake =
+      brakeAlong(rest, last.speed_mps, kYieldBrakeFactor * spec_->execution.limits.accel_mps2, dt_);
+  for (std::size_t i = 1; i < brake.points.size(); ++i) {
+    TrajectoryPoint p = brake.points[i];
+    p.t_s += last.t_s;
+    driven.push_back(p);
+  }
+  return timelineOf(driven, 0, horizon_s, ego_->car);
+}
+
+bool ManeuverExecutor::forceGap(const std::vector<TimedFootprint>& go, std::vector<MovingVehicle>& around,
+                                const PredictionMargins& margins, RunStep& step) {
+  // Tried on copies first: nobody is held unless all of them can stop.
+  std::vector<MovingVehicle> trial = around;
+  std::vector<std::string> to_hold;
+  for (std::optional<TimedConflict> c = firstTimedConflict(go, trial, margins); c;
+       c = firstTimedConflict(go, trial, margins)) {
+    const auto v = std::find_if(trial.begin(), trial.end(), [&](const MovingVehicle& m) { return m.id == c->id; });
+    if (v == trial.end() || std::find(to_hold.begin(), to_hold.end(), c->id) != to_hold.end()) return false;
+    FollowerHolds::predictBraking(*v, sumo_->decel(v->id));
+    to_hold.push_back(c->id);
+  }
+  step.events.push_back("force_gap");
+  for (const std::string& id : to_hold) followers_.holdYielding(id, around, step);
+  return true;
+}
+
 RunEnd ManeuverExecutor::drive() {
   const ExecutionSettings& x = spec_->execution;
   const CarModel& car = ego_->car;
   RunOutcome& outcome = *outcome_;
   enum class Mode { Following, Braking, Holding } mode = Mode::Following;
-  double blocked_s = 0.0, clear_s = 0.0;
+  double blocked_s = 0.0;
+  double waiting_s = 0.0;  // held in a row for moving traffic
   std::string blocker;
   const double start_t = outcome.take_over_s;
   for (;;) {
@@ -175,21 +242,73 @@ RunEnd ManeuverExecutor::drive() {
         for (const Footprint& f : upcoming)
           if (const double r = lane->rearMost(f); std::isfinite(r)) backing_m = std::max(backing_m, now_rear - r);
     }
-    auto around = vehiclesNear(*sumo_, {here.pose.x, here.pose.y}, kNearbyRadius_m, spec_->ego, world_->static_ids,
-                               !leaves_sumo_view);
+    auto around = vehiclesNear(*sumo_, {here.pose.x, here.pose.y}, predictionRadius_m(x.yield_horizon_s), spec_->ego,
+                               world_->static_ids, !leaves_sumo_view, predictionRadius_m(x.yield_horizon_s));
+    const std::vector<MovingVehicle> unheld = around;
     followers_.update(around, leaves_sumo_view || backing_m > kBackingHold_m, here.pose,
                       pathFrom(path_, timed_.pathS()), step);
-    std::optional<std::string> conflict =
-        firstConflict(upcoming, around, x.yield_horizon_s, kPredictionSample_s, x.yield_margin_m);
-    // Already standing in that vehicle's way: a driver that does not see the
-    // ego will not stop, so stopping here is the one sure collision. The ego
-    // goes on and clears its way ("don't stop in the junction").
-    if (conflict && firstConflict({car.footprint(here.pose)}, around, x.yield_horizon_s, kPredictionSample_s, 0.0)) {
-      if (committed_to_ != *conflict) step.events.push_back("commit " + *conflict);
-      committed_to_ = *conflict;
-      conflict.reset();
+    const Path rest = pathFrom(path_, timed_.pathS());
+    const PredictionMargins margins = x.prediction();
+    auto conflictOf = [&](const std::vector<TimedFootprint>& timeline) {
+      return firstTimedConflict(timeline, around, margins);
+    };
+    // Going on: what it is driving, or, braking or holding, a fresh start from here.
+    std::optional<Trajectory> fresh;
+    if (mode != Mode::Following) try {
+        fresh = timeParameterize(rest, x.limits, dt_, here.speed_mps);
+      } catch (const std::invalid_argument&) {
+        // Too fast to stop where the stretch ends: it keeps braking.
+      }
+    const Trajectory* go = mode == Mode::Following ? &timed_.trajectory : fresh ? &*fresh : nullptr;
+    const std::size_t go_from = mode == Mode::Following ? timed_.index : 0;
+    std::vector<TimedFootprint> go_timeline;
+    if (go) go_timeline = egoTimeline(*go, go_from, x.yield_horizon_s);
+    const std::vector<TimedFootprint> stop_timeline =
+        go ? stopTimeline(*go, go_from, go_from, timed_.pathS(), x.yield_horizon_s)
+           : timelineOf(timed_.trajectory.points, timed_.index, x.yield_horizon_s, car);
+    // A driver made to stop for the ego goes on once it could not meet it any more.
+    followers_.releaseYielding(
+        [&](const std::string& id) {
+          for (const MovingVehicle& v : unheld)
+            if (v.id == id)
+              return !firstTimedConflict(go_timeline, {v}, margins) && !firstTimedConflict(stop_timeline, {v}, margins);
+          return true;
+        },
+        step.events);
+    std::optional<TimedConflict> go_conflict;
+    if (go) go_conflict = conflictOf(go_timeline);
+    std::optional<std::string> conflict;
+    std::string conflict_kind;
+    if (go && go_conflict) {
+      // The gap does not cover what lies ahead. Drive on while it could
+      // still stop clear of everyone a little farther on (up to the edge of
+      // the lane it must wait to enter, not into it); else stop here.
+      const std::size_t ahead = std::min(go_from + (mode == Mode::Following ? 1 : kCreepSteps), go->points.size() - 1);
+      const bool approach =
+          ahead > go_from && !conflictOf(stopTimeline(*go, go_from, ahead, timed_.pathS(), x.yield_horizon_s));
+      if (approach) {
+      } else if (!conflictOf(stop_timeline)) {
+        if (waiting_s >= x.force_gap_after_s && forceGap(go_timeline, around, margins, step)) {
+          waiting_s = 0.0;
+        } else {
+          conflict = go_conflict->id;
+          conflict_kind = leaves_sumo_view ? "reach, leaving SUMO's view" : "reach";
+        }
+      } else {
+        // Standing here is in someone's way already: a driver that does not
+        // see the ego would drive into it. So the ego goes on and clears the
+        // way ("don't stop in the junction"), and the drivers about to meet
+        // it stop, as real ones seeing it would.
+        if (committed_to_ != go_conflict->id) step.events.push_back("commit " + go_conflict->id);
+        committed_to_ = go_conflict->id;
+        for (std::optional<TimedConflict> c = go_conflict; c && !followers_.yielding().count(c->id);
+             c = conflictOf(go_timeline))
+          followers_.holdYielding(c->id, around, step);
+      }
+    } else if (!go) {
+      conflict = blocker.empty() ? std::string("its own speed") : blocker;
+      conflict_kind = "braking";
     }
-    std::string conflict_kind = conflict ? (leaves_sumo_view ? "reach, leaving SUMO's view" : "reach") : "";
     // In SUMO's view a follower keeps its gap to the ego's rear along the
     // lane; backing into that gap is a collision to SUMO even where the
     // footprints stay apart.
@@ -204,18 +323,10 @@ RunEnd ManeuverExecutor::drive() {
           break;
         }
       }
-    // Resume only after the way has been clear for a while, not the first
-    // step a prediction flickers off.
-    if (conflict)
-      clear_s = 0.0;
-    else
-      clear_s += dt_;
-    if (!conflict && mode != Mode::Following && clear_s < kResumeAfterClear_s) conflict = blocker;
 
     if (conflict) {
       if (mode == Mode::Following) {
         step.events.push_back("yield " + *conflict + " (" + conflict_kind + ")");
-        const Path rest = pathFrom(path_, timed_.pathS());
         if (here.speed_mps > 0) {
           timed_ = {brakeAlong(rest, here.speed_mps, kYieldBrakeFactor * x.limits.accel_mps2, dt_), timed_.pathS(), 0};
           observer_->onTrajectory(t, timed_.trajectory);
@@ -226,7 +337,16 @@ RunEnd ManeuverExecutor::drive() {
       }
       blocker = *conflict;
       outcome.yield_s += dt_;
-      if (mode == Mode::Holding || (mode == Mode::Braking && timed_.finished())) blocked_s += dt_;
+      // Waiting for moving traffic is what a driver does; a vehicle that
+      // stands in the way will not move off by itself, so only that counts
+      // towards planning again.
+      const auto blocking =
+          std::find_if(around.begin(), around.end(), [&](const MovingVehicle& v) { return v.id == blocker; });
+      const bool standing_blocker =
+          blocking == around.end() || std::hypot(blocking->vx_mps, blocking->vy_mps) < kStandingSpeed_mps;
+      const bool standing = mode == Mode::Holding || (mode == Mode::Braking && timed_.finished());
+      if (standing_blocker && standing) blocked_s += dt_;
+      if (!standing_blocker && standing) waiting_s += dt_;
       if (blocked_s >= x.replan_after_s) {
         blocked_s = 0.0;
         if (outcome.replans >= x.max_replans)
@@ -248,16 +368,12 @@ RunEnd ManeuverExecutor::drive() {
       }
     } else {
       blocked_s = 0.0;
+      waiting_s = 0.0;
       if (mode != Mode::Following) {
-        const Path rest = pathFrom(path_, timed_.pathS());
-        try {
-          timed_ = {timeParameterize(rest, x.limits, dt_, here.speed_mps), timed_.pathS(), 0};
-          mode = Mode::Following;
-          observer_->onTrajectory(t, timed_.trajectory);
-        } catch (const std::invalid_argument&) {
-          // Too fast to stop where the stretch ends: keep braking, resume from rest.
-        }
-        if (mode == Mode::Following && timed_.finished()) break;
+        timed_ = {std::move(*fresh), timed_.pathS(), 0};
+        mode = Mode::Following;
+        observer_->onTrajectory(t, timed_.trajectory);
+        if (timed_.finished()) break;
       }
     }
 
@@ -275,6 +391,7 @@ RunEnd ManeuverExecutor::drive() {
     afterStep(step, true);
   }
   outcome.maneuver_s = sumo_->time_s() - start_t;
+  followers_.releaseYielding([](const std::string&) { return true; }, pending_events_);
   followers_.releaseAll(pending_events_);
   return std::holds_alternative<ExitToLane>(spec_->goal) ? handBack() : holdAtGoal();
 }

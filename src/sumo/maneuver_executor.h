@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/timed_conflict.h"
 #include "scenario/run_observer.h"
 #include "scenario/run_outcome.h"
 #include "scenario/scenario_spec.h"
@@ -73,6 +74,17 @@ class ManeuverExecutor {
   };
 
   RunEnd drive();
+  /// Waited long enough: makes the drivers the `go` timeline would meet
+  /// stop for the ego, when every one of them can (braking at its own
+  /// deceleration); false, and nobody held, when one cannot.
+  bool forceGap(const std::vector<TimedFootprint>& go, std::vector<MovingVehicle>& around,
+                const PredictionMargins& margins, RunStep& step);
+  /// The ego's footprints over `horizon_s` driving `go` from point `from` on.
+  std::vector<TimedFootprint> egoTimeline(const Trajectory& go, std::size_t from, double horizon_s) const;
+  /// The same up to point `ahead`, then braking to a stop along the path
+  /// (`path_s` is where point `from` is on it) and standing there.
+  std::vector<TimedFootprint> stopTimeline(const Trajectory& go, std::size_t from, std::size_t ahead, double path_s,
+                                           double horizon_s) const;
   RunEnd holdAtGoal();
   RunEnd handBack();
   void command(const TrajectoryPoint& p, RunStep& step);

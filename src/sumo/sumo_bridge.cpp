@@ -92,6 +92,17 @@ double SumoBridge::minGap(const std::string& id) const {
 std::pair<std::string, double> SumoBridge::leader(const std::string& id, double distance_m) const {
   return call([&] { return libsumo::Vehicle::getLeader(id, distance_m); });
 }
+std::vector<std::string> SumoBridge::laneContinuation(const std::string& id) const {
+  return call([&] {
+    const std::string lane = libsumo::Vehicle::getLaneID(id);
+    for (const libsumo::TraCIBestLanesData& b : libsumo::Vehicle::getBestLanes(id))
+      if (b.laneID == lane) return b.continuationLanes;
+    return std::vector<std::string>{};
+  });
+}
+double SumoBridge::timeLoss(const std::string& id) const {
+  return call([&] { return libsumo::Vehicle::getTimeLoss(id); });
+}
 std::vector<std::string> SumoBridge::route(const std::string& id) const {
   return call([&] { return libsumo::Vehicle::getRoute(id); });
 }

@@ -81,6 +81,12 @@ class SumoBridge {
   std::string roadID(const std::string& id) const;
   std::string laneID(const std::string& id) const;
   double lanePosition(const std::string& id) const;
+  /// The lanes it will drive on from its lane without changing lanes, as
+  /// SUMO's route choice sees them (getBestLanes: the continuation of its
+  /// current lane, internal junction lanes left out); empty when unknown.
+  std::vector<std::string> laneContinuation(const std::string& id) const;
+  /// Time lost so far against driving at its desired speed (getTimeLoss).
+  double timeLoss(const std::string& id) const;
   std::string vehicleTypeID(const std::string& id) const;
 
   // ---- Vehicle: commands ----

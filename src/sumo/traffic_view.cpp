@@ -40,11 +40,47 @@ double segmentFootprintDistance(const Point2& a, const Point2& b, const Footprin
   return d;
 }
 
+// Where the vehicle's front bumper will go along its lanes: from where it
+// is, the rest of its lane, then the lanes SUMO means it to continue on
+// (straight across the junctions between them), until `ahead_m` is covered.
+std::vector<Point2> routeAhead(const SumoBridge& sumo, const std::string& id, const Point2& front, double ahead_m) {
+  std::vector<Point2> out{front};
+  if (ahead_m <= 0.0) return out;
+  const std::string lane = sumo.laneID(id);
+  if (lane.empty()) return out;
+  double covered = 0.0;
+  auto push = [&](const Point2& p) {
+    covered += std::hypot(p.x - out.back().x, p.y - out.back().y);
+    out.push_back(p);
+  };
+  // The shape from `from_m` along it on (from its first point when < 0).
+  auto append = [&](const std::vector<Point2>& shape, double from_m) {
+    if (from_m < 0 && !shape.empty()) push(shape.front());
+    double along = 0.0;
+    for (std::size_t i = 1; i < shape.size() && covered < ahead_m; ++i) {
+      along += std::hypot(shape[i].x - shape[i - 1].x, shape[i].y - shape[i - 1].y);
+      if (along > from_m) push(shape[i]);
+    }
+  };
+  const std::vector<Point2> shape = sumo.laneShape(lane);
+  double shape_length = 0.0;
+  for (std::size_t i = 1; i < shape.size(); ++i)
+    shape_length += std::hypot(shape[i].x - shape[i - 1].x, shape[i].y - shape[i - 1].y);
+  // SUMO's lane position is along its (possibly declared) length, the shape may differ.
+  const double length = sumo.laneLength(lane);
+  append(shape, length > 0 ? sumo.lanePosition(id) * shape_length / length : 0.0);
+  for (const std::string& next : sumo.laneContinuation(id)) {
+    if (covered >= ahead_m) break;
+    if (next != lane) append(sumo.laneShape(next), -1.0);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m,
                                         const std::string& ego_id, const std::set<std::string>& static_ids,
-                                        bool trust_following) {
+                                        bool trust_following, double route_ahead_m) {
   std::vector<MovingVehicle> out;
   for (const std::string& id : sumo.vehicleIDs()) {
     if (id == ego_id || static_ids.count(id)) continue;
@@ -53,6 +89,7 @@ std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& ce
     const double theta = mathHeadingFromNavigation(p.angle_deg);
     const double v = sumo.speed(id);
     MovingVehicle m{id, vehicleFootprint(sumo, id), v * std::cos(theta), v * std::sin(theta)};
+    m.route = routeAhead(sumo, id, {p.x, p.y}, route_ahead_m);
     m.accel_mps2 = sumo.accel(id);
     m.max_speed_mps = sumo.allowedSpeed(id);
     if (trust_following) {

@@ -16,15 +16,22 @@ class SumoBridge;
 inline constexpr double kNearbyRadius_m = 60.0;
 /// How often the other vehicles' predicted motion is sampled.
 inline constexpr double kPredictionSample_s = 0.25;
+/// The fastest other vehicle hypark expects near a parking maneuver (60 km/h).
+inline constexpr double kFastestNearby_mps = 16.7;
+
+/// How far away a vehicle may be that can reach the ego within `horizon_s`.
+inline double predictionRadius_m(double horizon_s) { return kNearbyRadius_m + kFastestNearby_mps * horizon_s; }
 
 /// The other vehicles within `radius_m` of `centre` (front-bumper distance),
 /// except the ego and those already in the static world (`static_ids`):
 /// their footprints and velocities as SUMO reports them now, and how they
-/// may move: speeding up to their allowed speed, or, for a driver whose
-/// leader is the ego when `trust_following` holds, no farther than its gap.
+/// may move: along their lane and the lanes their route continues on, at
+/// least `route_ahead_m` of it, speeding up to their allowed speed, or, for a
+/// driver whose leader is the ego when `trust_following` holds, no farther
+/// than its gap.
 std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m,
                                         const std::string& ego_id, const std::set<std::string>& static_ids,
-                                        bool trust_following = true);
+                                        bool trust_following = true, double route_ahead_m = 0.0);
 
 /// The same vehicles as the log and the step records keep them.
 std::vector<NearbyVehicle> asNearby(const std::vector<MovingVehicle>& vehicles);
