@@ -123,6 +123,12 @@ const std::vector<Column>& columns() {
     c.push_back(outcomeColumn("yield_s", &RunOutcome::yield_s));
     c.push_back(outcomeColumn("replans", &RunOutcome::replans));
     c.push_back(outcomeColumn("lane_blocked_s", &RunOutcome::lane_blocked_s));
+    c.push_back(outcomeColumn("traffic_delay_s", &RunOutcome::traffic_delay_s));
+    c.push_back(outcomeColumn("vehicles_delayed", &RunOutcome::vehicles_delayed));
+    c.push_back(outcomeColumn("max_queue", &RunOutcome::max_queue));
+    c.push_back(outcomeColumn("live_lane_intrusion_m", &RunOutcome::live_lane_intrusion_m));
+    c.push_back(outcomeColumn("live_lane_s", &RunOutcome::live_lane_s));
+    c.push_back(outcomeColumn("longest_live_lane_s", &RunOutcome::longest_live_lane_s));
     c.push_back(rowColumn("wall_s", &BatchRow::wall_s));
     c.push_back(rowColumn("max_rss_kb", &BatchRow::max_rss_kb));
     c.push_back(rowColumn("log_file", &BatchRow::log_file));

@@ -15,7 +15,9 @@
 /// expected_solvable, seed, config, status, reason; the outcome fields
 /// plan_ms, length_m, cusps, maneuver_s, final_pos_err_m,
 /// final_heading_err_deg, min_clearance_m, collisions_hypark,
-/// collisions_sumo, yield_s, replans, lane_blocked_s; wall_s, max_rss_kb
+/// collisions_sumo, yield_s, replans, lane_blocked_s, traffic_delay_s,
+/// vehicles_delayed, max_queue, live_lane_intrusion_m, live_lane_s,
+/// longest_live_lane_s; wall_s, max_rss_kb
 /// (the child's peak RSS), log_file.
 ///
 /// Booleans are `true`/`false`; doubles are written in the shortest form that

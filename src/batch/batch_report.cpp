@@ -48,6 +48,8 @@ struct Stats {
   int runs{0}, successes{0}, solvable{0}, solvable_successes{0}, crashed{0}, timeout{0};
   long collisions_hypark{0}, collisions_sumo{0};
   std::vector<double> plan_ms, length_m, cusps, maneuver_s, yield_s;
+  // What the maneuvers cost the traffic: over every run that drove, parked or not.
+  std::vector<double> delay_s, vehicles_delayed, max_queue, intrusion_m, longest_live_lane_s;
 
   void add(const BatchRow& r) {
     const bool ok = isSuccess(r);
@@ -63,6 +65,13 @@ struct Stats {
       if (std::isfinite(x)) v.push_back(x);
     };
     if (hasOutcome(r)) put(plan_ms, r.outcome.plan_ms);
+    if (hasOutcome(r) && r.outcome.steps > 0) {
+      put(delay_s, r.outcome.traffic_delay_s);
+      put(vehicles_delayed, r.outcome.vehicles_delayed);
+      put(max_queue, r.outcome.max_queue);
+      put(intrusion_m, r.outcome.live_lane_intrusion_m);
+      put(longest_live_lane_s, r.outcome.longest_live_lane_s);
+    }
     if (!ok) return;
     put(length_m, r.outcome.length_m);
     put(cusps, r.outcome.cusps);
@@ -105,6 +114,25 @@ void configTable(std::ostringstream& md, const std::map<std::string, Stats>& by_
        << fixedOrDash(median(s.cusps), 1) << " | " << fixedOrDash(median(s.maneuver_s), 2) << " | "
        << fixedOrDash(median(s.yield_s), 2) << " | " << s.collisions_hypark << " | " << s.collisions_sumo << " | "
        << s.crashed << " | " << s.timeout << " |\n";
+}
+
+std::optional<double> largest(const std::vector<double>& v) {
+  if (v.empty()) return std::nullopt;
+  return *std::max_element(v.begin(), v.end());
+}
+
+void trafficTable(std::ostringstream& md, const std::map<std::string, Stats>& by_config) {
+  // Only runs that drove have these figures; a batch of none has no such table.
+  if (std::none_of(by_config.begin(), by_config.end(), [](const auto& c) { return !c.second.delay_s.empty(); })) return;
+  md << "\nWhat the maneuvers cost the traffic (every run that drove):\n\n"
+        "| config | delay caused s p50 | delay caused s max | vehicles delayed p50 | longest queue max "
+        "| live-lane intrusion m max | longest in a live lane s max |\n"
+        "|:--|--:|--:|--:|--:|--:|--:|\n";
+  for (const auto& [config, s] : by_config)
+    md << "| " << cell(config) << " | " << fixedOrDash(median(s.delay_s), 2) << " | "
+       << fixedOrDash(largest(s.delay_s), 2) << " | " << fixedOrDash(median(s.vehicles_delayed), 1) << " | "
+       << fixedOrDash(largest(s.max_queue), 0) << " | " << fixedOrDash(largest(s.intrusion_m), 2) << " | "
+       << fixedOrDash(largest(s.longest_live_lane_s), 1) << " |\n";
 }
 
 /// Sorted distinct values: numbers by value, text by text (sort key, label).
@@ -184,6 +212,7 @@ void familySection(std::ostringstream& md, const std::string& family, const std:
   }
   md << "\n";
   configTable(md, by_config);
+  trafficTable(md, by_config);
   md << "\n";
 }
 
@@ -247,6 +276,7 @@ std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string
   for (const auto& [status, n] : by_status) md << "| " << cell(status) << " | " << n << " |\n";
   md << "\n## All families\n\n";
   configTable(md, by_config);
+  trafficTable(md, by_config);
   md << "\n";
   for (const auto& [family, family_rows] : by_family) familySection(md, family, family_rows);
   md << "## Plots\n\n"

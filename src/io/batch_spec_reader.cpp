@@ -161,6 +161,12 @@ pb::BatchResultRow toProto(const BatchRow& r) {
   m.set_yield_s(r.outcome.yield_s);
   m.set_replans(r.outcome.replans);
   m.set_lane_blocked_s(r.outcome.lane_blocked_s);
+  m.set_traffic_delay_s(r.outcome.traffic_delay_s);
+  m.set_vehicles_delayed(r.outcome.vehicles_delayed);
+  m.set_max_queue(r.outcome.max_queue);
+  m.set_live_lane_intrusion_m(r.outcome.live_lane_intrusion_m);
+  m.set_live_lane_s(r.outcome.live_lane_s);
+  m.set_longest_live_lane_s(r.outcome.longest_live_lane_s);
   m.set_wall_s(r.wall_s);
   m.set_max_rss_kb(r.max_rss_kb);
   m.set_log_file(validUtf8(r.log_file));
@@ -197,6 +203,12 @@ BatchRow fromProto(const pb::BatchResultRow& m) {
   r.outcome.yield_s = m.yield_s();
   r.outcome.replans = m.replans();
   r.outcome.lane_blocked_s = m.lane_blocked_s();
+  r.outcome.traffic_delay_s = m.traffic_delay_s();
+  r.outcome.vehicles_delayed = m.vehicles_delayed();
+  r.outcome.max_queue = m.max_queue();
+  r.outcome.live_lane_intrusion_m = m.live_lane_intrusion_m();
+  r.outcome.live_lane_s = m.live_lane_s();
+  r.outcome.longest_live_lane_s = m.longest_live_lane_s();
   r.wall_s = m.wall_s();
   r.max_rss_kb = m.max_rss_kb();
   r.log_file = m.log_file();

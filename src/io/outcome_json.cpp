@@ -31,6 +31,9 @@ std::string outcomeJsonLine(const RunOutcome& r, const std::string& scenario, st
   j["lane_blocked_s"] = r.lane_blocked_s;
   j["steps"] = r.steps;
   j["max_command_err_m"] = r.max_command_err_m;
+  j["traffic"] = {{"delay_s", r.traffic_delay_s}, {"vehicles_delayed", r.vehicles_delayed},
+                  {"max_queue", r.max_queue},     {"live_lane_intrusion_m", r.live_lane_intrusion_m},
+                  {"live_lane_s", r.live_lane_s}, {"longest_live_lane_s", r.longest_live_lane_s}};
   return j.dump();
 }
 
@@ -63,6 +66,15 @@ RunOutcome parseOutcomeJson(const std::string& line) {
     r.lane_blocked_s = j.value("lane_blocked_s", 0.0);
     r.steps = j.value("steps", 0);
     r.max_command_err_m = j.value("max_command_err_m", 0.0);
+    if (j.contains("traffic")) {
+      const nlohmann::json& t = j["traffic"];
+      r.traffic_delay_s = t.value("delay_s", 0.0);
+      r.vehicles_delayed = t.value("vehicles_delayed", 0);
+      r.max_queue = t.value("max_queue", 0);
+      r.live_lane_intrusion_m = t.value("live_lane_intrusion_m", 0.0);
+      r.live_lane_s = t.value("live_lane_s", 0.0);
+      r.longest_live_lane_s = t.value("longest_live_lane_s", 0.0);
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("unreadable outcome JSON: ") + e.what());
   }

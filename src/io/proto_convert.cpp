@@ -684,6 +684,12 @@ pb::Outcome toProto(const RunOutcome& o) {
   m.set_steps(o.steps);
   m.set_max_command_err_m(o.max_command_err_m);
   m.set_duration_s(o.duration_s);
+  m.set_traffic_delay_s(o.traffic_delay_s);
+  m.set_vehicles_delayed(o.vehicles_delayed);
+  m.set_max_queue(o.max_queue);
+  m.set_live_lane_intrusion_m(o.live_lane_intrusion_m);
+  m.set_live_lane_s(o.live_lane_s);
+  m.set_longest_live_lane_s(o.longest_live_lane_s);
   return m;
 }
 
@@ -710,6 +716,12 @@ RunOutcome fromProto(const pb::Outcome& m) {
   o.steps = m.steps();
   o.max_command_err_m = m.max_command_err_m();
   o.duration_s = m.duration_s();
+  o.traffic_delay_s = m.traffic_delay_s();
+  o.vehicles_delayed = m.vehicles_delayed();
+  o.max_queue = m.max_queue();
+  o.live_lane_intrusion_m = m.live_lane_intrusion_m();
+  o.live_lane_s = m.live_lane_s();
+  o.longest_live_lane_s = m.longest_live_lane_s();
   return o;
 }
 

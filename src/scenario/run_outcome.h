@@ -47,6 +47,9 @@ inline std::optional<RunStatus> runStatusFromString(std::string_view text) {
 
 inline bool succeeded(RunStatus s) { return s == RunStatus::Parked || s == RunStatus::Exited; }
 
+/// A vehicle that lost this much time near a maneuvering ego counts as delayed by it.
+inline constexpr double kDelayedVehicle_s = 1.0;
+
 /// The outcome of one run: what `--json` prints and the log's last record.
 /// Length and cusps are those driven (over all plans, when the ego replanned).
 struct RunOutcome {
@@ -69,6 +72,14 @@ struct RunOutcome {
   double lane_blocked_s{0.0};     ///< time the ego's footprint covered a lane during the maneuver
   int steps{0};                   ///< simulation steps hypark commanded the ego
   double max_command_err_m{0.0};  ///< largest distance between a commanded and SUMO's reported position
+  // What the maneuver costs the traffic, from take-over until the ego is
+  // parked (or handed back) and the drivers it held are let go.
+  double traffic_delay_s{0.0};        ///< time the other vehicles near the ego lost against their free-flow speed
+  int vehicles_delayed{0};            ///< of them, those that lost at least kDelayedVehicle_s
+  int max_queue{0};                   ///< most vehicles standing behind the ego at once
+  double live_lane_intrusion_m{0.0};  ///< deepest reach of the ego's footprint into a lane other traffic uses
+  double live_lane_s{0.0};            ///< time the footprint was over such a lane
+  double longest_live_lane_s{0.0};    ///< longest of those times in a row
 
   friend bool operator==(const RunOutcome&, const RunOutcome&) = default;
 };

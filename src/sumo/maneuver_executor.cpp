@@ -142,6 +142,10 @@ void ManeuverExecutor::afterStep(RunStep& step, bool maneuvering) {
   const std::vector<MovingVehicle> around =
       vehiclesNear(*sumo_, {step.reported.x, step.reported.y}, kNearbyRadius_m, spec_->ego, world_->static_ids);
   collisions_.checkOwn(hit, ego, around, outcome, step);
+  const Point2 centre{0.25 * (ego[0].x + ego[1].x + ego[2].x + ego[3].x),
+                      0.25 * (ego[0].y + ego[1].y + ego[2].y + ego[3].y)};
+  traffic_cost_.afterStep(*sumo_, centre, around);
+  traffic_cost_.writeTo(outcome);
   collisions_.countSumo(sumo_->collisions(), spec_->ego, outcome, step);
   step.nearby = asNearby(around);
   if (maneuvering) {

@@ -17,6 +17,7 @@
 #include "sumo/run_stop.h"
 #include "sumo/run_world.h"
 #include "sumo/take_over.h"
+#include "sumo/traffic_cost.h"
 #include "sumo/traffic_view.h"
 
 namespace hypark {
@@ -108,6 +109,7 @@ class ManeuverExecutor {
   LaneFrames lane_frames_;
   FollowerHolds followers_;
   CollisionTally collisions_;
+  TrafficCostTally traffic_cost_;
   Path path_;
   Timed timed_;
   double min_clearance_m_{std::numeric_limits<double>::infinity()};

@@ -48,11 +48,12 @@ void expectSame(const BatchRow& a, const BatchRow& b) {
   EXPECT_EQ(a.outcome.reason, b.outcome.reason);
   for (const auto f : {&RunOutcome::plan_ms, &RunOutcome::length_m, &RunOutcome::maneuver_s, &RunOutcome::duration_s,
                        &RunOutcome::final_pos_err_m, &RunOutcome::final_heading_err_deg, &RunOutcome::min_clearance_m,
-                       &RunOutcome::yield_s, &RunOutcome::lane_blocked_s})
+                       &RunOutcome::yield_s, &RunOutcome::lane_blocked_s, &RunOutcome::traffic_delay_s,
+                       &RunOutcome::live_lane_intrusion_m, &RunOutcome::live_lane_s, &RunOutcome::longest_live_lane_s})
     EXPECT_TRUE(sameBits(a.outcome.*f, b.outcome.*f)) << a.outcome.*f << " vs " << b.outcome.*f;
   EXPECT_TRUE(sameBits(a.wall_s, b.wall_s)) << a.wall_s << " vs " << b.wall_s;
-  for (const auto f :
-       {&RunOutcome::cusps, &RunOutcome::collisions_hypark, &RunOutcome::collisions_sumo, &RunOutcome::replans})
+  for (const auto f : {&RunOutcome::cusps, &RunOutcome::collisions_hypark, &RunOutcome::collisions_sumo,
+                       &RunOutcome::replans, &RunOutcome::vehicles_delayed, &RunOutcome::max_queue})
     EXPECT_EQ(a.outcome.*f, b.outcome.*f);
   EXPECT_EQ(a.max_rss_kb, b.max_rss_kb);
   EXPECT_EQ(a.log_file, b.log_file);
@@ -94,6 +95,12 @@ BatchRow awkwardRow() {
   r.outcome.yield_s = 1e21;
   r.outcome.replans = 4;
   r.outcome.lane_blocked_s = 0.30000000000000004;
+  r.outcome.traffic_delay_s = 1.0 / 3.0;
+  r.outcome.vehicles_delayed = 7;
+  r.outcome.max_queue = 2;
+  r.outcome.live_lane_intrusion_m = 0.5600000000000001;
+  r.outcome.live_lane_s = 1e-5;
+  r.outcome.longest_live_lane_s = 2.5;
   r.wall_s = 12.5;
   r.max_rss_kb = std::numeric_limits<std::int64_t>::max();
   r.log_file = "logs/run \u00e9 1.pb";
@@ -115,18 +122,21 @@ BatchRow listedRow() {
 }
 
 TEST(BatchCsvTest, HeaderListsEveryColumnInOrder) {
-  EXPECT_EQ(csvHeader(),
-            "index,run_id,scenario,family,layout,rows,spaces_per_row,space_width_m,space_length_m,aisle_width_m,"
-            "occupancy,goal_space,maneuver,traffic_per_hour,family_seed,expected_solvable,seed,config,status,reason,"
-            "plan_ms,length_m,cusps,maneuver_s,duration_s,final_pos_err_m,final_heading_err_deg,min_clearance_m,"
-            "collisions_hypark,collisions_sumo,yield_s,replans,lane_blocked_s,wall_s,max_rss_kb,log_file\n");
-  EXPECT_EQ(csvColumns().size(), 36u);
+  EXPECT_EQ(
+      csvHeader(),
+      "index,run_id,scenario,family,layout,rows,spaces_per_row,space_width_m,space_length_m,aisle_width_m,"
+      "occupancy,goal_space,maneuver,traffic_per_hour,family_seed,expected_solvable,seed,config,status,reason,"
+      "plan_ms,length_m,cusps,maneuver_s,duration_s,final_pos_err_m,final_heading_err_deg,min_clearance_m,"
+      "collisions_hypark,collisions_sumo,yield_s,replans,lane_blocked_s,traffic_delay_s,vehicles_delayed,max_queue,"
+      "live_lane_intrusion_m,live_lane_s,longest_live_lane_s,wall_s,max_rss_kb,log_file\n");
+  EXPECT_EQ(csvColumns().size(), 42u);
 }
 
 TEST(BatchCsvTest, ListedRowHasEmptyParameterColumns) {
-  EXPECT_EQ(csvRow(listedRow()),
-            "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,0,0,"
-            "logs/7.pb\n");
+  EXPECT_EQ(
+      csvRow(listedRow()),
+      "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,"
+      "0,0,0,logs/7.pb\n");
 }
 
 TEST(BatchCsvTest, QuotesFieldsWithCommasQuotesAndNewlines) {
@@ -217,7 +227,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   std::string short_row = ok;
   short_row.erase(short_row.rfind(','), std::string::npos);
   short_row += '\n';
-  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 35 columns, expected 36");
+  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 41 columns, expected 42");
 
   std::string bad_bool = ok;
   bad_bool.replace(bad_bool.find("true"), 4, "yes");
@@ -240,7 +250,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   overflow.replace(0, 1, "99999999999");
   EXPECT_EQ(errorOf(h + overflow), "out/results.csv:2: column index: '99999999999' is out of range");
 
-  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 36");
+  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 42");
 }
 
 TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
@@ -250,7 +260,7 @@ TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
   h.replace(h.find("seed,config"), 4, "sead");
   EXPECT_EQ(errorOf(h), "out/results.csv:1: not a results.csv header: column 17 is 'sead', expected 'seed'");
   EXPECT_EQ(errorOf(csvHeader().substr(0, csvHeader().size() - 1) + ",extra\n"),
-            "out/results.csv:1: not a results.csv header: 37 columns, expected 36");
+            "out/results.csv:1: not a results.csv header: 43 columns, expected 42");
 }
 
 TEST(BatchCsvTest, ReadsAFileAndNamesAMissingOne) {

@@ -372,3 +372,31 @@ TEST(BatchReportTest, WritesTheReportFiles) {
 
 }  // namespace
 }  // namespace hypark
+
+namespace hypark {
+namespace {
+
+TEST(BatchReportTest, TrafficTableOnlyForRunsThatDrove) {
+  std::vector<BatchRow> rows;
+  // Three runs that drove (delays 1, 9, 4 s; queues 0, 3, 1), one blocked
+  // among them, and one refused before driving, whose zeros must not count.
+  const double delay[] = {1.0, 9.0, 4.0};
+  const int queue[] = {0, 3, 1}, delayed[] = {1, 4, 2};
+  for (int i = 0; i < 3; ++i) {
+    BatchRow r = make({.family = "street", .config = "k6", .status = i == 1 ? "blocked" : "parked", .seed = 1u + i});
+    r.outcome.steps = 100;
+    r.outcome.traffic_delay_s = delay[i];
+    r.outcome.vehicles_delayed = delayed[i];
+    r.outcome.max_queue = queue[i];
+    r.outcome.live_lane_intrusion_m = 0.1 * i;
+    r.outcome.longest_live_lane_s = 2.0 * i;
+    rows.push_back(r);
+  }
+  rows.push_back(make({.family = "street", .config = "k6", .status = "no_plan", .seed = 9}));
+  const std::string md = summaryMarkdown(rows, "t");
+  EXPECT_NE(md.find("| k6 | 4.00 | 9.00 | 2.0 | 3 | 0.20 | 4.0 |\n"), std::string::npos) << md;
+  EXPECT_EQ(summaryMarkdown(sampleRows(), "t").find("cost the traffic"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hypark

@@ -34,6 +34,12 @@ RunOutcome everyFieldSet() {
   o.lane_blocked_s = 0.30000000000000004;
   o.steps = 1234;
   o.max_command_err_m = 1e-9;
+  o.traffic_delay_s = 12.345678901234567;
+  o.vehicles_delayed = 3;
+  o.max_queue = 5;
+  o.live_lane_intrusion_m = 0.56;
+  o.live_lane_s = 1.0 / 7.0;
+  o.longest_live_lane_s = 0.1;
   return o;
 }
 
@@ -59,12 +65,14 @@ TEST(OutcomeJson, TheLineKeepsItsKeys) {
   o.goal_kind = "park_in";
   o.cusps = 2;
   o.collisions_sumo = 1;
-  EXPECT_EQ(outcomeJsonLine(o, "garage", 3),
-            "{\"collisions\":{\"hypark\":0,\"sumo\":1},\"cusps\":2,\"duration_s\":0.0,\"final_heading_err_deg\":0.0,"
-            "\"final_pos_err_m\":0.0,\"goal\":\"park_in\",\"lane_blocked_s\":0.0,\"length_m\":0.0,"
-            "\"maneuver_s\":0.0,\"max_command_err_m\":0.0,\"min_clearance_m\":0.0,\"plan_ms\":0.0,\"reason\":\"\","
-            "\"replans\":0,\"scenario\":\"garage\",\"seed\":3,\"status\":\"parked\",\"steps\":0,\"take_over_s\":0.0,"
-            "\"yield_s\":0.0}");
+  EXPECT_EQ(
+      outcomeJsonLine(o, "garage", 3),
+      "{\"collisions\":{\"hypark\":0,\"sumo\":1},\"cusps\":2,\"duration_s\":0.0,\"final_heading_err_deg\":0.0,"
+      "\"final_pos_err_m\":0.0,\"goal\":\"park_in\",\"lane_blocked_s\":0.0,\"length_m\":0.0,"
+      "\"maneuver_s\":0.0,\"max_command_err_m\":0.0,\"min_clearance_m\":0.0,\"plan_ms\":0.0,\"reason\":\"\","
+      "\"replans\":0,\"scenario\":\"garage\",\"seed\":3,\"status\":\"parked\",\"steps\":0,\"take_over_s\":0.0,"
+      "\"traffic\":{\"delay_s\":0.0,\"live_lane_intrusion_m\":0.0,\"live_lane_s\":0.0,\"longest_live_lane_s\":0.0,"
+      "\"max_queue\":0,\"vehicles_delayed\":0},\"yield_s\":0.0}");
 }
 
 TEST(OutcomeJson, MissingFieldsKeepTheDefaults) {
