@@ -4,7 +4,7 @@
 //   hypark run /tmp/lot
 //
 // The folder gets lot.{nod,edg,net,add,rou}.xml, lot.netccfg, lot.sumocfg,
-// scenario.pbtxt and family.txt (see src/app/lot_generator.h). Exit 1 with a
+// scenario.pbtxt and family.txt (see src/generate/lot_generator.h). Exit 1 with a
 // one-line error on stderr for a bad parameter, folder or netconvert failure.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -35,6 +35,10 @@ int main(int argc, char** argv) {
   app.add_option("--maneuver", p.maneuver, "park_in (drive into the goal) or park_out (start parked in it)")
       ->capture_default_str();
   app.add_option("--traffic-per-hour", p.traffic_per_hour, "passing vehicles per hour on the aisle or street")
+      ->capture_default_str();
+  app.add_option("--traffic-direction", p.traffic_direction,
+                 "parallel: opposite (traffic on the other direction's lane) or same (a second lane in the ego's "
+                 "direction, traffic on it passing the ego)")
       ->capture_default_str();
   app.add_option("--seed", p.seed, "chooses the taken spaces, the goal, orientations, traffic times")
       ->capture_default_str();

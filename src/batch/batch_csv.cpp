@@ -104,6 +104,7 @@ const std::vector<Column>& columns() {
     c.push_back(paramColumn("goal_space", &LotFamilyParams::goal_space));
     c.push_back(paramColumn("maneuver", &LotFamilyParams::maneuver));
     c.push_back(paramColumn("traffic_per_hour", &LotFamilyParams::traffic_per_hour));
+    c.push_back(paramColumn("traffic_direction", &LotFamilyParams::traffic_direction));
     c.push_back(paramColumn("family_seed", &LotFamilyParams::seed));
     c.push_back(rowColumn("expected_solvable", &BatchRow::expected_solvable));
     c.push_back(rowColumn("seed", &BatchRow::seed));

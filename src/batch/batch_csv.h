@@ -10,7 +10,7 @@
 /// Columns, in order: index, run_id, scenario, family; the family parameters
 /// (LotFamilyParams) layout, rows, spaces_per_row, space_width_m,
 /// space_length_m, aisle_width_m, occupancy, goal_space, maneuver,
-/// traffic_per_hour, family_seed (LotFamilyParams::seed, renamed so it cannot
+/// traffic_per_hour, traffic_direction, family_seed (LotFamilyParams::seed, renamed so it cannot
 /// be confused with the run's seed), all empty for a listed scenario;
 /// expected_solvable, seed, config, status, reason; the outcome fields
 /// plan_ms, length_m, cusps, maneuver_s, final_pos_err_m,

@@ -136,6 +136,7 @@ const std::vector<ParamField>& paramFields() {
       {"goal_space", num(&LotFamilyParams::goal_space)},
       {"maneuver", text(&LotFamilyParams::maneuver)},
       {"traffic_per_hour", num(&LotFamilyParams::traffic_per_hour)},
+      {"traffic_direction", text(&LotFamilyParams::traffic_direction)},
       // A seed beyond 2^53 sorts approximately; its label stays exact.
       {"family_seed",
        [](const LotFamilyParams& p) {

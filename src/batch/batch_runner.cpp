@@ -48,6 +48,8 @@ std::string paramsKey(const LotFamilyParams& p) {
   s << p.layout << ",rows=" << p.rows << ",spaces=" << p.spaces_per_row << ",w=" << p.space_width_m
     << ",l=" << p.space_length_m << ",aisle=" << p.aisle_width_m << ",occ=" << p.occupancy << ",goal=" << p.goal_space
     << "," << p.maneuver << ",traffic=" << p.traffic_per_hour;
+  // Only when set, so the run ids of batches from before the field stay the same (resume, merge).
+  if (p.traffic_direction != LotFamilyParams{}.traffic_direction) s << "," << p.traffic_direction;
   return s.str();
 }
 

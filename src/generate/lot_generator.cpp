@@ -29,6 +29,9 @@ namespace fs = std::filesystem;
 constexpr int kMaxSpacesPerRow = 200;
 constexpr double kMaxSize_m = 100.0;
 constexpr double kMaxTraffic_per_h = 36000.0;  // one vehicle per 0.1 s step
+// The seeded phase of a flow covers its headway up to this much (sparser
+// flows would delay the ego's start on the street by a whole headway).
+constexpr double kMaxTrafficPhase_s = 60.0;
 
 // Geometry of the generated lots, m.
 constexpr double kFirstSpaceX_m = 20.0;      // aisle layouts: west end of the first space
@@ -100,12 +103,14 @@ struct Lot {
   std::string nod_comment, edg_comment, add_comment;
   std::vector<Vehicle> vehicles;
   std::string ego_lane;
-  Point2 ego_front{};         // park_in: departure; park_out: unused
-  Point2 exit_front{};        // park_out
-  std::string ego_route;      // edges
-  long ego_depart{0};         // tenths
-  long take_over{-1};         // tenths, park_out
-  std::string traffic_route;  // edges
+  Point2 ego_front{};             // park_in: departure; park_out: unused
+  Point2 exit_front{};            // park_out
+  std::string ego_route;          // edges
+  long ego_depart{0};             // tenths
+  long take_over{-1};             // tenths, park_out
+  std::string traffic_route;      // edges
+  int traffic_lane{0};            // the lane of traffic_route's first edge the traffic departs on
+  double traffic_to_goal_m{0.0};  // parallel: from the traffic's start to the goal's middle, along its lane
   Box boundary{};
   double lot_length{0.0};  // parallel: the lot length used (space_width_m on a 1/64 m grid)
   // What stands still once the ego is taken over: kerbs and parked cars, by name.
@@ -179,6 +184,32 @@ void requireSize(double v, const char* name) {
 }
 
 // ---- the seeded choices ----
+
+/// The passing traffic's timing, in tenths of a second.
+struct TrafficTiming {
+  long begin{0};      ///< the flow's first departure
+  long ego_delay{0};  ///< how much later the ego starts than it could
+};
+
+/// A steady flow: one vehicle every 3600 / per_hour s, at a seeded phase
+/// (`draw`) against the ego's start `start`, so the seeds sample the
+/// traffic's whole cycle (up to kMaxTrafficPhase_s of it). On the street
+/// the flow runs before the ego starts, `travel_s` (from the flow's start to
+/// the goal) plus one headway earlier at least, so the ego meets traffic
+/// that is already steady: the first vehicle passes the goal within the
+/// headway before the ego starts. On an aisle the ego stands where the
+/// flow would queue before it is there, so the flow starts 2 s after it
+/// and comes up from behind.
+TrafficTiming trafficTiming(double per_hour, std::uint64_t draw, long start, bool street, double travel_s) {
+  if (per_hour <= 0.0) return {};
+  const long headway = std::max(1L, std::lround(36000.0 / per_hour));
+  const long cycle = std::min(headway, std::lround(kMaxTrafficPhase_s * 10));
+  const long phase = static_cast<long>(draw % static_cast<std::uint64_t>(cycle));
+  if (!street) return {start + 20 + phase, 0};
+  const long travel = std::lround(travel_s * 10);
+  const long delay = travel + cycle;
+  return {start + delay - travel - phase, delay};
+}
 
 /// Roles, orientations and car types of all spaces; returns the goal's index.
 int chooseSpaces(const LotFamilyParams& p, Rng& rng, std::vector<Space>& spaces) {
@@ -405,6 +436,14 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   const double S = kStreetMargin_m, strip_end = S + n * len, street_end = strip_end + kStreetMargin_m;
   lot.lot_length = len;
   lot.lane_width = h;
+  // "same": the ego's direction gets a second lane (lane 1, left of the ego's
+  // lane 0) for the traffic that passes it; the other direction keeps one.
+  const bool south = goal.row == 0;
+  const bool same = p.traffic_direction == "same";
+  const int east_lanes = same && south ? 2 : 1, west_lanes = same && !south ? 2 : 1;
+  // Lanes lie right of the centre line y = 0: the outer edges of the
+  // eastbound (south) and westbound (north) carriageways.
+  const double south_edge = east_lanes * h, north_edge = west_lanes * h;
   for (Space& s : lot.spaces) {
     s.min_x = S + s.k * len;
     s.max_x = s.min_x + len;
@@ -414,20 +453,40 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   lot.nod_comment = "A straight two-way street from west to east.";
   lot.nod_lines = {"    <node id=\"street_w\" x=\"0\" y=\"0\"/>",
                    "    <node id=\"street_e\" x=\"" + roundedNumber(street_end, kFileDecimals) + "\" y=\"0\"/>"};
-  lot.edg_comment = "A two-way street, one " + roundedNumber(h, kFileDecimals) +
-                    " m lane per direction. With an opposite edge netconvert puts each lane right of the centre "
-                    "line: the eastbound lane is centred on y = " +
-                    roundedNumber(-0.5 * h, kFileDecimals) +
-                    ", the westbound one on y = " + roundedNumber(0.5 * h, kFileDecimals) + ".";
-  lot.edg_lines = {
-      "    <edge id=\"eastbound\" from=\"street_w\" to=\"street_e\" numLanes=\"1\" width=\"" +
-          roundedNumber(h, kFileDecimals) + "\" speed=\"" + roundedNumber(kStreetSpeed_mps, kFileDecimals) + "\"/>",
-      "    <edge id=\"westbound\" from=\"street_e\" to=\"street_w\" numLanes=\"1\" width=\"" +
-          roundedNumber(h, kFileDecimals) + "\" speed=\"" + roundedNumber(kStreetSpeed_mps, kFileDecimals) + "\"/>"};
-  const bool south = goal.row == 0;
+  auto laneCentre = [&](bool eastbound, int lane) {
+    return eastbound ? -(east_lanes - lane - 0.5) * h : (west_lanes - lane - 0.5) * h;
+  };
+  if (!same)
+    lot.edg_comment = "A two-way street, one " + roundedNumber(h, kFileDecimals) +
+                      " m lane per direction. With an opposite edge netconvert puts each lane right of the centre "
+                      "line: the eastbound lane is centred on y = " +
+                      roundedNumber(laneCentre(true, 0), kFileDecimals) +
+                      ", the westbound one on y = " + roundedNumber(laneCentre(false, 0), kFileDecimals) + ".";
+  else
+    lot.edg_comment = std::string("A two-way street of ") + roundedNumber(h, kFileDecimals) + " m lanes, two " +
+                      (south ? "eastbound" : "westbound") + " (the ego's lane 0 at the kerb, lane 1 for the traffic " +
+                      "that passes it) and one " + (south ? "westbound" : "eastbound") +
+                      ". With an opposite edge netconvert puts each direction's lanes right of the centre line: " +
+                      (south ? "eastbound_0 is centred on y = " + roundedNumber(laneCentre(true, 0), kFileDecimals) +
+                                   ", eastbound_1 on y = " + roundedNumber(laneCentre(true, 1), kFileDecimals) +
+                                   ", westbound_0 on y = " + roundedNumber(laneCentre(false, 0), kFileDecimals)
+                             : "westbound_0 is centred on y = " + roundedNumber(laneCentre(false, 0), kFileDecimals) +
+                                   ", westbound_1 on y = " + roundedNumber(laneCentre(false, 1), kFileDecimals) +
+                                   ", eastbound_0 on y = " + roundedNumber(laneCentre(true, 0), kFileDecimals)) +
+                      ".";
+  auto edgeLine = [&](const char* id, const char* from, const char* to, int lanes) {
+    return std::string("    <edge id=\"") + id + "\" from=\"" + from + "\" to=\"" + to + "\" numLanes=\"" +
+           std::to_string(lanes) + "\" width=\"" + roundedNumber(h, kFileDecimals) + "\" speed=\"" +
+           roundedNumber(kStreetSpeed_mps, kFileDecimals) + "\"/>";
+  };
+  lot.edg_lines = {edgeLine("eastbound", "street_w", "street_e", east_lanes),
+                   edgeLine("westbound", "street_e", "street_w", west_lanes)};
   lot.ego_lane = south ? "eastbound_0" : "westbound_0";
   lot.ego_route = south ? "eastbound" : "westbound";
-  lot.traffic_route = south ? "westbound" : "eastbound";
+  lot.traffic_route = south == same ? "eastbound" : "westbound";
+  lot.traffic_lane = same ? 1 : 0;
+  const double goal_x = 0.5 * (goal.min_x + goal.max_x);
+  lot.traffic_to_goal_m = lot.traffic_route == "eastbound" ? goal_x : street_end - goal_x;
   lot.route_lines = {"    <route id=\"eastbound\" edges=\"eastbound\"/>",
                      "    <route id=\"westbound\" edges=\"westbound\"/>"};
 
@@ -450,18 +509,21 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
                               roundedNumber(s->max_x, kFileDecimals) + ", " + roleText(s->role) +
                               (s->index == goal.index && s->role != Role::Ego ? ", the goal" : "") + " -->");
   }
-  const double kerb_y = h + depth + 0.5 * kStreetKerbWidth_m;
+  const double kerb_south_y = south_edge + depth + 0.5 * kStreetKerbWidth_m;
+  const double kerb_north_y = north_edge + depth + 0.5 * kStreetKerbWidth_m;
   lot.add_lines.push_back("");
   lot.add_lines.push_back(
       "    <!-- The kerb along the outer edge of each strip (unfilled poly = a wall of lineWidth). -->");
-  lot.add_lines.push_back(
-      polyLine("kerb_south", "kerb", "gray", kStreetKerbWidth_m, {{0.0, -kerb_y}, {street_end, -kerb_y}}, false));
+  lot.add_lines.push_back(polyLine("kerb_south", "kerb", "gray", kStreetKerbWidth_m,
+                                   {{0.0, -kerb_south_y}, {street_end, -kerb_south_y}}, false));
   if (p.rows == 2)
-    lot.add_lines.push_back(
-        polyLine("kerb_north", "kerb", "gray", kStreetKerbWidth_m, {{0.0, kerb_y}, {street_end, kerb_y}}, false));
+    lot.add_lines.push_back(polyLine("kerb_north", "kerb", "gray", kStreetKerbWidth_m,
+                                     {{0.0, kerb_north_y}, {street_end, kerb_north_y}}, false));
   lot.add_comment =
       std::string(p.rows == 2 ? "Parallel parking strips" : "A parallel parking strip") + " (" +
-      roundedNumber(depth, kFileDecimals) + " m deep) right of " + (p.rows == 2 ? "each lane" : "the eastbound lane") +
+      roundedNumber(depth, kFileDecimals) + " m deep) right of " +
+      (same ? (p.rows == 2 ? "each direction's lane 0" : "eastbound_0")
+            : (p.rows == 2 ? "each lane" : "the eastbound lane")) +
       ": " + std::to_string(n) + " roadside lots of " + shortestNumber(len) + " m from lane position " +
       shortestNumber(S) + " to " + shortestNumber(strip_end) +
       ". Lot i holds a car with its front bumper at lane position " + shortestNumber(S) + " + " + shortestNumber(len) +
@@ -532,15 +594,16 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   if (goal.role == Role::Ego) {
     lot.ego_depart = lot.vehicles[ego_slot.front()].depart;
     lot.take_over = std::max<long>(30, ready);
-    lot.exit_front = {south ? goal.max_x + kExitPastGoal_m : goal.min_x - kExitPastGoal_m, south ? -0.5 * h : 0.5 * h};
+    lot.exit_front = {south ? goal.max_x + kExitPastGoal_m : goal.min_x - kExitPastGoal_m, laneCentre(south, 0)};
   } else {
     lot.ego_depart = ready;
-    lot.ego_front = {south ? goal.min_x - kEgoBeforeLot_m : goal.max_x + kEgoBeforeLot_m, south ? -0.5 * h : 0.5 * h};
+    lot.ego_front = {south ? goal.min_x - kEgoBeforeLot_m : goal.max_x + kEgoBeforeLot_m, laneCentre(south, 0)};
   }
-  lot.obstacles.push_back({"kerb_south", kerbBox(0.0, street_end, -kerb_y, kStreetKerbWidth_m)});
-  if (p.rows == 2) lot.obstacles.push_back({"kerb_north", kerbBox(0.0, street_end, kerb_y, kStreetKerbWidth_m)});
+  lot.obstacles.push_back({"kerb_south", kerbBox(0.0, street_end, -kerb_south_y, kStreetKerbWidth_m)});
+  if (p.rows == 2) lot.obstacles.push_back({"kerb_north", kerbBox(0.0, street_end, kerb_north_y, kStreetKerbWidth_m)});
   auto lotFront = [&](const Space& s) {
-    return s.row == 0 ? Point2{S + (s.lot + 1) * len, -h - 0.5 * depth} : Point2{S + s.k * len, h + 0.5 * depth};
+    return s.row == 0 ? Point2{S + (s.lot + 1) * len, -south_edge - 0.5 * depth}
+                      : Point2{S + s.k * len, north_edge + 0.5 * depth};
   };
   for (const Space& s : lot.spaces)
     if (s.role == Role::Occupied)
@@ -552,7 +615,8 @@ void buildStreetLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   lot.ego_start = carBox(lot.ego_front, heading, kLotEgoLength_m, kLotEgoWidth_m);
   lot.ego_exit = carBox(lot.exit_front, heading, kLotEgoLength_m, kLotEgoWidth_m);
 
-  lot.boundary = {S - 15.0, -(kerb_y + 1.8), strip_end + 15.0, p.rows == 2 ? kerb_y + 1.8 : h + 0.8};
+  lot.boundary = {S - 15.0, -(kerb_south_y + 1.8), strip_end + 15.0,
+                  p.rows == 2 ? kerb_north_y + 1.8 : north_edge + 0.8};
   const double dir = south ? 1.0 : -1.0;
   if (goal.role == Role::Ego)
     grow(lot.boundary, lot.exit_front.x + dir * 3.0, 0.0);
@@ -614,6 +678,11 @@ void validateLotFamilyParams(const LotFamilyParams& p) {
   if (p.traffic_per_hour > kMaxTraffic_per_h)
     throw InputError("traffic_per_hour: " + shortestNumber(p.traffic_per_hour) + " is more than " +
                      shortestNumber(kMaxTraffic_per_h) + " (one vehicle per 0.1 s step)");
+  if (p.traffic_direction != "opposite" && p.traffic_direction != "same")
+    throw InputError("traffic_direction: \"" + p.traffic_direction + "\" is not opposite or same");
+  if (p.traffic_direction == "same" && p.layout != "parallel")
+    throw InputError("traffic_direction: \"same\" is for layout parallel (the " + p.layout +
+                     " aisle has one lane: its traffic always comes from behind the ego)");
 }
 
 std::string lotScenarioName(const LotFamilyParams& p) {
@@ -623,6 +692,7 @@ std::string lotScenarioName(const LotFamilyParams& p) {
                      occupancyText(p.occupancy) + "_" + p.maneuver;
   if (p.goal_space >= 0) name += "_g" + std::to_string(p.goal_space);
   if (p.traffic_per_hour != 0.0) name += "_t" + shortestNumber(p.traffic_per_hour);
+  if (p.traffic_direction != d.traffic_direction) name += "_" + p.traffic_direction;
   if (p.space_width_m != d.space_width_m) name += "_w" + shortestNumber(p.space_width_m);
   if (p.space_length_m != d.space_length_m) name += "_l" + shortestNumber(p.space_length_m);
   if (p.aisle_width_m != d.aisle_width_m) name += "_a" + shortestNumber(p.aisle_width_m);
@@ -637,11 +707,15 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
   Lot lot;
   const int goal_index = chooseSpaces(p, rng, lot.spaces);
   Space& goal = lot.spaces[static_cast<std::size_t>(goal_index)];
-  const long traffic_offset = 20 + static_cast<long>(rng.next() % 41);  // 2..6 s
+  const std::uint64_t traffic_draw = rng.next();
   if (p.layout == "parallel")
     buildStreetLot(p, lot, goal);
   else
     buildAisleLot(p, lot, goal);
+  long& start = goal.role == Role::Ego ? lot.take_over : lot.ego_depart;
+  const TrafficTiming traffic =
+      trafficTiming(p.traffic_per_hour, traffic_draw, start, lot.parallel, lot.traffic_to_goal_m / kStreetSpeed_mps);
+  start += traffic.ego_delay;
 
   GeneratedScenario out;
   out.dir = dir.string();
@@ -746,18 +820,33 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
     }
     rou << v.xml;
   }
-  if (!ego_written) rou << "\n" << ego_xml;
-  const long start = goal.role == Role::Ego ? lot.take_over : lot.ego_depart;
   // Room for the longest run hypark allows: 300 s of maneuver, 300 s after a hand-back.
   const long sim_end = std::max<long>(kSimEnd_s, start / 10 + 700);
-  if (p.traffic_per_hour > 0.0)
-    rou << "\n    <!-- Traffic: " << shortestNumber(p.traffic_per_hour) << " vehicles per hour "
-        << (lot.parallel ? "on the other lane" : "coming down the aisle behind the ego") << ", from "
-        << tenths(start + traffic_offset) << " s. -->\n"
-        << "    <flow id=\"traffic\" type=\"traffic_car\" begin=\"" << tenths(start + traffic_offset) << "\" end=\""
-        << sim_end << "\" vehsPerHour=\"" << shortestNumber(p.traffic_per_hour) << "\" departSpeed=\"max\">\n"
-        << "        <route edges=\"" << lot.traffic_route << "\"/>\n"
-        << "    </flow>\n";
+  std::string flow_xml;
+  if (p.traffic_per_hour > 0.0) {
+    std::ostringstream flow;
+    const std::string where = !lot.parallel ? "coming down the aisle behind the ego"
+                              : lot.traffic_lane == 1
+                                  ? "on lane 1 of the ego's direction, passing the ego (which stands in lane 0)"
+                                  : "on the other direction's lane";
+    flow << "\n    <!-- Traffic: " << shortestNumber(p.traffic_per_hour) << " vehicles per hour " << where
+         << ", evenly spaced (one every " << shortestNumber(3600.0 / p.traffic_per_hour) << " s) from "
+         << tenths(traffic.begin) << " s"
+         << (traffic.ego_delay > 0 ? ", so it is steady when the ego starts at " + tenths(start) + " s" : std::string())
+         << ". -->\n"
+         << "    <flow id=\"traffic\" type=\"traffic_car\" begin=\"" << tenths(traffic.begin) << "\" end=\"" << sim_end
+         << "\" vehsPerHour=\"" << shortestNumber(p.traffic_per_hour) << "\" departSpeed=\"max\""
+         << (lot.traffic_lane != 0 ? " departLane=\"" + std::to_string(lot.traffic_lane) + "\"" : std::string())
+         << ">\n"
+         << "        <route edges=\"" << lot.traffic_route << "\"/>\n"
+         << "    </flow>\n";
+    flow_xml = flow.str();
+  }
+  // SUMO wants the departures in time order: a flow that starts before the ego comes first.
+  const bool flow_first = !ego_written && !flow_xml.empty() && traffic.begin < lot.ego_depart;
+  if (flow_first) rou << flow_xml;
+  if (!ego_written) rou << "\n" << ego_xml;
+  if (!flow_first) rou << flow_xml;
   rou << "</routes>\n";
   writeOutputFile((dir / "lot.rou.xml").string(), rou.str());
 
@@ -822,6 +911,7 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
       << "goal_space: " << p.goal_space << "\n"
       << "maneuver: " << p.maneuver << "\n"
       << "traffic_per_hour: " << shortestNumber(p.traffic_per_hour) << "\n"
+      << "traffic_direction: " << p.traffic_direction << "\n"
       << "seed: " << p.seed << "\n"
       << "chosen_goal_space: " << goal.index << "\n"
       << (lot.parallel ? "lot_length_m_used: " + shortestNumber(lot.lot_length) + "\n" : std::string())

@@ -16,13 +16,15 @@ inline constexpr double kLotEgoWidth_m = 1.942;
 /// layout not perpendicular / angled / parallel, rows not 1 or 2,
 /// spaces_per_row not in 2..200, a size not a finite number in (0, 100] m,
 /// occupancy not in [0, 1], goal_space not -1 or 0..rows*spaces_per_row-1,
-/// maneuver not park_in / park_out, traffic_per_hour not in [0, 36000].
+/// maneuver not park_in / park_out, traffic_per_hour not in [0, 36000],
+/// traffic_direction not opposite / same, or same with an aisle layout.
 void validateLotFamilyParams(const LotFamilyParams& p);
 
 /// The readable name of the scenario of `p`: layout, rows, spaces, occupancy,
 /// maneuver, then only what differs from LotFamilyParams' defaults (goal,
-/// traffic, sizes), then the seed, e.g.
-/// "perpendicular_r2_s10_occ0.70_park_in_t120_seed3". Different parameters
+/// traffic, traffic direction, sizes), then the seed, e.g.
+/// "perpendicular_r2_s10_occ0.70_park_in_t120_seed3",
+/// "parallel_r1_s6_occ0.50_park_in_t500_same_w6.5_l2.4_seed1". Different parameters
 /// give different names. Validates `p` first.
 std::string lotScenarioName(const LotFamilyParams& p);
 
@@ -45,14 +47,17 @@ std::string lotScenarioName(const LotFamilyParams& p);
 ///   space_length_m along the space's axis, pitch space_width_m*sqrt(2));
 ///   cars drive in forwards along the travel direction (row 0 turning right,
 ///   row 1 left); the spaces' aisle-side corners are at y = -+aisle_width_m/2.
-/// - parallel: a two-way street (two lanes of aisle_width_m/2) with roadside
-///   lots (roadsideCapacity = spaces_per_row): space_width_m is the lot length
+/// - parallel: a two-way street of aisle_width_m/2 lanes (traffic_direction
+///   opposite: one per direction; same: two in the ego's direction, its lane
+///   0 at the kerb and lane 1 left of it, and one the other way) with
+///   roadside lots (roadsideCapacity = spaces_per_row): space_width_m is the lot length
 ///   along the kerb, space_length_m the depth of the strip (the parkingArea's
 ///   width) up to the kerb. The lot length is rounded to 1/64 m (family.txt
 ///   gives the value used): SUMO 1.15 skips a roadside lot whose position
-///   sum is not exact in binary. Row 0 lies right of the eastbound lane, row 1 right
-///   of the westbound one; the ego uses the lane of its goal's row and traffic
-///   the other one. SUMO fills roadside lots in order, so every free lot
+///   sum is not exact in binary. Row 0 lies right of the eastbound lane 0, row 1 right
+///   of the westbound one; the ego uses lane 0 of its goal's row's direction,
+///   traffic the other direction's lane (opposite) or lane 1 of the ego's
+///   direction (same). SUMO fills roadside lots in order, so every free lot
 ///   before the last taken one gets a "keeper" car that parks until all cars
 ///   are in, then leaves (farthest along its lane first, one per second) and
 ///   arrives 3 m past its lot.
@@ -64,8 +69,14 @@ std::string lotScenarioName(const LotFamilyParams& p);
 /// (street) 9 m (13 m) before the goal; park_out: it starts parked in the
 /// goal (stop of take-over + 17 s), exit_to is its lane 12 m past the goal
 /// and its route goes on to an exit edge (parallel: the street's end).
-/// traffic_per_hour > 0: a flow from the aisle's start (parallel: on the
-/// other lane) from a seeded 2-6 s after the ego's start.
+/// traffic_per_hour > 0: a steady flow, one vehicle every 3600 /
+/// traffic_per_hour s at a seeded phase (within one headway, at most 60 s).
+/// Aisle layouts: from the aisle's start, from 2 s plus the phase after the
+/// ego's start (park_out: its take-over), so it comes up behind the ego.
+/// parallel: from the street's start on the lane above; it runs before the
+/// ego starts (which is delayed by one headway plus the traffic's travel
+/// time to the goal), so its first vehicle passes the goal within the
+/// headway before the start and the ego meets steady traffic.
 ///
 /// expected_solvable is false (with the reason) only when the maneuver is
 /// impossible for sure: the ego's goal footprint (park_out: its parked pose),

@@ -85,6 +85,7 @@ BatchSpec parseBatchSpec(const std::string& text, const std::string& path) {
     g.goal_space.assign(f.goal_space().begin(), f.goal_space().end());
     g.maneuver.assign(f.maneuver().begin(), f.maneuver().end());
     g.traffic_per_hour.assign(f.traffic_per_hour().begin(), f.traffic_per_hour().end());
+    g.traffic_direction.assign(f.traffic_direction().begin(), f.traffic_direction().end());
     // Out-of-range values make a row that says why (the batch goes on); a
     // value that is no number at all is a broken spec.
     for (const auto& [values, field] : {std::pair{&g.space_width_m, "space_width_m"},
@@ -142,6 +143,7 @@ pb::BatchResultRow toProto(const BatchRow& r) {
     m.set_goal_space(p.goal_space);
     m.set_maneuver(p.maneuver);
     m.set_traffic_per_hour(p.traffic_per_hour);
+    m.set_traffic_direction(p.traffic_direction);
   }
   m.set_expected_solvable(r.expected_solvable);
   m.set_seed(r.seed);
@@ -174,10 +176,20 @@ BatchRow fromProto(const pb::BatchResultRow& m) {
   r.scenario = m.scenario();
   r.family = m.family();
   if (m.generated())
-    r.params =
-        LotFamilyParams{m.layout(),        m.rows(),      m.spaces_per_row(), m.space_width_m(), m.space_length_m(),
-                        m.aisle_width_m(), m.occupancy(), m.goal_space(),     m.maneuver(),      m.traffic_per_hour(),
-                        m.seed()};
+    r.params = LotFamilyParams{.layout = m.layout(),
+                               .rows = m.rows(),
+                               .spaces_per_row = m.spaces_per_row(),
+                               .space_width_m = m.space_width_m(),
+                               .space_length_m = m.space_length_m(),
+                               .aisle_width_m = m.aisle_width_m(),
+                               .occupancy = m.occupancy(),
+                               .goal_space = m.goal_space(),
+                               .maneuver = m.maneuver(),
+                               .traffic_per_hour = m.traffic_per_hour(),
+                               // A row written before the field existed: the street of then.
+                               .traffic_direction = m.traffic_direction().empty() ? LotFamilyParams{}.traffic_direction
+                                                                                  : m.traffic_direction(),
+                               .seed = m.seed()};
   r.expected_solvable = m.expected_solvable();
   r.seed = m.seed();
   r.config = m.config();

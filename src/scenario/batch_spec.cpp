@@ -29,8 +29,10 @@ std::vector<LotFamilyParams> expandFamily(const LotFamilyGrid& g, std::uint64_t 
                 each(g.goal_space, d.goal_space, [&](int goal) {
                   each(g.maneuver, d.maneuver, [&](const std::string& maneuver) {
                     each(g.traffic_per_hour, d.traffic_per_hour, [&](double traffic) {
-                      out.push_back(
-                          {layout, rows, spaces, width, length, aisle, occupancy, goal, maneuver, traffic, seed});
+                      each(g.traffic_direction, d.traffic_direction, [&](const std::string& direction) {
+                        out.push_back({layout, rows, spaces, width, length, aisle, occupancy, goal, maneuver, traffic,
+                                       direction, seed});
+                      });
                     });
                   });
                 });

@@ -16,7 +16,7 @@ struct LotFamilyGrid {
   std::vector<std::string> layout;
   std::vector<int> rows, spaces_per_row, goal_space;
   std::vector<double> space_width_m, space_length_m, aisle_width_m, occupancy, traffic_per_hour;
-  std::vector<std::string> maneuver;
+  std::vector<std::string> maneuver, traffic_direction;
 };
 
 /// A planner configuration of a batch, by name.

@@ -13,12 +13,16 @@ struct LotFamilyParams {
   int spaces_per_row{10};
   double space_width_m{2.6};  ///< across the space (parallel: the lot length along the kerb)
   double space_length_m{5.3};
-  double aisle_width_m{6.5};        ///< free width between the rows' space ends
+  double aisle_width_m{6.5};        ///< free width between the rows' space ends (parallel: two lanes' width)
   double occupancy{0.7};            ///< fraction of the other spaces taken, in [0, 1]
   int goal_space{-1};               ///< the goal's index among all spaces, -1: chosen from the seed
   std::string maneuver{"park_in"};  ///< park_in or park_out
   double traffic_per_hour{0.0};     ///< passing vehicles per hour on the aisle or street
-  std::uint64_t seed{1};            ///< which spaces are taken, which is the goal, traffic times
+  /// parallel: "opposite" (traffic on the other direction's lane) or "same"
+  /// (a second lane in the ego's direction, traffic on it passing the ego).
+  /// The aisle layouts are one-way: only "opposite", the default, is accepted.
+  std::string traffic_direction{"opposite"};
+  std::uint64_t seed{1};  ///< which spaces are taken, which is the goal, traffic times
 };
 
 /// What the generator wrote.

@@ -39,6 +39,7 @@ void expectSame(const BatchRow& a, const BatchRow& b) {
     EXPECT_EQ(p.goal_space, q.goal_space);
     EXPECT_EQ(p.maneuver, q.maneuver);
     EXPECT_TRUE(sameBits(p.traffic_per_hour, q.traffic_per_hour));
+    EXPECT_EQ(p.traffic_direction, q.traffic_direction);
     EXPECT_EQ(p.seed, q.seed);
   }
   EXPECT_EQ(a.expected_solvable, b.expected_solvable);
@@ -75,6 +76,7 @@ BatchRow awkwardRow() {
                              .goal_space = -1,
                              .maneuver = "\"",
                              .traffic_per_hour = std::numeric_limits<double>::max(),
+                             .traffic_direction = "same, \"really\"",
                              .seed = std::numeric_limits<std::uint64_t>::max()};
   r.expected_solvable = false;
   r.seed = std::numeric_limits<std::uint64_t>::max() - 1;
@@ -117,15 +119,16 @@ BatchRow listedRow() {
 TEST(BatchCsvTest, HeaderListsEveryColumnInOrder) {
   EXPECT_EQ(csvHeader(),
             "index,run_id,scenario,family,layout,rows,spaces_per_row,space_width_m,space_length_m,aisle_width_m,"
-            "occupancy,goal_space,maneuver,traffic_per_hour,family_seed,expected_solvable,seed,config,status,reason,"
+            "occupancy,goal_space,maneuver,traffic_per_hour,traffic_direction,family_seed,expected_solvable,seed,"
+            "config,status,reason,"
             "plan_ms,length_m,cusps,maneuver_s,duration_s,final_pos_err_m,final_heading_err_deg,min_clearance_m,"
             "collisions_hypark,collisions_sumo,yield_s,replans,lane_blocked_s,wall_s,max_rss_kb,log_file\n");
-  EXPECT_EQ(csvColumns().size(), 36u);
+  EXPECT_EQ(csvColumns().size(), 37u);
 }
 
 TEST(BatchCsvTest, ListedRowHasEmptyParameterColumns) {
   EXPECT_EQ(csvRow(listedRow()),
-            "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,0,0,"
+            "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,0,0,"
             "logs/7.pb\n");
 }
 
@@ -134,7 +137,8 @@ TEST(BatchCsvTest, QuotesFieldsWithCommasQuotesAndNewlines) {
   EXPECT_EQ(line.substr(0, line.find(", leading")),
             "-2147483648,\"fam,1/\"\"quoted\"\"/seed 3\",\"line one\nline two\r\nline three\"");
   EXPECT_NE(line.find(",\"angled,45\",1,7,0.30000000000000004,5e-324,-0,0.3333333333333333,-1,\"\"\"\","
-                      "1.7976931348623157e+308,18446744073709551615,false,18446744073709551614,"
+                      "1.7976931348623157e+308,\"same, \"\"really\"\"\",18446744073709551615,false,"
+                      "18446744073709551614,"
                       "\"hybrid A*, reeds-shepp\",crashed,"),
             std::string::npos)
       << line;
@@ -217,7 +221,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   std::string short_row = ok;
   short_row.erase(short_row.rfind(','), std::string::npos);
   short_row += '\n';
-  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 35 columns, expected 36");
+  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 36 columns, expected 37");
 
   std::string bad_bool = ok;
   bad_bool.replace(bad_bool.find("true"), 4, "yes");
@@ -225,11 +229,11 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
 
   std::string stray = ok;
   stray.replace(stray.find(",default,") + 1, 7, "def\"ault");
-  EXPECT_EQ(errorOf(h + stray + ok), "out/results.csv:2: quote inside unquoted field 18");
+  EXPECT_EQ(errorOf(h + stray + ok), "out/results.csv:2: quote inside unquoted field 19");
 
   std::string after_quote = ok;
   after_quote.replace(after_quote.find(",default,") + 1, 7, "\"default\"x");
-  EXPECT_EQ(errorOf(h + after_quote), "out/results.csv:2: unexpected character after the closing quote of field 18");
+  EXPECT_EQ(errorOf(h + after_quote), "out/results.csv:2: unexpected character after the closing quote of field 19");
 
   // Some family parameters but not all: the empty numbers do not parse.
   std::string partial = ok;
@@ -240,7 +244,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   overflow.replace(0, 1, "99999999999");
   EXPECT_EQ(errorOf(h + overflow), "out/results.csv:2: column index: '99999999999' is out of range");
 
-  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 36");
+  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 37");
 }
 
 TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
@@ -248,9 +252,9 @@ TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
   EXPECT_EQ(errorOf("index,run_id"), "out/results.csv:1: no complete header line (expected index,run_id,...)");
   std::string h = csvHeader();
   h.replace(h.find("seed,config"), 4, "sead");
-  EXPECT_EQ(errorOf(h), "out/results.csv:1: not a results.csv header: column 17 is 'sead', expected 'seed'");
+  EXPECT_EQ(errorOf(h), "out/results.csv:1: not a results.csv header: column 18 is 'sead', expected 'seed'");
   EXPECT_EQ(errorOf(csvHeader().substr(0, csvHeader().size() - 1) + ",extra\n"),
-            "out/results.csv:1: not a results.csv header: 37 columns, expected 36");
+            "out/results.csv:1: not a results.csv header: 38 columns, expected 37");
 }
 
 TEST(BatchCsvTest, ReadsAFileAndNamesAMissingOne) {

@@ -208,7 +208,7 @@ TEST(BatchReportTest, GeneratedFamilySectionListsVaryingParameters) {
       "- runs: 8 over 2 scenarios and 2 seeds\n"
       "- varying: occupancy 0.3, 0.7; family_seed 1, 2\n"
       "- fixed: layout perpendicular; rows 2; spaces_per_row 10; space_width_m 2.6; space_length_m 5.3; "
-      "aisle_width_m 6.5; goal_space -1; maneuver park_in; traffic_per_hour 0\n\n" +
+      "aisle_width_m 6.5; goal_space -1; maneuver park_in; traffic_per_hour 0; traffic_direction opposite\n\n" +
           kTableHead +
           "| fast | 4 | 2/4 (50.0%) | 2/4 (50.0%) | 20.00 | 100.00 | 13.00 | 2.0 | 25.00 | 1.00 | 0 | 0 | 1 | 0 |\n"
           "| slow | 4 | 2/4 (50.0%) | 1/2 (50.0%) | 50.00 | 60.00 | 12.00 | 1.0 | 23.50 | 2.00 | 3 | 1 | 0 | 1 |\n\n");

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -180,6 +181,60 @@ jobs: 2
             withoutWallClock(readCsvFile(d.out("whole") + "/results.csv")));
   for (const BatchRow& r : readCsvFile(d.out("merged") + "/results.csv"))
     EXPECT_TRUE(fs::exists(d.out("merged") + "/" + r.log_file)) << r.log_file;
+}
+
+TEST(Batch, EachTrafficDirectionOfAFamilyIsARunOnItsOwnStreet) {
+  // Three values of the list, one of them wrong: three runs, one a row that
+  // names the wrong value; the other two run on their own generated street.
+  BatchDir d("directions");
+  const auto r = runHypark("batch " + d.spec(R"(
+families {
+  name: "street" layout: "parallel" rows: 1 spaces_per_row: 4 space_width_m: 6.5 space_length_m: 2.4
+  aisle_width_m: 6.4 occupancy: 0.5 traffic_per_hour: 300
+  traffic_direction: "same" traffic_direction: "opposite" traffic_direction: "up"
+}
+configs { name: "cprm" planner { k: 1 } }
+time_limit_s: 120
+)") + " --output " + d.out());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const std::vector<BatchRow> rows = readCsvFile(d.out() + "/results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  std::set<std::string> run_ids, scenarios;
+  for (const BatchRow& row : rows) {
+    ASSERT_TRUE(row.params.has_value()) << row.run_id;
+    run_ids.insert(row.run_id);
+    scenarios.insert(row.scenario);
+  }
+  EXPECT_EQ(run_ids.size(), 3u);
+  EXPECT_EQ(rows[0].params->traffic_direction, "same");
+  EXPECT_EQ(rows[1].params->traffic_direction, "opposite");
+  EXPECT_EQ(rows[2].params->traffic_direction, "up");
+  EXPECT_EQ(rows[0].scenario, "parallel_r1_s4_occ0.50_park_in_t300_same_w6.5_l2.4_a6.4_seed1");
+  EXPECT_EQ(rows[1].scenario, "parallel_r1_s4_occ0.50_park_in_t300_w6.5_l2.4_a6.4_seed1");
+  for (const BatchRow& row : {rows[0], rows[1]}) {
+    EXPECT_TRUE(row.status() == "parked" || row.status() == "blocked") << row.run_id << ": " << row.outcome.reason;
+    EXPECT_EQ(row.outcome.collisions_hypark, 0) << row.run_id;
+  }
+  EXPECT_EQ(rows[2].status(), "error");
+  EXPECT_NE(rows[2].outcome.reason.find("traffic_direction: \"up\" is not opposite or same"), std::string::npos)
+      << rows[2].outcome.reason;
+  // Each run had its own folder: the same-direction street has the second eastbound lane.
+  std::set<std::string> lane_counts;
+  for (const auto& e : fs::directory_iterator(d.out() + "/scenarios/street")) {
+    std::ifstream in(e.path() / "lot.edg.xml");
+    std::stringstream edg;
+    edg << in.rdbuf();
+    lane_counts.insert(edg.str().find("<edge id=\"eastbound\" from=\"street_w\" to=\"street_e\" numLanes=\"2\"") !=
+                               std::string::npos
+                           ? "two"
+                           : "one");
+  }
+  EXPECT_EQ(lane_counts, (std::set<std::string>{"one", "two"}));
+  // The summary names the direction among the family's varying parameters.
+  std::ifstream md(d.out() + "/summary.md");
+  std::stringstream summary;
+  summary << md.rdbuf();
+  EXPECT_NE(summary.str().find("traffic_direction opposite, same, up"), std::string::npos) << summary.str();
 }
 
 TEST(Batch, BadSpecsAreOneLineErrors) {

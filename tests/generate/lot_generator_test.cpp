@@ -5,6 +5,7 @@
 #include "generate/lot_generator.h"
 
 #include <gtest/gtest.h>
+#include <libsumo/libsumo.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -20,6 +21,9 @@
 #include <string>
 
 #include "io/input_error.h"
+#include "io/scenario_reader.h"
+#include "sumo/scenario_run.h"
+#include "sumo/sumo_session.h"
 #include "support/hypark_command.h"
 #include "support/scratch_dir.h"
 
@@ -91,10 +95,12 @@ nlohmann::json runJson(const std::string& dir) {
 }
 
 TEST(LotGenerator, SameParametersGiveIdenticalFiles) {
-  for (const char* layout : {"perpendicular", "angled", "parallel"}) {
+  for (const char* layout : {"perpendicular", "angled", "parallel", "parallel_same"}) {
     SCOPED_TRACE(layout);
-    LotFamilyParams p = params(layout, 0.6, "park_out", 7);
+    const bool same = std::string(layout) == "parallel_same";
+    LotFamilyParams p = params(same ? "parallel" : layout, 0.6, "park_out", 7);
     p.traffic_per_hour = 90;
+    if (same) p.traffic_direction = "same";
     TempDir a(std::string(layout) + "_a"), b(std::string(layout) + "_b");
     const GeneratedScenario ga = generateLotScenario(p, a.out);
     const GeneratedScenario gb = generateLotScenario(p, b.out + "/nested");
@@ -146,6 +152,10 @@ TEST(LotGenerator, BadParametersNameThemselves) {
       {"maneuver", [](LotFamilyParams& p) { p.maneuver = "park"; }},
       {"traffic_per_hour", [](LotFamilyParams& p) { p.traffic_per_hour = -1.0; }},
       {"traffic_per_hour", [](LotFamilyParams& p) { p.traffic_per_hour = bad_double; }},
+      {"traffic_direction", [](LotFamilyParams& p) { p.traffic_direction = "sideways"; }},
+      {"traffic_direction", [](LotFamilyParams& p) { p.traffic_direction = ""; }},
+      // An aisle has one lane: there is no lane beside the ego for it.
+      {"traffic_direction", [](LotFamilyParams& p) { p.traffic_direction = "same"; }},
   };
   for (const double v : {nan, inf}) {
     bad_double = v;
@@ -163,6 +173,24 @@ TEST(LotGenerator, BadParametersNameThemselves) {
       }
       EXPECT_FALSE(fs::exists(dir.out)) << c.param << ": a folder was written";
     }
+  }
+  // The message names the value it refuses.
+  LotFamilyParams sideways = params("parallel", 0.5, "park_in", 1);
+  sideways.traffic_direction = "sideways";
+  try {
+    validateLotFamilyParams(sideways);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "traffic_direction: \"sideways\" is not opposite or same");
+  }
+  LotFamilyParams same_aisle = params("angled", 0.5, "park_in", 1);
+  same_aisle.traffic_direction = "same";
+  try {
+    validateLotFamilyParams(same_aisle);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"same\" is for layout parallel (the angled aisle"), std::string::npos)
+        << e.what();
   }
   // The edges of the ranges are fine.
   LotFamilyParams ok;
@@ -252,6 +280,123 @@ TEST(LotGenerator, GoalSpaceAndTrafficAreAsAsked) {
   EXPECT_NE(srou.find("<route edges=\"westbound\"/>\n    </flow>"), std::string::npos) << srou;
 }
 
+/// A roadside street of six 6.5 m lots whose goal is the south strip's
+/// third, with 3.2 m lanes and `per_hour` vehicles of traffic in the ego's
+/// direction.
+LotFamilyParams sameDirectionStreet(double per_hour, std::uint64_t seed) {
+  LotFamilyParams p = params("parallel", 0.5, "park_in", seed);
+  p.rows = 1;
+  p.spaces_per_row = 6;
+  p.goal_space = 2;
+  p.aisle_width_m = 6.4;
+  p.traffic_per_hour = per_hour;
+  p.traffic_direction = "same";
+  return p;
+}
+
+TEST(LotGenerator, SameDirectionStreetHasASecondLaneForTheTrafficAndTheEgoStandsInLaneZero) {
+  TempDir dir("same_street");
+  const LotFamilyParams p = sameDirectionStreet(500, 3);
+  const GeneratedScenario g = generateLotScenario(p, dir.out);
+  EXPECT_EQ(g.name, "parallel_r1_s6_occ0.50_park_in_g2_t500_same_w6.5_l2.4_a6.4_seed3");
+  EXPECT_TRUE(g.expected_solvable) << g.why_unsolvable;
+  LotFamilyParams opposite = p;
+  opposite.traffic_direction = "opposite";
+  EXPECT_EQ(lotScenarioName(opposite), "parallel_r1_s6_occ0.50_park_in_g2_t500_w6.5_l2.4_a6.4_seed3");
+  EXPECT_EQ(family(g.dir).at("traffic_direction"), "same");
+  const std::string rou = readFile(fs::path(g.dir) / "lot.rou.xml");
+  EXPECT_EQ(countOf(rou, "<flow "), 1) << rou;
+  EXPECT_NE(rou.find("vehsPerHour=\"500\" departSpeed=\"max\" departLane=\"1\">\n"
+                     "        <route edges=\"eastbound\"/>\n    </flow>"),
+            std::string::npos)
+      << rou;
+
+  SumoSession sumo(
+      {"-c", (fs::path(g.dir) / "lot.sumocfg").string(), "--no-step-log", "true", "--no-warnings", "true"});
+  // Two 3.2 m eastbound lanes, lane 1 left (north) of lane 0, one westbound.
+  EXPECT_EQ(libsumo::Edge::getLaneNumber("eastbound"), 2);
+  EXPECT_EQ(libsumo::Edge::getLaneNumber("westbound"), 1);
+  for (const char* lane : {"eastbound_0", "eastbound_1", "westbound_0"})
+    EXPECT_NEAR(libsumo::Lane::getWidth(lane), 3.2, 1e-9) << lane;
+  const double lane0_y = libsumo::Lane::getShape("eastbound_0").value.front().y;
+  const double lane1_y = libsumo::Lane::getShape("eastbound_1").value.front().y;
+  EXPECT_NEAR(lane0_y, -4.8, 1e-3);
+  EXPECT_NEAR(lane1_y, -1.6, 1e-3);
+  EXPECT_NEAR(libsumo::Lane::getShape("westbound_0").value.front().y, 1.6, 1e-3);
+  // The strip is right of lane 0, and the kerb right of the strip.
+  EXPECT_EQ(libsumo::ParkingArea::getLaneID("south_row"), "eastbound_0");
+  const libsumo::TraCIPositionVector kerb = libsumo::Polygon::getShape("kerb_south");
+  EXPECT_NEAR(kerb.value.front().y, -(6.4 + 2.4 + 0.075), 1e-3);
+  // The goal lot starts at the strip's start plus its index times the lot length.
+  const double goal_lot_start =
+      libsumo::ParkingArea::getStartPos("south_row") +
+      std::stoi(family(g.dir).at("goal_space_index")) * std::stod(family(g.dir).at("lot_length_m_used"));
+  // The flow runs before the ego starts (steady traffic from the start), in lane 1 only.
+  int traffic_before_ego = 0;
+  bool ego_seen = false;
+  for (int step = 0; step < 2000 && !ego_seen; ++step) {
+    sumo.step();
+    for (const std::string& id : libsumo::Vehicle::getIDList()) {
+      if (id.rfind("traffic.", 0) == 0) {
+        ++traffic_before_ego;
+        EXPECT_EQ(libsumo::Vehicle::getLaneID(id), "eastbound_1") << id << " at " << sumo.time_s() << " s";
+      }
+      if (id == "ego") {
+        ego_seen = true;
+        EXPECT_EQ(libsumo::Vehicle::getLaneID(id), "eastbound_0");
+        EXPECT_LT(libsumo::Vehicle::getLanePosition(id), goal_lot_start);
+        EXPECT_EQ(libsumo::Vehicle::getSpeed(id), 0.0);
+      }
+    }
+  }
+  EXPECT_TRUE(ego_seen);
+  EXPECT_GT(traffic_before_ego, 0);
+}
+
+/// Where the traffic vehicles were while they passed the ego: every step,
+/// for each vehicle of the flow, its lane whenever it is beside the ego
+/// (front bumpers less than a car length plus 2 m apart along x) and
+/// whether it has been behind and then ahead of it.
+struct PassingTraffic : RunObserver {
+  std::map<std::string, std::string> beside_lanes;  // vehicle -> lanes seen beside the ego ("" when none)
+  std::map<std::string, bool> was_behind, passed;
+  int steps_with_traffic{0};
+  void onStep(const RunStep& s) override {
+    if (s.arrived) return;
+    const double ego_x = libsumo::Vehicle::getPosition("ego").x;
+    for (const std::string& id : libsumo::Vehicle::getIDList()) {
+      if (id.rfind("traffic.", 0) != 0) continue;
+      ++steps_with_traffic;
+      const double dx = libsumo::Vehicle::getPosition(id).x - ego_x;
+      const std::string lane = libsumo::Vehicle::getLaneID(id);
+      if (std::abs(dx) < 6.5 && beside_lanes[id].find(lane) == std::string::npos) beside_lanes[id] += lane + " ";
+      if (dx < -6.5) was_behind[id] = true;
+      if (dx > 6.5 && was_behind[id]) passed[id] = true;
+    }
+  }
+};
+
+TEST(LotGenerator, SameDirectionTrafficPassesTheEgoInLaneOne) {
+  // 500 veh/h: one car every 7.2 s comes up behind the ego and passes it in
+  // lane 1 while the ego maneuvers from lane 0 (whatever the maneuver's outcome).
+  TempDir dir("same_run");
+  const GeneratedScenario g = generateLotScenario(sameDirectionStreet(500, 1), dir.out);
+  const ScenarioSpec spec = readScenarioFile((fs::path(g.dir) / "scenario.pbtxt").string());
+  PassingTraffic seen;
+  const RunOutcome out = runScenario(spec, {}, seen);
+  SCOPED_TRACE(std::string(toString(out.status)) + ": " + out.reason);
+  EXPECT_GT(seen.steps_with_traffic, 0);
+  int passed = 0;
+  for (const auto& [id, lanes] : seen.beside_lanes) {
+    EXPECT_EQ(lanes, "eastbound_1 ") << id << " beside the ego";
+    passed += seen.passed[id] ? 1 : 0;
+  }
+  // At least one car per 7.2 s of the run (less the first one's way to the ego).
+  EXPECT_GE(passed, 2);
+  EXPECT_GE(passed, static_cast<int>(out.maneuver_s / 7.2) - 1) << out.maneuver_s << " s of maneuver";
+  EXPECT_EQ(out.collisions_sumo, 0);
+}
+
 TEST(LotGenerator, GeneratedLotsRunInHypark) {
   struct Case {
     LotFamilyParams p;
@@ -332,6 +477,16 @@ TEST(LotGenerator, ToolWritesAFolderAndRejectsBadFlagsInOneLine) {
   }
   const auto occ = run("--occupancy 2 " + dir.out + "_bad");
   EXPECT_NE(occ.second.find("occupancy"), std::string::npos) << occ.second;
+  const auto direction = run("--layout parallel --traffic-direction left " + dir.out + "_bad");
+  EXPECT_EQ(direction.first, 1) << direction.second;
+  EXPECT_EQ(direction.second, "generate_lot: traffic_direction: \"left\" is not opposite or same\n");
+  TempDir street("tool_street");
+  const auto same =
+      run("--layout parallel --rows 1 --spaces-per-row 4 --space-width 6.5 --space-length 2.4 "
+          "--traffic-per-hour 300 --traffic-direction same " +
+          street.out);
+  EXPECT_EQ(same.first, 0) << same.second;
+  EXPECT_EQ(family(street.out).at("traffic_direction"), "same");
 }
 
 }  // namespace

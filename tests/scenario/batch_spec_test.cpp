@@ -27,6 +27,7 @@ TEST(ExpandFamily, AFamilyWithoutListsIsOneLotWithTheDefaults) {
   EXPECT_EQ(p.goal_space, d.goal_space);
   EXPECT_EQ(p.maneuver, d.maneuver);
   EXPECT_EQ(p.traffic_per_hour, d.traffic_per_hour);
+  EXPECT_EQ(p.traffic_direction, d.traffic_direction);
   EXPECT_EQ(p.seed, 9u);
 }
 
@@ -56,9 +57,9 @@ TEST(ExpandFamily, TheFirstListVariesSlowestAndUnsetParametersKeepTheirDefault) 
 }
 
 TEST(ExpandFamily, EveryListIsACrossedDimension) {
-  // Two values for each of the ten lists: 2^10 lots, all different, nested
-  // in this order: layout, rows, spaces, width, length, aisle, occupancy,
-  // goal, maneuver, traffic.
+  // Two values for each of the eleven lists: 2^11 lots, all different,
+  // nested in this order: layout, rows, spaces, width, length, aisle,
+  // occupancy, goal, maneuver, traffic, traffic direction.
   LotFamilyGrid g;
   g.layout = {"perpendicular", "angled"};
   g.rows = {1, 2};
@@ -70,31 +71,35 @@ TEST(ExpandFamily, EveryListIsACrossedDimension) {
   g.goal_space = {0, 3};
   g.maneuver = {"park_in", "park_out"};
   g.traffic_per_hour = {0, 60};
+  g.traffic_direction = {"opposite", "same"};
   const std::vector<LotFamilyParams> lots = expandFamily(g, 1);
-  ASSERT_EQ(lots.size(), 1024u);
-  std::set<std::tuple<std::string, int, int, double, double, double, double, int, std::string, double>> distinct;
+  ASSERT_EQ(lots.size(), 2048u);
+  std::set<std::tuple<std::string, int, int, double, double, double, double, int, std::string, double, std::string>>
+      distinct;
   for (const LotFamilyParams& p : lots)
     distinct.insert({p.layout, p.rows, p.spaces_per_row, p.space_width_m, p.space_length_m, p.aisle_width_m,
-                     p.occupancy, p.goal_space, p.maneuver, p.traffic_per_hour});
-  EXPECT_EQ(distinct.size(), 1024u);
+                     p.occupancy, p.goal_space, p.maneuver, p.traffic_per_hour, p.traffic_direction});
+  EXPECT_EQ(distinct.size(), 2048u);
   // The last list varies fastest, the first slowest; each one in between
   // flips at its own power of two.
-  EXPECT_EQ(lots[0].traffic_per_hour, 0.0);
-  EXPECT_EQ(lots[1].traffic_per_hour, 60.0);
-  EXPECT_EQ(lots[1].maneuver, "park_in");
-  EXPECT_EQ(lots[2].maneuver, "park_out");
-  EXPECT_EQ(lots[3].goal_space, 0);
-  EXPECT_EQ(lots[4].goal_space, 3);
-  EXPECT_EQ(lots[8].occupancy, 0.9);
-  EXPECT_EQ(lots[16].aisle_width_m, 7.0);
-  EXPECT_EQ(lots[32].space_length_m, 5.5);
-  EXPECT_EQ(lots[64].space_width_m, 2.7);
-  EXPECT_EQ(lots[128].spaces_per_row, 8);
-  EXPECT_EQ(lots[256].rows, 2);
-  EXPECT_EQ(lots[511].layout, "perpendicular");
-  EXPECT_EQ(lots[512].layout, "angled");
-  EXPECT_EQ(lots[511].rows, 2);
-  EXPECT_EQ(lots[512].rows, 1);
+  EXPECT_EQ(lots[0].traffic_direction, "opposite");
+  EXPECT_EQ(lots[1].traffic_direction, "same");
+  EXPECT_EQ(lots[1].traffic_per_hour, 0.0);
+  EXPECT_EQ(lots[2].traffic_per_hour, 60.0);
+  EXPECT_EQ(lots[3].maneuver, "park_in");
+  EXPECT_EQ(lots[4].maneuver, "park_out");
+  EXPECT_EQ(lots[7].goal_space, 0);
+  EXPECT_EQ(lots[8].goal_space, 3);
+  EXPECT_EQ(lots[16].occupancy, 0.9);
+  EXPECT_EQ(lots[32].aisle_width_m, 7.0);
+  EXPECT_EQ(lots[64].space_length_m, 5.5);
+  EXPECT_EQ(lots[128].space_width_m, 2.7);
+  EXPECT_EQ(lots[256].spaces_per_row, 8);
+  EXPECT_EQ(lots[512].rows, 2);
+  EXPECT_EQ(lots[1023].layout, "perpendicular");
+  EXPECT_EQ(lots[1024].layout, "angled");
+  EXPECT_EQ(lots[1023].rows, 2);
+  EXPECT_EQ(lots[1024].rows, 1);
 }
 
 }  // namespace
