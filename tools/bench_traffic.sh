@@ -62,8 +62,8 @@ def total(group, column):
     v = values(group, column)
     return "—" if v is None else str(int(sum(v)))
 
-# Groups in run order: family, then direction (aisle layouts have one: the
-# traffic comes up the aisle behind the ego), then rate.
+# Groups by family, direction (aisle layouts have one: the traffic comes up
+# the aisle behind the ego) and rate, printed in that order.
 groups = OrderedDict()
 for r in rows:
     direction = r.get("traffic_direction", "") if r.get("layout") == "parallel" else "aisle"
