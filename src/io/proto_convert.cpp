@@ -45,10 +45,15 @@ std::size_t utf8SequenceLength(const std::string& s, std::size_t i) {
   return n;
 }
 
-/// Name of the cost preset whose weights equal `w`, or "custom".
+/// Name of the cost preset whose weights equal `w`, or "custom". The speed
+/// model is the run's (a SUMO run caps the ego's bumper at its vType's
+/// maxSpeed), not part of the preset.
 std::string objectiveName(const CostWeights& w) {
-  for (const std::string& name : costPresetNames())
-    if (costPreset(name) == w) return name;
+  for (const std::string& name : costPresetNames()) {
+    CostWeights preset = costPreset(name);
+    preset.limits = w.limits;
+    if (preset == w) return name;
+  }
   return "custom";
 }
 
@@ -374,6 +379,10 @@ pb::PlannerConfig toProto(const HybridConfig& c) {
   m.set_time_reverse_speed_mps(p.weights.limits.reverse_speed_mps);
   m.set_time_accel_mps2(p.weights.limits.accel_mps2);
   m.set_time_cusp_dwell_s(p.weights.limits.cusp_dwell_s);
+  if (std::isfinite(p.weights.limits.tracked_speed_mps)) {
+    m.set_time_tracked_point_m(p.weights.limits.tracked_point_m);
+    m.set_time_tracked_speed_mps(p.weights.limits.tracked_speed_mps);
+  }
   m.set_min_stroke_m(p.min_stroke_m);
   m.set_roadmap_motion_budget(p.roadmap_motion_budget);
   m.set_max_lazy_iterations(p.max_lazy_iterations);
@@ -416,6 +425,10 @@ HybridConfig fromProto(const pb::PlannerConfig& m) {
                                         .reverse_speed_mps = m.time_reverse_speed_mps(),
                                         .accel_mps2 = m.time_accel_mps2(),
                                         .cusp_dwell_s = m.time_cusp_dwell_s()};
+  if (m.time_tracked_speed_mps() > 0.0) {
+    p.weights.limits.tracked_point_m = m.time_tracked_point_m();
+    p.weights.limits.tracked_speed_mps = m.time_tracked_speed_mps();
+  }
   p.min_stroke_m = m.min_stroke_m();
   if (m.roadmap_motion_budget() > 0) p.roadmap_motion_budget = m.roadmap_motion_budget();
   if (m.max_lazy_iterations() > 0) p.max_lazy_iterations = m.max_lazy_iterations();

@@ -91,7 +91,10 @@ double costPerMetreLowerBound(const CostWeights& w) {
 
 double segmentCost(const Segment& s, const CostWeights& w) {
   const bool reverse = s.gear == Gear::Reverse;
-  return s.length_m * (w.length_per_m + (reverse ? w.reverse_per_m : 0.0) + w.time_per_s / w.limits.speed_mps(s.gear));
+  // Each metre at the segment's own limit (lower in a turn when the tracked
+  // point's speed is capped), as timeParameterize drives it.
+  const double v = w.limits.speed_mps(s.gear, s.curvature);
+  return s.length_m * (w.length_per_m + (reverse ? w.reverse_per_m : 0.0) + w.time_per_s / v);
 }
 
 double endCost(Gear g, const CostWeights& w) {

@@ -19,12 +19,17 @@ namespace hypark {
 ///        + clearance_per_m · ∫ max(0, 1 − d(s)/safe_distance_m) ds
 ///
 /// T is the maneuver's time at `limits` (the trajectory's own speed model),
-/// written additively: every metre takes 1/v of its gear, every stroke (a run
-/// in one gear) adds v/(2a) for starting and v/(2a) for stopping, every cusp
-/// the dwell. That is timeParameterize()'s duration exactly for every stroke
-/// of at least v²/a (4 m forward, 1 m in reverse with the defaults); a shorter
-/// stroke, which never reaches the limit, is charged up to v/a more than it
-/// takes, so a string of centimetre strokes costs what a driver thinks of it.
+/// written additively: every metre takes 1/v of its segment (its gear's
+/// limit, lower in a turn where `limits` caps the tracked point's speed),
+/// every stroke (a run in one gear) adds v/(2a) for starting and v/(2a) for
+/// stopping at the gear's limit, every cusp the dwell. That is
+/// timeParameterize()'s duration exactly for every stroke of at least v²/a
+/// (4 m forward, 1 m in reverse with the defaults) with one limit all along;
+/// a shorter stroke, which never reaches the limit, is charged up to v/a more
+/// than it takes, so a string of centimetre strokes costs what a driver
+/// thinks of it. Where the limit changes within a stroke (a capped turn),
+/// braking from v1 to v2 < v1 before it, and speeding up after it, each take
+/// (v1 − v2)²/(2a·v1) more than charged.
 /// d(s) is the footprint's distance to what the car must not touch. Every
 /// term is non-negative and charged per segment or per joint, so
 /// Dijkstra/A* search it exactly. Defaults are the `fewest-reversals` preset.

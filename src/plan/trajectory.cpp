@@ -9,44 +9,81 @@ namespace hypark {
 
 namespace {
 
-// Speed profile of one stretch of length L: from v0 to a stop, peak at most
-// vmax, |acceleration| = a. Phases: (brake or accelerate) to the peak, cruise,
-// brake to zero.
-struct Profile {
-  double v0{0}, vpeak{0}, a{1};
-  double t1{0}, t2{0}, t3{0};  // ends of the three phases
-  double s1{0}, s2{0}, length{0};
+// One phase of a speed profile: constant acceleration `acc` from speed `v0`
+// at time t0 and distance s0 (both from the stretch's start).
+struct Phase {
+  double t0{0}, s0{0}, v0{0}, acc{0}, duration{0};
+};
 
-  Profile(double length_m, double v0_mps, double vmax, double accel) : v0(v0_mps), a(accel), length(length_m) {
+// Speed profile of one stretch (segments in one gear) of total length
+// `length`, from v0 to a stop. The stretch is cut into runs of segments with
+// the same speed limit; a knot speed is chosen at every run boundary (a
+// backward pass: slow enough to brake into the next runs and to the stop; a
+// forward pass: no faster than accelerating from the start allows), and each
+// run is a trapezoid between its two knot speeds: (brake or accelerate) to
+// its peak, cruise, brake. With one limit all along this is the trapezoid
+// from v0 to a stop with peak min(limit, √(a·L + v0²/2)).
+struct Profile {
+  std::vector<Phase> phases;
+  double length{0};
+
+  Profile(const std::vector<double>& run_lengths, const std::vector<double>& run_limits, double v0, double a) {
+    for (const double l : run_lengths) length += l;
     if (v0 * v0 / (2 * a) > length + 1e-9)
       throw std::invalid_argument("the initial speed " + std::to_string(v0) +
                                   " m/s cannot be braked to a stop within " + std::to_string(length) + " m");
-    // Faster than the limit: brake to it first. Otherwise the highest peak
-    // that still stops in time: (v² − v0²)/2a + v²/2a = L.
-    vpeak = v0 >= vmax ? vmax : std::min(vmax, std::sqrt(a * length + 0.5 * v0 * v0));
-    const double d1 = std::abs(vpeak * vpeak - v0 * v0) / (2 * a);
-    const double d3 = vpeak * vpeak / (2 * a);
-    const double cruise = std::max(0.0, length - d1 - d3);
-    t1 = std::abs(vpeak - v0) / a;
-    t2 = t1 + (vpeak > 0 ? cruise / vpeak : 0.0);
-    t3 = t2 + vpeak / a;
-    s1 = d1;
-    s2 = d1 + cruise;
-  }
-  double duration() const { return t3; }
-  // (distance, speed) at time t in [0, t3].
-  std::pair<double, double> at(double t) const {
-    if (t <= t1) {
-      const double sgn = vpeak >= v0 ? 1.0 : -1.0;
-      return {v0 * t + 0.5 * sgn * a * t * t, v0 + sgn * a * t};
+    const std::size_t n = run_lengths.size();
+    std::vector<double> w(n + 1, 0.0);  // knot speeds
+    for (std::size_t k = n; k-- > 1;)
+      w[k] =
+          std::min(std::min(run_limits[k - 1], run_limits[k]), std::sqrt(w[k + 1] * w[k + 1] + 2 * a * run_lengths[k]));
+    w[0] = v0;
+    for (std::size_t k = 1; k < n; ++k) {
+      const double before = w[k - 1] * w[k - 1], reach = 2 * a * run_lengths[k - 1];
+      // No faster than accelerating allows; no slower than braking allows
+      // (a start above the limits: it brakes from v0 all the way).
+      w[k] = std::max(std::min(w[k], std::sqrt(before + reach)), std::sqrt(std::max(0.0, before - reach)));
     }
-    if (t <= t2) return {s1 + vpeak * (t - t1), vpeak};
-    const double u = std::min(t, t3) - t2;
-    return {std::min(length, s2 + vpeak * u - 0.5 * a * u * u), std::max(0.0, vpeak - a * u)};
+    double t = 0.0, s = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double from = w[k], to = w[k + 1], limit = run_limits[k], l = run_lengths[k];
+      // Above the limit (braking from the start speed): brake to it, or all
+      // the way to the next knot. Otherwise the highest peak that still
+      // reaches the next knot: (v² − from²)/2a + (v² − to²)/2a = l.
+      const double peak =
+          from >= limit ? std::max(limit, to) : std::min(limit, std::sqrt(a * l + 0.5 * (from * from + to * to)));
+      const double d1 = std::abs(peak * peak - from * from) / (2 * a);
+      const double d3 = (peak * peak - to * to) / (2 * a);
+      const double cruise = std::max(0.0, l - d1 - d3);
+      phases.push_back({t, s, from, peak >= from ? a : -a, std::abs(peak - from) / a});
+      t += phases.back().duration;
+      phases.push_back({t, s + d1, peak, 0.0, peak > 0 ? cruise / peak : 0.0});
+      t += phases.back().duration;
+      phases.push_back({t, s + d1 + cruise, peak, -a, (peak - to) / a});
+      t += phases.back().duration;
+      s += l;
+    }
+  }
+  double duration() const { return phases.back().t0 + phases.back().duration; }
+  // (distance, speed) at time t in [0, duration].
+  std::pair<double, double> at(double t) const {
+    std::size_t i = 0;
+    while (i + 1 < phases.size() && t > phases[i].t0 + phases[i].duration) ++i;
+    const Phase& p = phases[i];
+    const double u = std::min(t, p.t0 + p.duration) - p.t0;
+    return {std::min(length, p.s0 + p.v0 * u + 0.5 * p.acc * u * u), std::max(0.0, p.v0 + p.acc * u)};
   }
 };
 
 }  // namespace
+
+double TrajectoryLimits::speed_mps(Gear g, double curvature) const {
+  const double v = speed_mps(g);
+  if (!std::isfinite(tracked_speed_mps)) return v;
+  // The tracked point, d ahead on the axis, moves at v·√(1 + (κd)²).
+  const double kd = curvature * tracked_point_m;
+  return std::min(v, tracked_speed_mps / std::sqrt(1.0 + kd * kd));
+}
 
 Pose2 poseAlong(const Path& path, double s_m) {
   if (path.empty()) return {};
@@ -66,6 +103,9 @@ void TrajectoryLimits::validate() const {
   positive("reverse speed limit", reverse_speed_mps);
   positive("acceleration limit", accel_mps2);
   if (!std::isfinite(cusp_dwell_s) || cusp_dwell_s < 0) throw std::invalid_argument("cusp dwell must be >= 0");
+  if (!std::isfinite(tracked_point_m)) throw std::invalid_argument("tracked point distance must be finite");
+  if (std::isnan(tracked_speed_mps) || tracked_speed_mps <= 0)
+    throw std::invalid_argument("tracked point speed limit must be > 0");
 }
 
 namespace {
@@ -102,8 +142,18 @@ Timeline timelineOf(const Path& path, const TrajectoryLimits& lim, double initia
   }
   double t = 0.0;
   for (std::size_t k = 0; k < tl.stretches.size(); ++k) {
-    tl.profiles.emplace_back(tl.stretches[k].length, k == 0 ? initial_speed_mps : 0.0,
-                             lim.speed_mps(tl.stretches[k].gear), lim.accel_mps2);
+    const Stretch& st = tl.stretches[k];
+    std::vector<double> run_lengths, run_limits;
+    for (std::size_t i = st.first; i < st.end; ++i) {
+      const double limit = lim.speed_mps(st.gear, segs[i].curvature);
+      if (!run_limits.empty() && run_limits.back() == limit) {
+        run_lengths.back() += segs[i].length_m;
+      } else {
+        run_lengths.push_back(segs[i].length_m);
+        run_limits.push_back(limit);
+      }
+    }
+    tl.profiles.emplace_back(run_lengths, run_limits, k == 0 ? initial_speed_mps : 0.0, lim.accel_mps2);
     tl.begin.push_back(t);
     t += tl.profiles.back().duration() + (k + 1 < tl.stretches.size() ? lim.cusp_dwell_s : 0.0);
   }

@@ -69,6 +69,10 @@ CarModel egoCarModel(const SumoBridge& sumo, const std::string& vehicle_id, cons
       "vType \"" + type + "\" of the ego \"" + vehicle_id + "\"", d);
 }
 
+double egoMaxSpeed_mps(const SumoBridge& sumo, const std::string& vehicle_id) {
+  return sumo.vTypeMaxSpeed(sumo.vehicleTypeID(vehicle_id));
+}
+
 std::string egoVTypeXml(const EgoVTypeXml& v, const std::string& indent) {
   std::string xml = indent + "<vType id=\"" + v.id + "\"";
   if (!v.vehicle_class.empty()) xml += " vClass=\"" + v.vehicle_class + "\"";

@@ -50,6 +50,16 @@ CarModel carModelFromVType(double length_m, double width_m, const std::function<
 /// CarModel::validate refuses.
 CarModel egoCarModel(const SumoBridge& sumo, const std::string& vehicle_id, const EgoCarDefaults& defaults = {});
 
+/// The speed SUMO holds the ego's moveToXY moves to: when the distance its
+/// front bumper moves in a step (along its lane while it is on one) over
+/// the step is more than 1.1 times the vehicle's maximum speed, SUMO warns
+/// "moved by TraCI ... exceeding maximum speed". That maximum is
+/// min(vType maxSpeed, vType desiredMaxSpeed · the vehicle's speedFactor)
+/// (MSBaseVehicle::getMaxSpeed); desiredMaxSpeed is 2778 m/s for cars unless
+/// the vType sets it, and libsumo 1.15 cannot read it, so this is the vType's
+/// maxSpeed (55.56 m/s when it gives none).
+double egoMaxSpeed_mps(const SumoBridge& sumo, const std::string& vehicle_id);
+
 /// One attribute of an XML element, written as given (e.g. minGap="1.0").
 struct XmlAttribute {
   std::string name;

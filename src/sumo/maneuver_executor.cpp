@@ -251,7 +251,7 @@ RunEnd ManeuverExecutor::drive() {
       if (mode != Mode::Following) {
         const Path rest = pathFrom(path_, timed_.pathS());
         try {
-          timed_ = {timeParameterize(rest, x.limits, dt_, here.speed_mps), timed_.pathS(), 0};
+          timed_ = {timeParameterize(rest, ego_->limits, dt_, here.speed_mps), timed_.pathS(), 0};
           mode = Mode::Following;
           observer_->onTrajectory(t, timed_.trajectory);
         } catch (const std::invalid_argument&) {

@@ -107,12 +107,12 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
   Path prefix;
   Pose2 from = start;
   if (speed_mps > kStandingSpeed_mps) {
-    prefix.append(Segment{start, speed_mps * speed_mps / (2 * spec.execution.limits.accel_mps2), 0.0, Gear::Forward});
+    prefix.append(Segment{start, speed_mps * speed_mps / (2 * ego_->limits.accel_mps2), 0.0, Gear::Forward});
     from = prefix.end();
   }
   PlanProblem problem{spec.name, car, from, goal.rear_axle, world_.planned};
   const HybridConfig config =
-      hybridConfigFrom(spec.planner, spec.seed + static_cast<std::uint64_t>(outcome.replans), spec.execution.limits);
+      hybridConfigFrom(spec.planner, spec.seed + static_cast<std::uint64_t>(outcome.replans), ego_->limits);
   if (std::holds_alternative<ParkInGoal>(spec.goal)) {
     const Footprint g = car.footprint(goal.rear_axle);
     for (const Obstacle& o : world_.planned.obstacles)
@@ -136,7 +136,7 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
   ManeuverPlan m;
   m.path = prefix;
   m.path.append(result.path);
-  m.trajectory = timeParameterize(m.path, spec.execution.limits, sumo.stepLength_s(), speed_mps);
+  m.trajectory = timeParameterize(m.path, ego_->limits, sumo.stepLength_s(), speed_mps);
   if (outcome.replans == 0) outcome.duration_s = m.trajectory.duration_s();
   observer_->onTrajectory(t, m.trajectory);
   return m;

@@ -136,6 +136,9 @@ double SumoBridge::vTypeLength(const std::string& type_id) const {
 double SumoBridge::vTypeWidth(const std::string& type_id) const {
   return call([&] { return libsumo::VehicleType::getWidth(type_id); });
 }
+double SumoBridge::vTypeMaxSpeed(const std::string& type_id) const {
+  return call([&] { return libsumo::VehicleType::getMaxSpeed(type_id); });
+}
 std::string SumoBridge::vTypeParameter(const std::string& type_id, const std::string& key) const {
   return call([&] { return libsumo::VehicleType::getParameter(type_id, key); });
 }

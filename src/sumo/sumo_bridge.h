@@ -96,6 +96,8 @@ class SumoBridge {
   // ---- VehicleType ----
   double vTypeLength(const std::string& type_id) const;
   double vTypeWidth(const std::string& type_id) const;
+  /// maxSpeed (SUMO's default 55.56 m/s when the vType gives none).
+  double vTypeMaxSpeed(const std::string& type_id) const;
   /// A `<param>` value, "" when the key is not set.
   std::string vTypeParameter(const std::string& type_id, const std::string& key) const;
 

@@ -81,6 +81,11 @@ TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const
   ego.start_sumo = sumo.pose(spec.ego);
   ego.start = rearAxleFromSumo(ego.start_sumo, ego.car);
   ego.speed_mps = ego.was_parked ? 0.0 : sumo.speed(spec.ego);
+  // The limits are the rear axle's, but SUMO judges the bumper, which moves
+  // faster in a turn: its speed is capped too.
+  ego.limits = spec.execution.limits;
+  ego.limits.tracked_point_m = ego.car.wheelbase_m + ego.car.front_overhang_m;
+  ego.limits.tracked_speed_mps = egoMaxSpeed_mps(sumo, spec.ego);
   return ego;
 }
 

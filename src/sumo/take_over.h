@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/car_model.h"
+#include "plan/trajectory.h"
 #include "scenario/scenario_spec.h"
 #include "sumo/goal_resolution.h"
 #include "sumo/run_stop.h"
@@ -21,6 +22,10 @@ struct TakenOverEgo {
   Pose2 start;                     ///< rear axle
   SumoPose start_sumo;             ///< front bumper, as SUMO reports it
   double speed_mps{0.0};           ///< 0 when parked
+  /// What its trajectories are driven with: the scenario's limits, and its
+  /// front bumper (the point moveToXY places, whose speed SUMO checks) held
+  /// to the speed SUMO checks it against (egoMaxSpeed_mps).
+  TrajectoryLimits limits;
 };
 
 /// Steps until the ego is in the simulation at the take-over time (the
@@ -43,8 +48,9 @@ ScenarioGoal chooseGoal(const SumoBridge& sumo, const ScenarioSpec& spec, const 
                         const CarModel& car);
 
 /// Reads the ego from the running simulation at the take-over: its car
-/// model (from its vType), the goal as a pose, whether it is parked, its
-/// route, pose and speed. Throws SumoInputError for a bad vType param or goal.
+/// model and speed limit (from its vType), the goal as a pose, whether it is
+/// parked, its route, pose and speed. Throws SumoInputError for a bad vType
+/// param or goal.
 TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas);
 
 }  // namespace hypark

@@ -268,6 +268,8 @@ TEST(ProtoConvert, PlannerConfigRoundTrips) {
                                .smooth_per_inv_m = 2.0,
                                .clearance_per_m = 3.0,
                                .safe_distance_m = 0.45};
+  c.cprm.weights.limits.tracked_point_m = 3.76 + kThird;
+  c.cprm.weights.limits.tracked_speed_mps = 2.0 + kThird;
   const pb::PlannerConfig m = wire(toProto(c));
   EXPECT_EQ(m.objective(), "custom");
   const HybridConfig back = fromProto(m);
@@ -306,6 +308,20 @@ TEST(ProtoConvert, DefaultConfigsRoundTripAndNameTheirPreset) {
     c.cprm.weights = costPreset(name);
     EXPECT_EQ(toProto(c).objective(), name);
   }
+}
+
+TEST(ProtoConvert, ARunsSpeedModelKeepsThePresetsNameAndNoCapStaysNone) {
+  // A SUMO run caps the ego's bumper at its vType's maxSpeed: the weights
+  // are still the preset's.
+  HybridConfig c;
+  c.cprm.weights.limits.tracked_point_m = 3.76;
+  c.cprm.weights.limits.tracked_speed_mps = 2.0;
+  EXPECT_EQ(toProto(c).objective(), "fewest-reversals");
+  EXPECT_EQ(fromProto(wire(toProto(c))).cprm.weights, c.cprm.weights);
+  // No cap is written as none (0) and read back as none (infinity).
+  const pb::PlannerConfig none = wire(toProto(HybridConfig{}));
+  EXPECT_EQ(none.time_tracked_speed_mps(), 0.0);
+  EXPECT_EQ(fromProto(none).cprm.weights.limits.tracked_speed_mps, std::numeric_limits<double>::infinity());
 }
 
 TEST(ProtoConvert, SingleCprmConfigIsKOne) {

@@ -65,6 +65,29 @@ TEST(CostModel, TimeTermBoundsShortStrokesFromAboveByAtMostVOverAEach) {
   EXPECT_LE(charged - exact, 3 * 2.0 + 2 * 1.0);
 }
 
+TEST(CostModel, ACappedTurnIsChargedAtItsCappedSpeed) {
+  // The front bumper, 3.76 m ahead of the rear axle, held to 2 m/s: in a
+  // 0.3 1/m turn the rear axle may go 2/√(1 + 1.128²) = 1.327 m/s.
+  CostWeights w = timeOnly();
+  w.limits.tracked_point_m = 3.76;
+  w.limits.tracked_speed_mps = 2.0;
+  const double c = 2.0 / std::hypot(1.0, 0.3 * 3.76);
+  EXPECT_NEAR(segmentCost(Segment{.length_m = 3.0, .curvature = 0.3}, w), 3.0 / c, 1e-12);
+  EXPECT_NEAR(segmentCost(Segment{.length_m = 3.0, .curvature = 0.0}, w), 1.5, 1e-12);
+  EXPECT_LE(costPerMetreLowerBound(w), segmentCost(Segment{.length_m = 1.0, .curvature = 0.3}, w));
+  // Through it in a long stroke the time term is the duration but for
+  // braking from 2 m/s to c before the turn and speeding up after it:
+  // (2 − c)²/(2a·2) s each.
+  Path p;
+  p.append(Segment{.start = {0, 0, 0}, .length_m = 8.0, .curvature = 0.0});
+  p.append(Segment{.start = p.end(), .length_m = 3.0, .curvature = 0.3});
+  p.append(Segment{.start = p.end(), .length_m = 8.0, .curvature = 0.0});
+  EXPECT_NEAR(maneuverDuration_s(p, w.limits) - pathCost(p, w), 2.0 * (2.0 - c) * (2.0 - c) / 4.0, 1e-9);
+  // Without the cap the same path is the duration exactly, and faster.
+  EXPECT_NEAR(maneuverDuration_s(p, timeOnly().limits), pathCost(p, timeOnly()), 1e-9);
+  EXPECT_LT(pathCost(p, timeOnly()), pathCost(p, w));
+}
+
 TEST(CostModel, PathCostIsTheSumOfItsPiecesJointsAndEnds) {
   const CostWeights w;  // the default preset: every term on
   const Path p = strokes({3.0, -2.0, 5.0});

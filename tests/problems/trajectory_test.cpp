@@ -6,6 +6,8 @@
 
 #include "plan/maneuver_planner.h"
 #include "problems/example_problems.h"
+#include "support/planner_runs.h"
+#include "support/trajectory_checks.h"
 
 namespace hypark {
 namespace {
@@ -96,6 +98,41 @@ TEST(Trajectory, APlannedManeuverIsDrivable) {
     const Pose2& a = tr.points[i - 1].pose;
     const Pose2& b = tr.points[i].pose;
     EXPECT_LE(std::hypot(b.x - a.x, b.y - a.y), lim.forward_speed_mps * 0.1 + 1e-9);
+  }
+}
+
+TEST(Trajectory, PlannedManeuversKeepTheFrontBumperWithinItsSpeedCap) {
+  // As a SUMO run drives them: the front bumper (what moveToXY places) held
+  // to the vType's maxSpeed, the plan's cost timed with the same limits, and
+  // the executor's braking when it yields, from any state.
+  for (const std::string& name : exampleNames()) {
+    const PlanProblem prob = exampleProblem(name);
+    for (const double max_speed : {2.0, 1.0}) {
+      const TrajectoryLimits lim{.tracked_point_m = prob.car.wheelbase_m + prob.car.front_overhang_m,
+                                 .tracked_speed_mps = max_speed};
+      HybridConfig cfg = test::hybridRuns(1, 2);
+      cfg.cprm.weights.limits = lim;
+      const PlanResult r = planManeuver(prob, cfg);
+      const std::string label = name + " at " + std::to_string(max_speed) + " m/s";
+      ASSERT_TRUE(r.solved()) << label << ": " << r.reason;
+      EXPECT_NEAR(r.metrics.duration_s, maneuverDuration_s(r.path, lim), 1e-9) << label;
+      for (const double dt : {0.1, 0.05}) {
+        const Trajectory tr = timeParameterize(r.path, lim, dt);
+        expectValid(tr, r.path, lim, dt, 0.0);
+        test::expectWithinLimits(tr, r.path, lim, label + ", dt " + std::to_string(dt));
+        EXPECT_NEAR(tr.duration_s(), maneuverDuration_s(r.path, lim), 1e-9) << label;
+      }
+      const Trajectory tr = timeParameterize(r.path, lim, 0.1);
+      TrajectoryLimits braking = lim;
+      braking.accel_mps2 = 2.0 * lim.accel_mps2;
+      for (std::size_t i = 0; i + 1 < tr.points.size(); i += 5) {
+        const Trajectory brake =
+            brakeAlong(pathFrom(r.path, tr.points[i].s_m), tr.points[i].speed_mps, braking.accel_mps2, 0.1);
+        if (brake.points.size() >= 2)
+          test::expectWithinLimits(brake, pathFrom(r.path, tr.points[i].s_m), braking,
+                                   label + ", braking at t = " + std::to_string(tr.points[i].t_s));
+      }
+    }
   }
 }
 
