@@ -1,5 +1,6 @@
 #include "sumo/ego_car.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
@@ -69,8 +70,13 @@ CarModel egoCarModel(const SumoBridge& sumo, const std::string& vehicle_id, cons
       "vType \"" + type + "\" of the ego \"" + vehicle_id + "\"", d);
 }
 
-double egoMaxSpeed_mps(const SumoBridge& sumo, const std::string& vehicle_id) {
-  return sumo.vTypeMaxSpeed(sumo.vehicleTypeID(vehicle_id));
+double egoMaxSpeed_mps(const SumoBridge& sumo, const std::string& vehicle_id,
+                       const std::map<std::string, double>& desired_max_speeds) {
+  const std::string type = sumo.vehicleTypeID(vehicle_id);
+  const double max_speed = sumo.vTypeMaxSpeed(type);
+  const auto desired = desired_max_speeds.find(type);
+  if (desired == desired_max_speeds.end()) return max_speed;
+  return std::min(max_speed, desired->second * sumo.speedFactor(vehicle_id));
 }
 
 std::string egoVTypeXml(const EgoVTypeXml& v, const std::string& indent) {

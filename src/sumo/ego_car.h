@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -55,10 +56,12 @@ CarModel egoCarModel(const SumoBridge& sumo, const std::string& vehicle_id, cons
 /// the step is more than 1.1 times the vehicle's maximum speed, SUMO warns
 /// "moved by TraCI ... exceeding maximum speed". That maximum is
 /// min(vType maxSpeed, vType desiredMaxSpeed · the vehicle's speedFactor)
-/// (MSBaseVehicle::getMaxSpeed); desiredMaxSpeed is 2778 m/s for cars unless
-/// the vType sets it, and libsumo 1.15 cannot read it, so this is the vType's
-/// maxSpeed (55.56 m/s when it gives none).
-double egoMaxSpeed_mps(const SumoBridge& sumo, const std::string& vehicle_id);
+/// (MSBaseVehicle::getMaxSpeed): maxSpeed is SUMO's (55.56 m/s when the
+/// vType gives none), desiredMaxSpeed from `desired_max_speeds` (by vType id,
+/// as written in the files: libsumo 1.15 cannot read it; a car's default of
+/// 2778 m/s when absent never binds).
+double egoMaxSpeed_mps(const SumoBridge& sumo, const std::string& vehicle_id,
+                       const std::map<std::string, double>& desired_max_speeds);
 
 /// One attribute of an XML element, written as given (e.g. minGap="1.0").
 struct XmlAttribute {

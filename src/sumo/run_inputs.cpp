@@ -32,6 +32,7 @@ RunInputs readRunInputs(const ScenarioSpec& spec, RunObserver& observer) {
   // Before SUMO: it crashes on some of these, or says only "Process Error".
   for (const std::string& note : checkSumoInputs(in.files, spec.ego, spec.ignore_polygon_types))
     observer.onInputNote(note);
+  in.desired_max_speeds = readVTypeDesiredMaxSpeeds(in.files);
   return in;
 }
 

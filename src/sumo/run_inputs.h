@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@ struct RunInputs {
   SumoConfigFiles files;
   std::vector<ParkingAreaXml> areas;  ///< of every additional file, in file order
   std::vector<RouteVehicle> vehicles;
+  std::map<std::string, double> desired_max_speeds;  ///< readVTypeDesiredMaxSpeeds
 };
 
 /// Reads the sumocfg, the parking areas and the route vehicles of `spec` and

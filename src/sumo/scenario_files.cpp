@@ -128,7 +128,8 @@ void checkVType(const pugi::xml_node& t, const std::string& file) {
       throw SumoInputError(file + ": " + element(t) + " attribute " + attr + "=\"" + t.attribute(attr).value() +
                            "\" must be > 0");
   }
-  for (const char* attr : {"minGap", "maxSpeed", "accel", "decel", "tau", "height"}) xmlNumber(t, attr, 0.0, file);
+  for (const char* attr : {"minGap", "maxSpeed", "desiredMaxSpeed", "accel", "decel", "tau", "height"})
+    xmlNumber(t, attr, 0.0, file);
 }
 
 // The points of a SUMO shape ("x,y[,z] x,y[,z] ..."), z dropped.
@@ -256,6 +257,18 @@ std::vector<std::string> checkSumoInputs(const SumoConfigFiles& files, const std
     if (const std::string note = droppedVerticesNote(file, dropped); !note.empty()) notes.push_back(note);
   }
   return notes;
+}
+
+std::map<std::string, double> readVTypeDesiredMaxSpeeds(const SumoConfigFiles& files) {
+  std::vector<std::string> all = files.route_files;
+  all.insert(all.end(), files.additional_files.begin(), files.additional_files.end());
+  std::map<std::string, double> speeds;
+  for (const std::string& file : all) {
+    const pugi::xml_document doc = load(file, "SUMO file");
+    for (const pugi::xpath_node x : doc.select_nodes("//vType[@desiredMaxSpeed]"))
+      speeds[x.node().attribute("id").value()] = xmlNumber(x.node(), "desiredMaxSpeed", 0.0, file);
+  }
+  return speeds;
 }
 
 std::vector<RouteVehicle> readRouteVehicles(const std::vector<std::string>& route_files) {

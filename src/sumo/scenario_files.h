@@ -1,6 +1,7 @@
 #pragma once
 
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,8 +43,8 @@ struct RouteVehicle {
 /// naming the file, the element and the attribute or value for:
 /// - a network that is not well-formed XML or has no `<net>` element;
 /// - a `<vType>` (routes and additional files) whose length or width is not a
-///   finite number > 0, or another number (minGap, maxSpeed, accel, decel,
-///   tau, height) that is not finite;
+///   finite number > 0, or another number (minGap, maxSpeed, desiredMaxSpeed,
+///   accel, decel, tau, height) that is not finite;
 /// - the ego's vType params (see carModelFromVType; the length SUMO uses when
 ///   the vType gives none is not known here, so then only the params are checked);
 /// - a `<poly>` of an additional file with a coordinate that is not a finite
@@ -58,6 +59,13 @@ struct RouteVehicle {
 /// dropped in M polygons", see droppedVerticesNote), for the caller to report.
 std::vector<std::string> checkSumoInputs(const SumoConfigFiles& files, const std::string& ego_id,
                                          const std::vector<std::string>& ignore_polygon_types = {});
+
+/// The desiredMaxSpeed of every `<vType>` of the routes and additional files
+/// that sets one, by vType id: with the vehicle's speedFactor it lowers the
+/// speed SUMO holds a moveToXY to (egoMaxSpeed_mps), and libsumo 1.15 has no
+/// getter for it. Throws SumoInputError naming the file for an unreadable or
+/// malformed file, or a value that is not a finite number.
+std::map<std::string, double> readVTypeDesiredMaxSpeeds(const SumoConfigFiles& files);
 
 /// Every <vehicle> and <trip> of the routes files, in file order. Throws
 /// SumoInputError naming the file for an unreadable or malformed file.

@@ -53,7 +53,7 @@ RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunO
     if (auto problem = waitForTakeOver(stepper, spec, inputs.vehicles)) return end({RunStatus::Error, *problem});
     if (auto problem = waitForParkedCars(stepper, spec, inputs.vehicles)) return end({RunStatus::Error, *problem});
     outcome.take_over_s = sumo.time_s();
-    ego = takeOverEgo(sumo, spec, inputs.areas);
+    ego = takeOverEgo(sumo, spec, inputs.areas, inputs.desired_max_speeds);
     observer.onTakeOver({outcome.take_over_s, ego->car, ego->start, ego->start_sumo, ego->speed_mps, ego->was_parked,
                          ego->goal.rear_axle, ego->goal.front, ego->goal.description});
     planner.emplace(sumo, spec, inputs.areas, *ego, observer, stop.cancel_planning);

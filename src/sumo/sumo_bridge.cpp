@@ -110,6 +110,9 @@ double SumoBridge::lanePosition(const std::string& id) const {
 std::string SumoBridge::vehicleTypeID(const std::string& id) const {
   return call([&] { return libsumo::Vehicle::getTypeID(id); });
 }
+double SumoBridge::speedFactor(const std::string& id) const {
+  return call([&] { return libsumo::Vehicle::getSpeedFactor(id); });
+}
 
 void SumoBridge::resume(const std::string& id) {
   call([&] { libsumo::Vehicle::resume(id); });

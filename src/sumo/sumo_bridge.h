@@ -82,6 +82,8 @@ class SumoBridge {
   std::string laneID(const std::string& id) const;
   double lanePosition(const std::string& id) const;
   std::string vehicleTypeID(const std::string& id) const;
+  /// The factor SUMO chose for this vehicle (its desired speeds are its vType's times it).
+  double speedFactor(const std::string& id) const;
 
   // ---- Vehicle: commands ----
   void resume(const std::string& id);

@@ -72,7 +72,8 @@ ScenarioGoal chooseGoal(const SumoBridge& sumo, const ScenarioSpec& spec, const 
   throw SumoInputError("parking area \"" + g->parking_area + "\" has no free lot");
 }
 
-TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas) {
+TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas,
+                         const std::map<std::string, double>& desired_max_speeds) {
   TakenOverEgo ego;
   ego.car = egoCarModel(sumo, spec.ego);
   ego.goal = resolveGoal(sumo, chooseGoal(sumo, spec, areas, ego.car), areas, ego.car);
@@ -85,7 +86,7 @@ TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const
   // faster in a turn: its speed is capped too.
   ego.limits = spec.execution.limits;
   ego.limits.tracked_point_m = ego.car.wheelbase_m + ego.car.front_overhang_m;
-  ego.limits.tracked_speed_mps = egoMaxSpeed_mps(sumo, spec.ego);
+  ego.limits.tracked_speed_mps = egoMaxSpeed_mps(sumo, spec.ego, desired_max_speeds);
   return ego;
 }
 

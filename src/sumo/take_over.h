@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,9 +49,11 @@ ScenarioGoal chooseGoal(const SumoBridge& sumo, const ScenarioSpec& spec, const 
                         const CarModel& car);
 
 /// Reads the ego from the running simulation at the take-over: its car
-/// model and speed limit (from its vType), the goal as a pose, whether it is
-/// parked, its route, pose and speed. Throws SumoInputError for a bad vType
-/// param or goal.
-TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas);
+/// model and speed limit (from its vType, `desired_max_speeds` giving the
+/// vTypes' desiredMaxSpeed, see egoMaxSpeed_mps), the goal as a pose, whether
+/// it is parked, its route, pose and speed. Throws SumoInputError for a bad
+/// vType param or goal.
+TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas,
+                         const std::map<std::string, double>& desired_max_speeds);
 
 }  // namespace hypark

@@ -25,13 +25,13 @@ std::string readText(const std::string& path) {
   return text.str();
 }
 
-/// Gives the `<vType id="TYPE"` of `file` a maxSpeed attribute.
-void setMaxSpeed(const std::string& file, const std::string& type, const std::string& max_speed) {
+/// Adds `attributes` (e.g. maxSpeed="2.0") to the `<vType id="TYPE"` of `file`.
+void addToVType(const std::string& file, const std::string& type, const std::string& attributes) {
   std::string text = readText(file);
   const std::string tag = "<vType id=\"" + type + "\"";
   const auto at = text.find(tag);
   ASSERT_NE(at, std::string::npos) << file << " has no " << tag;
-  text.insert(at + tag.size(), " maxSpeed=\"" + max_speed + "\"");
+  text.insert(at + tag.size(), " " + attributes);
   std::ofstream(file) << text;
 }
 
@@ -55,7 +55,17 @@ TEST(SumoWarnings, AnEgoThatManeuversAtTwoMetresASecondGetsNoSpeedWarning) {
   test::ScratchDir scratch("sumo_warnings_street");
   const std::string dir = scratch.path("street_parallel");
   std::filesystem::copy(test::shippedScenario("street_parallel"), dir);
-  setMaxSpeed(dir + "/street.rou.xml", "ego_car", "2.0");
+  addToVType(dir + "/street.rou.xml", "ego_car", "maxSpeed=\"2.0\"");
+  expectCleanRun(dir, "parked");
+}
+
+TEST(SumoWarnings, AnEgoWithADesiredMaxSpeedGetsNoSpeedWarning) {
+  // SUMO holds moveToXY to desiredMaxSpeed times the vehicle's speedFactor
+  // when that is below maxSpeed; libsumo cannot tell it, the files do.
+  test::ScratchDir scratch("sumo_warnings_desired");
+  const std::string dir = scratch.path("street_parallel");
+  std::filesystem::copy(test::shippedScenario("street_parallel"), dir);
+  addToVType(dir + "/street.rou.xml", "ego_car", "desiredMaxSpeed=\"2.0\" speedFactor=\"0.9\" speedDev=\"0\"");
   expectCleanRun(dir, "parked");
 }
 
@@ -80,7 +90,7 @@ TEST(SumoWarnings, GeneratedLotsWithASlowEgoAndTrafficRunWithoutWarnings) {
     for (const auto& f : std::filesystem::directory_iterator(g.dir))
       if (f.path().string().ends_with(".rou.xml")) routes = f.path().string();
     ASSERT_FALSE(routes.empty());
-    setMaxSpeed(routes, "ego_car", "2.0");
+    addToVType(routes, "ego_car", "maxSpeed=\"2.0\"");
     expectCleanRun(g.dir, c.status);
   }
 }

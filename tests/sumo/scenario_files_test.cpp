@@ -107,6 +107,13 @@ struct BrokenLot : test::ScratchDir {
   }
 };
 
+TEST(SumoConfigFiles, DesiredMaxSpeedsAreTheVTypesThatSetOne) {
+  EXPECT_TRUE(readVTypeDesiredMaxSpeeds(readSumoConfig(kLot)).empty());
+  const BrokenLot lot("lot.rou.xml", "minGap=\"1.0\"", "minGap=\"1.0\" desiredMaxSpeed=\"2.5\"");
+  EXPECT_EQ(readVTypeDesiredMaxSpeeds(readSumoConfig(lot.path("lot.sumocfg"))),
+            (std::map<std::string, double>{{"ego_car", 2.5}}));
+}
+
 TEST(CheckSumoInputs, TheShippedLotPasses) { EXPECT_NO_THROW(checkSumoInputs(readSumoConfig(kLot), "ego")); }
 
 struct BadSumoInput {
@@ -148,6 +155,11 @@ INSTANTIATE_TEST_SUITE_P(
                      "length=\"-4.8\"",
                      {"<vType id=\"parked_car_large\">", "length=\"-4.8\""}},
         BadSumoInput{"infinite minGap", "lot.rou.xml", "minGap=\"1.0\"", "minGap=\"inf\"", {"minGap=\"inf\""}},
+        BadSumoInput{"NaN desiredMaxSpeed",
+                     "lot.rou.xml",
+                     "minGap=\"1.0\"",
+                     "minGap=\"1.0\" desiredMaxSpeed=\"nan\"",
+                     {"<vType id=\"ego_car\">", "desiredMaxSpeed=\"nan\"", "not a finite number"}},
         BadSumoInput{"steering 0",
                      "lot.rou.xml",
                      "value=\"43\"",
