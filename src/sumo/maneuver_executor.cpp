@@ -259,7 +259,7 @@ RunEnd ManeuverExecutor::drive() {
     // Going on: what it is driving, or, braking or holding, a fresh start from here.
     std::optional<Trajectory> fresh;
     if (mode != Mode::Following) try {
-        fresh = timeParameterize(rest, x.limits, dt_, here.speed_mps);
+        fresh = timeParameterize(rest, ego_->limits, dt_, here.speed_mps);
       } catch (const std::invalid_argument&) {
         // Too fast to stop where the stretch ends: it keeps braking.
       }

@@ -121,6 +121,9 @@ double SumoBridge::lanePosition(const std::string& id) const {
 std::string SumoBridge::vehicleTypeID(const std::string& id) const {
   return call([&] { return libsumo::Vehicle::getTypeID(id); });
 }
+double SumoBridge::speedFactor(const std::string& id) const {
+  return call([&] { return libsumo::Vehicle::getSpeedFactor(id); });
+}
 
 void SumoBridge::resume(const std::string& id) {
   call([&] { libsumo::Vehicle::resume(id); });
@@ -146,6 +149,9 @@ double SumoBridge::vTypeLength(const std::string& type_id) const {
 }
 double SumoBridge::vTypeWidth(const std::string& type_id) const {
   return call([&] { return libsumo::VehicleType::getWidth(type_id); });
+}
+double SumoBridge::vTypeMaxSpeed(const std::string& type_id) const {
+  return call([&] { return libsumo::VehicleType::getMaxSpeed(type_id); });
 }
 std::string SumoBridge::vTypeParameter(const std::string& type_id, const std::string& key) const {
   return call([&] { return libsumo::VehicleType::getParameter(type_id, key); });

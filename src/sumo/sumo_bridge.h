@@ -88,6 +88,8 @@ class SumoBridge {
   /// Time lost so far against driving at its desired speed (getTimeLoss).
   double timeLoss(const std::string& id) const;
   std::string vehicleTypeID(const std::string& id) const;
+  /// The factor SUMO chose for this vehicle (its desired speeds are its vType's times it).
+  double speedFactor(const std::string& id) const;
 
   // ---- Vehicle: commands ----
   void resume(const std::string& id);
@@ -102,6 +104,8 @@ class SumoBridge {
   // ---- VehicleType ----
   double vTypeLength(const std::string& type_id) const;
   double vTypeWidth(const std::string& type_id) const;
+  /// maxSpeed (SUMO's default 55.56 m/s when the vType gives none).
+  double vTypeMaxSpeed(const std::string& type_id) const;
   /// A `<param>` value, "" when the key is not set.
   std::string vTypeParameter(const std::string& type_id, const std::string& key) const;
 

@@ -72,7 +72,8 @@ ScenarioGoal chooseGoal(const SumoBridge& sumo, const ScenarioSpec& spec, const 
   throw SumoInputError("parking area \"" + g->parking_area + "\" has no free lot");
 }
 
-TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas) {
+TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas,
+                         const std::map<std::string, double>& desired_max_speeds) {
   TakenOverEgo ego;
   ego.car = egoCarModel(sumo, spec.ego);
   ego.goal = resolveGoal(sumo, chooseGoal(sumo, spec, areas, ego.car), areas, ego.car);
@@ -81,6 +82,11 @@ TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const
   ego.start_sumo = sumo.pose(spec.ego);
   ego.start = rearAxleFromSumo(ego.start_sumo, ego.car);
   ego.speed_mps = ego.was_parked ? 0.0 : sumo.speed(spec.ego);
+  // The limits are the rear axle's, but SUMO judges the bumper, which moves
+  // faster in a turn: its speed is capped too.
+  ego.limits = spec.execution.limits;
+  ego.limits.tracked_point_m = ego.car.wheelbase_m + ego.car.front_overhang_m;
+  ego.limits.tracked_speed_mps = egoMaxSpeed_mps(sumo, spec.ego, desired_max_speeds);
   return ego;
 }
 
