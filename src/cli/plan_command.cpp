@@ -72,6 +72,7 @@ nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
   j["smoothness"] = r.metrics.smoothness;
   j["duration_s"] = r.metrics.duration_s;
   j["min_stroke_m"] = r.metrics.min_stroke_m;
+  j["live_lane_intrusion_m"] = r.metrics.live_lane_intrusion_m;
   j["cost"] = r.cost;
   j["collision_margin_m"] = r.collision_margin_m;
   j["seed"] = cfg.cprm.seed;

@@ -28,6 +28,10 @@ struct PathMetrics {
   /// How long the maneuver takes when driven (the planner fills it in from
   /// its speed model: plan/trajectory.h, maneuverDuration_s).
   double duration_s{0.0};
+  /// The deepest reach of the footprint into a live lane, across the lane
+  /// (the planner fills it in: deepestIntrusionAlong_m every 5 cm; 0 without
+  /// live lanes).
+  double live_lane_intrusion_m{0.0};
 };
 
 /// Clearance of the car at a pose: distance from its footprint to the nearest

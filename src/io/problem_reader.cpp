@@ -156,6 +156,13 @@ void validateProblem(const PlanProblem& p, const std::string& source) {
     const Obstacle& o = p.world.obstacles[i];
     if (const std::string d = obstacleDefect(o); !d.empty()) throw fail(obstacleName(o, i) + ": " + d);
   }
+  for (std::size_t i = 0; i < p.live_lanes.size(); ++i) {
+    try {
+      validate(p.live_lanes[i]);
+    } catch (const std::invalid_argument& e) {
+      throw fail("live_lanes[" + std::to_string(i) + "]: " + e.what());
+    }
+  }
   const Bounds& b = p.world.bounds;
   if (!std::isfinite(b.min_x) || !std::isfinite(b.min_y) || !std::isfinite(b.max_x) || !std::isfinite(b.max_y))
     throw fail("world.bounds has a non-finite value");

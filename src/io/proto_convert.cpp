@@ -228,6 +228,22 @@ WorldSpec fromProto(const pb::World& m) {
   return w;
 }
 
+pb::LaneStrip toProto(const LaneStrip& l) {
+  pb::LaneStrip m;
+  m.set_id(validUtf8(l.id));
+  for (const Point2& p : l.centreline) *m.add_centreline() = toProto(p);
+  m.set_half_width_m(l.half_width_m);
+  return m;
+}
+
+LaneStrip fromProto(const pb::LaneStrip& m) {
+  LaneStrip l;
+  l.id = m.id();
+  for (const pb::Point2& p : m.centreline()) l.centreline.push_back(fromProto(p));
+  l.half_width_m = m.half_width_m();
+  return l;
+}
+
 pb::PlanRequest toProto(const PlanProblem& p) {
   pb::PlanRequest m;
   m.set_name(validUtf8(p.name));
@@ -235,6 +251,7 @@ pb::PlanRequest toProto(const PlanProblem& p) {
   *m.mutable_start() = toProto(p.start);
   *m.mutable_goal() = toProto(p.goal);
   *m.mutable_world() = toProto(p.world);
+  for (const LaneStrip& l : p.live_lanes) *m.add_live_lanes() = toProto(l);
   return m;
 }
 
@@ -245,6 +262,7 @@ PlanProblem fromProto(const pb::PlanRequest& m) {
   p.start = fromProto(m.start());
   p.goal = fromProto(m.goal());
   p.world = fromProto(m.world());
+  for (const pb::LaneStrip& l : m.live_lanes()) p.live_lanes.push_back(fromProto(l));
   return p;
 }
 
@@ -259,6 +277,7 @@ pb::PathMetrics toProto(const PathMetrics& pm, double cost) {
   m.set_cost(cost);
   m.set_min_stroke_m(pm.min_stroke_m);
   m.set_duration_s(pm.duration_s);
+  m.set_live_lane_intrusion_m(pm.live_lane_intrusion_m);
   return m;
 }
 
@@ -270,7 +289,8 @@ PathMetrics fromProto(const pb::PathMetrics& m) {
                      .smoothness = m.smoothness(),
                      .min_clearance_m = m.min_clearance_m(),
                      .min_stroke_m = m.min_stroke_m(),
-                     .duration_s = m.duration_s()};
+                     .duration_s = m.duration_s(),
+                     .live_lane_intrusion_m = m.live_lane_intrusion_m()};
 }
 
 PlanStatus statusFromString(const std::string& s) {
@@ -377,6 +397,7 @@ pb::PlannerConfig toProto(const HybridConfig& c) {
   m.set_min_stroke_m(p.min_stroke_m);
   m.set_roadmap_motion_budget(p.roadmap_motion_budget);
   m.set_max_lazy_iterations(p.max_lazy_iterations);
+  m.set_w_live_lane(p.weights.live_lane_per_m);
   return m;
 }
 
@@ -410,7 +431,8 @@ HybridConfig fromProto(const pb::PlannerConfig& m) {
                           .reverse_per_m = m.w_reverse(),
                           .smooth_per_inv_m = m.w_smooth(),
                           .clearance_per_m = m.w_clearance(),
-                          .safe_distance_m = m.safe_distance_m()};
+                          .safe_distance_m = m.safe_distance_m(),
+                          .live_lane_per_m = m.w_live_lane()};
   if (m.time_forward_speed_mps() != 0.0)  // a log from before the time term keeps the default model
     p.weights.limits = TrajectoryLimits{.forward_speed_mps = m.time_forward_speed_mps(),
                                         .reverse_speed_mps = m.time_reverse_speed_mps(),

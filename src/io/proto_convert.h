@@ -67,6 +67,9 @@ Bounds fromProto(const pb::Bounds& m);
 pb::World toProto(const WorldSpec& w);
 WorldSpec fromProto(const pb::World& m);
 
+pb::LaneStrip toProto(const LaneStrip& l);
+LaneStrip fromProto(const pb::LaneStrip& m);
+
 /// An absent vehicle becomes CarModel{} (the TPCAP car); absent poses and
 /// world are zero (problem_reader decides whether that is acceptable).
 pb::PlanRequest toProto(const PlanProblem& p);

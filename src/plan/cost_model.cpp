@@ -9,7 +9,9 @@ namespace hypark {
 
 // The rationale of each preset, in seconds (README, "The cost"): with the
 // default limits forward driving takes 0.5 s/m, reverse 1 s/m, and a cusp's
-// own standstill about 2 s (braking, 0.5 s dwell, starting again).
+// own standstill about 2 s (braking, 0.5 s dwell, starting again). `shortest`
+// is geometry alone (length and cusps); `safe` keeps out of the traffic's
+// lanes three times as hard as the default.
 const std::vector<CostPreset>& costPresets() {
   static const std::vector<CostPreset> presets{
       {"shortest", CostWeights{.time_per_s = 0.0,
@@ -17,7 +19,8 @@ const std::vector<CostPreset>& costPresets() {
                                .cusp = 1.0,
                                .reverse_per_m = 0.0,
                                .smooth_per_inv_m = 0.0,
-                               .clearance_per_m = 0.0}},
+                               .clearance_per_m = 0.0,
+                               .live_lane_per_m = 0.0}},
       {"fewest-reversals", CostWeights{}},
       {"smooth", CostWeights{.time_per_s = 1.0,
                              .length_per_m = 0.1,
@@ -31,7 +34,8 @@ const std::vector<CostPreset>& costPresets() {
                            .reverse_per_m = 0.1,
                            .smooth_per_inv_m = 0.5,
                            .clearance_per_m = 10.0,
-                           .safe_distance_m = 0.6}},
+                           .safe_distance_m = 0.6,
+                           .live_lane_per_m = 3.0}},
   };
   return presets;
 }
@@ -78,6 +82,7 @@ void validate(const CostWeights& w) {
   check("w-smooth", w.smooth_per_inv_m, false);
   check("w-clearance", w.clearance_per_m, false);
   check("safe-distance", w.safe_distance_m, true);
+  check("w-live-lane", w.live_lane_per_m, false);
   // Every metre must cost something: it keeps the search's heuristic
   // admissible and every cost positive.
   if (w.time_per_s == 0.0 && w.length_per_m == 0.0)
@@ -128,20 +133,45 @@ double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceF
   return w.clearance_per_m * sum * ds;
 }
 
-double motionCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance, double body_radius_m) {
+double liveLanePenalty(const Segment& s, const CostWeights& w, const LaneReachFn& reach, double spacing_m,
+                       double body_radius_m) {
+  if (w.live_lane_per_m == 0.0 || !reach || s.length_m == 0.0) return 0.0;
+  const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / spacing_m)));
+  const double ds = s.length_m / n;
+  const double lipschitz = 1.0 + std::abs(s.curvature) * body_radius_m;
+  // Midpoint rule, as clearancePenalty: each sample stands for ds around it.
+  double sum = 0.0;
+  for (int i = 0; i < n;) {
+    const LaneReach r = reach(s.poseAt((i + 0.5) * ds));
+    if (r.depth_m > 0.0) sum += 1.0 + r.depth_m / kLiveLaneDepthScale_m;
+    int skip = 1;
+    // No body point moves more than lipschitz·ds per sample: the samples
+    // before the gap can close are outside every lane too.
+    if (body_radius_m >= 0.0 && r.depth_m == 0.0 && r.gap_m > 0.0)
+      skip = static_cast<int>(std::clamp(std::floor(r.gap_m / (lipschitz * ds)), 1.0, static_cast<double>(n)));
+    i += skip;
+  }
+  return w.live_lane_per_m * sum * ds;
+}
+
+double worldPenalty(const Segment& s, const CostWeights& w, const CostWorld& world) {
+  return clearancePenalty(s, w, world.clearance, 0.1, world.body_radius_m) +
+         liveLanePenalty(s, w, world.live_lanes, kLiveLaneSpacing_m, world.body_radius_m);
+}
+
+double motionCost(const Path& p, const CostWeights& w, const CostWorld& world) {
   double c = 0.0;
   const auto& segs = p.segments();
   for (std::size_t i = 0; i < segs.size(); ++i) {
-    c += segmentCost(segs[i], w) + clearancePenalty(segs[i], w, clearance, 0.1, body_radius_m);
+    c += segmentCost(segs[i], w) + worldPenalty(segs[i], w, world);
     if (i > 0) c += jointCost(segs[i - 1], segs[i], w);
   }
   return c;
 }
 
-double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance, double body_radius_m) {
+double pathCost(const Path& p, const CostWeights& w, const CostWorld& world) {
   if (p.empty()) return 0.0;
-  return endCost(p.segments().front().gear, w) + motionCost(p, w, clearance, body_radius_m) +
-         endCost(p.segments().back().gear, w);
+  return endCost(p.segments().front().gear, w) + motionCost(p, w, world) + endCost(p.segments().back().gear, w);
 }
 
 }  // namespace hypark

@@ -6,6 +6,7 @@
 
 #include "core/path.h"
 #include "core/path_metrics.h"
+#include "plan/cost_world.h"
 #include "plan/trajectory.h"
 
 namespace hypark {
@@ -17,6 +18,7 @@ namespace hypark {
 ///   cost = time_per_s · T + length_per_m · L + reverse_per_m · L_reverse
 ///        + cusp · cusps + smooth_per_inv_m · Σ|Δκ|
 ///        + clearance_per_m · ∫ max(0, 1 − d(s)/safe_distance_m) ds
+///        + live_lane_per_m · ∫_{r(s) > 0} (1 + r(s)/kLiveLaneDepthScale_m) ds
 ///
 /// T is the maneuver's time at `limits` (the trajectory's own speed model),
 /// written additively: every metre takes 1/v of its gear, every stroke (a run
@@ -25,7 +27,11 @@ namespace hypark {
 /// of at least v²/a (4 m forward, 1 m in reverse with the defaults); a shorter
 /// stroke, which never reaches the limit, is charged up to v/a more than it
 /// takes, so a string of centimetre strokes costs what a driver thinks of it.
-/// d(s) is the footprint's distance to what the car must not touch. Every
+/// d(s) is the footprint's distance to what the car must not touch, r(s) how
+/// deep it reaches into a live lane (PlanProblem::live_lanes, measured across
+/// the lane: deepestReach): every metre driven with any of the footprint
+/// over a lane that traffic uses costs live_lane_per_m seconds, and as much
+/// again for every kLiveLaneDepthScale_m of depth. Every
 /// term is non-negative and charged per segment or per joint, so
 /// Dijkstra/A* search it exactly. Defaults are the `fewest-reversals` preset.
 struct CostWeights {
@@ -36,11 +42,26 @@ struct CostWeights {
   double smooth_per_inv_m{0.5};
   double clearance_per_m{1.0};
   double safe_distance_m{0.3};
+  /// Seconds per metre driven with the footprint over a live lane, times
+  /// (1 + depth / kLiveLaneDepthScale_m): a corner 0.5 m into the lane for
+  /// 3 m costs 9 s, about two cusps, so a maneuver that keeps out of the
+  /// traffic's way wins over one more cusp; grazing it for a metre costs
+  /// about 1 s. 0 turns the term off.
+  double live_lane_per_m{1.0};
   /// The speed model of the time term: the limits the maneuver is driven with.
   TrajectoryLimits limits;
 
   friend bool operator==(const CostWeights&, const CostWeights&) = default;
 };
+
+/// The depth into a live lane that doubles the live-lane term's price per
+/// metre: a metre driven a quarter of a metre deep into the traffic's lane
+/// costs twice one that merely grazes it.
+inline constexpr double kLiveLaneDepthScale_m = 0.25;
+
+/// Sample spacing of the live-lane term: the price of being in the traffic's
+/// way needs no finer integral, and a search prices every roadmap edge.
+inline constexpr double kLiveLaneSpacing_m = 0.25;
 
 /// A named set of weights: what `--objective` and a scenario's
 /// `planner.objective` choose.
@@ -93,11 +114,24 @@ double endCost(Gear g, const CostWeights& w);
 double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m = 0.1,
                         double body_radius_m = -1.0);
 
-/// Cost of `p`'s segments and internal joints (and, when given, clearance),
-/// without the start and end terms: the cost of `p` as one edge of a route.
-double motionCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance = {}, double body_radius_m = -1.0);
+/// Live-lane penalty of a segment, live_lane_per_m · ∫_{r > 0} (1 + r /
+/// kLiveLaneDepthScale_m) ds, by the midpoint rule on samples every
+/// `spacing_m` or closer (0 when the weight is 0 or there is no `reach`).
+/// With `body_radius_m` >= 0 (as in clearancePenalty) the footprint comes at
+/// most (1 + |κ|·body_radius_m) closer to a lane per metre driven, so the
+/// samples a lane's gap proves outside it are skipped: same value, fewer queries.
+double liveLanePenalty(const Segment& s, const CostWeights& w, const LaneReachFn& reach,
+                       double spacing_m = kLiveLaneSpacing_m, double body_radius_m = -1.0);
+
+/// The world terms of a segment (clearance and live lanes) for `world`.
+double worldPenalty(const Segment& s, const CostWeights& w, const CostWorld& world);
+
+/// Cost of `p`'s segments and internal joints (and the world terms `world`
+/// measures), without the start and end terms: the cost of `p` as one edge
+/// of a route.
+double motionCost(const Path& p, const CostWeights& w, const CostWorld& world = {});
 
 /// Full cost of a path as a maneuver: motionCost plus starting and stopping.
-double pathCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance = {}, double body_radius_m = -1.0);
+double pathCost(const Path& p, const CostWeights& w, const CostWorld& world = {});
 
 }  // namespace hypark

@@ -16,15 +16,22 @@ namespace {
 /// The graph of one query plus the motions its non-roadmap edges stand for.
 class QueryGraph {
  public:
-  QueryGraph(const ApproximateRoadmap& rm, const CollisionWorld& world, const CostWeights& w,
-             const ClearanceFn& clearance)
-      : rm_(rm), world_(world), w_(w), clearance_(clearance), body_radius_m_(world.car().maxCornerRadius_m()) {
+  QueryGraph(const ApproximateRoadmap& rm, const CollisionWorld& world, const CostWeights& w, const CostWorld& cost)
+      : rm_(rm), world_(world), w_(w), cost_(cost), lanes_(withoutClearance(cost)) {
     for (const Pose2& s : rm.states()) graph_.addVertex(s);
     for (int e = 0; e < static_cast<int>(rm.edges().size()); ++e) {
       const auto& ed = rm.edges()[static_cast<std::size_t>(e)];
-      // Time, length and reverse terms are a lower bound of the exact cost:
-      // the curvature jumps and clearance are added when the edge is checked.
-      const double lb = segmentCost(Segment{.start = {}, .length_m = ed.length_m, .gear = ed.gear}, w);
+      // Time, length, reverse and live-lane terms are a lower bound of the
+      // exact cost: the curvature jumps and clearance are added when the edge
+      // is checked. The live-lane term needs no check and is cheap next to
+      // one; charged up front it keeps the search from trying one route
+      // through the traffic's lane after another (hundreds of searches where
+      // lanes cross a roadmap, each costing more than pricing every edge).
+      double lb = segmentCost(Segment{.start = {}, .length_m = ed.length_m, .gear = ed.gear}, w);
+      if (lanes_.live_lanes) {
+        const Path path = rm.edgePath(e);
+        for (const Segment& sg : path.segments()) lb += worldPenalty(sg, w, lanes_);
+      }
       graph_.addEdge({.from = ed.from, .to = ed.to, .entry = ed.gear, .exit = ed.gear, .cost = lb, .tag = e});
     }
   }
@@ -56,7 +63,7 @@ class QueryGraph {
                         .to = to,
                         .entry = segs.front().gear,
                         .exit = segs.back().gear,
-                        .cost = known ? motionCost(path, w_, clearance_, body_radius_m_) : motionCost(path, w_),
+                        .cost = motionCost(path, w_, known ? cost_ : lanes_),
                         .status = known ? MotionGraph::EdgeStatus::Valid : MotionGraph::EdgeStatus::Unknown,
                         .tag = -1 - static_cast<int>(extra_.size())};
     extra_.push_back(std::move(path));
@@ -89,8 +96,8 @@ class QueryGraph {
   const ApproximateRoadmap& rm_;
   const CollisionWorld& world_;
   const CostWeights& w_;
-  const ClearanceFn& clearance_;
-  double body_radius_m_;
+  const CostWorld& cost_;
+  CostWorld lanes_;  // the terms charged before a check: the live lanes (withoutClearance)
   MotionGraph graph_;
   std::vector<Path> extra_;
 };
@@ -120,7 +127,7 @@ CprmPlanner::CprmPlanner(const CollisionWorld& world, const CprmConfig& config) 
 }
 
 CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes,
-                               Deadline deadline) const {
+                               const CostWorld& cost, Deadline deadline) const {
   CprmOutcome out;
   out.stats.control_nodes = static_cast<int>(control_.nodes().size());
   out.stats.control_edges = static_cast<int>(control_.edges().size());
@@ -130,12 +137,9 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
   out.timings.push_back({"approximate_roadmap", build_ms_ - control_ms_});
   const CostWeights& w = config_.weights;
   const double rmin = world_.car().minTurningRadius_m();
-  const double body_radius = world_.car().maxCornerRadius_m();
-  ClearanceFn clearance;
-  if (w.clearance_per_m > 0) clearance = [this](const Pose2& p) { return world_.clearance(p); };
 
   auto t_connect = Clock::now();
-  QueryGraph qg(approx_, world_, w, clearance);
+  QueryGraph qg(approx_, world_, w, cost);
   using Check = QueryGraph::Check;
   const int s = qg.addVertex(start);
   const int g = qg.addVertex(goal);
@@ -315,7 +319,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
         ++out.stats.edges_rejected;
         rejected = changed = true;
       } else {
-        const double exact = motionCost(m, w, clearance, body_radius);
+        const double exact = motionCost(m, w, cost);
         changed = changed || exact > qg.graph().edge(e).cost + 1e-12;
         qg.graph().markValid(e, exact);
       }
@@ -324,7 +328,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
     if (changed) continue;
     // Every edge is valid and costed exactly: this is the cheapest route.
     for (const int e : es) out.path.append(qg.motion(e));
-    out.cost = pathCost(out.path, w, clearance, body_radius);
+    out.cost = pathCost(out.path, w, cost);
     out.status = PlanStatus::Solved;
     break;
   }
@@ -336,7 +340,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
 }
 
 CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
-                     const QueryEscapes& escapes, Deadline deadline) {
+                     const QueryEscapes& escapes, const CostWorld& cost, Deadline deadline) {
   CprmOutcome total;
   CprmConfig round_config = config;
   long motions = 0;  // the work so far: directed motions of every roadmap built
@@ -355,7 +359,7 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
       break;
     }
     const CprmPlanner planner(world, round_config);
-    CprmOutcome out = planner.query(start, goal, escapes, deadline);
+    CprmOutcome out = planner.query(start, goal, escapes, cost, deadline);
     for (const PhaseTiming& t : out.timings) addTiming(total.timings, t.phase, t.ms);
     const RoadmapStats before = total.stats;
     total.stats = out.stats;  // sizes are the last roadmap's, work counts add up

@@ -6,6 +6,7 @@
 #include "collision/collision_world.h"
 #include "plan/approximate_roadmap.h"
 #include "plan/control_roadmap.h"
+#include "plan/cost_world.h"
 #include "plan/plan_clock.h"
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
@@ -43,8 +44,10 @@ class CprmPlanner {
   /// states through line–arc–line (either gear) or, where that is infeasible,
   /// a Reeds–Shepp curve. When no route exists, escape maneuvers from tight
   /// starts and goals are added and the search runs again.
-  /// `escapes` belong to this start and goal (shared between runs).
-  CprmOutcome query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes, Deadline deadline) const;
+  /// `escapes` belong to this start and goal (shared between runs); `cost`
+  /// is what the cost's world terms measure (costWorld(world, weights, ...)).
+  CprmOutcome query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes, const CostWorld& cost,
+                    Deadline deadline) const;
 
   const ControlRoadmap& controlRoadmap() const { return control_; }
   const ApproximateRoadmap& approximateRoadmap() const { return approx_; }
@@ -68,6 +71,6 @@ class CprmPlanner {
 /// deadline is only a safety stop (and cancellation). Timings and statistics
 /// add up over the rounds.
 CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
-                     const QueryEscapes& escapes, Deadline deadline);
+                     const QueryEscapes& escapes, const CostWorld& cost, Deadline deadline);
 
 }  // namespace hypark

@@ -36,6 +36,12 @@ WorldSpec shifted(const WorldSpec& w, double dx, double dy) {
 
 Pose2 shifted(const Pose2& p, double dx, double dy) { return {p.x + dx, p.y + dy, p.theta}; }
 
+std::vector<LaneStrip> shifted(std::vector<LaneStrip> lanes, double dx, double dy) {
+  for (LaneStrip& l : lanes)
+    for (Point2& p : l.centreline) p = {p.x + dx, p.y + dy};
+  return lanes;
+}
+
 // Back from the local frame; the first segment starts at the problem's start
 // exactly, not at start − origin + origin.
 Path toProblemFrame(const Path& local, const Pose2& start, double ox, double oy) {
@@ -57,7 +63,7 @@ std::uint64_t runSeed(std::uint64_t seed, int i) {
 // The k independent C-PRM runs on a small thread pool. Each run writes only
 // its own slot, so the outcome does not depend on the number of threads.
 std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridConfig& config, const Pose2& start,
-                                     const Pose2& goal, Deadline deadline) {
+                                     const Pose2& goal, const CostWorld& cost, Deadline deadline) {
   const int k = std::max(1, config.k);
   std::vector<CprmOutcome> runs(static_cast<std::size_t>(k));
   EscapeConfig escape_config{.max_moves = config.cprm.escape_depth};
@@ -72,7 +78,7 @@ std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridCo
       // denser rounds cost several times a run, and hybridization needs just
       // one solved input (run 0 is the k = 1 plan), not six.
       if (i > 0) c.roadmap_rounds = 1;
-      runs[static_cast<std::size_t>(i)] = planCprm(world, c, start, goal, escapes, deadline);
+      runs[static_cast<std::size_t>(i)] = planCprm(world, c, start, goal, escapes, cost, deadline);
     }
   };
   const int threads = std::clamp(config.threads, 1, k);
@@ -98,6 +104,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
   validate(config.cprm.weights);
   requireFinite("start", problem.start);
   requireFinite("goal", problem.goal);
+  for (const LaneStrip& lane : problem.live_lanes) validate(lane);
   const Deadline deadline(t0 + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double, std::milli>(config.cprm.time_budget_ms)),
                           cancel);
@@ -115,6 +122,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
   const Pose2 goal = shifted({problem.goal.x, problem.goal.y, normalizeAngle(problem.goal.theta)}, -ox, -oy);
   PlanResult result;
   const WorldSpec local_world = shifted(problem.world, -ox, -oy);
+  const std::vector<LaneStrip> local_lanes = shifted(problem.live_lanes, -ox, -oy);
   // One attempt with a given collision margin; returns whether a smaller
   // margin could change the answer.
   auto attempt = [&](double margin_m) {
@@ -122,6 +130,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
     bool margin_blocked = false;
     const auto t_world = Clock::now();
     const CollisionWorld world(local_world, problem.car, CollisionConfig{.margin_m = margin_m});
+    const CostWorld cost = costWorld(world, config.cprm.weights, local_lanes);
     result.collision_margin_m = margin_m;
     result.timings.push_back({"world", msSince(t_world)});
 
@@ -156,7 +165,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
       result.reason = o.str();
     } else if (ends_free) {
       const auto t_cprm = Clock::now();
-      std::vector<CprmOutcome> runs = runCprmPool(world, config, start, goal, deadline);
+      std::vector<CprmOutcome> runs = runCprmPool(world, config, start, goal, cost, deadline);
       const double cprm_wall_ms = msSince(t_cprm);
       // Phase times summed over the k runs (CPU time; the runs overlap on the pool).
       for (const CprmOutcome& r : runs)
@@ -173,11 +182,10 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
         result.status = PlanStatus::Solved;
         Path local = inputs.front();
         const ClearanceFn clearance = [&](const Pose2& p) { return world.clearance(p); };
-        ClearanceFn cost_clearance;
-        if (config.cprm.weights.clearance_per_m > 0) cost_clearance = clearance;
         auto metricsOf = [&](const Path& p, double clearance_spacing_m = 0.05) {
           PathMetrics m = computeMetrics(p, clearance, clearance_spacing_m);
           m.duration_s = maneuverDuration_s(p, config.cprm.weights.limits);
+          m.live_lane_intrusion_m = deepestIntrusionAlong_m(local_lanes, problem.car, p);
           return m;
         };
         result.cost = runs.front().cost;
@@ -188,7 +196,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
           std::vector<Path> pool = inputs;
           double best = std::numeric_limits<double>::infinity();
           for (int round = 0; round < std::max(1, config.hybrid_rounds); ++round) {
-            const HybridizationOutcome h = hybridize(pool, world, config.cprm.weights, config, deadline);
+            const HybridizationOutcome h = hybridize(pool, world, config.cprm.weights, cost, config, deadline);
             addTiming(result.timings, "hybrid_graph", h.graph_ms);
             addTiming(result.timings, "hybrid_search", h.search_ms);
             addTiming(result.timings, "hybrid_checks", h.check_ms);
@@ -204,7 +212,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
             pool.push_back(h.path);
           }
           const auto t_shortcut = Clock::now();
-          const ShortcutOutcome sc = shortcutPath(local, world, config.cprm.weights, cost_clearance,
+          const ShortcutOutcome sc = shortcutPath(local, world, config.cprm.weights, cost,
                                                   ShortcutConfig{.min_stroke_m = config.cprm.min_stroke_m}, deadline);
           result.shortcut = {result.cost, sc.improvements, sc.candidates, sc.checks};
           if (sc.cost < result.cost) {
@@ -222,7 +230,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
           std::optional<std::pair<double, Path>> best;
           for (const Path& in : inputs) {
             if (!strokesAtLeast(in, min_stroke)) continue;
-            const double c = pathCost(in, config.cprm.weights, cost_clearance, problem.car.maxCornerRadius_m());
+            const double c = pathCost(in, config.cprm.weights, cost);
             if (!best || c < best->first) best = std::pair{c, in};
           }
           if (best) {
@@ -245,8 +253,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
           for (const Path& in : inputs) {
             result.input_paths.push_back(toProblemFrame(in, problem.start, ox, oy));
             result.input_metrics.push_back(metricsOf(in, 0.1));
-            result.input_costs.push_back(
-                pathCost(in, config.cprm.weights, cost_clearance, problem.car.maxCornerRadius_m()));
+            result.input_costs.push_back(pathCost(in, config.cprm.weights, cost));
           }
         result.timings.push_back({"metrics", msSince(t_metrics)});
       }

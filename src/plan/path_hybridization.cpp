@@ -112,22 +112,20 @@ class HGraph {
   std::vector<std::vector<int>> out_;
 };
 
-double clearanceCost(const Path& p, const CostWeights& w, const ClearanceFn& clearance, double body_radius_m) {
+double clearanceCost(const Path& p, const CostWeights& w, const CostWorld& cost) {
   double c = 0.0;
-  for (const Segment& s : p.segments()) c += clearancePenalty(s, w, clearance, 0.1, body_radius_m);
+  for (const Segment& s : p.segments()) c += clearancePenalty(s, w, cost.clearance, 0.1, cost.body_radius_m);
   return c;
 }
 
 }  // namespace
 
 HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionWorld& world, const CostWeights& w,
-                               const HybridConfig& config, Deadline deadline) {
+                               const CostWorld& cost, const HybridConfig& config, Deadline deadline) {
   HybridizationOutcome out;
-  const double body_radius = world.car().maxCornerRadius_m();
-  ClearanceFn clearance;
-  if (w.clearance_per_m > 0) clearance = [&world](const Pose2& p) { return world.clearance(p); };
+  const CostWorld lanes = withoutClearance(cost);
   for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const double c = pathCost(inputs[i], w, clearance, body_radius);
+    const double c = pathCost(inputs[i], w, cost);
     if (out.best_input < 0 || c < out.best_input_cost) {
       out.best_input = static_cast<int>(i);
       out.best_input_cost = c;
@@ -168,8 +166,8 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
           to = it->second;
         }
         Path piece({Segment{.start = seg.poseAt(a), .length_m = b - a, .curvature = seg.curvature, .gear = seg.gear}});
-        const double cost = motionCost(piece, w, clearance, body_radius);
-        g.addEdge({prev, to, std::move(piece), cost, EdgeStatus::Valid});
+        const double c = motionCost(piece, w, cost);
+        g.addEdge({prev, to, std::move(piece), c, EdgeStatus::Valid});
         if (!last && (path_states[i].empty() || path_states[i].back() != to)) path_states[i].push_back(to);
         prev = to;
       }
@@ -209,7 +207,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
         // A named copy: clang 14 (Debian's, used for fuzzing) cannot capture a structured binding.
         const int to = b;
         auto add = [&](Path m) {
-          const double c = motionCost(m, w);  // clearance is added once the crossover is checked
+          const double c = motionCost(m, w, lanes);  // clearance is added once the crossover is checked
           g.addEdge({a, to, std::move(m), c, EdgeStatus::Unknown});
         };
         bool any = false;
@@ -254,7 +252,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
         continue;
       }
       ed.status = EdgeStatus::Valid;
-      const double extra = clearanceCost(ed.motion, w, clearance, body_radius);
+      const double extra = clearanceCost(ed.motion, w, cost);
       ed.cost += extra;
       changed = changed || extra > 0.0;
     }
@@ -263,8 +261,8 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
     Path hybrid;
     for (const int e : *route) hybrid.append(g.edge(e).motion);
     hybrid = mergeContinuations(hybrid);  // a route along an input is that input again
-    const double c = pathCost(hybrid, w, clearance, body_radius);
-    // Merging pieces changes where clearance is sampled by micrometres; keep
+    const double c = pathCost(hybrid, w, cost);
+    // Merging pieces changes where the world terms are sampled; keep
     // the promise "never worse than the best input" exactly.
     if (c < out.cost) {
       out.path = std::move(hybrid);

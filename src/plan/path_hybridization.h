@@ -48,8 +48,9 @@ struct HybridizationOutcome {
 /// which no car can, and it has no last gear to charge a cusp to.
 ///
 /// The inputs themselves are routes of the graph, so the result never costs
-/// more than the cheapest input.
+/// more than the cheapest input. `cost` is what the cost's world terms
+/// measure (costWorld(world, weights, ...)).
 HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionWorld& world, const CostWeights& weights,
-                               const HybridConfig& config, Deadline deadline);
+                               const CostWorld& cost, const HybridConfig& config, Deadline deadline);
 
 }  // namespace hypark

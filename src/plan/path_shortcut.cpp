@@ -35,27 +35,27 @@ constexpr double kProbeSpacing_m = 0.5;
 }  // namespace
 
 ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, const CostWeights& w,
-                             const ClearanceFn& clearance, const ShortcutConfig& config, Deadline deadline) {
+                             const CostWorld& world_cost, const ShortcutConfig& config, Deadline deadline) {
   ShortcutOutcome out;
-  const double body = world.car().maxCornerRadius_m();
   const double rmin = world.car().minTurningRadius_m();
   out.path = path;
-  out.cost = pathCost(path, w, clearance, body);
+  out.cost = pathCost(path, w, world_cost);
   if (path.empty()) return out;
   const double per_m = costPerMetreLowerBound(w);
+  const CostWorld lanes = withoutClearance(world_cost);
 
   bool improved = true;
   while (improved && out.candidates < config.max_candidates && out.checks < config.max_checks && !deadline.passed()) {
     improved = false;
     const std::vector<Segment> pieces = cutIntoPieces(out.path, config.state_spacing_m);
     const int n = static_cast<int>(pieces.size());
-    // piece_cost[k]: piece k with its clearance term; prefix[i]: cost from
+    // piece_cost[k]: piece k with its world terms; prefix[i]: cost from
     // state 0 to state i (pieces and the joints between them).
     std::vector<double> piece_cost(static_cast<std::size_t>(n));
     std::vector<double> prefix(static_cast<std::size_t>(n) + 1, 0.0);
     for (int k = 0; k < n; ++k) {
       const auto ku = static_cast<std::size_t>(k);
-      piece_cost[ku] = motionCost(Path({pieces[ku]}), w, clearance, body);
+      piece_cost[ku] = motionCost(Path({pieces[ku]}), w, world_cost);
       prefix[ku + 1] = prefix[ku] + piece_cost[ku] + (k > 0 ? jointCost(pieces[ku - 1], pieces[ku], w) : 0.0);
     }
     auto before = [&](int i, const Segment& first) {  // the joint into a stretch that starts at state i
@@ -84,7 +84,10 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
           const Segment& first = c.segments().front();
           const Segment& last = c.segments().back();
           const double joints = before(i, first) + after(j, last);
-          if (motionCost(c, w) + joints >= current - kMinGain) continue;  // cheaper even before clearance?
+          // Cheaper even before the world terms? Then with the live lanes
+          // (no check needed), before clearance (which needs one)?
+          if (motionCost(c, w) + joints >= current - kMinGain) continue;
+          if (lanes.live_lanes && motionCost(c, w, lanes) + joints >= current - kMinGain) continue;
           std::vector<Segment> segs(pieces.begin(), pieces.begin() + i);
           segs.insert(segs.end(), c.segments().begin(), c.segments().end());
           segs.insert(segs.end(), pieces.begin() + j, pieces.end());
@@ -95,7 +98,7 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
           if (world.probeCollides(c, kProbeSpacing_m)) continue;
           ++out.checks;
           if (world.collides(c)) continue;
-          const double cost = pathCost(candidate, w, clearance, body);
+          const double cost = pathCost(candidate, w, world_cost);
           if (cost >= out.cost - kMinGain) continue;  // clearance ate the gain
           out.path = std::move(candidate);
           out.cost = cost;

@@ -39,9 +39,8 @@ struct ShortcutOutcome {
 /// state first), so the result depends on the inputs only. The result never
 /// costs more than `path`: a shortcut is taken only when it is cheaper.
 ///
-/// `clearance` (optional) is the clearance term's distance function, as in
-/// pathCost().
+/// `cost` is what the cost's world terms measure, as in pathCost() ({}: none).
 ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, const CostWeights& weights,
-                             const ClearanceFn& clearance, const ShortcutConfig& config, Deadline deadline);
+                             const CostWorld& cost, const ShortcutConfig& config, Deadline deadline);
 
 }  // namespace hypark

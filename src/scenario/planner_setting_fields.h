@@ -122,6 +122,14 @@ void forEachPlannerSetting(Visit&& visit) {
                                     "safe distance to obstacles in metres",
                                     {K::NonNegative},
                                     [](HybridConfig& c, const double& v) { c.cprm.weights.safe_distance_m = v; }});
+  visit(PlannerSettingField<double>{
+      "w_live_lane",
+      "--w-live-lane",
+      &S::w_live_lane,
+      "cost per metre driven with the car over a lane other vehicles use, more the deeper it reaches in "
+      "(hypark run: the lanes near the ego but its own; 0: no such term)",
+      {K::NonNegative},
+      [](HybridConfig& c, const double& v) { c.cprm.weights.live_lane_per_m = v; }});
   visit(PlannerSettingField<double>{"min_stroke_m",
                                     "--min-stroke-m",
                                     &S::min_stroke_m,

@@ -19,6 +19,7 @@ struct PlannerSettings {
   std::optional<double> w_length, w_cusp, w_reverse, w_smooth, w_clearance, safe_distance_m;
   std::optional<double> w_time;
   std::optional<double> min_stroke_m;
+  std::optional<double> w_live_lane;
 };
 
 /// The settings of `base` with every one that `top` sets taken from `top`:

@@ -1,8 +1,10 @@
 #include "sumo/run_planning.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "plan/maneuver_planner.h"
+#include "sumo/live_lanes.h"
 #include "sumo/sumo_bridge.h"
 #include "sumo/traffic_view.h"
 #include "sumo/world_extraction.h"
@@ -15,6 +17,11 @@ namespace {
 constexpr double kAreaMargin_m = 1.0;
 /// Below this the ego counts as standing at take-over.
 constexpr double kStandingSpeed_mps = 0.05;
+/// Live lanes are looked for this far around the start and the goal (from
+/// the point halfway between them, this plus half their distance): a parking
+/// maneuver strays a few car lengths at most, and a lane beyond it cannot
+/// change the plan.
+constexpr double kLiveLaneReach_m = 25.0;
 
 void grow(Bounds& b, const Point2& p) {
   b = {std::min(b.min_x, p.x), std::min(b.min_y, p.y), std::max(b.max_x, p.x), std::max(b.max_y, p.y)};
@@ -44,7 +51,11 @@ void setArea(WorldSpec& world, const std::vector<Point2>& boundary, const std::v
 
 RunPlanner::RunPlanner(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas,
                        const TakenOverEgo& ego, RunObserver& observer, const std::atomic<bool>* cancel_planning)
-    : sumo_(&sumo), spec_(&spec), areas_(&areas), ego_(&ego), observer_(&observer), cancel_planning_(cancel_planning) {}
+    : sumo_(&sumo), spec_(&spec), areas_(&areas), ego_(&ego), observer_(&observer), cancel_planning_(cancel_planning) {
+  std::vector<std::string> own{ego.lane_id};
+  if (const auto* exit = std::get_if<ExitToLane>(&spec.goal)) own.push_back(exit->lane);
+  own_lanes_ = egoOwnLanes(sumo, own);
+}
 
 WorldSpec RunPlanner::worldNow(const Pose2& start) const {
   WorldExtractionOptions o;
@@ -110,7 +121,16 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
     prefix.append(Segment{start, speed_mps * speed_mps / (2 * spec.execution.limits.accel_mps2), 0.0, Gear::Forward});
     from = prefix.end();
   }
-  PlanProblem problem{spec.name, car, from, goal.rear_axle, world_.planned};
+  const Point2 halfway{0.5 * (from.x + goal.rear_axle.x), 0.5 * (from.y + goal.rear_axle.y)};
+  world_.live_lanes = liveLanesNear(
+      sumo, halfway, kLiveLaneReach_m + 0.5 * std::hypot(goal.rear_axle.x - from.x, goal.rear_axle.y - from.y),
+      own_lanes_);
+  const PlanProblem problem{.name = spec.name,
+                            .car = car,
+                            .start = from,
+                            .goal = goal.rear_axle,
+                            .world = world_.planned,
+                            .live_lanes = world_.live_lanes};
   const HybridConfig config =
       hybridConfigFrom(spec.planner, spec.seed + static_cast<std::uint64_t>(outcome.replans), spec.execution.limits);
   if (std::holds_alternative<ParkInGoal>(spec.goal)) {

@@ -2,6 +2,8 @@
 
 #include <atomic>
 #include <optional>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "plan/trajectory.h"
@@ -25,9 +27,10 @@ struct ManeuverPlan {
 };
 
 /// Plans the ego's maneuver in the running simulation: extracts the world
-/// (obstacles, the area the ego may use, the lanes that followers keep),
-/// plans with the scenario's planner settings, and time-parameterizes the
-/// path. Every plan, with its world and trajectory, goes to the observer.
+/// (obstacles, the area the ego may use, the lanes that followers keep, the
+/// live lanes the plan should keep out of), plans with the scenario's
+/// planner settings, and time-parameterizes the path. Every plan, with its
+/// world and trajectory, goes to the observer.
 class RunPlanner {
  public:
   RunPlanner(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas,
@@ -53,6 +56,9 @@ class RunPlanner {
   RunObserver* observer_;
   const std::atomic<bool>* cancel_planning_;
   LaneFrames lanes_;
+  /// The ego's lane at the take-over (and an exit goal's), with their
+  /// continuations across junctions: never live lanes.
+  std::set<std::string> own_lanes_;
   RunWorld world_;
 };
 

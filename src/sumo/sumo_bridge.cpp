@@ -152,6 +152,17 @@ double SumoBridge::laneWidth(const std::string& lane_id) const {
 double SumoBridge::laneLength(const std::string& lane_id) const {
   return call([&] { return libsumo::Lane::getLength(lane_id); });
 }
+std::vector<std::string> SumoBridge::laneAllowed(const std::string& lane_id) const {
+  return call([&] { return libsumo::Lane::getAllowed(lane_id); });
+}
+std::vector<SumoLaneLink> SumoBridge::laneLinks(const std::string& lane_id) const {
+  return call([&] {
+    std::vector<SumoLaneLink> out;
+    for (const libsumo::TraCIConnection& c : libsumo::Lane::getLinks(lane_id))
+      out.push_back({c.approachedLane, c.approachedInternal});
+    return out;
+  });
+}
 
 std::vector<std::string> SumoBridge::polygonIDs() const {
   return call([] { return libsumo::Polygon::getIDList(); });

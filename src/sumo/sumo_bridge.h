@@ -30,6 +30,12 @@ struct SumoRoadPosition {
   int lane_index{-1};
 };
 
+/// One link of a lane to the lane after a junction (Lane::getLinks).
+struct SumoLaneLink {
+  std::string to_lane;   ///< the lane reached (approachedLane)
+  std::string internal;  ///< the internal lane across the junction on the way, "" for none (approachedInternal)
+};
+
 /// The bridge to libsumo: the simulation of this process (started by the
 /// constructor, closed by the destructor, see SumoSession) and every query
 /// and command hypark makes of it, with libsumo's names and plain types
@@ -104,6 +110,9 @@ class SumoBridge {
   std::vector<Point2> laneShape(const std::string& lane_id) const;
   double laneWidth(const std::string& lane_id) const;
   double laneLength(const std::string& lane_id) const;
+  /// The vehicle classes allowed on the lane (SUMO's names, e.g. "passenger"); empty when every class is.
+  std::vector<std::string> laneAllowed(const std::string& lane_id) const;
+  std::vector<SumoLaneLink> laneLinks(const std::string& lane_id) const;
 
   // ---- Polygon ----
   std::vector<std::string> polygonIDs() const;

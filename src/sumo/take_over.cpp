@@ -78,6 +78,7 @@ TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const
   ego.goal = resolveGoal(sumo, chooseGoal(sumo, spec, areas, ego.car), areas, ego.car);
   ego.was_parked = sumo.isParked(spec.ego);
   ego.route = sumo.route(spec.ego);
+  ego.lane_id = sumo.laneID(spec.ego);
   ego.start_sumo = sumo.pose(spec.ego);
   ego.start = rearAxleFromSumo(ego.start_sumo, ego.car);
   ego.speed_mps = ego.was_parked ? 0.0 : sumo.speed(spec.ego);

@@ -18,6 +18,7 @@ struct TakenOverEgo {
   ResolvedGoal goal;
   bool was_parked{false};          ///< it starts in a parking stop (park out): resumed at the first command
   std::vector<std::string> route;  ///< SUMO's route at the take-over, for the hand-back
+  std::string lane_id;             ///< the lane SUMO has it on at the take-over, "" when parked
   Pose2 start;                     ///< rear axle
   SumoPose start_sumo;             ///< front bumper, as SUMO reports it
   double speed_mps{0.0};           ///< 0 when parked

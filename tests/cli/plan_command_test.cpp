@@ -31,9 +31,9 @@ TEST(PlanCommand, ExampleWithJsonSvgAndLog) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["solved"].get<bool>());
   EXPECT_EQ(j["status"], "solved");
-  for (const char* key :
-       {"plan_ms", "length_m", "cusps", "reverse_length_m", "min_clearance_m", "max_curvature", "k", "input_lengths_m",
-        "input_cusps", "best_input_cost", "hybrid_cost", "duration_s", "min_stroke_m", "shortcut"})
+  for (const char* key : {"plan_ms", "length_m", "cusps", "reverse_length_m", "min_clearance_m", "max_curvature", "k",
+                          "input_lengths_m", "input_cusps", "best_input_cost", "hybrid_cost", "duration_s",
+                          "min_stroke_m", "live_lane_intrusion_m", "shortcut"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["k"], 3);
   EXPECT_EQ(j["input_lengths_m"].size(), 3u);

@@ -50,6 +50,7 @@ void expectSame(const PathMetrics& a, const PathMetrics& b) {
   EXPECT_SAME(a.max_abs_curvature, b.max_abs_curvature);
   EXPECT_SAME(a.smoothness, b.smoothness);
   EXPECT_SAME(a.min_clearance_m, b.min_clearance_m);
+  EXPECT_SAME(a.live_lane_intrusion_m, b.live_lane_intrusion_m);
 }
 
 void expectSame(const Obstacle& a, const Obstacle& b) {
@@ -143,12 +144,16 @@ TEST(ProtoConvert, PlanProblemRoundTrips) {
   p.start = {kFar, 2.0, -std::numbers::pi / 3};
   p.goal = {kNegZero, kTiny, std::numbers::pi};
   p.world = sampleWorld();
+  p.live_lanes = {LaneStrip{"westbound_0", {{kFar, 1.6 + kThird}, {kNegZero, kTiny}}, 1.6 + kThird},
+                  LaneStrip{":c_3_0", {{0.0, 0.0}, {1.0, 1.0}, {2.0, 1.5}}, 1.5}};
   const PlanProblem back = fromProto(wire(toProto(p)));
   EXPECT_EQ(back.name, p.name);
   EXPECT_SAME(back.car.width_m, p.car.width_m);
   expectSame(back.start, p.start);
   expectSame(back.goal, p.goal);
   expectSame(back.world, p.world);
+  EXPECT_EQ(back.live_lanes, p.live_lanes);  // exact: doubles are copied bit for bit
+  EXPECT_SAME(back.live_lanes[0].centreline[1].x, kNegZero);
 }
 
 TEST(ProtoConvert, AbsentVehicleIsTheTpcapCar) {
@@ -165,7 +170,8 @@ TEST(ProtoConvert, MetricsCarryTheCost) {
                       .reverse_length_m = kFar,
                       .max_abs_curvature = 0.3326,
                       .smoothness = kTiny,
-                      .min_clearance_m = std::numeric_limits<double>::infinity()};
+                      .min_clearance_m = std::numeric_limits<double>::infinity(),
+                      .live_lane_intrusion_m = 0.56 + kThird};
   const pb::PathMetrics pm = wire(toProto(m, 42.0 + kThird));
   expectSame(fromProto(pm), m);
   EXPECT_SAME(pm.cost(), 42.0 + kThird);
@@ -267,7 +273,8 @@ TEST(ProtoConvert, PlannerConfigRoundTrips) {
                                .reverse_per_m = 0.0,
                                .smooth_per_inv_m = 2.0,
                                .clearance_per_m = 3.0,
-                               .safe_distance_m = 0.45};
+                               .safe_distance_m = 0.45,
+                               .live_lane_per_m = 2.0 + kThird};
   const pb::PlannerConfig m = wire(toProto(c));
   EXPECT_EQ(m.objective(), "custom");
   const HybridConfig back = fromProto(m);
@@ -292,6 +299,7 @@ TEST(ProtoConvert, PlannerConfigRoundTrips) {
   EXPECT_SAME(back.cprm.tight_margin_m, c.cprm.tight_margin_m);
   EXPECT_EQ(back.cprm.weights, c.cprm.weights);
   EXPECT_SAME(back.cprm.weights.cusp, c.cprm.weights.cusp);
+  EXPECT_SAME(back.cprm.weights.live_lane_per_m, c.cprm.weights.live_lane_per_m);
 }
 
 TEST(ProtoConvert, DefaultConfigsRoundTripAndNameTheirPreset) {

@@ -40,13 +40,15 @@ struct Planned {
   PlanProblem problem;
   CollisionWorld world;
   CprmPlanner planner;
+  CostWeights weights;
   Planned(PlanProblem p, const CprmConfig& config)
       : problem(std::move(p)),
         world(problem.world, problem.car, CollisionConfig{.margin_m = config.collision_margin_m}),
-        planner(world, config) {}
+        planner(world, config),
+        weights(config.weights) {}
   CprmOutcome query(const Pose2& start, const Pose2& goal) const {
     const QueryEscapes escapes(world, start, goal, EscapeConfig{});
-    return planner.query(start, goal, escapes, Clock::time_point::max());
+    return planner.query(start, goal, escapes, costWorld(world, weights), Clock::time_point::max());
   }
 };
 
@@ -64,7 +66,7 @@ TEST(CprmPlanner, AQueryReturnsACheckedPathAtThePathCostItReports) {
   const CprmOutcome o = p.query(p.problem.start, p.problem.goal);
   expectCheckedPath(o, p.problem, p.problem.start, p.problem.goal, "around");
   const double recomputed =
-      pathCost(o.path, CprmConfig{}.weights, [&](const Pose2& q) { return p.world.clearance(q); });
+      pathCost(o.path, CprmConfig{}.weights, {.clearance = [&](const Pose2& q) { return p.world.clearance(q); }});
   EXPECT_NEAR(o.cost, recomputed, 1e-9 * recomputed);
   // The block is in the way: the path is longer than the straight 20 m.
   EXPECT_GT(o.path.length(), 20.5);

@@ -40,9 +40,10 @@ TEST(PathHybridization, TakesTheGoodHalfOfEachInput) {
   ASSERT_NEAR(a.end().x, b.end().x, 1e-9);
 
   CostWeights w;
-  const HybridizationOutcome h = hybridize({a, b}, cw, w, HybridConfig{}, Clock::now() + std::chrono::seconds(10));
-  const double cost_a = pathCost(a, w, [&](const Pose2& q) { return cw.clearance(q); });
-  const double cost_b = pathCost(b, w, [&](const Pose2& q) { return cw.clearance(q); });
+  const HybridizationOutcome h =
+      hybridize({a, b}, cw, w, costWorld(cw, w), HybridConfig{}, Clock::now() + std::chrono::seconds(10));
+  const double cost_a = pathCost(a, w, costWorld(cw, w));
+  const double cost_b = pathCost(b, w, costWorld(cw, w));
   EXPECT_LT(h.cost, std::min(cost_a, cost_b) - 1.0);  // each detour costs 1.1 m and its curvature jumps
   EXPECT_NEAR(h.path.length(), goal_x, 1e-6);         // the straight line
   EXPECT_LT(h.path.length(), std::min(a.length(), b.length()) - 0.5);
@@ -72,7 +73,8 @@ TEST(PathHybridization, NeverDrivesAnInputPieceBackwardsInItsGear) {
   b.append(Segment{.start = b.end(), .length_m = 15.0, .curvature = 0, .gear = Gear::Forward});
   CostWeights w{
       .length_per_m = 1.0, .cusp = 25.0, .reverse_per_m = 0.0, .smooth_per_inv_m = 0.0, .clearance_per_m = 0.0};
-  const HybridizationOutcome h = hybridize({a, b}, cw, w, HybridConfig{}, Clock::now() + std::chrono::seconds(10));
+  const HybridizationOutcome h =
+      hybridize({a, b}, cw, w, costWorld(cw, w), HybridConfig{}, Clock::now() + std::chrono::seconds(10));
   // The valid optimum is straight ahead, 10 m forward.
   EXPECT_NEAR(h.path.length(), 10.0, 1e-6);
   EXPECT_NEAR(h.path.end().x, goal.x, 1e-9);

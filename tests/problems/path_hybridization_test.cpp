@@ -20,7 +20,7 @@ TEST(PathHybridization, TheCostIsPathCostOfTheResult) {
   ASSERT_TRUE(r.solved());
   const CollisionWorld world(p.world, p.car);
   const double recomputed =
-      pathCost(r.path, HybridConfig{}.cprm.weights, [&](const Pose2& q) { return world.clearance(q); });
+      pathCost(r.path, HybridConfig{}.cprm.weights, {.clearance = [&](const Pose2& q) { return world.clearance(q); }});
   EXPECT_NEAR(r.cost, recomputed, 1e-6 * r.cost);
 }
 

@@ -75,7 +75,7 @@ TEST(PathShortcut, NeverCostlierAndKeepsTheMinimumStroke) {
     const PlanResult plain = planManeuver(problem, cfg);
     ASSERT_TRUE(plain.solved()) << name;
     const CollisionWorld world(problem.world, problem.car);
-    const ClearanceFn clearance = [&](const Pose2& q) { return world.clearance(q); };
+    const CostWorld clearance{.clearance = [&](const Pose2& q) { return world.clearance(q); }};
     // Back in the world's frame: the plan is in the problem's frame, which is the world's.
     for (const double min_stroke : {0.0, 1.0}) {
       const ShortcutOutcome r = shortcutPath(plain.path, world, cfg.cprm.weights, clearance,

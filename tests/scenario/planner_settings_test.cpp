@@ -51,6 +51,8 @@ TEST(HybridConfigFrom, EachSettingSetsItsOwnFieldAndNoOther) {
        [](HybridConfig& c) { c.cprm.weights.safe_distance_m = 0.65; }},
       {"min_stroke_m", [](PlannerSettings& s) { s.min_stroke_m = 0.4; },
        [](HybridConfig& c) { c.cprm.min_stroke_m = 0.4; }},
+      {"w_live_lane", [](PlannerSettings& s) { s.w_live_lane = 0.0; },
+       [](HybridConfig& c) { c.cprm.weights.live_lane_per_m = 0.0; }},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
