@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "collision/lane_strip.h"
 #include "sumo/ego_commands.h"
 #include "sumo/sumo_bridge.h"
 #include "sumo/sumo_pose.h"
@@ -161,6 +162,12 @@ void ManeuverExecutor::afterStep(RunStep& step, bool maneuvering) {
     last_driven_ = step.commanded;
     min_clearance_m_ = std::min(min_clearance_m_, world_->checker->clearance(step.reported));
     if (lanes_.covers(ego)) outcome.lane_blocked_s += dt_;
+    // Over a lane the traffic uses (not its own): how deep, how long, how long in a row.
+    const double reach = deepestIntrusion_m(world_->live_lanes, ego);
+    outcome.live_lane_intrusion_m = std::max(outcome.live_lane_intrusion_m, reach);
+    live_lane_run_s_ = reach > 0.0 ? live_lane_run_s_ + dt_ : 0.0;
+    if (reach > 0.0) outcome.live_lane_s += dt_;
+    outcome.longest_live_lane_s = std::max(outcome.longest_live_lane_s, live_lane_run_s_);
   }
   observer_->onStep(step);
 }

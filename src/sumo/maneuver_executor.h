@@ -110,6 +110,7 @@ class ManeuverExecutor {
   FollowerHolds followers_;
   CollisionTally collisions_;
   TrafficCostTally traffic_cost_;
+  double live_lane_run_s_{0.0};  // in a live lane without a break, up to now
   Path path_;
   Timed timed_;
   double min_clearance_m_{std::numeric_limits<double>::infinity()};
