@@ -3,16 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "core/car_model.h"
+#include "support/footprint_box.h"
 
 namespace hypark {
 namespace {
 
-Footprint box(double cx, double cy, double half_x, double half_y) {
-  return {Point2{cx - half_x, cy - half_y},
-          {cx + half_x, cy - half_y},
-          {cx + half_x, cy + half_y},
-          {cx - half_x, cy + half_y}};
-}
+using test::box;
 
 TEST(FootprintOverlap, SeparatedBoxesTouchOnlyWithinTheMargin) {
   const Footprint a = box(0, 0, 1, 1), b = box(3, 0, 1, 1);  // 1 m apart

@@ -5,16 +5,12 @@
 #include <cmath>
 
 #include "core/car_model.h"
+#include "support/footprint_box.h"
 
 namespace hypark {
 namespace {
 
-Footprint box(double cx, double cy, double half_x, double half_y) {
-  return {Point2{cx - half_x, cy - half_y},
-          {cx + half_x, cy - half_y},
-          {cx + half_x, cy + half_y},
-          {cx - half_x, cy + half_y}};
-}
+using test::box;
 
 // A 4.5 m car in the lane y = 3.2, heading +x, its front at x.
 MovingVehicle carInLane(const std::string& id, double front_x, double speed) {

@@ -103,11 +103,12 @@ INSTANTIATE_TEST_SUITE_P(SumoScenarios, ShippedScenarioRun,
                          });
 
 TEST(ScenarioRun, TheEgoYieldsToOncomingTrafficAndStillParks) {
-  // On the street the plain C-PRM maneuver (k = 1, seed 1) swings into the
-  // westbound lane, where a car comes every 10 s and does not see the ego.
-  // (The hybrid's shortcut pass finds a tighter way in that keeps out of it.)
+  // Without the live-lane term the plain C-PRM maneuver (k = 1, seed 1)
+  // swings deep into the westbound lane, where a car comes every 10 s and
+  // does not see the ego.
   ScenarioSpec spec = readScenarioFile(scenarioPath("street_parallel"));
   spec.planner.k = 1;
+  spec.planner.w_live_lane = 0.0;
   Recorder rec;
   RunOutcome out;
   expectSuccessfulRun(spec, RunStatus::Parked, rec, out);
@@ -120,6 +121,23 @@ TEST(ScenarioRun, TheEgoYieldsToOncomingTrafficAndStillParks) {
   }
   EXPECT_TRUE(yielded);
   EXPECT_TRUE(oncoming);
+}
+
+TEST(ScenarioRun, TheLiveLaneTermKeepsTheManeuverOutOfTheOncomingLane) {
+  // The same street and plan with the planner's default live-lane price: the
+  // maneuver stays (nearly) in the ego's own lane and the kerb side, so the
+  // oncoming traffic loses less time.
+  ScenarioSpec spec = readScenarioFile(scenarioPath("street_parallel"));
+  spec.planner.k = 1;
+  Recorder priced_rec, free_rec;
+  RunOutcome priced, free;
+  expectSuccessfulRun(spec, RunStatus::Parked, priced_rec, priced);
+  spec.planner.w_live_lane = 0.0;
+  expectSuccessfulRun(spec, RunStatus::Parked, free_rec, free);
+  EXPECT_GT(free.live_lane_intrusion_m, 0.5);
+  EXPECT_LT(priced.live_lane_intrusion_m, 0.5 * free.live_lane_intrusion_m);
+  EXPECT_LT(priced.live_lane_s, free.live_lane_s);
+  EXPECT_LT(priced.traffic_delay_s, free.traffic_delay_s);
 }
 
 TEST(ScenarioRun, ADriverBehindTheEgoIsHeldWhileTheEgoTurnsOffItsLane) {
