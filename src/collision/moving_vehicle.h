@@ -13,6 +13,11 @@ namespace hypark {
 /// A footprint rectangle, corners counter-clockwise (as CarModel::footprint gives them).
 using Footprint = std::array<Point2, 4>;
 
+/// The middle of a footprint (the mean of its corners).
+inline Point2 footprintCentre(const Footprint& f) {
+  return {0.25 * (f[0].x + f[1].x + f[2].x + f[3].x), 0.25 * (f[0].y + f[1].y + f[2].y + f[3].y)};
+}
+
 /// The two convex footprints come closer than `margin_m` along every axis of
 /// either one (separating-axis test; with a margin it is the overlap of each
 /// with the other grown by the margin along its own sides).

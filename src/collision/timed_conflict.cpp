@@ -60,12 +60,8 @@ class RouteLine {
   double width_m_{0.0};
 };
 
-Point2 centre(const Footprint& f) {
-  return {0.25 * (f[0].x + f[1].x + f[2].x + f[3].x), 0.25 * (f[0].y + f[1].y + f[2].y + f[3].y)};
-}
-
 double circumradius(const Footprint& f) {
-  const Point2 c = centre(f);
+  const Point2 c = footprintCentre(f);
   double r = 0.0;
   for (const Point2& p : f) r = std::max(r, std::hypot(p.x - c.x, p.y - c.y));
   return r;
@@ -91,7 +87,7 @@ std::optional<TimedConflict> firstTimedConflict(const std::vector<TimedFootprint
     const double v_radius = 0.5 * std::hypot(route.length_m(), route.width_m());
     for (const TimedFootprint& e : ego) {
       if (first && e.t_s >= first->t_s) break;  // an earlier conflict is known
-      const Point2 ec = centre(e.footprint);
+      const Point2 ec = footprintCentre(e.footprint);
       const double reach = circumradius(e.footprint) + v_radius + margin;
       const auto [lower, upper] = travelInterval(v, std::max(0.0, e.t_s - m.ego_time_s), m);
       const double upper_late = travelInterval(v, e.t_s + m.ego_time_s, m).second;
@@ -100,7 +96,7 @@ std::optional<TimedConflict> firstTimedConflict(const std::vector<TimedFootprint
       bool hit = false;
       for (int k = 0; k <= n && !hit; ++k) {
         const Footprint at = route.footprintAt(lower + (hi - lower) * k / n);
-        const Point2 c = centre(at);
+        const Point2 c = footprintCentre(at);
         if (std::hypot(c.x - ec.x, c.y - ec.y) > reach) continue;
         hit = footprintsOverlap(e.footprint, at, margin);
       }

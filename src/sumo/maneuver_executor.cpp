@@ -143,9 +143,7 @@ void ManeuverExecutor::afterStep(RunStep& step, bool maneuvering) {
   const std::vector<MovingVehicle> around =
       vehiclesNear(*sumo_, {step.reported.x, step.reported.y}, kNearbyRadius_m, spec_->ego, world_->static_ids);
   collisions_.checkOwn(hit, ego, around, outcome, step);
-  const Point2 centre{0.25 * (ego[0].x + ego[1].x + ego[2].x + ego[3].x),
-                      0.25 * (ego[0].y + ego[1].y + ego[2].y + ego[3].y)};
-  traffic_cost_.afterStep(*sumo_, centre, around);
+  traffic_cost_.afterStep(*sumo_, footprintCentre(ego), around);
   traffic_cost_.writeTo(outcome);
   collisions_.countSumo(sumo_->collisions(), spec_->ego, outcome, step);
   step.nearby = asNearby(around);
@@ -256,9 +254,8 @@ RunEnd ManeuverExecutor::drive() {
     auto around = vehiclesNear(*sumo_, {here.pose.x, here.pose.y}, predictionRadius_m(x.yield_horizon_s), spec_->ego,
                                world_->static_ids, !leaves_sumo_view, predictionRadius_m(x.yield_horizon_s));
     const std::vector<MovingVehicle> unheld = around;
-    followers_.update(around, leaves_sumo_view || backing_m > kBackingHold_m, here.pose,
-                      pathFrom(path_, timed_.pathS()), step);
     const Path rest = pathFrom(path_, timed_.pathS());
+    followers_.update(around, leaves_sumo_view || backing_m > kBackingHold_m, here.pose, rest, step);
     const PredictionMargins margins = x.prediction();
     auto conflictOf = [&](const std::vector<TimedFootprint>& timeline) {
       return firstTimedConflict(timeline, around, margins);
@@ -298,6 +295,7 @@ RunEnd ManeuverExecutor::drive() {
       const bool approach =
           ahead > go_from && !conflictOf(stopTimeline(*go, go_from, ahead, timed_.pathS(), x.yield_horizon_s));
       if (approach) {
+        // Goes on: nothing to do.
       } else if (!conflictOf(stop_timeline)) {
         if (waiting_s >= x.force_gap_after_s && forceGap(go_timeline, around, margins, step)) {
           waiting_s = 0.0;

@@ -24,11 +24,9 @@ void TrafficCostTally::afterStep(const SumoBridge& sumo, const Point2& ego, cons
     const double loss = sumo.timeLoss(v.id);
     // Only time lost in sight of the ego counts: a vehicle that went out of
     // sight and came back is picked up from where it is now.
-    const auto seen = seen_at_step_.find(v.id);
-    if (seen != seen_at_step_.end() && seen->second == step_ - 1)
-      delay_s_[v.id] += std::max(0.0, loss - last_loss_s_[v.id]);
-    last_loss_s_[v.id] = loss;
-    seen_at_step_[v.id] = step_;
+    Seen& seen = last_seen_[v.id];
+    if (seen.step == step_ - 1) delay_s_[v.id] += std::max(0.0, loss - seen.loss_s);
+    seen = {loss, step_};
 
     if (std::hypot(v.vx_mps, v.vy_mps) >= kHaltingSpeed_mps) continue;
     const Footprint& f = v.footprint;

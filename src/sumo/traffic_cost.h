@@ -25,10 +25,13 @@ class TrafficCostTally {
   void writeTo(RunOutcome& outcome) const;
 
  private:
-  std::map<std::string, double> last_loss_s_;  // each vehicle's time loss as of the last step it was near
-  std::map<std::string, double> delay_s_;      // what each lost while near
+  struct Seen {
+    double loss_s{0.0};  // its time loss as of the last step it was near
+    int step{-1};        // that step (-1: never, so a first sighting counts nothing)
+  };
+  std::map<std::string, Seen> last_seen_;
+  std::map<std::string, double> delay_s_;  // what each lost while near
   int step_{0};
-  std::map<std::string, int> seen_at_step_;
   int max_queue_{0};
 };
 

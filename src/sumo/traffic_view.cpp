@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/polygon.h"
+#include "sumo/parking_area_xml.h"
 #include "sumo/sumo_bridge.h"
 #include "sumo/sumo_pose.h"
 #include "sumo/world_extraction.h"
@@ -62,13 +63,10 @@ std::vector<Point2> routeAhead(const SumoBridge& sumo, const std::string& id, co
       if (along > from_m) push(shape[i]);
     }
   };
-  const std::vector<Point2> shape = sumo.laneShape(lane);
-  double shape_length = 0.0;
-  for (std::size_t i = 1; i < shape.size(); ++i)
-    shape_length += std::hypot(shape[i].x - shape[i - 1].x, shape[i].y - shape[i - 1].y);
+  const LaneGeometry shape{sumo.laneShape(lane)};
   // SUMO's lane position is along its (possibly declared) length, the shape may differ.
   const double length = sumo.laneLength(lane);
-  append(shape, length > 0 ? sumo.lanePosition(id) * shape_length / length : 0.0);
+  append(shape.shape, length > 0 ? sumo.lanePosition(id) * shape.length() / length : 0.0);
   for (const std::string& next : sumo.laneContinuation(id)) {
     if (covered >= ahead_m) break;
     if (next != lane) append(sumo.laneShape(next), -1.0);
