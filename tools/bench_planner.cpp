@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
+#include <map>
 #include <numeric>
 #include <string>
 #include <thread>
@@ -32,6 +34,14 @@ std::string cpuModel() {
   for (std::string line; std::getline(in, line);)
     if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
   return "unknown CPU";
+}
+
+// CPU time of the whole process (every thread): unlike the wall clock, it
+// hardly moves when other work shares the machine.
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 double timing(const hypark::PlanResult& r, const std::string& phase) {
@@ -69,6 +79,9 @@ int main(int argc, char** argv) {
   app.add_option("--crossovers", base.crossovers_per_path, "crossovers per state and path");
   app.add_option("--hybrid-rounds", base.hybrid_rounds, "hybridization rounds");
   app.add_option("--state-spacing", base.state_spacing_m, "hybridization state spacing, m");
+  bool phase_timings = false;
+  app.add_flag("--timings", phase_timings,
+               "also print each case's median time per planner phase (ms, summed over runs)");
   CLI11_PARSE(app, argc, argv);
   base.cprm.weights = hypark::costPreset(objective);
 
@@ -87,22 +100,32 @@ int main(int argc, char** argv) {
   std::printf("# hypark, k = %d, objective %s, %d seeds, %d thread(s); %s, %u hardware threads\n\n", base.k,
               objective.c_str(), seeds, base.threads, cpuModel().c_str(), std::thread::hardware_concurrency());
   if (base.k == 1) {
-    std::printf("| case | solved | median ms | p95 ms | median length m | median cusps | median min clearance m |\n");
-    std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
+    std::printf(
+        "| case | solved | median ms | p95 ms | median CPU ms | p95 CPU ms | median length m | median cusps |"
+        " median min clearance m |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   } else {
     std::printf(
         "| case | solved | best input length m | mean input length m | hybrid length m | best input cusps |"
-        " hybrid cusps | best input cost | hybrid cost | hybridization ms | median plan ms | p95 plan ms |\n");
-    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        " hybrid cusps | best input cost | hybrid cost | hybridization ms | median plan ms | p95 plan ms |"
+        " median CPU ms | p95 CPU ms |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   }
   for (const hypark::PlanProblem& problem : problems) {
+    std::vector<double> cpu_ms;
+    std::map<std::string, std::vector<double>> phases;
+    hypark::RoadmapStats last_stats;
     std::vector<double> ms, len, cusps, clr, best_len, mean_len, best_cusps, best_cost, cost, hyb_ms;
     int solved = 0;
     for (int s = 1; s <= seeds; ++s) {
       hypark::HybridConfig cfg = base;
       cfg.cprm.seed = static_cast<std::uint64_t>(s);
+      const double cpu0 = processCpuMs();
       const hypark::PlanResult r = hypark::planManeuver(problem, cfg);
+      cpu_ms.push_back(processCpuMs() - cpu0);
       ms.push_back(r.plan_ms);
+      for (const auto& t : r.timings) phases[t.phase].push_back(t.ms);
+      last_stats = r.roadmap;
       if (!r.solved()) {
         std::fprintf(stderr, "%s seed %d: %s: %s\n", problem.name.c_str(), s, hypark::toString(r.status).c_str(),
                      r.reason.c_str());
@@ -126,13 +149,22 @@ int main(int argc, char** argv) {
       }
     }
     if (base.k == 1)
-      std::printf("| %s | %d/%d | %.1f | %.1f | %.2f | %.1f | %.3f |\n", problem.name.c_str(), solved, seeds,
-                  median(ms), hypark::sampleQuantile(ms, 0.95), median(len), median(cusps), median(clr));
+      std::printf("| %s | %d/%d | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %.3f |\n", problem.name.c_str(), solved,
+                  seeds, median(ms), hypark::sampleQuantile(ms, 0.95), median(cpu_ms),
+                  hypark::sampleQuantile(cpu_ms, 0.95), median(len), median(cusps), median(clr));
     else
-      std::printf("| %s | %d/%d | %.2f | %.2f | %.2f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
-                  problem.name.c_str(), solved, seeds, median(best_len), median(mean_len), median(len),
-                  median(best_cusps), median(cusps), median(best_cost), median(cost), median(hyb_ms), median(ms),
-                  hypark::sampleQuantile(ms, 0.95));
+      std::printf(
+          "| %s | %d/%d | %.2f | %.2f | %.2f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
+          problem.name.c_str(), solved, seeds, median(best_len), median(mean_len), median(len), median(best_cusps),
+          median(cusps), median(best_cost), median(cost), median(hyb_ms), median(ms), hypark::sampleQuantile(ms, 0.95),
+          median(cpu_ms), hypark::sampleQuantile(cpu_ms, 0.95));
+    if (phase_timings) {
+      std::printf("|   %s phases:", problem.name.c_str());
+      for (const auto& [phase, v] : phases) std::printf(" %s %.1f", phase.c_str(), median(v));
+      std::printf("; run 0: %d states, %d edges, %d lazy iterations, %d edges checked", last_stats.nodes,
+                  last_stats.edges, last_stats.lazy_iterations, last_stats.edges_checked);
+      std::printf(" |\n");
+    }
     std::fflush(stdout);
   }
   return 0;

@@ -192,6 +192,9 @@ std::string CollisionWorld::blockerOf(const Pose2& pose, bool grown) const {
 }
 
 bool CollisionWorld::collides(const Pose2& pose) const {
+  // The grown box lies within the margin of the exact one: free when the
+  // cover is that far from everything.
+  if (coverBound_m(pose) >= config_.margin_m) return false;
   return !footprintInBounds(pose, config_.margin_m) || boxCollides(pose, true);
 }
 
@@ -241,7 +244,11 @@ double CollisionWorld::freeLength_m(const Segment& seg) const {
   int dense_left = 0;
   while (s < seg.length_m) {
     if (dense_left == 0) {
-      const double safe = freeDistance_m(seg.poseAt(s)) / lipschitz;
+      // The distance field's bound first; the exact distance (an FCL
+      // query) only where the bound buys less than a step.
+      const Pose2 at = seg.poseAt(s);
+      double safe = (coverBound_m(at) - config_.margin_m) / lipschitz;
+      if (safe < step) safe = freeDistance_m(at) / lipschitz;
       if (safe >= step) {
         s = std::min(seg.length_m, s + safe);
         continue;
@@ -278,6 +285,28 @@ double CollisionWorld::clearance(const Pose2& pose) const {
   // Out of (or touching) the bounds: no obstacle can be nearer than that.
   if (to_bounds == 0.0) return 0.0;
   return std::min(to_bounds, obstacleClearance(pose));
+}
+
+double CollisionWorld::coverBound_m(const Pose2& pose) const {
+  // Three discs along the axis cover the footprint, each a third of its
+  // length: the footprint is at least as far from everything (bounds
+  // included, the field holds them) as the nearest disc's centre less its
+  // radius. Settles most poses away from obstacles without an FCL query.
+  const double third = car_.length_m() / 3.0;
+  const double radius = std::hypot(0.5 * third, 0.5 * car_.width_m);
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double off = car_.centerOffset_m();
+  double bound = std::numeric_limits<double>::infinity();
+  for (const double k : {-1.0, 0.0, 1.0}) {
+    const double along = off + k * third;
+    bound = std::min(bound, grid_.lowerBoundDistance({pose.x + along * c, pose.y + along * s}) - radius);
+  }
+  return bound;
+}
+
+double CollisionWorld::clearanceBelow(const Pose2& pose, double cap) const {
+  const double bound = coverBound_m(pose);
+  return bound >= cap ? bound : clearance(pose);
 }
 
 double CollisionWorld::obstacleClearance(const Pose2& pose) const {

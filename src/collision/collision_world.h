@@ -104,6 +104,12 @@ class CollisionWorld {
   /// minimum of obstacleClearance and boundsClearance; what path metrics
   /// report as clearance, and what the cost and the escape search weigh.
   double clearance(const Pose2& pose) const;
+  /// clearance() where it is below `cap`; elsewhere some value in
+  /// [cap, clearance()]. Where the distance field alone shows that three
+  /// discs covering the footprint are `cap` clear, no FCL query is made:
+  /// the cost's clearance term is zero from its safe distance on, and most
+  /// of a path lies that far from everything.
+  double clearanceBelow(const Pose2& pose, double cap) const;
   /// Distance from the exact footprint to the nearest obstacle alone (0 when
   /// overlapping, +inf in a world without obstacles).
   double obstacleClearance(const Pose2& pose) const;
@@ -123,6 +129,8 @@ class CollisionWorld {
 
   bool footprintInBounds(const Pose2& pose, double grow_m) const;
   bool boxCollides(const Pose2& pose, bool grown) const;
+  /// A lower bound of clearance() from the distance field alone (may be negative).
+  double coverBound_m(const Pose2& pose) const;
 };
 
 }  // namespace hypark

@@ -266,6 +266,8 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
                                           .end_forward = endCost(Gear::Forward, w),
                                           .end_reverse = endCost(Gear::Reverse, w),
                                           .heuristic_per_m = costPerMetreLowerBound(w)};
+  std::vector<double> cost_to_go;  // MotionGraph::costToGo of the graph with cost_to_go_edges edges
+  int cost_to_go_edges = -1;
   while (true) {
     if (deadline.passed()) {
       out.status = PlanStatus::BudgetExhausted;
@@ -281,7 +283,13 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
       break;
     }
     ++out.stats.lazy_iterations;
-    auto route = qg.graph().shortestRoute(s, g, gear_costs);
+    // The heuristic again only when escapes or fans added edges (which can
+    // make the old one too high); checks only raise costs or drop edges.
+    if (qg.graph().edgeCount() != cost_to_go_edges) {
+      cost_to_go = qg.graph().costToGo(g, gear_costs);
+      cost_to_go_edges = qg.graph().edgeCount();
+    }
+    auto route = qg.graph().shortestRoute(s, g, gear_costs, &cost_to_go);
     if (!route) {
       if (!start_escapes || !goal_escapes) {
         const auto t_esc = Clock::now();

@@ -52,19 +52,36 @@ class MotionGraph {
     double heuristic_per_m{1.0};
   };
 
+  /// The cheapest cost from every (vertex, gear of the motion that reached
+  /// it) to `goal` over the non-invalid edges at their current costs:
+  /// element 2·v for forward, 2·v + 1 for reverse; +inf where the goal
+  /// cannot be reached. One Dijkstra over the reversed edges.
+  ///
+  /// As the lazy query's heuristic it is exact for the first search and
+  /// stays a consistent lower bound while edges only become invalid or
+  /// dearer (an edge's cost before its check is a lower bound of its exact
+  /// cost), so every later search runs almost straight along its route
+  /// instead of expanding half the graph. Adding edges can make it too high:
+  /// compute it again then.
+  std::vector<double> costToGo(int goal, const GearCosts& costs) const;
+
   /// A* from `start` (no previous gear) to `goal` (any gear) over non-invalid
   /// edges. Returns edge indices in driving order and the total cost, or
-  /// nullopt when the goal is unreachable.
+  /// nullopt when the goal is unreachable. `cost_to_go`, when given, is
+  /// costToGo() of this goal on this graph or on one with fewer or cheaper
+  /// edges (its vertices first); vertices beyond it use the straight line.
   struct Route {
     std::vector<int> edges;
     double cost{0.0};
   };
-  std::optional<Route> shortestRoute(int start, int goal, const GearCosts& costs) const;
+  std::optional<Route> shortestRoute(int start, int goal, const GearCosts& costs,
+                                     const std::vector<double>* cost_to_go = nullptr) const;
 
  private:
   std::vector<Pose2> vertices_;
   std::vector<Edge> edges_;
   std::vector<std::vector<int>> out_;
+  std::vector<std::vector<int>> in_;
 };
 
 }  // namespace hypark

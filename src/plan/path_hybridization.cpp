@@ -35,10 +35,12 @@ class HGraph {
   int addState(const HState& s) {
     states_.push_back(s);
     out_.emplace_back();
+    in_.emplace_back();
     return static_cast<int>(states_.size()) - 1;
   }
   void addEdge(HEdge e) {
     out_[static_cast<std::size_t>(e.from)].push_back(static_cast<int>(edges_.size()));
+    in_[static_cast<std::size_t>(e.to)].push_back(static_cast<int>(edges_.size()));
     edges_.push_back(std::move(e));
   }
   const HState& state(int i) const { return states_[static_cast<std::size_t>(i)]; }
@@ -47,22 +49,60 @@ class HGraph {
   int stateCount() const { return static_cast<int>(states_.size()); }
   int edgeCount() const { return static_cast<int>(edges_.size()); }
   const std::vector<int>& out(int v) const { return out_[static_cast<std::size_t>(v)]; }
+  const std::vector<int>& in(int v) const { return in_[static_cast<std::size_t>(v)]; }
 
   /// Cheapest route from `start` to `goal` over non-invalid edges, searched on
   /// edges (the search state is the last edge driven) with A* on the
   /// straight-line distance; nullopt when unreachable.
-  std::optional<std::vector<int>> cheapestRoute(int start, int goal, const CostWeights& w) const {
+  /// The cheapest cost from having driven each edge to the goal, over the
+  /// non-invalid edges at their current costs (+inf where the goal cannot be
+  /// reached): one Dijkstra over the reversed graph. As the search's
+  /// heuristic it is exact at first and stays a consistent lower bound while
+  /// edges only become invalid or dearer, as the lazy checks make them, so
+  /// each search runs almost straight along its route.
+  std::vector<double> costToGo(int goal, const CostWeights& w) const {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    std::vector<double> h(edges_.size(), kInf);
+    auto ends = [&](const HEdge& ed) { return ed.to == goal ? endCost(ed.motion.segments().back().gear, w) : 0.0; };
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    for (const int f : in(goal)) {
+      if (edge(f).status == EdgeStatus::Invalid) continue;
+      h[static_cast<std::size_t>(f)] = 0.0;
+      open.emplace(0.0, f);
+    }
+    while (!open.empty()) {
+      const auto [d, f] = open.top();
+      open.pop();
+      if (d > h[static_cast<std::size_t>(f)]) continue;
+      const HEdge& fd = edge(f);
+      const double via = d + fd.cost + ends(fd);
+      const Segment& first = fd.motion.segments().front();
+      for (const int e : in(fd.from)) {
+        const HEdge& ed = edge(e);
+        if (ed.status == EdgeStatus::Invalid || ed.to == goal) continue;
+        const double c = via + jointCost(ed.motion.segments().back(), first, w);
+        if (c < h[static_cast<std::size_t>(e)]) {
+          h[static_cast<std::size_t>(e)] = c;
+          open.emplace(c, e);
+        }
+      }
+    }
+    return h;
+  }
+
+  /// Cheapest route from `start` to `goal` over non-invalid edges, searched on
+  /// edges (the search state is the last edge driven) with A* on
+  /// `cost_to_go` (costToGo() of this graph or of one with fewer or cheaper
+  /// edges); nullopt when unreachable.
+  std::optional<std::vector<int>> cheapestRoute(int start, int goal, const CostWeights& w,
+                                                const std::vector<double>& cost_to_go) const {
     const std::size_t n = edges_.size();
     constexpr double kInf = std::numeric_limits<double>::infinity();
     std::vector<double> dist(n, kInf);
     std::vector<int> prev(n, -1);
     std::vector<char> closed(n, 0);
-    const Pose2& g = state(goal).pose;
-    const double per_m = costPerMetreLowerBound(w);
-    auto h = [&](int e) {
-      const Pose2& p = state(edge(e).to).pose;
-      return per_m * std::hypot(p.x - g.x, p.y - g.y);
-    };
+    auto h = [&](int e) { return cost_to_go[static_cast<std::size_t>(e)]; };
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
     // Starting and stopping are charged on the first and last edge.
@@ -70,6 +110,7 @@ class HGraph {
     for (const int e : out(start)) {
       if (edge(e).status == EdgeStatus::Invalid) continue;
       const double c = endCost(edge(e).motion.segments().front().gear, w) + edge(e).cost + ends(edge(e));
+      if (h(e) == kInf) continue;  // shown not to reach the goal
       dist[static_cast<std::size_t>(e)] = c;
       open.emplace(c + h(e), e);
     }
@@ -91,6 +132,7 @@ class HGraph {
         const double c =
             dist[static_cast<std::size_t>(e)] + jointCost(last, fd.motion.segments().front(), w) + fd.cost + ends(fd);
         // Ties go to the lower edge index: the result depends on the graph only.
+        if (h(f) == kInf) continue;
         if (c < dist[static_cast<std::size_t>(f)] ||
             (c == dist[static_cast<std::size_t>(f)] && prev[static_cast<std::size_t>(f)] > e)) {
           dist[static_cast<std::size_t>(f)] = c;
@@ -110,6 +152,7 @@ class HGraph {
   std::vector<HState> states_;
   std::vector<HEdge> edges_;
   std::vector<std::vector<int>> out_;
+  std::vector<std::vector<int>> in_;
 };
 
 double clearanceCost(const Path& p, const CostWeights& w, const CostWorld& cost) {
@@ -231,12 +274,17 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
   // Lazy search: check the crossovers of the cheapest route, drop the ones
   // that collide, cost the rest exactly (clearance), search again.
   std::optional<std::vector<int>> route;
+  // The heuristic, once: the graph gains no edges below, checks only drop
+  // edges or raise their costs.
+  const auto t_heuristic = Clock::now();
+  const std::vector<double> cost_to_go = g.costToGo(goal, w);
+  out.search_ms += msSince(t_heuristic);
   // Bounded in work (lazy iterations), the deadline only a safety stop; the
   // best input stands when either ends the search.
   while (!deadline.passed() && out.lazy_iterations < config.cprm.max_lazy_iterations) {
     const auto t_search = Clock::now();
     ++out.lazy_iterations;
-    route = g.cheapestRoute(start, goal, w);
+    route = g.cheapestRoute(start, goal, w, cost_to_go);
     out.search_ms += msSince(t_search);
     if (!route) break;  // cannot happen while the inputs are in the graph
     const auto t_check = Clock::now();
