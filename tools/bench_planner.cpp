@@ -79,6 +79,8 @@ int main(int argc, char** argv) {
   app.add_option("--crossovers", base.crossovers_per_path, "crossovers per state and path");
   app.add_option("--hybrid-rounds", base.hybrid_rounds, "hybridization rounds");
   app.add_option("--state-spacing", base.state_spacing_m, "hybridization state spacing, m");
+  app.add_option("--run-noise", base.run_cost_noise, "edge-cost noise of runs 1..k-1 on the shared roadmap");
+  app.add_flag("--shared-roadmap", base.shared_roadmap, "the k runs share one roadmap (edge-cost noise for diversity)");
   bool phase_timings = false;
   app.add_flag("--timings", phase_timings,
                "also print each case's median time per planner phase (ms, summed over runs)");

@@ -14,10 +14,26 @@ namespace hypark {
 namespace {
 
 /// The graph of one query plus the motions its non-roadmap edges stand for.
+/// The scale of each edge's cost in one query's search (CprmConfig::query_cost_noise).
+class SearchNoise {
+ public:
+  SearchNoise(double noise, std::uint64_t seed) : noise_(noise), seed_(seed) {}
+  /// `key` names the edge (a roadmap edge's index, or a query motion's).
+  double factor(std::uint64_t key) const {
+    if (noise_ <= 0.0) return 1.0;
+    return 1.0 + noise_ * Rng(seed_ ^ (0xD1B54A32D192ED03ull * (key + 1))).uniform(0.0, 1.0);
+  }
+
+ private:
+  double noise_;
+  std::uint64_t seed_;
+};
+
 class QueryGraph {
  public:
-  QueryGraph(const ApproximateRoadmap& rm, const CollisionWorld& world, const CostWeights& w, const CostWorld& cost)
-      : rm_(rm), world_(world), w_(w), cost_(cost), lanes_(withoutClearance(cost)) {
+  QueryGraph(const ApproximateRoadmap& rm, const CollisionWorld& world, const CostWeights& w, const CostWorld& cost,
+             SearchNoise noise)
+      : rm_(rm), world_(world), w_(w), cost_(cost), lanes_(withoutClearance(cost)), noise_(noise) {
     for (const Pose2& s : rm.states()) graph_.addVertex(s);
     for (int e = 0; e < static_cast<int>(rm.edges().size()); ++e) {
       const auto& ed = rm.edges()[static_cast<std::size_t>(e)];
@@ -32,6 +48,7 @@ class QueryGraph {
         const Path path = rm.edgePath(e);
         for (const Segment& sg : path.segments()) lb += worldPenalty(sg, w, lanes_);
       }
+      lb *= noise_.factor(static_cast<std::uint64_t>(e));
       graph_.addEdge({.from = ed.from, .to = ed.to, .entry = ed.gear, .exit = ed.gear, .cost = lb, .tag = e});
     }
   }
@@ -63,11 +80,17 @@ class QueryGraph {
                         .to = to,
                         .entry = segs.front().gear,
                         .exit = segs.back().gear,
-                        .cost = motionCost(path, w_, known ? cost_ : lanes_),
+                        .cost = motionCost(path, w_, known ? cost_ : lanes_) * noise_.factor(motionKey(extra_.size())),
                         .status = known ? MotionGraph::EdgeStatus::Valid : MotionGraph::EdgeStatus::Unknown,
                         .tag = -1 - static_cast<int>(extra_.size())};
     extra_.push_back(std::move(path));
     graph_.addEdge(e);
+  }
+
+  /// The search's scale of edge e's cost (its exact cost, once checked, is scaled alike).
+  double noiseFactor(int e) const {
+    const int tag = graph_.edge(e).tag;
+    return noise_.factor(tag >= 0 ? static_cast<std::uint64_t>(tag) : motionKey(static_cast<std::size_t>(-1 - tag)));
   }
 
   Path motion(int e) const {
@@ -89,6 +112,9 @@ class QueryGraph {
     return true;
   }
 
+  // Query motions are keyed apart from the roadmap's edges.
+  static std::uint64_t motionKey(std::size_t i) { return (1ull << 40) + i; }
+
   static constexpr double kProbeSpacing_m = 0.5;
   int start_{-1};
   int goal_{-1};
@@ -98,6 +124,7 @@ class QueryGraph {
   const CostWeights& w_;
   const CostWorld& cost_;
   CostWorld lanes_;  // the terms charged before a check: the live lanes (withoutClearance)
+  SearchNoise noise_;
   MotionGraph graph_;
   std::vector<Path> extra_;
 };
@@ -117,29 +144,27 @@ std::vector<Path> localMotions(const Pose2& a, const Pose2& b, double rmin) {
 
 }  // namespace
 
-CprmPlanner::CprmPlanner(const CollisionWorld& world, const CprmConfig& config) : world_(world), config_(config) {
-  const auto t0 = Clock::now();
-  Rng rng(config.seed);
-  control_ = ControlRoadmap::build(world, config, rng);
-  control_ms_ = msSince(t0);
-  approx_ = ApproximateRoadmap::build(control_, world);
-  build_ms_ = msSince(t0);
-}
+CprmPlanner::CprmPlanner(const CollisionWorld& world, const CprmConfig& config)
+    : CprmPlanner(world, config, std::make_shared<const CprmRoadmap>(CprmRoadmap::build(world, config))) {}
+
+CprmPlanner::CprmPlanner(const CollisionWorld& world, const CprmConfig& config,
+                         std::shared_ptr<const CprmRoadmap> roadmap)
+    : world_(world), config_(config), roadmap_(std::move(roadmap)) {}
 
 CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes,
                                const CostWorld& cost, Deadline deadline) const {
   CprmOutcome out;
-  out.stats.control_nodes = static_cast<int>(control_.nodes().size());
-  out.stats.control_edges = static_cast<int>(control_.edges().size());
+  const ControlRoadmap& control = roadmap_->control;
+  const ApproximateRoadmap& approx_ = roadmap_->approx;
+  out.stats.control_nodes = static_cast<int>(control.nodes().size());
+  out.stats.control_edges = static_cast<int>(control.edges().size());
   out.stats.nodes = static_cast<int>(approx_.states().size());
   out.stats.edges = static_cast<int>(approx_.edges().size());
-  out.timings.push_back({"control_roadmap", control_ms_});
-  out.timings.push_back({"approximate_roadmap", build_ms_ - control_ms_});
   const CostWeights& w = config_.weights;
   const double rmin = world_.car().minTurningRadius_m();
 
   auto t_connect = Clock::now();
-  QueryGraph qg(approx_, world_, w, cost);
+  QueryGraph qg(approx_, world_, w, cost, SearchNoise{config_.query_cost_noise, config_.query_seed});
   using Check = QueryGraph::Check;
   const int s = qg.addVertex(start);
   const int g = qg.addVertex(goal);
@@ -327,7 +352,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
         ++out.stats.edges_rejected;
         rejected = changed = true;
       } else {
-        const double exact = motionCost(m, w, cost);
+        const double exact = motionCost(m, w, cost) * qg.noiseFactor(e);
         changed = changed || exact > qg.graph().edge(e).cost + 1e-12;
         qg.graph().markValid(e, exact);
       }
@@ -348,9 +373,9 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
 }
 
 CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
-                     const QueryEscapes& escapes, const CostWorld& cost, Deadline deadline) {
+                     const QueryEscapes& escapes, const CostWorld& cost, Deadline deadline,
+                     const RoadmapRounds* rounds) {
   CprmOutcome total;
-  CprmConfig round_config = config;
   long motions = 0;  // the work so far: directed motions of every roadmap built
   // A tight start or goal whose escape search found no way out: no denser
   // roadmap reaches it (a smaller collision margin may; the caller decides).
@@ -366,7 +391,16 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
                      " before roadmap " + std::to_string(round + 1);
       break;
     }
-    const CprmPlanner planner(world, round_config);
+    const CprmConfig round_config = roadmapRoundConfig(config, round);
+    bool built = true;
+    std::shared_ptr<const CprmRoadmap> roadmap =
+        rounds ? rounds->round(round, &built)
+               : std::make_shared<const CprmRoadmap>(CprmRoadmap::build(world, round_config));
+    if (built) {  // a shared roadmap's time is counted once, by the run that built it
+      addTiming(total.timings, "control_roadmap", roadmap->control_ms);
+      addTiming(total.timings, "approximate_roadmap", roadmap->build_ms - roadmap->control_ms);
+    }
+    const CprmPlanner planner(world, round_config, std::move(roadmap));
     CprmOutcome out = planner.query(start, goal, escapes, cost, deadline);
     for (const PhaseTiming& t : out.timings) addTiming(total.timings, t.phase, t.ms);
     const RoadmapStats before = total.stats;
@@ -398,11 +432,6 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
                      " edges rejected by the full-footprint check)";
       break;
     }
-    round_config.control_nodes_per_100m2 *= 2.0;
-    round_config.max_control_nodes *= 2;
-    round_config.narrow_passage_share = config.grown_narrow_passage_share;
-    // A distinct, still seed-determined sample stream for the next roadmap.
-    round_config.seed = Rng(round_config.seed ^ 0xA5A5A5A5DEADBEEFull).next();
   }
   return total;
 }

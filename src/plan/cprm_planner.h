@@ -7,6 +7,7 @@
 #include "plan/approximate_roadmap.h"
 #include "plan/control_roadmap.h"
 #include "plan/cost_world.h"
+#include "plan/cprm_roadmap.h"
 #include "plan/plan_clock.h"
 #include "plan/plan_result.h"
 #include "plan/planner_config.h"
@@ -38,7 +39,10 @@ struct CprmOutcome {
 /// the exact pathCost() of the route.
 class CprmPlanner {
  public:
+  /// Builds its own roadmap from `config`.
   CprmPlanner(const CollisionWorld& world, const CprmConfig& config);
+  /// Queries `roadmap` (built for this world); `config` gives the query's settings.
+  CprmPlanner(const CollisionWorld& world, const CprmConfig& config, std::shared_ptr<const CprmRoadmap> roadmap);
 
   /// Plans from `start` to `goal`. Start and goal connect to nearby roadmap
   /// states through line–arc–line (either gear) or, where that is infeasible,
@@ -49,17 +53,14 @@ class CprmPlanner {
   CprmOutcome query(const Pose2& start, const Pose2& goal, const QueryEscapes& escapes, const CostWorld& cost,
                     Deadline deadline) const;
 
-  const ControlRoadmap& controlRoadmap() const { return control_; }
-  const ApproximateRoadmap& approximateRoadmap() const { return approx_; }
-  double buildMs() const { return build_ms_; }
+  const ControlRoadmap& controlRoadmap() const { return roadmap_->control; }
+  const ApproximateRoadmap& approximateRoadmap() const { return roadmap_->approx; }
+  double buildMs() const { return roadmap_->build_ms; }
 
  private:
   const CollisionWorld& world_;
   CprmConfig config_;
-  ControlRoadmap control_;
-  ApproximateRoadmap approx_;
-  double control_ms_{0.0};
-  double build_ms_{0.0};
+  std::shared_ptr<const CprmRoadmap> roadmap_;
 };
 
 /// One seeded C-PRM run: builds a roadmap and queries it; when the roadmap
@@ -69,8 +70,11 @@ class CprmPlanner {
 /// budget_exhausted, naming the budget. It ends no_path, not growing
 /// further, when a tight start or goal has no way out at this margin. The
 /// deadline is only a safety stop (and cancellation). Timings and statistics
-/// add up over the rounds.
+/// add up over the rounds. The roadmaps come from `rounds` when given (shared
+/// with other runs of the query; they were made from this config's
+/// sampling settings or from another run's), else each is built here.
 CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, const Pose2& start, const Pose2& goal,
-                     const QueryEscapes& escapes, const CostWorld& cost, Deadline deadline);
+                     const QueryEscapes& escapes, const CostWorld& cost, Deadline deadline,
+                     const RoadmapRounds* rounds = nullptr);
 
 }  // namespace hypark

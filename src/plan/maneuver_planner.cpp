@@ -69,16 +69,28 @@ std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridCo
   EscapeConfig escape_config{.max_moves = config.cprm.escape_depth};
   escape_config.min_move_m = std::max(escape_config.min_move_m, config.cprm.min_stroke_m);
   const QueryEscapes escapes(world, start, goal, escape_config, deadline);
+  // A roadmap per run (Berger et al.); or, shared, one for all k runs
+  // (built by whichever asks first, the same whichever it is), each run but
+  // the first searching it with its own edge-cost noise.
+  const RoadmapRounds shared(world, config.cprm);
   std::atomic<int> next{0};
   auto work = [&]() {
     for (int i = next++; i < k; i = next++) {
       CprmConfig c = config.cprm;
-      c.seed = runSeed(config.cprm.seed, i);
+      if (config.shared_roadmap) {
+        if (i > 0) {
+          c.query_seed = runSeed(config.cprm.seed, i);
+          c.query_cost_noise = config.run_cost_noise;
+        }
+      } else {
+        c.seed = runSeed(config.cprm.seed, i);
+      }
       // Only run 0 grows its roadmap when the first one holds no route: the
       // denser rounds cost several times a run, and hybridization needs just
       // one solved input (run 0 is the k = 1 plan), not six.
       if (i > 0) c.roadmap_rounds = 1;
-      runs[static_cast<std::size_t>(i)] = planCprm(world, c, start, goal, escapes, cost, deadline);
+      runs[static_cast<std::size_t>(i)] =
+          planCprm(world, c, start, goal, escapes, cost, deadline, config.shared_roadmap ? &shared : nullptr);
     }
   };
   const int threads = std::clamp(config.threads, 1, k);

@@ -52,6 +52,12 @@ struct CprmConfig {
   double tight_clearance_m{0.5};
   /// Most moves of the escape search out of a tight start or goal.
   int escape_depth{24};
+  /// Query diversity on a shared roadmap: each edge's cost in the search is
+  /// scaled by 1 + noise · u, u uniform in [0, 1) drawn per edge from
+  /// `query_seed`, so runs that share one roadmap find different routes
+  /// (0: the plain cheapest route). Reported costs are never scaled.
+  double query_cost_noise{0.0};
+  std::uint64_t query_seed{0};
   /// Strokes (runs in one gear) shorter than this are not driven (0: any);
   /// a plan that cannot avoid one is refused, saying so.
   double min_stroke_m{0.0};
@@ -73,6 +79,13 @@ struct HybridConfig {
   int crossovers_per_path{3};
   /// Hybridization rounds: each adds the last hybrid to the inputs.
   int hybrid_rounds{1};
+  /// true: the k runs query one roadmap (built once), each but run 0 with
+  /// edge-cost noise run_cost_noise (CprmConfig::query_cost_noise). Off by
+  /// default: measured on TPCAP 1-10 and the large lots (3 seeds), the
+  /// hybrid of k roadmaps of their own (Berger et al.) cost 2-6 % less on a
+  /// third of the problems, the shared one saving a third of the time.
+  bool shared_roadmap{false};
+  double run_cost_noise{0.5};
   CprmConfig cprm;
 };
 

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <vector>
+
+#include "plan/random.h"
+
 namespace hypark {
 namespace {
 
@@ -48,6 +53,75 @@ TEST(MotionGraph, InvalidEdgesAreSkipped) {
   const int e = g.addEdge({.from = a, .to = b, .entry = Gear::Forward, .exit = Gear::Forward, .cost = 5.0});
   g.markInvalid(e);
   EXPECT_FALSE(g.shortestRoute(a, b, {.cusp = 1.0, .heuristic_per_m = 1.0}));
+}
+
+// A small random gear graph: both gears, cusps, dead ends.
+MotionGraph randomGraph(std::uint64_t seed, int vertices, int edges) {
+  MotionGraph g;
+  Rng rng(seed);
+  for (int v = 0; v < vertices; ++v) g.addVertex({rng.uniform(0, 20), rng.uniform(0, 20), 0});
+  for (int e = 0; e < edges; ++e) {
+    const int from = static_cast<int>(rng.uniform(0, vertices)), to = static_cast<int>(rng.uniform(0, vertices));
+    if (from == to) continue;
+    const Gear entry = rng.uniform(0, 1) < 0.5 ? Gear::Forward : Gear::Reverse;
+    const Gear exit = rng.uniform(0, 1) < 0.8 ? entry : (entry == Gear::Forward ? Gear::Reverse : Gear::Forward);
+    g.addEdge({.from = from, .to = to, .entry = entry, .exit = exit, .cost = rng.uniform(0.5, 5.0)});
+  }
+  return g;
+}
+
+TEST(MotionGraph, CostToGoIsTheCheapestRouteFromEveryVertex) {
+  const MotionGraph::GearCosts costs{.cusp = 3.0,
+                                     .start_forward = 0.5,
+                                     .start_reverse = 0.7,
+                                     .end_forward = 0.4,
+                                     .end_reverse = 0.6,
+                                     .heuristic_per_m = 0.0};
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const MotionGraph g = randomGraph(seed, 40, 160);
+    const int goal = 0;
+    const std::vector<double> h = g.costToGo(goal, costs);
+    for (int v = 1; v < g.vertexCount(); ++v) {
+      // From v without a previous gear the search pays the start term: the
+      // cheapest of the two cost-to-go values plus the first edge's start is
+      // what it finds, never less than min(h_F, h_R).
+      const auto r = g.shortestRoute(v, goal, costs);
+      const double best = std::min(h[2 * v], h[2 * v + 1]);
+      if (!r) {
+        EXPECT_EQ(best, std::numeric_limits<double>::infinity()) << seed << " " << v;
+        continue;
+      }
+      EXPECT_LE(best, r->cost + 1e-9) << seed << " " << v;
+      EXPECT_GE(best + std::max(costs.start_forward, costs.start_reverse), r->cost - 1e-9) << seed << " " << v;
+    }
+  }
+}
+
+TEST(MotionGraph, TheCostToGoHeuristicFindsTheSameCostAfterEdgesFailOrRise) {
+  const MotionGraph::GearCosts costs{.cusp = 3.0,
+                                     .start_forward = 0.5,
+                                     .start_reverse = 0.7,
+                                     .end_forward = 0.4,
+                                     .end_reverse = 0.6,
+                                     .heuristic_per_m = 0.0};
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    MotionGraph g = randomGraph(seed, 60, 300);
+    const std::vector<double> h = g.costToGo(0, costs);  // computed once, as the lazy query does
+    Rng rng(seed + 50);
+    // As the lazy checks do: some edges fail, others turn out dearer.
+    for (int round = 0; round < 20; ++round) {
+      const int start = 1 + static_cast<int>(rng.uniform(0, g.vertexCount() - 1));
+      const auto plain = g.shortestRoute(start, 0, costs);
+      const auto guided = g.shortestRoute(start, 0, costs, &h);
+      ASSERT_EQ(plain.has_value(), guided.has_value()) << seed << " " << round;
+      if (plain) EXPECT_NEAR(plain->cost, guided->cost, 1e-9) << seed << " " << round;
+      const int e = static_cast<int>(rng.uniform(0, g.edgeCount()));
+      if (rng.uniform(0, 1) < 0.5)
+        g.markInvalid(e);
+      else
+        g.markValid(e, g.edge(e).cost * rng.uniform(1.0, 3.0));
+    }
+  }
 }
 
 }  // namespace
