@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "cli/planner_flags.h"
 #include "core/polygon.h"
@@ -12,6 +11,7 @@
 #include "io/input_error.h"
 #include "io/log_writer.h"
 #include "io/output_file.h"
+#include "io/plan_report.h"
 #include "io/problem_reader.h"
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
@@ -56,60 +56,6 @@ PlanProblem loadProblem(const PlanOptions& o, std::string& note) {
   return p;
 }
 
-nlohmann::json outcomeJson(const PlanResult& r, const HybridConfig& cfg) {
-  nlohmann::json j;
-  j["solved"] = r.solved();
-  j["status"] = toString(r.status);
-  j["reason"] = r.reason;
-  j["plan_ms"] = r.plan_ms;
-  j["length_m"] = r.metrics.length_m;
-  j["cusps"] = r.metrics.cusps;
-  j["reverse_length_m"] = r.metrics.reverse_length_m;
-  // JSON has no infinity: nothing measured (no path) is reported as null.
-  j["min_clearance_m"] =
-      std::isfinite(r.metrics.min_clearance_m) ? nlohmann::json(r.metrics.min_clearance_m) : nlohmann::json(nullptr);
-  j["max_curvature"] = r.metrics.max_abs_curvature;
-  j["smoothness"] = r.metrics.smoothness;
-  j["duration_s"] = r.metrics.duration_s;
-  j["min_stroke_m"] = r.metrics.min_stroke_m;
-  j["live_lane_intrusion_m"] = r.metrics.live_lane_intrusion_m;
-  j["cost"] = r.cost;
-  j["collision_margin_m"] = r.collision_margin_m;
-  j["seed"] = cfg.cprm.seed;
-  j["k"] = cfg.k;
-  if (!r.input_paths.empty()) {
-    nlohmann::json lengths = nlohmann::json::array(), cusps = nlohmann::json::array();
-    for (const PathMetrics& m : r.input_metrics) {
-      lengths.push_back(m.length_m);
-      cusps.push_back(m.cusps);
-    }
-    j["input_lengths_m"] = lengths;
-    j["input_cusps"] = cusps;
-    j["best_input_cost"] = *std::min_element(r.input_costs.begin(), r.input_costs.end());
-    j["hybrid_cost"] = r.cost;
-    j["shortcut"] = {{"cost_before", r.shortcut.cost_before},
-                     {"improvements", r.shortcut.improvements},
-                     {"candidates", r.shortcut.candidates},
-                     {"checks", r.shortcut.checks}};
-    j["hybrid"] = {{"states", r.hybrid.states},
-                   {"edges", r.hybrid.edges},
-                   {"crossovers_checked", r.hybrid.crossovers_checked},
-                   {"crossovers_rejected", r.hybrid.crossovers_rejected},
-                   {"lazy_iterations", r.hybrid.lazy_iterations}};
-  }
-  nlohmann::json timings = nlohmann::json::object();
-  for (const PhaseTiming& t : r.timings) timings[t.phase] = t.ms;
-  j["timings_ms"] = timings;
-  j["roadmap"] = {{"control_nodes", r.roadmap.control_nodes},
-                  {"control_edges", r.roadmap.control_edges},
-                  {"states", r.roadmap.nodes},
-                  {"edges", r.roadmap.edges},
-                  {"lazy_iterations", r.roadmap.lazy_iterations},
-                  {"edges_checked", r.roadmap.edges_checked},
-                  {"edges_rejected", r.roadmap.edges_rejected}};
-  return j;
-}
-
 }  // namespace
 
 int runPlanCommand(const PlanOptions& o, const std::vector<std::string>& command_line) {
@@ -150,15 +96,9 @@ int runPlanCommand(const PlanOptions& o, const std::vector<std::string>& command
     return kExitOutputError;
   }
   if (o.json) {
-    std::cout << outcomeJson(result, cfg).dump() << std::endl;
+    std::cout << planJsonLine(result, cfg) << std::endl;
   } else {
-    std::cout << problem.name << ": " << toString(result.status);
-    if (result.solved())
-      std::cout << ", length " << result.metrics.length_m << " m, " << result.metrics.cusps << " cusps, "
-                << result.plan_ms << " ms";
-    else
-      std::cout << " (" << result.reason << ")";
-    std::cout << "\n";
+    std::cout << planSummaryLine(problem.name, result) << "\n";
     if (log) std::cout << "log: " << o.log_file << "\n";
     if (!o.svg_file.empty()) std::cout << "svg: " << o.svg_file << "\n";
   }

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "core/number_format.h"
 #include "core/polygon.h"
@@ -196,9 +197,13 @@ PlanProblem readProblemFile(const std::string& path, DroppedVertices* dropped) {
     throw InputError(path + ": " + e.what());
   }
   if (p.name.empty()) p.name = std::filesystem::path(path).stem().string();
+  return completedProblem(std::move(p), msg.world().has_bounds(), path, dropped);
+}
+
+PlanProblem completedProblem(PlanProblem p, bool has_bounds, const std::string& source, DroppedVertices* dropped) {
   if (finitePose(p.start)) p.start.theta = normalizeAngle(p.start.theta);
   if (finitePose(p.goal)) p.goal.theta = normalizeAngle(p.goal.theta);
-  if (!msg.world().has_bounds()) p.world.bounds = defaultBounds(p);
+  if (!has_bounds) p.world.bounds = defaultBounds(p);
   DroppedVertices repeats;
   for (Obstacle& o : p.world.obstacles) {
     // A shape with a non-finite point stays as written, so that the error
@@ -208,7 +213,7 @@ PlanProblem readProblemFile(const std::string& path, DroppedVertices* dropped) {
     if (finite)
       repeats.add(dropRepeatedVertices(o.points, o.kind == ObstacleKind::Wall ? Closure::Open : Closure::Closed));
   }
-  validateProblem(p, path);
+  validateProblem(p, source);
   if (dropped) *dropped = repeats;
   return p;
 }

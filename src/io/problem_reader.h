@@ -23,6 +23,15 @@ namespace hypark {
 /// reports per file (droppedVerticesNote); the reader prints nothing.
 PlanProblem readProblemFile(const std::string& path, DroppedVertices* dropped = nullptr);
 
+/// What readProblemFile does to a request once it is parsed, for one built
+/// in code (the Python module): start and goal headings normalised to
+/// (-π, π], the default bounds when `has_bounds` is false, repeated vertices
+/// dropped (counted into `dropped` when given), then validateProblem with
+/// `source` naming the request in its messages. So a request refused as a
+/// file is refused from code too, with the same message after "SOURCE: ".
+PlanProblem completedProblem(PlanProblem problem, bool has_bounds, const std::string& source,
+                             DroppedVertices* dropped = nullptr);
+
 /// Writes `problem` as a text-format PlanRequest that readProblemFile reads
 /// back exactly (doubles are printed with enough digits to round-trip).
 /// Throws InputError "cannot write problem file FILE: <reason>".
