@@ -201,3 +201,5 @@ set_tests_properties(python_log_reader PROPERTIES ENVIRONMENT
 include(${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz.cmake)
 # The side-by-side benchmark against OMPL: built only when Debian's libompl-dev is installed.
 include(${CMAKE_SOURCE_DIR}/tools/ompl_bench/ompl_bench.cmake)
+# The Python module hypark (pybind11) and its tests (tests/python/*_test.py).
+include(${CMAKE_SOURCE_DIR}/src/python/python_module.cmake)
