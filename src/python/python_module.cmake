@@ -16,7 +16,8 @@ foreach(lib hypark_core hypark_collision hypark_plan hypark_problems hypark_scen
 endforeach()
 
 file(GLOB HYPARK_PYTHON_SRCS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/python/*.cpp)
-pybind11_add_module(hypark_python MODULE ${HYPARK_PYTHON_SRCS})
+# NO_EXTRAS: no link-time optimisation (the layers are not built for it; it only makes the link slow).
+pybind11_add_module(hypark_python MODULE NO_EXTRAS ${HYPARK_PYTHON_SRCS})
 set_target_properties(hypark_python PROPERTIES OUTPUT_NAME _hypark
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(hypark_python PRIVATE hypark_io hypark_problems)

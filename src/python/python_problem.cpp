@@ -6,6 +6,7 @@
 
 #include "io/input_error.h"
 #include "io/problem_reader.h"
+#include "python/python_numbers.h"
 
 namespace py = pybind11;
 
@@ -20,10 +21,9 @@ namespace {
 }
 
 double number(const py::handle& v, const std::string& source, const std::string& field) {
-  // A bool is an int in Python, but True as a coordinate is a mistake.
-  if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
+  if (!isRealNumber(v))
     refuse(source, field, "must be a number, got " + std::string(py::str(py::type::of(v).attr("__name__"))));
-  return v.cast<double>();
+  return py::float_(py::reinterpret_borrow<py::object>(v));
 }
 
 Pose2 pose(const py::object& v, const std::string& source, const std::string& field) {

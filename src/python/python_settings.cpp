@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "io/input_error.h"
+#include "python/python_numbers.h"
 #include "scenario/planner_setting_fields.h"
 
 namespace py = pybind11;
@@ -23,18 +24,18 @@ std::string typeName(const py::handle& v) { return py::str(py::type::of(v).attr(
 
 template <typename T>
 T settingValue(const py::handle& v, const std::string& name) {
-  // bool is an int to Python; k=True is a mistake, not 1.
-  const bool is_bool = py::isinstance<py::bool_>(v);
   if constexpr (std::is_same_v<T, int>) {
-    if (is_bool || !py::isinstance<py::int_>(v))
+    if (!isWholeNumber(v))
       throw InputError(name + " must be a whole number, got " + typeName(v) + " " + std::string(py::repr(v)));
-    const long long n = v.cast<long long>();
+    const py::int_ n(py::reinterpret_borrow<py::object>(v));
     // Out of int's range is out of every whole-number setting's range too.
-    return static_cast<int>(std::clamp<long long>(n, -1000000, 1000000));
+    if (n < py::int_(-1000000)) return -1000000;
+    if (n > py::int_(1000000)) return 1000000;
+    return n.cast<int>();
   } else if constexpr (std::is_same_v<T, double>) {
-    if (is_bool || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
+    if (!isRealNumber(v))
       throw InputError(name + " must be a number, got " + typeName(v) + " " + std::string(py::repr(v)));
-    return v.cast<double>();
+    return py::float_(py::reinterpret_borrow<py::object>(v));
   } else {
     if (!py::isinstance<py::str>(v))
       throw InputError(name + " must be a string, got " + typeName(v) + " " + std::string(py::repr(v)));
@@ -76,13 +77,13 @@ PlannerSettings plannerSettingsFromPython(const py::dict& settings) {
 }
 
 std::uint64_t seedFromPython(const py::object& seed) {
-  if (py::isinstance<py::bool_>(seed) || !py::isinstance<py::int_>(seed))
+  if (!isWholeNumber(seed))
     throw InputError("seed must be a whole number, got " + typeName(seed) + " " + std::string(py::repr(seed)));
-  const py::int_ n = seed.cast<py::int_>();
+  const py::int_ n(seed);
   if (n < py::int_(0) || n > py::int_(std::numeric_limits<std::uint64_t>::max()))
     throw InputError("seed must be in 0.." + std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got " +
                      std::string(py::str(seed)));
-  return seed.cast<std::uint64_t>();
+  return n.cast<std::uint64_t>();
 }
 
 }  // namespace hypark::python

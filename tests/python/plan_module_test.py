@@ -5,13 +5,17 @@ import json
 import math
 import os
 import shutil
+import signal
+import subprocess
+import sys
 import tempfile
+import time
 import unittest
 import warnings
 
 import numpy as np
 
-from hypark_python_env import hypark, tpcap_case
+from hypark_python_env import TOOLS, env, hypark, tpcap_case
 
 import hypark as hp  # noqa: E402  (tools/hypark; hypark_python_env puts tools/ on the path)
 
@@ -105,6 +109,14 @@ class PlanFromEveryRequestTest(unittest.TestCase):
     def test_example(self):
         plan = hp.plan(example="parallel", k=2)
         self.check_path(plan, hp.example("parallel"))
+        # numpy scalars are numbers as Python's are (an integer dtype too); the plan is the same.
+        again = hp.plan(example="parallel", k=np.int64(2), seed=np.uint8(1), w_cusp=None)
+        self.assertEqual(without_wall_clock(again.json), without_wall_clock(plan.json))
+
+    def test_numpy_integer_poses(self):
+        problem = slot_problem(start=np.array([0, 0, 0]), bounds=np.array([-6, -6, 24, 10]))
+        self.assertEqual(problem.start, (0.0, 0.0, 0.0))
+        self.assertEqual(problem.bounds, (-6.0, -6.0, 24.0, 10.0))
 
     def test_trajectory_is_timed_at_the_step(self):
         plan = hp.plan(example="reverse-in", k=2)
@@ -255,6 +267,24 @@ class RefusedAsTheCommandLineRefusesTest(unittest.TestCase):
                                         bounds=problem.bounds, name="Case98"), k=1)
         self.assertEqual([str(w.message) for w in caught], ["Case98: 1 repeated vertex dropped in 1 polygon"])
         self.assertTrue(plan.solved)
+
+
+class InterruptTest(unittest.TestCase):
+    def test_ctrl_c_stops_a_plan(self):
+        # 64 C-PRM runs on one thread: many seconds of planning, stopped after 1.5 s.
+        code = ("import sys; sys.path.insert(0, %r)\nimport hypark\nprint('planning', flush=True)\n"
+                "hypark.plan(tpcap=%r, k=64, threads=1)\nprint('finished', flush=True)\n" % (TOOLS, tpcap_case(3)))
+        p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                             env=env())
+        self.assertEqual(p.stdout.readline().strip(), "planning")
+        time.sleep(1.5)
+        sent = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=120)
+        self.assertLess(time.monotonic() - sent, 10.0)
+        self.assertNotIn("finished", out)
+        self.assertIn("KeyboardInterrupt", err)
+        self.assertNotEqual(p.returncode, 0)
 
 
 if __name__ == "__main__":
