@@ -5,7 +5,7 @@ set -euo pipefail
 
 HYPARK_PACKAGES=(cmake make g++ pkg-config sumo libeigen3-dev libfcl-dev libprotobuf-dev protobuf-compiler
                  libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev python3-protobuf
-                 python3-dev pybind11-dev python3-numpy python3-pandas
+                 python3-dev pybind11-dev python3-numpy python3-pandas  # the Python module (sumo ships traci)
                  librsvg2-bin)  # rsvg-convert: hypark render --png
 
 # Not needed by hypark itself: the peer tools/ompl_bench measures against
