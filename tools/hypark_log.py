@@ -1,8 +1,12 @@
 """Reads hypark logs (`hypark plan --log`, `hypark run --log`) from Python.
 
-A log is a stream of hypark.pb.LogRecord messages (proto/hypark.proto), each
-preceded by its size as a varint. The first record is a header; a run log
-then holds take_over, world, plan, trajectory, step records and an outcome.
+A log is a stream of hypark.pb.LogRecord messages (proto/hypark.proto). In
+format version 2 each run starts with the magic b"HYPKLOG2" and each record is
+its size as a varint, the CRC-32 of the size bytes, the record's bytes and
+their CRC-32 (both CRCs 4 bytes, little-endian; zlib.crc32). Version 1 logs
+(no magic, each record only preceded by its size) still read. The first record
+is a header; a run log then holds take_over, world, plan, trajectory, step
+records and an outcome.
 The bindings are generated at build time into build/generated/python (or the
 folder named by $HYPARK_PROTO_PY); Debian's python3-protobuf runs them.
 
@@ -11,6 +15,7 @@ folder named by $HYPARK_PROTO_PY); Debian's python3-protobuf runs them.
     for record in log.records:
         if record.HasField("step"): print(record.step.t_s, record.step.reported.x)
     for record in iter_records("out/garage.log"): ...   # the same, one at a time
+    write_log("edited.log", log.records)   # edited records, with valid checksums
 
 tools/log_to_lists.py turns a log into plain lists and dicts.
 """
@@ -18,6 +23,7 @@ tools/log_to_lists.py turns a log into plain lists and dicts.
 import os
 import sys
 import warnings
+import zlib
 from dataclasses import dataclass, field
 from typing import Iterator, List
 
@@ -30,7 +36,10 @@ except ImportError as e:  # pragma: no cover - a setup problem, not a log proble
                       "(they land in build/generated/python) or set HYPARK_PROTO_PY, and run Debian's "
                       "/usr/bin/python3 (package python3-protobuf)" % e) from None
 
-FORMAT_VERSION = 1  # the newest log layout this reader understands (kLogFormatVersion)
+FORMAT_VERSION = 2  # the newest log layout this reader understands (kLogFormatVersion)
+MAGIC_STEM = b"HYPKLOG"  # + one digit, the framing version (log_framing.h)
+MAGIC = MAGIC_STEM + b"2"
+_CRC_BYTES = 4
 MAX_RECORD_BYTES = 64 << 20  # a larger size prefix is corruption (kMaxLogRecordBytes)
 _MAX_VARINT_BYTES = 5  # sizes are written as uint32 varints
 
@@ -49,6 +58,7 @@ class TruncatedLogWarning(UserWarning):
 @dataclass
 class Log:
     records: List["hypark_pb2.LogRecord"] = field(default_factory=list)
+    offsets: List[int] = field(default_factory=list)  # byte offset of each record (of its size prefix)
     truncated_tail: bool = False  # the file ends inside its last record, which is dropped
     warning: str = ""             # says where, empty unless truncated_tail
 
@@ -83,46 +93,138 @@ class _Corrupt(Exception):
     pass
 
 
+def _crc(data: bytes) -> int:
+    return zlib.crc32(data) & 0xFFFFFFFF
+
+
+def _stored_crc(data: bytes, pos: int) -> int:
+    return int.from_bytes(data[pos:pos + _CRC_BYTES], "little")
+
+
 def _scan(data: bytes, path: str, state: dict) -> Iterator["hypark_pb2.LogRecord"]:
-    """Yields the complete records of `data`; a cut-off tail sets state["warning"]."""
+    """Yields the complete records of `data`; a cut-off tail sets state["warning"],
+    state["offsets"] gets each record's offset."""
     if not data:
         raise LogError("%s: log is empty" % path)
+    offsets = state.setdefault("offsets", [])
     pos, count = 0, 0
+    framing = 1  # until a magic says otherwise: version-1 logs have none
+    after_magic = False
+
+    def corrupt(at, why):
+        return LogError("%s: corrupt record at byte %d (%s)" % (path, at, why))
+
+    def truncated(at, inside):
+        if count == 0:
+            raise LogError("%s: no complete record (the file ends at byte %d inside the first one)"
+                           % (path, len(data)))
+        state["warning"] = ("%s: last record at byte %d is truncated (file ends at byte %d inside its %s); "
+                            "it was skipped" % (path, at, len(data), inside))
+
     while pos < len(data):
         start = pos
+        rest = data[pos:pos + len(MAGIC)]
+        if len(rest) < len(MAGIC) and MAGIC.startswith(rest):
+            truncated(start, "magic")
+            return
+        if rest.startswith(MAGIC_STEM):
+            digit = rest[len(MAGIC_STEM):]
+            if b"2" < digit <= b"9":
+                raise LogError("%s: log format version %d is newer than this reader supports (%d)"
+                               % (path, int(digit), FORMAT_VERSION))
+            if digit != b"2":
+                raise corrupt(start, "unknown magic %r" % rest)
+            framing, after_magic = 2, True
+            pos += len(MAGIC)
+            continue
         try:
             got = _size_prefix(data, pos)
         except _Corrupt as e:
-            raise LogError("%s: corrupt record at byte %d (%s)" % (path, start, e)) from None
-        if got is not None and got[0] > MAX_RECORD_BYTES:
-            raise LogError("%s: corrupt record at byte %d (size %d exceeds %d bytes)"
-                           % (path, start, got[0], MAX_RECORD_BYTES))
-        if got is None or pos + got[1] + got[0] > len(data):
-            if count == 0:
-                raise LogError("%s: no complete record (the file ends at byte %d inside the first one)"
-                               % (path, len(data)))
-            state["warning"] = ("%s: last record at byte %d is truncated (file ends at byte %d inside its %s); "
-                                "it was skipped" % (path, start, len(data), "size" if got is None else "data"))
+            raise corrupt(start, str(e)) from None
+        if got is None:
+            truncated(start, "size")
             return
         size, used = got
+        body = pos + used
+        if framing == 2:
+            if body + _CRC_BYTES > len(data):
+                truncated(start, "size")
+                return
+            stored, computed = _stored_crc(data, body), _crc(data[pos:body])
+            if stored != computed:
+                raise corrupt(start, "the CRC-32 of its size is 0x%08x, the log has 0x%08x" % (computed, stored))
+            body += _CRC_BYTES
+        if size > MAX_RECORD_BYTES:
+            raise corrupt(start, "size %d exceeds %d bytes" % (size, MAX_RECORD_BYTES))
+        end = body + size + (_CRC_BYTES if framing == 2 else 0)
+        if end > len(data):
+            truncated(start, "data")
+            return
+        if framing == 2:
+            stored, computed = _stored_crc(data, body + size), _crc(data[body:body + size])
+            if stored != computed:
+                raise corrupt(start, "the CRC-32 of its %d bytes is 0x%08x, the log has 0x%08x"
+                              % (size, computed, stored))
         record = hypark_pb2.LogRecord()
         try:
-            record.ParseFromString(data[pos + used:pos + used + size])
+            record.ParseFromString(data[body:body + size])
         except Exception as e:  # protobuf raises DecodeError and friends
-            raise LogError("%s: corrupt record at byte %d (bytes do not parse as a LogRecord: %s)"
-                           % (path, start, e)) from None
+            raise corrupt(start, "bytes do not parse as a LogRecord: %s" % e) from None
         kind = record.WhichOneof("record")
         if kind is None:
-            raise LogError("%s: corrupt record at byte %d (no record kind set)" % (path, start))
+            raise corrupt(start, "no record kind set")
         if count == 0 and kind != "header":
             raise LogError("%s: not a hypark log (the first record is not a header)" % path)
+        if after_magic and kind != "header":
+            raise corrupt(start, "the record after the magic is not a header")
         # Checked on every header: logs of several runs may be concatenated.
-        if kind == "header" and record.header.format_version > FORMAT_VERSION:
-            raise LogError("%s: log format version %d is newer than this reader supports (%d)"
-                           % (path, record.header.format_version, FORMAT_VERSION))
+        if kind == "header":
+            version = record.header.format_version
+            if version > FORMAT_VERSION:
+                raise LogError("%s: log format version %d is newer than this reader supports (%d)"
+                               % (path, version, FORMAT_VERSION))
+            if (framing == 2) != (version >= 2):
+                raise corrupt(start, "a format version %d header in version %d framing" % (version, framing))
+        after_magic = False
+        offsets.append(start)
         yield record
         count += 1
-        pos += used + size
+        pos = end
+    if count == 0:  # a magic and nothing after it
+        raise LogError("%s: no complete record (the file ends at byte %d before the first one)" % (path, len(data)))
+
+
+def frame_record(record_bytes: bytes) -> bytes:
+    """One serialized record in version-2 framing: size, its CRC-32, the bytes, their CRC-32."""
+    size, prefix = len(record_bytes), bytearray()
+    while True:
+        byte = size & 0x7F
+        size >>= 7
+        prefix.append(byte | (0x80 if size else 0))
+        if not size:
+            break
+    prefix = bytes(prefix)
+    return (prefix + _crc(prefix).to_bytes(_CRC_BYTES, "little") + record_bytes
+            + _crc(record_bytes).to_bytes(_CRC_BYTES, "little"))
+
+
+def write_log(path: str, records) -> None:
+    """Writes LogRecords (a header first) as a version-2 log that hypark reads,
+    e.g. records of read_log edited. The header's format_version is set to 2.
+    Written beside `path` and renamed onto it, so a failed write keeps an earlier file."""
+    records = list(records)
+    if not records or records[0].WhichOneof("record") != "header":
+        raise ValueError("write_log: the first record must be a header")
+    out = bytearray(MAGIC)
+    for r in records:
+        if r.WhichOneof("record") == "header" and r.header.format_version != FORMAT_VERSION:
+            r = type(r).FromString(r.SerializeToString())
+            r.header.format_version = FORMAT_VERSION
+        out += frame_record(r.SerializeToString())
+    tmp = path + ".partial"
+    with open(tmp, "wb") as f:
+        f.write(out)
+    os.replace(tmp, path)
 
 
 def _read(path: str) -> bytes:
@@ -135,8 +237,9 @@ def _read(path: str) -> bytes:
 
 def iter_records(path: str) -> Iterator["hypark_pb2.LogRecord"]:
     """Yields every complete record of the log at `path` in file order. A cut-off
-    last record is skipped with a TruncatedLogWarning; corruption raises LogError
-    (with the byte offset of the bad record's size prefix)."""
+    last record is skipped with a TruncatedLogWarning; corruption (a CRC-32 that
+    does not match, bytes that do not parse) raises LogError with the byte
+    offset of the bad record's size prefix."""
     state = {}
     yield from _scan(_read(path), path, state)
     if state.get("warning"):
@@ -148,6 +251,7 @@ def read_log(path: str) -> Log:
     reported in Log.truncated_tail / Log.warning rather than raised."""
     state = {}
     log = Log(records=list(_scan(_read(path), path, state)))
+    log.offsets = state["offsets"]
     if state.get("warning"):
         log.truncated_tail, log.warning = True, state["warning"]
     return log

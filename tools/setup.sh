@@ -4,7 +4,7 @@
 set -euo pipefail
 
 HYPARK_PACKAGES=(cmake make g++ pkg-config sumo libeigen3-dev libfcl-dev libprotobuf-dev protobuf-compiler
-                 libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev python3-protobuf
+                 libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev zlib1g-dev python3-protobuf
                  librsvg2-bin)  # rsvg-convert: hypark render --png
 
 # Not needed by hypark itself: the peer tools/ompl_bench measures against

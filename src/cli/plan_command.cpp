@@ -143,7 +143,10 @@ int runPlanCommand(const PlanOptions& o, const std::vector<std::string>& command
     return kExitBadInput;
   }
   try {
-    if (log) log->writePlan(problem, cfg, result);
+    if (log) {
+      log->writePlan(problem, cfg, result);
+      log->finish();
+    }
     if (!o.svg_file.empty()) writeOutputFile(o.svg_file, renderManeuverSvg(problem, result));
   } catch (const std::exception& e) {
     std::cerr << "hypark plan: " << e.what() << "\n";

@@ -284,6 +284,8 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     std::cerr << "hypark run: " << spec.name << ": " << toString(outcome.status) << ": " << outcome.reason << "\n";
   try {
     if (!recorder.error().empty()) throw std::runtime_error(recorder.error());
+    // The run has its outcome, whatever it is: its log replaces an earlier one.
+    if (log) log->finish();
     if (!o.svg_file.empty() && recorder.lastProblem())
       writeOutputFile(o.svg_file, renderManeuverSvg(*recorder.lastProblem(), recorder.lastResult()));
   } catch (const std::exception& e) {

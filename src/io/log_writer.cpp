@@ -1,8 +1,8 @@
 #include "io/log_writer.h"
 
 #include <fcntl.h>
-#include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/stubs/common.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "io/input_error.h"
+#include "io/log_framing.h"
 #include "io/proto_convert.h"
 
 namespace hypark {
@@ -30,16 +31,59 @@ std::string utcNowIso8601() {
 
 }  // namespace
 
-LogWriter::LogWriter(const std::string& path) : path_(path) {
-  // No O_TRUNC: an earlier log at this path is cut only when the first
-  // record is written, so a run refused before it (a broken scenario file)
-  // loses nothing. Opening now still finds an unwritable path up front.
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw OutputError("cannot write log " + path_ + ": " + std::strerror(errno));
+LogWriter::LogWriter(const std::string& path) : path_(path), writing_path_(partialPath(path)) {
+  // A device or pipe is written in place: renaming a file over it would
+  // replace the device itself.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    writing_path_ = path;
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd_ < 0) throw OutputError("cannot write log " + path_ + ": " + std::strerror(errno));
+    return;
+  }
+  // No O_TRUNC before the lock is ours: the file may be another writer's.
+  // The lock is on the inode, and the holder renames or removes that inode
+  // at its end; a lock taken on a name that has moved on is retried.
+  for (;;) {
+    fd_ = ::open(writing_path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw OutputError("cannot write log " + path_ + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      ::close(fd_);
+      fd_ = -1;
+      if (err == EWOULDBLOCK)
+        throw OutputError("cannot write log " + path_ + ": another hypark is writing it (" + writing_path_ +
+                          " is locked)");
+      throw OutputError("cannot write log " + path_ + ": cannot lock " + writing_path_ + ": " + std::strerror(err));
+    }
+    struct stat held {
+    }, named{};
+    if (::fstat(fd_, &held) == 0 && ::stat(writing_path_.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
+        held.st_ino == named.st_ino)
+      return;
+    ::close(fd_);
+    fd_ = -1;
+  }
 }
 
 LogWriter::~LogWriter() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ < 0) return;
+  // Not finished: a run refused after it began (or a failed write). Its
+  // partial log goes, while the lock still guards the name; an untouched,
+  // non-empty partial file of an earlier, killed run stays.
+  if (!finished_ && writing_path_ != path_) {
+    struct stat st {};
+    if (started_ || (::fstat(fd_, &st) == 0 && st.st_size == 0)) ::unlink(writing_path_.c_str());
+  }
+  ::close(fd_);
+}
+
+void LogWriter::finish() {
+  if (finished_) return;
+  if (writing_path_ != path_ && ::rename(writing_path_.c_str(), path_.c_str()) != 0)
+    throw OutputError("cannot write log " + path_ + ": cannot rename " + writing_path_ +
+                      " to it: " + std::strerror(errno));
+  finished_ = true;
 }
 
 namespace {
@@ -127,14 +171,20 @@ void LogWriter::writeWorld(const WorldSpec& world, double t_s) {
   writeRecord(rec.SerializeAsString());
 }
 
+void LogWriter::write(const pb::LogRecord& record) {
+  if (!header_written_ && !record.has_header())
+    throw std::logic_error("LogWriter::write: the first record is no header");
+  writeRecord(record.SerializeAsString());
+  header_written_ = true;
+}
+
 void LogWriter::writeRecord(const std::string& record_bytes) {
-  // Size prefix and bytes in one buffer and one write(): the record reaches
-  // the kernel whole or (on error) not at all in the common case.
+  if (finished_) throw std::logic_error("LogWriter: a record after finish()");
+  // The framed record in one buffer and one write(): it reaches the kernel
+  // whole or (on error) not at all in the common case.
   std::string buf;
-  const auto size = static_cast<std::uint32_t>(record_bytes.size());
-  buf.resize(google::protobuf::io::CodedOutputStream::VarintSize32(size));
-  google::protobuf::io::CodedOutputStream::WriteVarint32ToArray(size, reinterpret_cast<std::uint8_t*>(buf.data()));
-  buf += record_bytes;
+  if (!started_) buf = kLogMagicV2;
+  buf += frameRecordV2(record_bytes);
   if (!started_) {
     // A device (/dev/stdout, /dev/full) or a pipe cannot be truncated, and need not be.
     struct stat st {};

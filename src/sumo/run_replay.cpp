@@ -35,25 +35,39 @@ std::vector<std::string> replayArgs(const std::vector<std::string>& logged) {
   return out;
 }
 
+/// What a replay measures for the outcome, from SUMO's reports.
+struct ReplayedOutcome {
+  int steps{0};
+  int sumo_collisions{0};
+  double max_command_err_m{0.0};
+  std::optional<Pose2> last_commanded_report;  // the rear axle SUMO reported after the last command
+  bool arrived{false};
+};
+
 class Replay {
  public:
-  Replay(const RunRecord& log, const ReplayTolerance& tol) : log_(log), tol_(tol), ego_(log.header.scenario->ego) {}
+  Replay(const RunRecord& log, const ReplayTolerance& tol)
+      : log_(log), tol_(tol), ego_(log.header.scenario->ego), car_(log.take_over->car) {}
 
-  // Compares SUMO's ego pose now with `logged`; false (and the divergence) when off.
-  bool compare(const SumoBridge& sumo, double t, const SumoPose& logged, ReplayReport& r) {
+  // Compares SUMO's ego pose now with `logged`, in both frames: SUMO's
+  // front bumper and the planner's rear axle. Records the first difference
+  // (prefixed by `where`) and returns false when one is off.
+  bool compareReported(const SumoBridge& sumo, const std::string& where, const SumoPose& logged_sumo,
+                       const Pose2& logged, const char* sumo_field, const char* field, ReplayReport& r) {
     const SumoPose p = sumo.pose(ego_);
-    const double angle = p.angle_deg;
-    const double dpos = std::hypot(p.x - logged.x, p.y - logged.y);
-    const double dang = std::abs(std::remainder(angle - logged.angle_deg, 360.0)) * std::numbers::pi / 180.0;
-    r.max_position_err_m = std::max(r.max_position_err_m, dpos);
-    r.max_angle_err_rad = std::max(r.max_angle_err_rad, dang);
+    r.max_position_err_m = std::max(r.max_position_err_m, std::hypot(p.x - logged_sumo.x, p.y - logged_sumo.y));
+    r.max_angle_err_rad =
+        std::max(r.max_angle_err_rad,
+                 std::abs(std::remainder(p.angle_deg - logged_sumo.angle_deg, 360.0)) * std::numbers::pi / 180.0);
     ++r.steps_compared;
-    if (dpos <= tol_.position_m && dang <= tol_.angle_rad) return true;
-    r.first_divergence = "t = " + shortestNumber(t) + " s: SUMO reports the ego at (" + shortestNumber(p.x) + ", " +
-                         shortestNumber(p.y) + ", " + shortestNumber(angle) + " deg), the log has (" +
-                         shortestNumber(logged.x) + ", " + shortestNumber(logged.y) + ", " +
-                         shortestNumber(logged.angle_deg) + " deg)";
-    return false;
+    if (differs(where, poseDifference(sumo_field, logged_sumo, p, tol_), r)) return false;
+    return !differs(where, poseDifference(field, logged, rearAxleFromSumo(p, car_), tol_), r);
+  }
+
+  bool differs(const std::string& where, const std::optional<std::string>& difference, ReplayReport& r) const {
+    if (!difference) return false;
+    r.first_divergence = where + ": " + *difference;
+    return true;
   }
 
   // The drivers the run held behind the ego and let go, as it did.
@@ -62,6 +76,77 @@ class Replay {
       if (e.rfind("hold_driver ", 0) == 0) sumo.setSpeed(e.substr(12), 0.0);
       if (e.rfind("release_driver ", 0) == 0) sumo.setSpeed(e.substr(15), -1);
     }
+  }
+
+  // One logged step after SUMO stepped: false (and the divergence) when off.
+  bool compareStep(const SumoBridge& sumo, const RunStep& s, const std::string& where, ReplayedOutcome& seen,
+                   ReplayReport& r) {
+    if (s.arrived) {
+      const auto arrived = sumo.arrivedIDs();
+      if (std::find(arrived.begin(), arrived.end(), ego_) == arrived.end()) {
+        r.first_divergence = where + ": the log has the ego arriving, SUMO does not";
+        return false;
+      }
+      seen.arrived = true;
+      // The arrival step has no pose: every pose field of it is zero.
+      for (const auto& [field, pose] : {std::pair{"reported", s.reported}, {"commanded", s.commanded}})
+        if (differs(where, poseDifference(field, pose, Pose2{}, tol_), r)) return false;
+      for (const auto& [field, pose] :
+           {std::pair{"reported_sumo", s.reported_sumo}, {"commanded_sumo", s.commanded_sumo}})
+        if (differs(where, poseDifference(field, pose, SumoPose{}, tol_), r)) return false;
+      return true;
+    }
+    if (!sumo.hasVehicle(ego_)) {
+      r.first_divergence = where + ": SUMO lost the ego, the log has it at (" + shortestNumber(s.reported_sumo.x) +
+                           ", " + shortestNumber(s.reported_sumo.y) + ")";
+      return false;
+    }
+    if (!compareReported(sumo, where, s.reported_sumo, s.reported, "reported_sumo", "reported", r)) return false;
+    const Pose2 reported = rearAxleFromSumo(sumo.pose(ego_), car_);
+    if (s.sumo_driven) {
+      // SUMO's driver had the ego: the log keeps copies of the report as the commands.
+      if (differs(where, poseDifference("commanded_sumo", s.commanded_sumo, sumo.pose(ego_), tol_), r)) return false;
+      return !differs(where, poseDifference("commanded", s.commanded, reported, tol_), r);
+    }
+    // The replay sent commanded_sumo; the planner-frame command is its rear axle.
+    if (differs(where, poseDifference("commanded", s.commanded, rearAxleFromSumo(s.commanded_sumo, car_), tol_), r))
+      return false;
+    ++seen.steps;
+    seen.max_command_err_m =
+        std::max(seen.max_command_err_m, std::hypot(reported.x - s.commanded.x, reported.y - s.commanded.y));
+    seen.last_commanded_report = reported;
+    return true;
+  }
+
+  // The logged outcome against what the replay saw; false (and the divergence) when off.
+  bool compareOutcome(const RunOutcome& o, const ReplayedOutcome& seen, ReplayReport& r) const {
+    const TakeOver& take = *log_.take_over;
+    const std::string where = "outcome";
+    if (differs(where, numberDifference("take_over_s", o.take_over_s, take.t_s, 1e-9), r)) return false;
+    if (differs(where, numberDifference("steps", o.steps, seen.steps, 0.0), r)) return false;
+    if (differs(where, numberDifference("collisions_sumo", o.collisions_sumo, seen.sumo_collisions, 0.0), r))
+      return false;
+    if (differs(where,
+                numberDifference("max_command_err_m", o.max_command_err_m, seen.max_command_err_m, tol_.position_m), r))
+      return false;
+    const bool exited = o.status == RunStatus::Exited;
+    if (exited != seen.arrived && o.status != RunStatus::Collision) {
+      r.first_divergence = where + ": status: the log has " + toString(o.status) + ", the replayed ego " +
+                           (seen.arrived ? "arrived" : "did not arrive");
+      return false;
+    }
+    if (seen.last_commanded_report && (o.status == RunStatus::Parked || exited || o.status == RunStatus::Collision)) {
+      const Pose2& end = *seen.last_commanded_report;
+      const double err = std::hypot(end.x - take.goal.x, end.y - take.goal.y);
+      if (differs(where, numberDifference("final_pos_err_m", o.final_pos_err_m, err, tol_.position_m), r)) return false;
+      const double heading_deg = std::abs(normalizeAngle(end.theta - take.goal.theta)) * 180.0 / std::numbers::pi;
+      if (differs(where,
+                  numberDifference("final_heading_err_deg", o.final_heading_err_deg, heading_deg,
+                                   tol_.angle_rad * 180.0 / std::numbers::pi),
+                  r))
+        return false;
+    }
+    return true;
   }
 
   ReplayReport run(bool gui) {
@@ -78,14 +163,16 @@ class Replay {
                            "\" is not in the simulation at the take-over";
       return r;
     }
-    if (!compare(sumo, take.t_s, take.start_sumo, r)) return r;
+    if (!compareReported(sumo, "take-over (t = " + shortestNumber(take.t_s) + " s)", take.start_sumo, take.start,
+                         "start_sumo", "start", r))
+      return r;
     r.steps_compared = 0;  // the take-over pose is not a step
     const std::vector<std::string> route = sumo.route(ego_);
     double length = take.car.length_m();
-    int sumo_collisions = 0;
+    ReplayedOutcome seen;
     std::vector<std::string> hits;
-    std::optional<SumoPose> last_commanded_report;
-    for (const RunStep& s : log_.steps) {
+    for (std::size_t i = 0; i < log_.steps.size(); ++i) {
+      const RunStep& s = log_.steps[i];
       applyDriverHolds(sumo, s.events);
       if (!s.sumo_driven) {
         sendEgoCommand(sumo, ego_, {s.commanded_sumo, s.speed_mps, s.sumo_length_m, has(s.events, "resume")}, length);
@@ -103,43 +190,13 @@ class Replay {
         const std::string other = c.collider == ego_ ? c.victim : c.collider;
         if (std::find(hits.begin(), hits.end(), other) == hits.end()) {
           hits.push_back(other);
-          ++sumo_collisions;
+          ++seen.sumo_collisions;
         }
       }
-      if (s.arrived) {
-        const auto arrived = sumo.arrivedIDs();
-        if (std::find(arrived.begin(), arrived.end(), ego_) == arrived.end()) {
-          r.first_divergence = "t = " + shortestNumber(s.t_s) + " s: the log has the ego arriving, SUMO does not";
-          return r;
-        }
-        continue;
-      }
-      if (!sumo.hasVehicle(ego_)) {
-        r.first_divergence = "t = " + shortestNumber(s.t_s) + " s: SUMO lost the ego, the log has it at (" +
-                             shortestNumber(s.reported_sumo.x) + ", " + shortestNumber(s.reported_sumo.y) + ")";
-        return r;
-      }
-      if (!compare(sumo, s.t_s, s.reported_sumo, r)) return r;
-      if (!s.sumo_driven) last_commanded_report = s.reported_sumo;
+      const std::string where = "step " + std::to_string(i + 1) + " (t = " + shortestNumber(s.t_s) + " s)";
+      if (!compareStep(sumo, s, where, seen, r)) return r;
     }
-    if (log_.outcome) {
-      const RunOutcome& o = *log_.outcome;
-      if (sumo_collisions != o.collisions_sumo) {
-        r.first_divergence = "SUMO reported " + std::to_string(sumo_collisions) + " collision(s) of the ego, the log " +
-                             std::to_string(o.collisions_sumo);
-        return r;
-      }
-      if (last_commanded_report) {
-        const Pose2 end = rearAxleFromSumo(*last_commanded_report, take.car);
-        const double err = std::hypot(end.x - take.goal.x, end.y - take.goal.y);
-        if ((o.status == RunStatus::Parked || o.status == RunStatus::Exited) &&
-            std::abs(err - o.final_pos_err_m) > tol_.position_m) {
-          r.first_divergence = "final position error " + shortestNumber(err) + " m, the log has " +
-                               shortestNumber(o.final_pos_err_m) + " m";
-          return r;
-        }
-      }
-    }
+    if (log_.outcome && !compareOutcome(*log_.outcome, seen, r)) return r;
     r.reproduced = true;
     return r;
   }
@@ -148,6 +205,7 @@ class Replay {
   const RunRecord& log_;
   ReplayTolerance tol_;
   std::string ego_;
+  CarModel car_;
 };
 
 }  // namespace

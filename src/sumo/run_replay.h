@@ -4,19 +4,15 @@
 #include <string>
 
 #include "scenario/run_record.h"
+#include "sumo/replay_compare.h"
 
 namespace hypark {
-
-/// How closely a replay must follow its log.
-struct ReplayTolerance {
-  double position_m{1e-6};
-  double angle_rad{1e-6};
-};
 
 /// What a replay found.
 struct ReplayReport {
   bool reproduced{false};
-  /// The first difference, one line ("t = 12.3 s: reported x ... logged ..."), empty when it reproduced.
+  /// The first difference, one line ("step 57 (t = 8.1 s): reported.x: the log has 28.88, the replay
+  /// 14.44"), empty when it reproduced.
   std::string first_divergence;
   int steps_compared{0};
   double max_position_err_m{0.0};
@@ -27,8 +23,13 @@ struct ReplayReport {
 /// the logged options (without an FCD output, which would overwrite the
 /// run's), steps to the logged take-over, then sends each step's logged
 /// command (or, after the hand-back, lets SUMO's driver go on) and compares
-/// SUMO's reported pose with the logged one, and at the end SUMO's collision
-/// count and the final pose error with the logged outcome. Throws
+/// every logged pose of the step: `reported_sumo` with SUMO's report,
+/// `reported` with the rear axle of that report, `commanded` with the rear
+/// axle of the command sent (`commanded_sumo`; after the hand-back both are
+/// copies of the reported ones). At the end it compares the outcome: the
+/// take-over time, the steps hypark commanded, SUMO's collision count, the
+/// largest command error, the final position and heading errors, and
+/// whether the ego arrived. Throws
 /// SumoInputError for a log that is not a run log (no scenario, no
 /// take-over), SumoError when SUMO refuses to start.
 ReplayReport replayRun(const RunRecord& log, bool gui = false, const ReplayTolerance& tolerance = {});

@@ -2,17 +2,17 @@
 // bit and replans identically; a tampered log diverges at the tampered step;
 // two runs with the same inputs and seed write the same log apart from the
 // wall-clock fields.
-#include <google/protobuf/io/zero_copy_stream_impl.h>
-#include <google/protobuf/util/delimited_message_util.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include "generate/tpcap_scenario.h"
 #include "io/log_reader.h"
+#include "io/log_writer.h"
 #include "io/tpcap_reader.h"
 #include "support/hypark_command.h"
 #include "support/scratch_dir.h"
@@ -26,9 +26,11 @@ using test::runHypark;
 using test::shippedScenario;
 using test::tempPath;
 
+/// Writes edited records as a log with valid checksums (as a user's edit through the writer would).
 void writeLog(const std::string& path, const std::vector<pb::LogRecord>& records) {
-  std::ofstream out(path, std::ios::binary);
-  for (const pb::LogRecord& r : records) ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(r, &out));
+  LogWriter w(path);
+  for (const pb::LogRecord& r : records) w.write(r);
+  w.finish();
 }
 
 class ShippedScenarioReplay : public ::testing::TestWithParam<std::string> {};
@@ -84,6 +86,63 @@ TEST(Replay, ATamperedStepIsTheFirstDivergence) {
   std::ostringstream at;
   at << "t = " << t << " s";
   EXPECT_NE(r.out.find(at.str()), std::string::npos) << r.out;
+  fs::remove(log);
+  fs::remove(bad);
+}
+
+TEST(Replay, EveryLoggedPoseAndTheOutcomeAreCompared) {
+  const std::string log = tempPath("tamper_fields.log"), bad = tempPath("tampered_fields.log");
+  ASSERT_EQ(runHypark("run " + shippedScenario("angled_lot") + " --log " + log).status, 0);
+  const std::vector<pb::LogRecord> records = readLog(log).records;
+  // Each edit leaves SUMO's commands as they were: only the comparison of
+  // that field can find it. The edit applies to step 40, the outcome or the
+  // take-over (by `kind`), and replay must name `named`.
+  struct Edit {
+    pb::LogRecord::RecordCase kind;
+    std::function<void(pb::LogRecord&)> apply;
+    std::string named;
+  };
+  const auto step = pb::LogRecord::kStep, outcome = pb::LogRecord::kOutcome, take_over = pb::LogRecord::kTakeOver;
+  const std::vector<Edit> edits = {
+      {step, [](pb::LogRecord& r) { r.mutable_step()->mutable_reported()->set_x(r.step().reported().x() * 2); },
+       "step 40 (t = "},
+      {step,
+       [](pb::LogRecord& r) { r.mutable_step()->mutable_reported()->set_theta(r.step().reported().theta() + 0.01); },
+       "reported.theta: the log has "},
+      {step, [](pb::LogRecord& r) { r.mutable_step()->mutable_commanded()->set_y(r.step().commanded().y() + 0.5); },
+       "commanded.y: the log has "},
+      {step,
+       [](pb::LogRecord& r) {
+         r.mutable_step()->mutable_reported_sumo()->set_angle_deg(r.step().reported_sumo().angle_deg() + 1);
+       },
+       "reported_sumo.angle_deg: the log has "},
+      {outcome, [](pb::LogRecord& r) { r.mutable_outcome()->set_steps(r.outcome().steps() + 1); },
+       "outcome: steps: the log has "},
+      {outcome,
+       [](pb::LogRecord& r) {
+         r.mutable_outcome()->set_final_heading_err_deg(r.outcome().final_heading_err_deg() + 0.5);
+       },
+       "outcome: final_heading_err_deg: the log has "},
+      {outcome,
+       [](pb::LogRecord& r) { r.mutable_outcome()->set_max_command_err_m(r.outcome().max_command_err_m() + 0.1); },
+       "outcome: max_command_err_m: the log has "},
+      {take_over,
+       [](pb::LogRecord& r) { r.mutable_take_over()->mutable_start()->set_x(r.take_over().start().x() + 0.1); },
+       "take-over (t = "},
+  };
+  for (const Edit& e : edits) {
+    std::vector<pb::LogRecord> changed = records;
+    int steps = 0;
+    for (pb::LogRecord& r : changed) {
+      if (r.record_case() != e.kind) continue;
+      if (e.kind != step || ++steps == 40) e.apply(r);
+    }
+    writeLog(bad, changed);
+    const auto r = runHypark("replay " + bad);
+    EXPECT_EQ(r.status, 2) << e.named << ": " << r.out << r.err;
+    EXPECT_NE(r.out.find(e.named), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("reproduced"), std::string::npos) << r.out;
+  }
   fs::remove(log);
   fs::remove(bad);
 }

@@ -111,12 +111,12 @@ TEST_P(RunSignal, StopsAtAStepBoundaryWithAnInterruptedOutcome) {
     _exit(127);
   }
   ::setpgid(pid, pid);
-  // Wait until the run has driven a few steps (the log is readable while it grows).
+  // Wait until the run has driven a few steps (its LOG.partial is readable while it grows).
   std::size_t steps = 0;
   for (int i = 0; i < 1200 && steps < 5; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
     try {
-      if (fs::exists(log)) steps = readRunLog(log).steps.size();
+      if (fs::exists(log + ".partial")) steps = readRunLog(log + ".partial").steps.size();
     } catch (const std::exception&) {
       // the header is not written yet
     }
@@ -129,6 +129,8 @@ TEST_P(RunSignal, StopsAtAStepBoundaryWithAnInterruptedOutcome) {
   EXPECT_EQ(WEXITSTATUS(status), kExitSignalBase + sig);
   EXPECT_TRUE(groupGone(pid)) << "a process of the run is still there";
 
+  // The interrupted run has its outcome: its log is complete, under LOG.
+  EXPECT_FALSE(fs::exists(log + ".partial"));
   const RunRecord run = readRunLog(log);
   EXPECT_FALSE(run.truncated_tail) << run.warning;
   ASSERT_TRUE(run.outcome.has_value());

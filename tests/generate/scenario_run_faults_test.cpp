@@ -44,7 +44,10 @@ struct RemovingLogger : RunObserver {
       removed = true;
     }
   }
-  void onOutcome(const RunOutcome& o) override { log.writeOutcome(o); }
+  void onOutcome(const RunOutcome& o) override {
+    log.writeOutcome(o);
+    log.finish();  // as hypark run does once the run has its outcome
+  }
 };
 
 TEST(ScenarioRunFaults, TheEgoRemovedBySumoMidManeuverIsAnErrorOutcomeInTheLog) {

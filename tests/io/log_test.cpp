@@ -1,3 +1,4 @@
+#include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/stubs/common.h>
 #include <google/protobuf/util/delimited_message_util.h>
 #include <google/protobuf/util/json_util.h>
@@ -6,6 +7,7 @@
 #include <stdlib.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <csignal>
 #include <filesystem>
@@ -84,13 +86,17 @@ class Log : public testing::Test {
   /// Writes header, world, plan; returns the file's size after each record.
   std::vector<std::size_t> writeSample(const std::string& file) {
     LogWriter w(file);
+    const std::string partial = LogWriter::partialPath(file);
     std::vector<std::size_t> ends;
     w.writeHeader({"hypark", "plan", "--tpcap", "Case1.csv"}, "0.1.0", "1.15.0");
-    ends.push_back(fs::file_size(file));  // visible at once: nothing is buffered
+    ends.push_back(fs::file_size(partial));  // visible at once: nothing is buffered
     w.writeWorld(problem_.world);
-    ends.push_back(fs::file_size(file));
+    ends.push_back(fs::file_size(partial));
     w.writePlan(problem_, config_, result_);
-    ends.push_back(fs::file_size(file));
+    ends.push_back(fs::file_size(partial));
+    EXPECT_FALSE(fs::exists(file));  // only a finished log takes the name
+    w.finish();
+    EXPECT_FALSE(fs::exists(partial));
     return ends;
   }
 
@@ -138,36 +144,79 @@ TEST_F(Log, RoundTripOfEveryRecordType) {
   EXPECT_EQ(r.input_costs, result_.input_costs);
 }
 
-TEST_F(Log, FramingIsProtobufsDelimitedStream) {
+TEST_F(Log, FramingIsMagicThenSizeCrcRecordCrc) {
   const std::string file = path("run.hlog");
-  writeSample(file);
-  // Read with protobuf's own delimited reader...
-  std::ifstream in(file, std::ios::binary);
-  google::protobuf::io::IstreamInputStream zin(&in);
-  int n = 0;
-  for (;; ++n) {
+  const std::vector<std::size_t> ends = writeSample(file);
+  const std::string bytes = slurp(file);
+  ASSERT_EQ(bytes.substr(0, 8), "HYPKLOG2");
+  // Walked with protobuf's varint decoder and zlib's crc32 alone.
+  const auto crc = [](const std::string& b, std::size_t at, std::size_t n) {
+    return static_cast<std::uint32_t>(::crc32(0, reinterpret_cast<const Bytef*>(b.data() + at), static_cast<uInt>(n)));
+  };
+  const auto le32 = [&bytes](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 0; k < 4; ++k) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + k])) << (8 * k);
+    return v;
+  };
+  std::size_t at = 8;
+  for (const std::size_t end : ends) {
+    google::protobuf::io::CodedInputStream in(reinterpret_cast<const std::uint8_t*>(bytes.data() + at),
+                                              static_cast<int>(bytes.size() - at));
+    std::uint32_t size = 0;
+    ASSERT_TRUE(in.ReadVarint32(&size));
+    const auto used = static_cast<std::size_t>(in.CurrentPosition());
+    EXPECT_EQ(le32(at + used), crc(bytes, at, used));
     pb::LogRecord rec;
-    bool clean_eof = false;
-    if (!google::protobuf::util::ParseDelimitedFromZeroCopyStream(&rec, &zin, &clean_eof)) {
-      EXPECT_TRUE(clean_eof);
-      break;
-    }
+    EXPECT_TRUE(rec.ParseFromArray(bytes.data() + at + used + 4, static_cast<int>(size)));
+    EXPECT_EQ(le32(at + used + 4 + size), crc(bytes, at + used + 4, size));
+    at += used + 4 + size + 4;
+    EXPECT_EQ(at, end);
   }
-  EXPECT_EQ(n, 3);
-  // ...and a stream written by protobuf's delimited writer is read by readLog.
+  EXPECT_EQ(readLog(file).record_offsets, (std::vector<std::size_t>{8, ends[0], ends[1]}));
+}
+
+TEST_F(Log, AVersion1LogStillReads) {
+  // Written by hypark before version 2 (the fuzz corpus keeps it): protobuf's
+  // delimited stream, no magic and no checksum.
+  const std::string v1 = std::string(HYPARK_SOURCE_DIR) + "/tests/fuzz/corpus/log/plan_parallel_k1.log";
+  ASSERT_NE(slurp(v1).substr(0, 7), "HYPKLOG");
+  const LogReadResult old = readLog(v1);
+  ASSERT_EQ(old.records.size(), 2u);
+  EXPECT_EQ(old.records[0].header().format_version(), 1u);
+  EXPECT_TRUE(old.records[1].has_plan());
+  EXPECT_FALSE(old.truncated_tail);
+  // A stream written by protobuf's delimited writer is version 1 too, and a
+  // version-2 run may follow a version-1 one (cat old.log new.log).
   pb::LogRecord header;
   header.mutable_header()->set_format_version(1);
   pb::LogRecord world;
   *world.mutable_world() = toProto(problem_.world);
-  std::ofstream out(path("pb.hlog"), std::ios::binary);
-  ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(header, &out));
-  ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(world, &out));
-  out.close();
+  {
+    std::ofstream out(path("pb.hlog"), std::ios::binary);
+    ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(header, &out));
+    ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(world, &out));
+  }
   EXPECT_EQ(readLog(path("pb.hlog")).records.size(), 2u);
+  writeSample(path("v2.hlog"));
+  spit(path("both.hlog"), slurp(path("pb.hlog")) + slurp(path("v2.hlog")));
+  const LogReadResult both = readLog(path("both.hlog"));
+  ASSERT_EQ(both.records.size(), 5u);
+  EXPECT_EQ(both.records[2].header().format_version(), 2u);
+  // A version-2 header without its framing is not taken for a version-1 log.
+  header.mutable_header()->set_format_version(2);
+  {
+    std::ofstream out(path("mixed.hlog"), std::ios::binary);
+    ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(header, &out));
+  }
+  EXPECT_NE(
+      errorOf(path("mixed.hlog")).find("corrupt record at byte 0 (a format version 2 header in version 1 framing)"),
+      std::string::npos)
+      << errorOf(path("mixed.hlog"));
 }
 
 TEST_F(Log, RecordsSurviveAWriterKilledRightAfterwards) {
   const std::string file = path("killed.hlog");
+  spit(file, "an earlier log");
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -179,9 +228,16 @@ TEST_F(Log, RecordsSurviveAWriterKilledRightAfterwards) {
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFSIGNALED(status));
-  const LogReadResult log = readLog(file);
+  // The killed writer's log is under PATH.partial; PATH is as it was.
+  const LogReadResult log = readLog(LogWriter::partialPath(file));
   EXPECT_EQ(log.records.size(), 2u);
   EXPECT_FALSE(log.truncated_tail);
+  EXPECT_EQ(slurp(file), "an earlier log");
+  // The kernel released the dead writer's lock: the next writer takes over.
+  LogWriter next(file);
+  next.writeHeader({"hypark"}, "0.1.0");
+  next.finish();
+  EXPECT_EQ(readLog(file).records.size(), 1u);
 }
 
 TEST_F(Log, CutInsideTheLastRecordKeepsEveryEarlierRecord) {
@@ -229,31 +285,45 @@ TEST_F(Log, RandomBytesAreAnInputError) {
   }
 }
 
-TEST_F(Log, FlippedByteIsACorruptRecord) {
+TEST_F(Log, EveryFlippedByteOfTheMiddleRecordIsACorruptRecordAtItsOffset) {
   const std::string file = path("run.hlog");
   const std::vector<std::size_t> ends = writeSample(file);
-  std::string bytes = slurp(file);
-  // The plan record starts with its size varint, then the tag of LogRecord.plan
-  // (field 3, length-delimited: 0x1A). Flipping bit 2 makes wire type 6, which
-  // does not exist, so the record cannot parse.
-  std::size_t tag = ends[1];
-  while (static_cast<unsigned char>(bytes[tag]) & 0x80) ++tag;
-  ++tag;
-  ASSERT_EQ(static_cast<unsigned char>(bytes[tag]), 0x1A);
-  bytes[tag] = static_cast<char>(bytes[tag] ^ 0x04);
-  spit(path("flip.hlog"), bytes);
-  const std::string msg = errorOf(path("flip.hlog"));
-  EXPECT_NE(msg.find(path("flip.hlog") + ": corrupt record at byte " + std::to_string(ends[1])), std::string::npos)
-      << msg;
+  const std::string bytes = slurp(file);
+  // The world record: its size prefix, the size's CRC, its bytes, their CRC.
+  // protobuf alone would accept most flips inside a double.
+  const std::string want = path("flip.hlog") + ": corrupt record at byte " + std::to_string(ends[0]) + " (";
+  int checked = 0;
+  for (std::size_t i = ends[0]; i < ends[1]; ++i) {
+    for (const unsigned char mask : {0x01, 0x10, 0x80, 0xFF}) {
+      std::string b = bytes;
+      b[i] = static_cast<char>(b[i] ^ mask);
+      spit(path("flip.hlog"), b);
+      const std::string msg = errorOf(path("flip.hlog"));
+      ASSERT_EQ(msg.rfind(want, 0), 0u) << "byte " << i << " ^ " << int(mask) << ": " << msg;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 4 * static_cast<int>(ends[1] - ends[0]));
+  // A changed record with both CRCs made to match (a user's edit through the
+  // writer) is a valid log again: the check is of the framing, not of the values.
+  pb::LogRecord world;
+  *world.mutable_world() = toProto(problem_.world);
+  world.mutable_world()->set_t_s(42.0);
+  LogWriter w(path("edited.hlog"));
+  w.write(readLog(file).records[0]);
+  w.write(world);
+  w.finish();
+  EXPECT_EQ(readLog(path("edited.hlog")).records[1].world().t_s(), 42.0);
 }
 
-TEST_F(Log, AnyFlippedByteGivesRecordsOrAnInputErrorNeverACrash) {
+TEST_F(Log, AnyFlippedByteIsAnInputErrorNeverACrash) {
   const std::string file = path("run.hlog");
   LogWriter w(file);
   w.writeHeader({"hypark"}, "0.1.0");
   PlanProblem small = problem_;
   small.world.obstacles.resize(1);
   w.writePlan(small, config_, result_);
+  w.finish();
   const std::string bytes = slurp(file);
   int errors = 0;
   for (std::size_t i = 0; i < bytes.size(); ++i) {
@@ -268,7 +338,7 @@ TEST_F(Log, AnyFlippedByteGivesRecordsOrAnInputErrorNeverACrash) {
       }  // any other exception fails the test
     }
   }
-  EXPECT_GT(errors, 0);
+  EXPECT_EQ(errors, 3 * static_cast<int>(bytes.size()));  // the magic and both records are all checked
 }
 
 TEST_F(Log, AbsurdSizeIsCorrupt) {
@@ -292,7 +362,12 @@ TEST_F(Log, FutureFormatVersionIsRefused) {
   ASSERT_TRUE(google::protobuf::util::SerializeDelimitedToOstream(header, &out));
   out.close();
   EXPECT_EQ(errorOf(path("future.hlog")),
-            path("future.hlog") + ": log format version 2 is newer than this hypark supports (1)");
+            path("future.hlog") + ": log format version 3 is newer than this hypark supports (2)");
+  // A newer framing says so by its magic.
+  writeSample(path("v2.hlog"));
+  spit(path("future.hlog"), "HYPKLOG3" + slurp(path("v2.hlog")).substr(8));
+  EXPECT_EQ(errorOf(path("future.hlog")),
+            path("future.hlog") + ": log format version 3 is newer than this hypark supports (2)");
 }
 
 TEST_F(Log, FirstRecordMustBeAHeader) {
@@ -323,25 +398,57 @@ TEST_F(Log, WritingToAFullDeviceIsAnOutputError) {
 
 TEST_F(Log, UnopenablePathIsAnOutputError) { EXPECT_THROW(LogWriter(path("no/such/dir/run.hlog")), OutputError); }
 
-TEST_F(Log, AnEarlierLogSurvivesAWriterThatWritesNothing) {
-  const std::string file = path("kept.hlog");
+TEST_F(Log, OnlyAFinishedLogReplacesAnEarlierOne) {
+  const std::string file = path("kept.hlog"), partial = LogWriter::partialPath(file);
   {
     LogWriter w(file);
     w.writeHeader({"hypark", "first"}, "0.1.0");
     w.writePlan(problem_, HybridConfig{}, PlanResult{});
+    w.finish();
   }
-  const auto size = fs::file_size(file);
+  const std::string first = slurp(file);
   { LogWriter opened_but_unused(file); }  // a run refused before its first record
-  EXPECT_EQ(fs::file_size(file), size);
-  EXPECT_EQ(readLog(file).records.size(), 2u);
+  EXPECT_EQ(slurp(file), first);
+  EXPECT_FALSE(fs::exists(partial));
   {
-    LogWriter w(file);  // the first record replaces the old log entirely
+    LogWriter w(file);  // a run refused after SUMO started: a header, no finish
+    w.writeHeader({"hypark", "refused"}, "0.1.0");
+    EXPECT_TRUE(fs::exists(partial));
+  }
+  EXPECT_EQ(slurp(file), first);
+  EXPECT_FALSE(fs::exists(partial));  // removed with the writer
+  {
+    LogWriter w(file);
     w.writeHeader({"hypark", "second"}, "0.1.0");
+    w.finish();  // the finished log replaces the old one entirely
+    EXPECT_THROW(w.writeWorld(problem_.world), std::logic_error);
   }
   const LogReadResult second = readLog(file);
   ASSERT_EQ(second.records.size(), 1u);
   EXPECT_EQ(second.records[0].header().command_line(1), "second");
   EXPECT_FALSE(second.truncated_tail);
+  EXPECT_FALSE(fs::exists(partial));
+}
+
+TEST_F(Log, ALogInUseIsRefused) {
+  const std::string file = path("busy.hlog");
+  writeSample(file);
+  const std::string before = slurp(file);
+  {
+    LogWriter first(file);
+    first.writeHeader({"hypark", "first"}, "0.1.0");
+    try {
+      LogWriter second(file);
+      FAIL() << "a second writer of the same log";
+    } catch (const OutputError& e) {
+      EXPECT_EQ(std::string(e.what()), "cannot write log " + file + ": another hypark is writing it (" +
+                                           LogWriter::partialPath(file) + " is locked)");
+    }
+    EXPECT_EQ(readLog(LogWriter::partialPath(file)).records.size(), 1u);  // the first's log is untouched
+    first.finish();
+  }
+  EXPECT_NE(slurp(file), before);
+  LogWriter after(file);  // released with the first writer
 }
 
 TEST_F(Log, RecordsBeforeTheHeaderAreAProgrammingError) {
@@ -357,6 +464,7 @@ TEST_F(Log, NonUtf8ArgumentsKeepTheLogReadable) {
     PlanProblem p = problem_;
     p.name = "caf\xE9";
     w.writePlan(p, config_, result_);
+    w.finish();
   }
   const LogReadResult log = readLog(file);
   ASSERT_EQ(log.records.size(), 2u);
@@ -396,7 +504,7 @@ TEST_F(Log, SummaryNamesHeaderCountsAndPlans) {
   const std::vector<std::size_t> ends = writeSample(file);
   spit(path("cut.hlog"), slurp(file).substr(0, ends[2] - 3));
   std::string summary = summarizeLog(readLog(file));
-  for (const char* s : {"format 1", "hypark 0.1.0", "sumo 1.15.0", "hypark plan --tpcap Case1.csv",
+  for (const char* s : {"format 2", "hypark 0.1.0", "sumo 1.15.0", "hypark plan --tpcap Case1.csv",
                         "3 (1 header, 1 world, 1 plan, 0 take_over, 0 trajectory, 0 step, 0 outcome)",
                         "plan Case1: solved", "cusps 1", "plan 12.8 ms"})
     EXPECT_NE(summary.find(s), std::string::npos) << summary << "\nlacks: " << s;
@@ -409,6 +517,7 @@ TEST_F(Log, SummaryNamesHeaderCountsAndPlans) {
     LogWriter w(path("failed.hlog"));
     w.writeHeader({"hypark"}, "0.1.0");
     w.writePlan(problem_, config_, failed);
+    w.finish();
   }
   summary = summarizeLog(readLog(path("failed.hlog")));
   EXPECT_NE(summary.find("plan Case1: no_path, length -, cusps -, plan 0.0 ms (roadmap disconnected)"),

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "io/input_error.h"
+#include "io/log_reader.h"
 #include "io/log_writer.h"
 
 namespace hypark {
@@ -72,6 +73,7 @@ void writeRun(const std::string& path, int steps) {
   o.yield_s = 1.5;
   o.collisions_sumo = 1;
   w.writeOutcome(o);
+  w.finish();
 }
 
 TEST(RunLog, EveryRunRecordReadsBack) {
@@ -117,22 +119,9 @@ TEST(RunLog, EveryRunRecordReadsBack) {
 }
 
 // Offsets where each record (its size prefix) starts, and the end.
-std::vector<std::size_t> recordStarts(const std::string& bytes) {
-  std::vector<std::size_t> starts;
-  std::size_t at = 0;
-  while (at < bytes.size()) {
-    starts.push_back(at);
-    std::uint64_t size = 0;
-    int shift = 0;
-    for (;;) {
-      const auto b = static_cast<unsigned char>(bytes[at++]);
-      size |= static_cast<std::uint64_t>(b & 0x7f) << shift;
-      shift += 7;
-      if (!(b & 0x80)) break;
-    }
-    at += size;
-  }
-  starts.push_back(bytes.size());
+std::vector<std::size_t> recordStarts(const std::string& path, std::size_t file_size) {
+  std::vector<std::size_t> starts = readLog(path).record_offsets;
+  starts.push_back(file_size);
   return starts;
 }
 
@@ -141,7 +130,7 @@ TEST(RunLog, ACutInsideTheLastStepKeepsEveryEarlierRecord) {
   writeRun(full, 5);
   std::ifstream in(full, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  const std::vector<std::size_t> starts = recordStarts(bytes);
+  const std::vector<std::size_t> starts = recordStarts(full, bytes.size());
   // header, take-over, world, trajectory, 5 steps, outcome: 10 records.
   ASSERT_EQ(starts.size(), 11u);
   const std::size_t step5_start = starts[8], step5_end = starts[9];
@@ -160,19 +149,23 @@ TEST(RunLog, ACutInsideTheLastStepKeepsEveryEarlierRecord) {
 
 TEST(RunLog, AnUnknownOutcomeStatusNamesTheRecord) {
   const std::string path = tempLog("run_bad_status");
+  pb::LogRecord header;
   {
     LogWriter w(path);
     w.writeRunHeader({"hypark"}, "0.1.0", "", spec(), {});
-    RunOutcome o;
-    w.writeOutcome(o);
+    w.finish();
+    header = readLog(path).records[0];
   }
-  // Patch the status string "error" into "wrong" (same length, so framing holds).
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  const auto at = bytes.rfind("error");
-  ASSERT_NE(at, std::string::npos);
-  bytes.replace(at, 5, "wrong");
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  // A status no hypark writes, in a record with valid checksums (as a user's
+  // edit through the writer gives).
+  pb::LogRecord outcome;
+  outcome.mutable_outcome()->set_status("wrong");
+  {
+    LogWriter w(path);
+    w.write(header);
+    w.write(outcome);
+    w.finish();
+  }
   try {
     readRunLog(path);
     FAIL() << "no error";

@@ -4,12 +4,14 @@ what `hypark inspect --json` prints for the same log."""
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
 import unittest
 import warnings
+import zlib
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(_HERE, "..", ".."))
@@ -37,10 +39,11 @@ def varint_size(n):
 
 
 def record_ends(records):
-    """The byte offset each record ends at, computed from the records alone."""
-    ends, at = [], 0
+    """The byte offset each record ends at, computed from the records alone
+    (version-2 framing of one run: the magic, then size, CRC, bytes, CRC)."""
+    ends, at = [], len(hypark_log.MAGIC)
     for r in records:
-        at += varint_size(r.ByteSize()) + r.ByteSize()
+        at += varint_size(r.ByteSize()) + 4 + r.ByteSize() + 4
         ends.append(at)
     return ends
 
@@ -80,7 +83,8 @@ class PlanLogTest(unittest.TestCase):
         log = hypark_log.read_log(self.log)
         self.assertFalse(log.truncated_tail)
         self.assertEqual(len(log.records), 2)
-        self.assertEqual(log.records[0].header.format_version, 1)
+        self.assertEqual(log.records[0].header.format_version, 2)
+        self.assertEqual(log.offsets, [len(hypark_log.MAGIC), record_ends(log.records)[0]])
         self.assertEqual(log.counts()["plan"], 1)
         plans = hypark_log.plans_as_lists(log)
         self.assertEqual(len(plans), 1)
@@ -105,6 +109,24 @@ class PlanLogTest(unittest.TestCase):
             self.assertIn("byte %d" % start_of_plan, cut_log.warning)
             self.assertEqual(len(cut_log.records), 1, cut)
 
+    def test_a_version_1_log_still_reads_and_rewrites_as_version_2(self):
+        # Written by hypark before format version 2 (kept in the fuzz corpus).
+        v1 = os.path.join(REPO, "tests", "fuzz", "corpus", "log", "plan_parallel_k1.log")
+        log = hypark_log.read_log(v1)
+        self.assertEqual([r.WhichOneof("record") for r in log.records], ["header", "plan"])
+        self.assertEqual(log.records[0].header.format_version, 1)
+        self.assertFalse(log.truncated_tail)
+        path = os.path.join(self.dir, "v2.log")
+        hypark_log.write_log(path, log.records)
+        with open(path, "rb") as f:
+            self.assertEqual(f.read(8), hypark_log.MAGIC)
+        again = hypark_log.read_log(path)
+        self.assertEqual(again.records[0].header.format_version, 2)
+        self.assertEqual(again.records[1], log.records[1])
+        r = hypark("inspect", path)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("format 2", r.stdout)
+
     def test_garbage_and_future_versions_are_clear_errors(self):
         with self.assertRaisesRegex(hypark_log.LogError, "empty"):
             hypark_log.read_log(self.write("empty.log", b""))
@@ -121,7 +143,9 @@ class PlanLogTest(unittest.TestCase):
             hypark_log.read_log(self.write("future.log", bytes([len(body)]) + body))
         # A newer header later in the file (concatenated logs) is refused too.
         with self.assertRaisesRegex(hypark_log.LogError, "newer"):
-            hypark_log.read_log(self.write("future2.log", self.data + bytes([len(body)]) + body))
+            hypark_log.read_log(self.write("future2.log", self.data + hypark_log.MAGIC + hypark_log.frame_record(body)))
+        with self.assertRaisesRegex(hypark_log.LogError, "version 3 is newer"):
+            hypark_log.read_log(self.write("future3.log", b"HYPKLOG3" + self.data[8:]))
         world = hypark_log.hypark_pb2.LogRecord()
         world.world.t_s = 1.0
         body = world.SerializeToString()
@@ -250,7 +274,7 @@ class RunLogTest(unittest.TestCase):
         k = len(ends) // 2  # a step record in the middle
         self.assertTrue(self.records[k].HasField("step"))
         start = ends[k - 1]
-        body = start + varint_size(self.records[k].ByteSize())
+        body = start + varint_size(self.records[k].ByteSize()) + 4
         # Field number 0 is no valid tag: the bytes do not parse.
         bad = self.write("bad.log", self.data[:body] + b"\x00" + self.data[body + 1:])
         with self.assertRaisesRegex(hypark_log.LogError, "corrupt record at byte %d " % start):
@@ -258,16 +282,56 @@ class RunLogTest(unittest.TestCase):
         r = hypark("inspect", bad)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("corrupt record at byte %d " % start, r.stderr)
-        # An absurd size prefix.
-        huge = self.write("huge.log", self.data[:start] + b"\xff\xff\xff\xff\x0f" + self.data[start:])
+        # An absurd size prefix (with a valid CRC of its own).
+        prefix = b"\xff\xff\xff\xff\x0f"
+        huge = self.write("huge.log", self.data[:start] + prefix + zlib.crc32(prefix).to_bytes(4, "little")
+                          + self.data[start:])
         with self.assertRaisesRegex(hypark_log.LogError, "corrupt record at byte %d .*exceeds" % start):
             hypark_log.read_log(huge)
         # An empty record (size 0) holds no record kind.
-        empty = self.write("zero.log", self.data[:start] + b"\x00" + self.data[start:])
-        with self.assertRaisesRegex(hypark_log.LogError, "corrupt record at byte %d " % start):
+        empty = self.write("zero.log", self.data[:start] + hypark_log.frame_record(b"") + self.data[start:])
+        with self.assertRaisesRegex(hypark_log.LogError, "corrupt record at byte %d .no record kind" % start):
             hypark_log.read_log(empty)
         with self.assertRaises(hypark_log.LogError):
             list(hypark_log.iter_records(bad))
+
+    def test_every_flipped_byte_of_the_middle_record_is_a_corrupt_record_at_its_offset(self):
+        log = hypark_log.read_log(self.log)
+        self.assertEqual(log.offsets, [len(hypark_log.MAGIC)] + record_ends(self.records)[:-1])
+        k = len(self.records) // 2
+        self.assertTrue(self.records[k].HasField("step"))
+        start, end = log.offsets[k], log.offsets[k + 1]
+        flipped = 0
+        for i in range(start, end):
+            for mask in (0x01, 0x80, 0xFF):
+                data = bytearray(self.data)
+                data[i] ^= mask
+                path = self.write("flip.log", bytes(data))
+                with self.assertRaisesRegex(hypark_log.LogError, r"^%s: corrupt record at byte %d \("
+                                            % (re.escape(path), start), msg="byte %d ^ %d" % (i, mask)):
+                    hypark_log.read_log(path)
+                flipped += 1
+        self.assertEqual(flipped, 3 * (end - start))
+
+    def test_an_edited_rear_axle_pose_is_a_valid_log_that_replay_finds(self):
+        # A user's edit through this module: valid checksums, a wrong value.
+        records = [type(r).FromString(r.SerializeToString()) for r in self.records]
+        steps = [r for r in records if r.HasField("step") and not r.step.sumo_driven]
+        step = steps[len(steps) // 2]
+        logged_x = step.step.reported.x
+        step.step.reported.x = logged_x * 2
+        path = os.path.join(self.dir, "edited.log")
+        hypark_log.write_log(path, records)
+        self.assertEqual(hypark_log.read_log(path).records, records)
+        self.assertEqual(hypark("inspect", path).returncode, 0)
+        r = hypark("replay", path)
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertNotIn("reproduced", r.stdout)
+        self.assertIn("reported.x: the log has %s" % repr(logged_x * 2), r.stdout)
+        self.assertIn("t = ", r.stdout)
+        # The unedited log reproduces.
+        r = hypark("replay", self.log)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
 
     def test_concatenated_runs_split_at_their_headers(self):
         log = hypark_log.read_log(self.write("twice.log", self.data + self.data))
@@ -283,7 +347,7 @@ class RunLogTest(unittest.TestCase):
         docs = [json.loads(line) for line in r.stdout.splitlines()]
         self.assertEqual(len(docs), 1)
         doc = docs[0]
-        self.assertEqual(doc["header"]["format_version"], 1)
+        self.assertEqual(doc["header"]["format_version"], 2)
         self.assertEqual(doc["plans"][0]["status"], "solved")
         self.assertEqual(len(doc["steps"]), sum(1 for line in self.json_lines if "step" in line))
         self.assertEqual(doc["outcome"]["status"], "exited")
