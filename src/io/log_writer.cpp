@@ -56,8 +56,8 @@ LogWriter::LogWriter(const std::string& path) : path_(path), writing_path_(parti
                           " is locked)");
       throw OutputError("cannot write log " + path_ + ": cannot lock " + writing_path_ + ": " + std::strerror(err));
     }
-    struct stat held {
-    }, named{};
+    struct stat held {};
+    struct stat named {};
     if (::fstat(fd_, &held) == 0 && ::stat(writing_path_.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
         held.st_ino == named.st_ino)
       return;
@@ -174,7 +174,14 @@ void LogWriter::writeWorld(const WorldSpec& world, double t_s) {
 void LogWriter::write(const pb::LogRecord& record) {
   if (!header_written_ && !record.has_header())
     throw std::logic_error("LogWriter::write: the first record is no header");
-  writeRecord(record.SerializeAsString());
+  // A header read from a version-1 log would not match the framing it now gets.
+  if (record.has_header() && record.header().format_version() != kLogFormatVersion) {
+    pb::LogRecord current = record;
+    current.mutable_header()->set_format_version(kLogFormatVersion);
+    writeRecord(current.SerializeAsString());
+  } else {
+    writeRecord(record.SerializeAsString());
+  }
   header_written_ = true;
 }
 

@@ -75,7 +75,8 @@ class LogWriter {
   void writeTrajectory(const Trajectory& trajectory, double t_s);
   void writeStep(const RunStep& step);
   void writeOutcome(const RunOutcome& outcome);
-  /// Any record as it is (a header first): for tools and tests that edit a log.
+  /// Any record as it is (a header first, its format_version set to this
+  /// writer's): for tools and tests that edit a log.
   void write(const pb::LogRecord& record);
   /// The log is complete: renames PATH.partial to PATH. Writes after it throw.
   void finish();

@@ -92,7 +92,7 @@ TEST_F(InspectRunLog, SummaryShowsHeaderCountsTakeOverPlansAndOutcome) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const std::string& out = r.out;
-  EXPECT_NE(lineStarting(out, "header: format 1, hypark ").find(", sumo SUMO "), std::string::npos);
+  EXPECT_NE(lineStarting(out, "header: format 2, hypark ").find(", sumo SUMO "), std::string::npos);
   EXPECT_NE(lineStarting(out, "  command line: ").find("run "), std::string::npos);
   EXPECT_EQ(lineStarting(out, "  scenario: "), "  scenario: garage, seed 1");
   EXPECT_NE(lineStarting(out, "  sumo options: ").find("--collision.action warn"), std::string::npos);
@@ -181,23 +181,21 @@ TEST_F(InspectRunLog, CutLogWarnsAndShowsWhatIsThere) {
 TEST_F(InspectRunLog, CorruptLogIsAOneLineErrorWithTheOffset) {
   const LogReadResult log = readLog(*log_);
   std::string bytes = slurp(*log_);
-  // The record after the take-over: its first body byte becomes tag 0 (no field).
-  std::size_t at = 0;
-  for (int i = 0; i < 2; ++i) {
-    const std::size_t size = log.records[i].ByteSizeLong();
-    at += (size < 128 ? 1 : size < 16384 ? 2 : 3) + size;
-  }
+  // The record after the take-over: its first body byte becomes tag 0 (no
+  // field). The CRC-32 of the record finds it before protobuf would.
+  const std::size_t at = log.record_offsets[2];
   const std::size_t size = log.records[2].ByteSizeLong();
-  bytes[at + (size < 128 ? 1 : size < 16384 ? 2 : 3)] = '\0';
+  bytes[at + (size < 128 ? 1 : size < 16384 ? 2 : 3) + 4] = '\0';
   const std::string bad = tempPath("inspect_bad.log");
   spit(bad, bytes);
   for (const char* flags : {"", "--json "}) {
     const CommandRun r = runHypark(std::string("inspect ") + flags + bad);
     EXPECT_EQ(r.status, 1) << flags;
     EXPECT_EQ(r.out, "") << flags;
-    EXPECT_EQ(r.err, "hypark inspect: " + bad + ": corrupt record at byte " + std::to_string(at) +
-                         " (bytes do not parse as a LogRecord)\n")
-        << flags;
+    const std::string want = "hypark inspect: " + bad + ": corrupt record at byte " + std::to_string(at) +
+                             " (the CRC-32 of its " + std::to_string(size) + " bytes is 0x";
+    EXPECT_EQ(r.err.rfind(want, 0), 0u) << flags << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << flags << r.err;
   }
   fs::remove(bad);
 }

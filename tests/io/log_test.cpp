@@ -185,6 +185,16 @@ TEST_F(Log, AVersion1LogStillReads) {
   EXPECT_EQ(old.records[0].header().format_version(), 1u);
   EXPECT_TRUE(old.records[1].has_plan());
   EXPECT_FALSE(old.truncated_tail);
+  // Rewritten through the writer, it is a version-2 log of the same records.
+  {
+    LogWriter w(path("upgraded.hlog"));
+    for (const pb::LogRecord& r : old.records) w.write(r);
+    w.finish();
+  }
+  const LogReadResult upgraded = readLog(path("upgraded.hlog"));
+  ASSERT_EQ(upgraded.records.size(), 2u);
+  EXPECT_EQ(upgraded.records[0].header().format_version(), 2u);
+  EXPECT_TRUE(MessageDifferencer::Equals(upgraded.records[1], old.records[1]));
   // A stream written by protobuf's delimited writer is version 1 too, and a
   // version-2 run may follow a version-1 one (cat old.log new.log).
   pb::LogRecord header;
