@@ -4,7 +4,7 @@
 set -euo pipefail
 
 HYPARK_PACKAGES=(cmake make g++ pkg-config sumo libeigen3-dev libfcl-dev libprotobuf-dev protobuf-compiler
-                 libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev python3-protobuf
+                 libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev zlib1g-dev python3-protobuf
                  python3-dev pybind11-dev python3-numpy python3-pandas  # the Python module (sumo ships traci)
                  librsvg2-bin)  # rsvg-convert: hypark render --png
 
