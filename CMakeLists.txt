@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -44,6 +45,21 @@ endif()
 add_library(libsumo::libsumo UNKNOWN IMPORTED)
 set_target_properties(libsumo::libsumo PROPERTIES IMPORTED_LOCATION "${LIBSUMO_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${LIBSUMO_INCLUDE_DIR}")
+# The version libsumo reports, asked once here, so that the `hypark` front
+# (which does not load libsumo) can write it into a plan log's header.
+if(NOT HYPARK_SUMO_BUILD_VERSION_OF STREQUAL LIBSUMO_LIBRARY)
+  try_run(sumo_probe_ran sumo_probe_built ${CMAKE_BINARY_DIR}/sumo_version_probe
+          ${CMAKE_SOURCE_DIR}/cmake/sumo_version_probe.cpp
+          CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${LIBSUMO_INCLUDE_DIR}"
+          LINK_LIBRARIES ${LIBSUMO_LIBRARY}
+          COMPILE_OUTPUT_VARIABLE sumo_probe_compile_output
+          RUN_OUTPUT_VARIABLE sumo_probe_output)
+  if(NOT sumo_probe_built OR NOT sumo_probe_ran EQUAL 0 OR sumo_probe_output STREQUAL "")
+    message(FATAL_ERROR "hypark: cannot ask libsumo (${LIBSUMO_LIBRARY}) for its version: ${sumo_probe_compile_output}${sumo_probe_output}")
+  endif()
+  set(HYPARK_SUMO_BUILD_VERSION "${sumo_probe_output}" CACHE INTERNAL "the version libsumo reports")
+  set(HYPARK_SUMO_BUILD_VERSION_OF "${LIBSUMO_LIBRARY}" CACHE INTERNAL "the libsumo asked")
+endif()
 
 # ---- layers ------------------------------------------------------------------
 # Each folder of src/ is one library that links only the layers below it, so a
@@ -58,12 +74,18 @@ set_target_properties(libsumo::libsumo PROPERTIES IMPORTED_LOCATION "${LIBSUMO_L
 #   sumo        SUMO's files (read and written) and the live bridge to libsumo
 #   generate    scenario folders made from a lot layout or a TPCAP case
 #   batch       many runs: runner, result CSV, report
-#   cli         the hypark command line
+#   cli         the `hypark` front: plan, inspect, render (no libsumo, so it starts fast)
+#   sumo_commands  `hypark-sumo`: run, replay, batch, merge, and the front's commands
 function(hypark_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX ".*/main\\.cpp$")
   add_library(hypark_${name} STATIC ${srcs})
-  target_include_directories(hypark_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  # Installed headers keep the layout of src/ under include/hypark (see
+  # cmake/install.cmake): a consumer writes <hypark/plan/...>, and the headers'
+  # own "core/..." includes find include/hypark.
+  target_include_directories(hypark_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hypark>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(hypark_${name} PUBLIC ${ARGN})
 endfunction()
 
@@ -102,9 +124,19 @@ hypark_layer(render hypark_scenario)
 hypark_layer(sumo hypark_scenario libsumo::libsumo pugixml::pugixml)
 hypark_layer(generate hypark_io hypark_sumo)
 hypark_layer(batch hypark_generate hypark_render)
-hypark_layer(cli hypark_batch hypark_problems CLI11::CLI11 nlohmann_json::nlohmann_json)
+hypark_layer(cli hypark_io hypark_render hypark_problems CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(hypark_cli PRIVATE HYPARK_SUMO_BUILD_VERSION="${HYPARK_SUMO_BUILD_VERSION}")
+hypark_layer(sumo_commands hypark_cli hypark_batch)
+# The front finds hypark-sumo beside itself (build tree) or here, relative to
+# its own folder (an install).
+set(HYPARK_INSTALL_SUMO_COMMANDS_DIR ${CMAKE_INSTALL_LIBEXECDIR}/hypark)
+file(RELATIVE_PATH sumo_commands_from_bin /${CMAKE_INSTALL_BINDIR} /${HYPARK_INSTALL_SUMO_COMMANDS_DIR})
+set_property(SOURCE ${CMAKE_SOURCE_DIR}/src/cli/sumo_handover.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             HYPARK_SUMO_COMMANDS_DIR="${sumo_commands_from_bin}")
 add_executable(hypark ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 target_link_libraries(hypark PRIVATE hypark_cli)
+add_executable(hypark-sumo ${CMAKE_SOURCE_DIR}/src/sumo_commands/main.cpp)
+target_link_libraries(hypark-sumo PRIVATE hypark_sumo_commands)
 
 # ---- benchmarks and tools ----------------------------------------------------
 set(HYPARK_TPCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/benchmarks/tpcap" CACHE PATH
@@ -144,7 +176,7 @@ target_compile_definitions(hypark_test_shipped_scenarios INTERFACE HYPARK_SOURCE
 hypark_test_support(hypark_test_command ${CMAKE_SOURCE_DIR}/tests/support/hypark_command.cpp)
 target_link_libraries(hypark_test_command PUBLIC hypark_test_scratch_dir hypark_test_shipped_scenarios)
 target_compile_definitions(hypark_test_command PUBLIC HYPARK_BINARY="$<TARGET_FILE:hypark>")
-add_dependencies(hypark_test_command hypark)
+add_dependencies(hypark_test_command hypark hypark-sumo)
 # The folder of the public TPCAP cases: a path, nothing of hypark.
 hypark_test_support(hypark_test_tpcap_dir ${CMAKE_SOURCE_DIR}/tests/support/tpcap_dir.cpp)
 target_compile_definitions(hypark_test_tpcap_dir PRIVATE HYPARK_DEFAULT_TPCAP_DIR="${HYPARK_TPCAP_DIR}")
@@ -201,3 +233,13 @@ set_tests_properties(python_log_reader PROPERTIES ENVIRONMENT
 include(${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz.cmake)
 # The side-by-side benchmark against OMPL: built only when Debian's libompl-dev is installed.
 include(${CMAKE_SOURCE_DIR}/tools/ompl_bench/ompl_bench.cmake)
+
+# Installing (cmake --install) and the .deb (cpack -G DEB).
+include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)
+# The installed tree and the .deb (tests/package): a project outside hypark
+# builds against the installed C++ package and plans; the package holds the
+# binaries, the package config and its Debian dependencies.
+add_test(NAME package_install_consumer COMMAND bash ${CMAKE_SOURCE_DIR}/tests/package/install_test.sh
+                                               ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+add_test(NAME package_deb COMMAND bash ${CMAKE_SOURCE_DIR}/tests/package/deb_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(package_install_consumer package_deb PROPERTIES TIMEOUT 600 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/planner_flags.h"
+#include "cli/sumo_build_version.h"
 #include "core/polygon.h"
 #include "core/version.h"
 #include "io/exit_codes.h"
@@ -17,7 +18,6 @@
 #include "plan/maneuver_planner.h"
 #include "problems/example_problems.h"
 #include "render/svg_picture.h"
-#include "sumo/sumo_version.h"
 
 namespace hypark {
 
@@ -130,7 +130,7 @@ int runPlanCommand(const PlanOptions& o, const std::vector<std::string>& command
   try {
     if (!o.log_file.empty()) {
       log.emplace(o.log_file);
-      log->writeHeader(command_line, hyparkVersion(), sumoVersion());
+      log->writeHeader(command_line, hyparkVersion(), sumoBuildVersion());
     }
   } catch (const std::exception& e) {
     std::cerr << "hypark plan: " << e.what() << "\n";

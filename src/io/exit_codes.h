@@ -12,6 +12,9 @@ enum ExitCode : int {
   /// failed in a step, the ego left the simulation, the simulation ended
   /// before the maneuver finished); the outcome is in the log.
   kExitSimulationError = 4,
+  /// A part of the installation is missing or cannot be started: the
+  /// `hypark` front found no `hypark-sumo` (the SUMO commands) beside it.
+  kExitNotInstalled = 5,
 };
 
 /// Stopped by a signal (SIGINT, SIGTERM): `hypark run` and `hypark batch`

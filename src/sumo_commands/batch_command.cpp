@@ -1,4 +1,4 @@
-#include "cli/batch_command.h"
+#include "sumo_commands/batch_command.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "cli/replay_command.h"
+#include "sumo_commands/replay_command.h"
 
 #include <cstdlib>
 #include <iostream>

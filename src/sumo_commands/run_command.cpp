@@ -1,4 +1,4 @@
-#include "cli/run_command.h"
+#include "sumo_commands/run_command.h"
 
 #include <atomic>
 #include <charconv>
