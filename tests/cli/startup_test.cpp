@@ -34,11 +34,18 @@ std::string outputOf(const std::string& command) {
   return out;
 }
 
-/// runHypark with the dynamic loader listing every library it loads on stderr.
+/// Runs `hypark ARGS` with the dynamic loader listing every library it loads
+/// (LD_DEBUG=libs, on stderr, set for hypark alone): the exit status, and in
+/// `err` the loader's trace with hypark's own messages.
 CommandRun runHyparkListingLibraries(const std::string& args) {
-  ::setenv("LD_DEBUG", "libs", 1);
-  CommandRun r = runHypark(args);
-  ::unsetenv("LD_DEBUG");
+  const std::string marker = "hypark exit status: ";
+  const std::string out = outputOf("LD_DEBUG=libs " + std::string(HYPARK_BINARY) + " " + args +
+                                   " 2>&1 >/dev/null; echo \"" + marker + "$?\"");
+  CommandRun r;
+  const std::size_t at = out.rfind(marker);
+  if (at == std::string::npos) return r;
+  r.err = out.substr(0, at);
+  r.status = std::stoi(out.substr(at + marker.size()));
   return r;
 }
 
