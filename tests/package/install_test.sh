@@ -27,7 +27,10 @@ if grep -rlE '#include [<"](libsumo|google/protobuf|proto/)' "$prefix/include/hy
   fail "an installed header includes libsumo or protobuf"
 fi
 
+# The build's compiler and flags: a sanitizer build's libraries need its runtime.
+cached() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
 cmake -S "$source/tests/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_COMPILER="$(cached CMAKE_CXX_COMPILER)" -DCMAKE_CXX_FLAGS="$(cached CMAKE_CXX_FLAGS)" \
   >"$work/consumer.log" 2>&1 || fail "configuring the consumer failed: $(tail -5 "$work/consumer.log")"
 cmake --build "$work/consumer" >"$work/consumer_build.log" 2>&1 ||
   fail "building the consumer failed: $(tail -5 "$work/consumer_build.log")"
