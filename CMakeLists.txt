@@ -35,6 +35,8 @@ find_package(pugixml QUIET)
 hypark_require(pugixml_FOUND "pugixml" libpugixml-dev)
 find_package(nlohmann_json 3 QUIET)
 hypark_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)
+find_package(OpenSSL QUIET COMPONENTS Crypto)
+hypark_require(OpenSSL_FOUND "OpenSSL (libcrypto: the batch spec's SHA-256)" libssl-dev)
 # Debian's sumo package ships libsumo without a CMake config.
 find_path(LIBSUMO_INCLUDE_DIR libsumo/libsumo.h)
 find_library(LIBSUMO_LIBRARY sumocpp)
@@ -101,7 +103,7 @@ hypark_layer(io hypark_scenario hypark_proto nlohmann_json::nlohmann_json)
 hypark_layer(render hypark_scenario)
 hypark_layer(sumo hypark_scenario libsumo::libsumo pugixml::pugixml)
 hypark_layer(generate hypark_io hypark_sumo)
-hypark_layer(batch hypark_generate hypark_render)
+hypark_layer(batch hypark_generate hypark_render OpenSSL::Crypto)
 hypark_layer(cli hypark_batch hypark_problems CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(hypark ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 target_link_libraries(hypark PRIVATE hypark_cli)
@@ -196,6 +198,10 @@ add_dependencies(test_generate generate_lot)
 add_test(NAME python_log_reader COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/test_hypark_log.py)
 set_tests_properties(python_log_reader PROPERTIES ENVIRONMENT
   "HYPARK_BINARY=$<TARGET_FILE:hypark>;HYPARK_PROTO_PY=${PROTO_OUT}/python;PYTHONDONTWRITEBYTECODE=1")
+
+# tools/slurm_batch.sh on a real one-node Slurm (Debian's slurm-wlm), started by the test itself.
+add_test(NAME slurm_batch COMMAND /bin/bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_batch_test.sh $<TARGET_FILE:hypark>)
+set_tests_properties(slurm_batch PROPERTIES TIMEOUT 900 RESOURCE_LOCK slurm ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
 
 # libFuzzer targets (clang, -DHYPARK_FUZZ=ON) and their regression inputs, which every build runs.
 include(${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz.cmake)

@@ -5,7 +5,9 @@ set -euo pipefail
 
 HYPARK_PACKAGES=(cmake make g++ pkg-config sumo libeigen3-dev libfcl-dev libprotobuf-dev protobuf-compiler
                  libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev python3-protobuf
-                 librsvg2-bin)  # rsvg-convert: hypark render --png
+                 librsvg2-bin libssl-dev slurm-wlm)
+# rsvg-convert: hypark render --png; libssl-dev: the SHA-256 of batch specs;
+# slurm-wlm: the test of tools/slurm_batch.sh runs a real one-node Slurm.
 
 # Not needed by hypark itself: the peer tools/ompl_bench measures against
 # (installed by tools/test.sh, so that CI builds and tests the benchmark).

@@ -247,7 +247,7 @@ std::vector<std::string> keys(const std::map<std::string, std::vector<double>>& 
 
 }  // namespace
 
-std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string& title) {
+std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string& title, int runs_planned) {
   std::ostringstream md;
   md.imbue(std::locale::classic());
   md << "# " << title << "\n\n## Totals\n\n";
@@ -266,6 +266,8 @@ std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string
     for (const auto& [k, v] : m) s += (s.empty() ? "" : ", ") + cell(k);
     return s;
   };
+  if (runs_planned > static_cast<int>(rows.size()))
+    md << "- partial: " << rows.size() << " of " << runs_planned << " runs (the others are in no table)\n";
   md << "- runs: " << all.runs << "\n";
   md << "- succeeded (parked or exited): " << rate(all.successes, all.runs) << "\n";
   md << "- succeeded among expected-solvable runs: " << rate(all.solvable_successes, all.solvable) << "\n";
@@ -490,11 +492,12 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
   return o.str();
 }
 
-void writeBatchReport(const std::vector<BatchRow>& rows, const std::string& out_dir, const std::string& title) {
+void writeBatchReport(const std::vector<BatchRow>& rows, const std::string& out_dir, const std::string& title,
+                      int runs_planned) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);  // a failure shows as writeOutputFile's error, naming the file
   const std::string dir = out_dir.empty() ? "." : out_dir;
-  writeOutputFile(dir + "/summary.md", summaryMarkdown(rows, title));
+  writeOutputFile(dir + "/summary.md", summaryMarkdown(rows, title, runs_planned));
   writeOutputFile(dir + "/plot_plan_time.svg", planTimePlotSvg(rows));
   writeOutputFile(dir + "/plot_cusps.svg", cuspsPlotSvg(rows));
   writeOutputFile(dir + "/plot_success_vs_occupancy.svg", successVsOccupancySvg(rows));

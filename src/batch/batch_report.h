@@ -25,8 +25,9 @@ namespace hypark {
 /// values that vary and a table by configuration (runs, success rate over all
 /// and over expected-solvable runs, plan_ms median and p95, medians of
 /// length_m, cusps, maneuver_s and yield_s, collisions of both checkers,
-/// crashed, timeout), and links to the plots.
-std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string& title);
+/// crashed, timeout), and links to the plots. With `runs_planned` above the
+/// number of rows, the totals begin with "partial: N of M runs".
+std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string& title, int runs_planned = 0);
 
 /// Plan time per configuration: a box (quartiles, whiskers to min and max)
 /// over the runs' points, log axis when the values span a decade or more.
@@ -46,6 +47,7 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows);
 /// Writes summary.md, plot_plan_time.svg, plot_cusps.svg and
 /// plot_success_vs_occupancy.svg into `out_dir` (created if missing), each
 /// atomically (writeOutputFile). Throws std::runtime_error naming the file.
-void writeBatchReport(const std::vector<BatchRow>& rows, const std::string& out_dir, const std::string& title);
+void writeBatchReport(const std::vector<BatchRow>& rows, const std::string& out_dir, const std::string& title,
+                      int runs_planned = 0);
 
 }  // namespace hypark

@@ -23,6 +23,7 @@
 
 #include "batch/batch_csv.h"
 #include "batch/batch_report.h"
+#include "batch/shard_manifest.h"
 #include "core/number_format.h"
 #include "generate/lot_generator.h"
 #include "io/batch_spec_reader.h"
@@ -53,9 +54,9 @@ std::string paramsKey(const LotFamilyParams& p) {
   return s.str();
 }
 
-/// The `hypark run` flags of a configuration: every planner setting it sets,
-/// then its extra arguments.
-std::vector<std::string> configArgs(const BatchConfig& c) {
+}  // namespace
+
+std::vector<std::string> configRunArgs(const BatchConfig& c) {
   std::vector<std::string> a;
   forEachPlannerSetting([&]<typename T>(const PlannerSettingField<T>& field) {
     const std::optional<T>& v = c.planner.*field.member;
@@ -71,6 +72,8 @@ std::vector<std::string> configArgs(const BatchConfig& c) {
   a.insert(a.end(), c.extra_args.begin(), c.extra_args.end());
   return a;
 }
+
+namespace {
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -221,16 +224,16 @@ void finishRow(Child& c, int status, const struct rusage& usage, double limit_s,
   c.row.outcome.reason = "exit " + std::to_string(code) + (err.empty() ? "" : ": " + err);
 }
 
-void writeResults(const std::string& out, std::vector<BatchRow> rows) {
+}  // namespace
+
+void writeBatchResults(const std::string& out, std::vector<BatchRow> rows, int runs_planned) {
   std::sort(rows.begin(), rows.end(), [](const BatchRow& a, const BatchRow& b) { return a.index < b.index; });
   std::string csv = csvHeader();
   for (const BatchRow& r : rows) csv += csvRow(r);
   writeOutputFile((fs::path(out) / "results.csv").string(), csv);
   writeBatchResultsPb((fs::path(out) / "results.pb").string(), rows);
-  writeBatchReport(rows, out, fs::path(out).filename().string());
+  writeBatchReport(rows, out, fs::path(out).filename().string(), runs_planned);
 }
-
-}  // namespace
 
 int batchStopSignal() { return g_stop_signal; }
 
@@ -266,6 +269,18 @@ std::vector<BatchRow> runBatch(const BatchSpec& spec, const BatchOptions& o) {
   if (ec) throw OutputError("cannot create the output folder " + o.output + ": " + ec.message());
 
   const std::vector<BatchRunPlan> all = planBatchRuns(spec);
+  const ShardManifest manifest = shardManifest(o.spec_file, spec, all, o.shard);
+  if (fs::exists(fs::path(o.output) / kShardManifestFile)) {
+    const ShardManifest before = readShardManifest(o.output);
+    if (before.spec_sha256 != manifest.spec_sha256)
+      throw InputError(o.output + " holds a batch of another spec (" + before.spec_file + ", sha256 " +
+                       before.spec_sha256.substr(0, 12) + "; this one is " + manifest.spec_sha256.substr(0, 12) +
+                       "): give another --output or remove it");
+    if (before.shard.part != manifest.shard.part || before.shard.count != manifest.shard.count)
+      throw InputError(o.output + " holds shard " + shardText(before.shard) + " of this spec, not " +
+                       shardText(manifest.shard) + ": give another --output or remove it");
+  }
+  writeShardManifest(o.output, manifest);
   std::set<std::string> known;
   for (const BatchRunPlan& r : all) known.insert(r.run_id);
 
@@ -340,7 +355,7 @@ std::vector<BatchRow> runBatch(const BatchSpec& spec, const BatchOptions& o) {
                                   "--json",
                                   "--log",
                                   (fs::path(o.output) / log_rel).string()};
-    const std::vector<std::string> extra = configArgs(*r.config);
+    const std::vector<std::string> extra = configRunArgs(*r.config);
     args.insert(args.end(), extra.begin(), extra.end());
     c.started = Clock::now();
     c.pid = spawn(o.hypark_binary, args, c.out_file, c.err_file);
@@ -404,29 +419,7 @@ std::vector<BatchRow> runBatch(const BatchSpec& spec, const BatchOptions& o) {
   }
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
-  writeResults(o.output, rows);
-  return rows;
-}
-
-std::vector<BatchRow> mergeBatches(const std::vector<std::string>& folders, const std::string& output) {
-  std::vector<BatchRow> rows;
-  std::set<std::string> seen;
-  std::error_code ec;
-  fs::create_directories(fs::path(output) / "logs", ec);
-  if (ec) throw OutputError("cannot create the output folder " + output + ": " + ec.message());
-  for (const std::string& folder : folders) {
-    for (BatchRow& r : readCsvFile((fs::path(folder) / "results.csv").string())) {
-      if (!seen.insert(r.run_id).second) continue;
-      const fs::path log = fs::path(folder) / r.log_file;
-      if (!r.log_file.empty() && fs::exists(log))
-        fs::copy_file(log, fs::path(output) / r.log_file, fs::copy_options::overwrite_existing, ec);
-      rows.push_back(std::move(r));
-    }
-    if (fs::exists(fs::path(folder) / "scenarios"))
-      fs::copy(fs::path(folder) / "scenarios", fs::path(output) / "scenarios",
-               fs::copy_options::recursive | fs::copy_options::skip_existing, ec);
-  }
-  writeResults(output, rows);
+  writeBatchResults(o.output, rows, in_shard);
   return rows;
 }
 

@@ -32,9 +32,14 @@ struct BatchShard {
   int count{1};
 };
 
+/// The `hypark run` flags of a configuration: every planner setting it sets,
+/// then its extra arguments.
+std::vector<std::string> configRunArgs(const BatchConfig& c);
+
 /// How `hypark batch` runs.
 struct BatchOptions {
-  std::string output;  ///< the output folder
+  std::string spec_file;  ///< recorded in the output folder's shard.json
+  std::string output;     ///< the output folder
   int jobs{1};
   double time_limit_s{300.0};
   BatchShard shard;
@@ -46,17 +51,20 @@ struct BatchOptions {
 /// time limit (recorded `timeout`), recorded `crashed` with its signal when it
 /// dies of one. Each finished run is appended to results.csv in one write
 /// (a run interrupted or still running is never a row); runs already in
-/// results.csv are skipped, so running the same spec again resumes. At the
+/// results.csv are skipped, so running the same spec again resumes. Before
+/// the first run the folder's shard.json records the spec and the shard; a
+/// folder whose shard.json names another spec or shard is refused
+/// (InputError naming both). At the
 /// end results.csv is rewritten in run order, results.pb and the report
 /// (summary.md, SVG plots) are written. Progress goes to stderr (a bar on a
 /// terminal). Returns the rows of this shard, or throws InputError / std::runtime_error.
 /// SIGINT and SIGTERM stop it: running children are killed, finished rows stay.
 std::vector<BatchRow> runBatch(const BatchSpec& spec, const BatchOptions& options);
 
-/// Combines shard folders into `output`: rows (by run id, first folder
-/// wins), logs and generated scenarios copied, results in run order, report.
-/// Identical to the unsharded batch apart from wall-clock columns.
-std::vector<BatchRow> mergeBatches(const std::vector<std::string>& folders, const std::string& output);
+/// Writes results.csv and results.pb (rows in run order) and the report into
+/// `out`; the summary says "partial: N of M runs" when the rows are fewer
+/// than the `runs_planned`.
+void writeBatchResults(const std::string& out, std::vector<BatchRow> rows, int runs_planned);
 
 /// Set by the SIGINT/SIGTERM handler of a batch: the signal, or 0.
 int batchStopSignal();

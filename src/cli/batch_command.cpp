@@ -3,9 +3,12 @@
 #include <unistd.h>
 
 #include <climits>
+#include <filesystem>
 #include <iostream>
 
+#include "batch/batch_merge.h"
 #include "batch/batch_runner.h"
+#include "batch/shard_manifest.h"
 #include "io/batch_spec_reader.h"
 #include "io/exit_codes.h"
 #include "io/input_error.h"
@@ -19,6 +22,7 @@ CLI::App* addBatchCommand(CLI::App& app, BatchCommandOptions& o) {
   cmd->add_option("--output", o.output, "the output folder (overrides the spec's)");
   cmd->add_option("--jobs", o.jobs, "runs at a time (overrides the spec's)")->check(CLI::Range(1, 256));
   cmd->add_option("--shard", o.shard, "I/N: run only the runs whose index % N == I (0 <= I < N)");
+  cmd->add_flag("--check", o.check_only, "read the spec and print its run count and digest; run nothing");
   return cmd;
 }
 
@@ -26,10 +30,14 @@ CLI::App* addMergeCommand(CLI::App& app, BatchCommandOptions& o) {
   CLI::App* cmd = app.add_subcommand("merge", "Combine the output folders of batch shards into one");
   cmd->add_option("folders", o.merge_folders, "the shard output folders")->required();
   cmd->add_option("--output", o.output, "the merged output folder")->required();
+  cmd->add_option("--spec", o.merge_spec, "the batch spec the shards must be of (default: the first folder's)");
+  cmd->add_flag("--allow-partial", o.allow_partial, "merge even when runs are missing; summary.md says how many");
   return cmd;
 }
 
 namespace {
+
+namespace fs = std::filesystem;
 
 std::string selfPath() {
   char buf[PATH_MAX];
@@ -65,6 +73,12 @@ int runBatchCommand(const BatchCommandOptions& o) {
   BatchOptions run;
   try {
     spec = readBatchSpec(o.spec_file);
+    if (o.check_only) {
+      const std::vector<BatchRunPlan> runs = planBatchRuns(spec);
+      std::cout << o.spec_file << ": " << runs.size() << " runs, sha256 " << batchSpecDigest(spec, runs) << "\n";
+      return kExitOk;
+    }
+    run.spec_file = fs::absolute(o.spec_file).string();
     run.output = o.output.empty() ? spec.output : o.output;
     run.jobs = o.jobs.value_or(spec.jobs);
     run.time_limit_s = spec.time_limit_s;
@@ -97,8 +111,15 @@ int runBatchCommand(const BatchCommandOptions& o) {
 
 int runMergeCommand(const BatchCommandOptions& o) {
   try {
-    const std::vector<BatchRow> rows = mergeBatches(o.merge_folders, o.output);
-    std::cout << "merge: " << rows.size() << " runs in " << o.output << "/results.csv\n";
+    const MergeResult merged = mergeBatches(
+        {.folders = o.merge_folders, .output = o.output, .spec_file = o.merge_spec, .allow_partial = o.allow_partial});
+    std::cout << "merge: " << merged.rows.size() << " runs in " << o.output << "/results.csv";
+    if (static_cast<int>(merged.rows.size()) < merged.runs_total)
+      std::cout << " (partial: " << merged.rows.size() << " of " << merged.runs_total << " runs)";
+    std::cout << "\n";
+  } catch (const IncompleteMerge& e) {
+    std::cerr << "hypark merge: " << e.what() << "\n";
+    return kExitIncompleteMerge;
   } catch (const InputError& e) {
     std::cerr << "hypark merge: " << e.what() << "\n";
     return kExitBadInput;

@@ -12,6 +12,9 @@ enum ExitCode : int {
   /// failed in a step, the ego left the simulation, the simulation ended
   /// before the maneuver finished); the outcome is in the log.
   kExitSimulationError = 4,
+  /// `hypark merge`: runs of the spec are in none of the given shards (the
+  /// message names them); nothing is written unless --allow-partial.
+  kExitIncompleteMerge = 5,
 };
 
 /// Stopped by a signal (SIGINT, SIGTERM): `hypark run` and `hypark batch`

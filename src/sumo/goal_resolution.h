@@ -32,7 +32,8 @@ const ParkingAreaXml& findParkingLot(const ParkInGoal& goal, const std::vector<P
 /// The goal pose (a simulation must be running for the lane geometry): a
 /// park-in lot by SUMO's lot rule, a goal pose as given, an exit lane
 /// position with the lane's heading. Throws SumoInputError for an unknown
-/// parking area, space or lane, or an exit position beyond the lane.
+/// parking area, space or lane, an exit position beyond the lane, or a goal
+/// pose more than 200 m outside the network, its polygons and parking spaces.
 ResolvedGoal resolveGoal(const SumoBridge& sumo, const ScenarioGoal& goal, const std::vector<ParkingAreaXml>& areas,
                          const CarModel& car);
 

@@ -67,6 +67,8 @@ RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunO
     return end(executor->run(*plan));
   } catch (const StopRequested& e) {
     return end({RunStatus::Interrupted, e.reason});
+  } catch (const GoalOccupied& e) {
+    return end({RunStatus::NoPlan, e.reason});
   } catch (const SumoError& e) {
     return end({RunStatus::Error, e.what()});
   } catch (const SumoCallError& e) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/number_format.h"
 #include "sumo/ego_car.h"
 #include "sumo/sumo_bridge.h"
 #include "sumo/world_extraction.h"
@@ -16,7 +17,16 @@ std::optional<std::string> waitForTakeOver(RunStepper& stepper, const ScenarioSp
       std::find_if(vehicles.begin(), vehicles.end(), [&](const RouteVehicle& v) { return v.id == spec.ego; });
   const double due = spec.take_over_at_s.value_or(std::isfinite(ego->depart_s) ? ego->depart_s : 0.0);
   const double deadline = due + spec.execution.parked_wait_s;
+  const double end_s = sumo.endTime_s();
   while (!(sumo.hasVehicle(spec.ego) && sumo.time_s() >= (spec.take_over_at_s ? *spec.take_over_at_s - 1e-9 : 0.0))) {
+    // SUMO would step on past its end time; the run must not.
+    if (end_s > 0 && sumo.time_s() + sumo.stepLength_s() > end_s + 1e-9)
+      return "the ego \"" + spec.ego + "\" never appeared before the end (t = " + shortestNumber(end_s) +
+             " s, SUMO's end time; " +
+             (spec.take_over_at_s            ? "take_over_at_s is " + shortestNumber(*spec.take_over_at_s) + " s"
+              : std::isfinite(ego->depart_s) ? "it departs at t = " + shortestNumber(ego->depart_s) + " s"
+                                             : "it had not departed") +
+             ")";
     if (sumo.time_s() > deadline)
       return "the ego \"" + spec.ego + "\" did not appear in the simulation by t = " + std::to_string(sumo.time_s()) +
              " s";
@@ -61,15 +71,18 @@ ScenarioGoal chooseGoal(const SumoBridge& sumo, const ScenarioSpec& spec, const 
   o.ego_id = spec.ego;
   const WorldSpec now = extractWorld(sumo, o);
   const LaneGeometry lane = laneGeometry(sumo, area.lane);
+  std::string occupants;
   for (int i = 0; i < area.lotCount(); ++i) {
     const Footprint lot = car.footprint(rearAxleFromSumo(parkedFrontPose(area, i, lane), car));
-    const bool taken = std::any_of(now.obstacles.begin(), now.obstacles.end(), [&](const Obstacle& ob) {
+    const auto taken = std::find_if(now.obstacles.begin(), now.obstacles.end(), [&](const Obstacle& ob) {
       return ob.kind == ObstacleKind::Car && ob.points.size() == 4 &&
              footprintsOverlap(lot, {ob.points[0], ob.points[1], ob.points[2], ob.points[3]});
     });
-    if (!taken) return ParkInGoal{g->parking_area, i};
+    if (taken == now.obstacles.end()) return ParkInGoal{g->parking_area, i};
+    occupants += (occupants.empty() ? "" : ", ") + std::to_string(i) + " by \"" + taken->id + "\"";
   }
-  throw SumoInputError("parking area \"" + g->parking_area + "\" has no free lot");
+  throw GoalOccupied{"parking area \"" + g->parking_area + "\" has no free lot: " +
+                     (occupants.empty() ? std::string("it has no lots") : "occupied are lot " + occupants)};
 }
 
 TakenOverEgo takeOverEgo(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas,

@@ -43,9 +43,15 @@ std::optional<std::string> waitForTakeOver(RunStepper& stepper, const ScenarioSp
 std::optional<std::string> waitForParkedCars(RunStepper& stepper, const ScenarioSpec& spec,
                                              const std::vector<RouteVehicle>& vehicles);
 
+/// The goal cannot be had: every lot of the park-in area is occupied. Like
+/// an occupied `AREA:INDEX`, the run's outcome is no_plan (exit 2), not bad input.
+struct GoalOccupied {
+  std::string reason;  ///< names the area and each lot's occupant
+};
+
 /// The park-in goal with "any lot" (space index < 0) made concrete: the
 /// first lot, in SUMO's order, that no standing car covers now. Other goals
-/// as given. Throws SumoInputError when every lot is taken.
+/// as given. Throws GoalOccupied when every lot is taken.
 ScenarioGoal chooseGoal(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas,
                         const CarModel& car);
 

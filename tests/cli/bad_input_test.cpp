@@ -471,6 +471,46 @@ TEST(BadInput, SpaceIndexMinusOneIsTheFirstFreeLotAsInScenarioFiles) {
   EXPECT_EQ(r.err.find("space index"), std::string::npos) << r.err;
 }
 
+TEST(BadInput, AnOccupiedGoalIsNoPlanWhetherAskedAsAnAreaOrAsALot) {
+  // Without its two free lots the row's seven lots are all taken.
+  Lot lot;
+  lot.replace(
+      "angled.add.xml",
+      "<space x=\"34.46\" y=\"-7.67\" angle=\"45\" width=\"2.6\" length=\"5.3\"/> <!-- lot 7: space 4, free -->", "");
+  lot.replace(
+      "angled.add.xml",
+      "<space x=\"45.49\" y=\"-7.67\" angle=\"45\" width=\"2.6\" length=\"5.3\"/> <!-- lot 8: space 7, free -->", "");
+  lot.replace("scenario.pbtxt", "space_index: 7", "space_index: 0");
+  const CommandRun area = lot.run("--goal angled_row --json");
+  const CommandRun index = lot.run("--goal angled_row:0 --json");
+  for (const CommandRun* r : {&area, &index}) {
+    EXPECT_EQ(r->status, 2) << r->err << r->out;  // an outcome (no_plan), as with any goal no maneuver reaches
+    EXPECT_EQ(r->err, "");
+    EXPECT_EQ(nlohmann::json::parse(r->out)["status"], "no_plan") << r->out;
+  }
+  EXPECT_EQ(nlohmann::json::parse(area.out)["reason"],
+            "parking area \"angled_row\" has no free lot: occupied are lot 0 by \"parked_0\", 1 by \"parked_1\", 2 "
+            "by \"parked_2\", 3 by \"parked_3\", 4 by \"parked_5\", 5 by \"parked_6\", 6 by \"parked_8\"");
+  EXPECT_EQ(nlohmann::json::parse(index.out)["reason"], "the goal space angled_row:0 is occupied by \"parked_0\"");
+}
+
+TEST(BadInput, AGoalPoseFarOutsideTheNetworkIsRefusedNamingThePoseAndTheBounds) {
+  // Without a boundary polygon nothing else limits the area a goal pose
+  // would grow it to.
+  Lot lot;
+  lot.replace("scenario.pbtxt",
+              "boundary { x: 12 y: -10.5 } boundary { x: 53 y: -10.5 } boundary { x: 53 y: 4.5 } boundary { x: 12 y: "
+              "4.5 }",
+              "");
+  expectOneLineError(lot.run("--goal-pose 4000,-7.67,135"), 1,
+                     {"goal_pose (4000, -7.67) lies ", " m outside the network and its obstacles (x ",
+                      "at most 200 m beyond is accepted"});
+  // Within the margin it is planned for (here: a free space of the row).
+  const CommandRun near = lot.run("--goal-pose 34.46,-7.67,135 --json");
+  EXPECT_NE(near.status, 1) << near.err;
+  EXPECT_EQ(near.err.find("outside the network"), std::string::npos) << near.err;
+}
+
 // ---- outputs ------------------------------------------------------------
 
 TEST(BadOutput, PlanLogToAFullDevice) {

@@ -230,6 +230,36 @@ TEST(RunFaults, TheSimulationEndingBeforeTheEgoArrivesAfterTheHandBackIsAnErrorO
   fs::remove(log);
 }
 
+TEST(RunFaults, AnEgoDepartingAfterTheEndNeverAppearsAndSumoIsNotSteppedPastItsEnd) {
+  // The sumocfg ends at 120 s, the ego departs at 150 s; with --end 1 it
+  // departs (at 2 s) after the end too.
+  ScenarioCopy late("angled_lot", "late_ego");
+  late.replace("angled.rou.xml", "<vehicle id=\"ego\" type=\"ego_car\" route=\"aisle\" depart=\"2.0\"",
+               "<vehicle id=\"ego\" type=\"ego_car\" route=\"aisle\" depart=\"150.0\"");
+  ScenarioCopy early_end("angled_lot", "early_end");
+  early_end.append("scenario.pbtxt", "sumo_args: \"--end\" sumo_args: \"1\"\n");
+  for (const auto& [sc, reason] :
+       {std::pair{&late,
+                  "the ego \"ego\" never appeared before the end (t = 120 s, SUMO's end time; it departs at "
+                  "t = 150 s)"},
+        std::pair{&early_end,
+                  "the ego \"ego\" never appeared before the end (t = 1 s, SUMO's end time; it departs at t = 2 s)"}}) {
+    const std::string log = tempPath("hypark_faults_late_ego.log");
+    const auto r = runHypark("run " + sc->dir() + " --json --log " + log);
+    EXPECT_EQ(r.status, kExitSimulationError) << sc->dir() << ": " << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "error");
+    EXPECT_EQ(j["reason"], reason);
+    EXPECT_TRUE(oneLine(r.err)) << r.err;
+    const RunRecord run = readRunLog(log);
+    EXPECT_FALSE(run.take_over.has_value());  // never taken over: no step of SUMO past its end
+    ASSERT_TRUE(run.outcome.has_value());
+    EXPECT_EQ(run.outcome->reason, reason);
+    expectLogEndsWithOutcome(log, "error");
+    fs::remove(log);
+  }
+}
+
 // --- SUMO removing the ego --------------------------------------------------
 
 TEST(RunFaults, AnEgoVaporizedAfterTheHandBackIsAnErrorNotAnArrival) {
