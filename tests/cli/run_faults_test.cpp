@@ -231,17 +231,15 @@ TEST(RunFaults, TheSimulationEndingBeforeTheEgoArrivesAfterTheHandBackIsAnErrorO
 }
 
 TEST(RunFaults, AnEgoDepartingAfterTheEndNeverAppearsAndSumoIsNotSteppedPastItsEnd) {
-  // The sumocfg ends at 120 s, the ego departs at 150 s; with --end 1 it
-  // departs (at 2 s) after the end too.
+  // The ego departs at 2 s: after the sumocfg's end of 1.5 s, and after --end 1.
   ScenarioCopy late("angled_lot", "late_ego");
-  late.replace("angled.rou.xml", "<vehicle id=\"ego\" type=\"ego_car\" route=\"aisle\" depart=\"2.0\"",
-               "<vehicle id=\"ego\" type=\"ego_car\" route=\"aisle\" depart=\"150.0\"");
+  late.replace("angled.sumocfg", "<end value=\"120\"/>", "<end value=\"1.5\"/>");
   ScenarioCopy early_end("angled_lot", "early_end");
   early_end.append("scenario.pbtxt", "sumo_args: \"--end\" sumo_args: \"1\"\n");
   for (const auto& [sc, reason] :
        {std::pair{&late,
-                  "the ego \"ego\" never appeared before the end (t = 120 s, SUMO's end time; it departs at "
-                  "t = 150 s)"},
+                  "the ego \"ego\" never appeared before the end (t = 1.5 s, SUMO's end time; it departs at "
+                  "t = 2 s)"},
         std::pair{&early_end,
                   "the ego \"ego\" never appeared before the end (t = 1 s, SUMO's end time; it departs at t = 2 s)"}}) {
     const std::string log = tempPath("hypark_faults_late_ego.log");
