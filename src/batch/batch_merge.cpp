@@ -67,6 +67,11 @@ std::vector<Shard> readShards(const MergeOptions& o, std::string& digest, int& r
 
 MergeResult mergeBatches(const MergeOptions& o) {
   if (o.folders.empty()) throw InputError("no shard folders to merge");
+  // An output that cannot be made is found before the folders are read; an
+  // empty folder is all a refused merge leaves.
+  std::error_code ec;
+  fs::create_directories(fs::path(o.output) / "logs", ec);
+  if (ec) throw OutputError("cannot create the output folder " + o.output + ": " + ec.message());
   MergeResult result;
   std::string digest, digest_from;
   std::vector<std::string> absent;
@@ -121,9 +126,6 @@ MergeResult mergeBatches(const MergeOptions& o) {
                           " runs are missing: " + what + " (finish those shards, or merge with --allow-partial)");
   }
 
-  std::error_code ec;
-  fs::create_directories(fs::path(o.output) / "logs", ec);
-  if (ec) throw OutputError("cannot create the output folder " + o.output + ": " + ec.message());
   for (const Shard& s : shards)
     if (fs::exists(fs::path(s.folder) / "scenarios"))
       fs::copy(fs::path(s.folder) / "scenarios", fs::path(o.output) / "scenarios",

@@ -32,7 +32,8 @@ struct MergeResult {
 
 /// Combines shard folders into `options.output`: rows, logs and generated
 /// scenarios copied, results in run order, report; identical to the
-/// unsharded batch apart from wall-clock columns. Before writing anything it
+/// unsharded batch apart from wall-clock columns. It creates the output
+/// folder first (OutputError when it cannot); before writing into it, it
 /// checks the folders against each other (their shard.json): every folder is
 /// of the same spec (else InputError naming the folder and both specs), no
 /// run is in two folders (InputError naming the run and both folders), and

@@ -31,7 +31,7 @@ int runBatchCommand(const BatchCommandOptions& options);
 /// Runs `hypark merge`: 0 when every run of the spec is merged (or with
 /// --allow-partial), 1 for folders that are not shards of one spec or that
 /// hold a run twice, 3 when the output cannot be written, 5 when runs are
-/// missing (nothing is written then).
+/// missing (no results are written then).
 int runMergeCommand(const BatchCommandOptions& options);
 
 }  // namespace hypark

@@ -247,6 +247,18 @@ TEST(BatchReportTest, OutputDoesNotDependOnRowOrder) {
   EXPECT_EQ(successVsOccupancySvg(rows), successVsOccupancySvg(reversed));
 }
 
+TEST(BatchReportTest, FewerRowsThanPlannedRunsMakeAPartialSummary) {
+  const std::vector<BatchRow> rows = sampleRows();
+  const int n = static_cast<int>(rows.size());
+  const std::string partial = summaryMarkdown(rows, "t", n + 3);
+  EXPECT_NE(partial.find("## Totals\n\n- partial: " + std::to_string(n) + " of " + std::to_string(n + 3) +
+                         " runs (the others are in no table)\n- runs: " + std::to_string(n) + "\n"),
+            std::string::npos)
+      << partial;
+  EXPECT_EQ(summaryMarkdown(rows, "t", n).find("partial"), std::string::npos);
+  EXPECT_EQ(summaryMarkdown(rows, "t", n), summaryMarkdown(rows, "t"));
+}
+
 TEST(BatchReportTest, EmptyBatchStillMakesAReport) {
   const std::string md = summaryMarkdown({}, "empty");
   EXPECT_NE(md.find("- runs: 0\n- succeeded (parked or exited): -\n"), std::string::npos) << md;
