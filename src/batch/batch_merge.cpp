@@ -29,38 +29,46 @@ struct Shard {
   ShardManifest manifest;
 };
 
+/// The given folders, read and checked against one spec.
+struct ShardSet {
+  std::vector<Shard> shards;
+  std::vector<std::string> absent;  ///< given folders that do not exist
+  std::string digest;               ///< the spec's
+  std::string digest_from;          ///< where the digest came from: --spec, or the first folder
+  int runs_total{0};
+};
+
 /// The folders' manifests, each checked against the spec's digest. A folder
 /// that does not exist is a shard that never started: its runs are missing.
-std::vector<Shard> readShards(const MergeOptions& o, std::string& digest, int& runs_total, std::string& digest_from,
-                              std::vector<std::string>& absent) {
-  std::vector<Shard> shards;
+ShardSet readShards(const MergeOptions& o) {
+  ShardSet set;
   std::set<std::string> seen;
   for (const std::string& folder : o.folders) {
     if (!seen.insert(fs::weakly_canonical(folder).string()).second) throw InputError(folder + " is given twice");
     if (!fs::exists(folder))
-      absent.push_back(folder);
+      set.absent.push_back(folder);
     else
-      shards.push_back({folder, readShardManifest(folder)});
+      set.shards.push_back({folder, readShardManifest(folder)});
   }
-  if (shards.empty() && o.spec_file.empty())
-    throw InputError("none of the folders exists (" + o.folders.front() + (o.folders.size() > 1 ? ", …" : "") + ")");
   if (!o.spec_file.empty()) {
     const BatchSpec spec = readBatchSpec(o.spec_file);
     const std::vector<BatchRunPlan> runs = planBatchRuns(spec);
-    digest = batchSpecDigest(spec, runs);
-    runs_total = static_cast<int>(runs.size());
-    digest_from = o.spec_file;
-  } else if (!shards.empty()) {
-    digest = shards.front().manifest.spec_sha256;
-    runs_total = shards.front().manifest.runs_total;
-    digest_from = shards.front().folder;
+    set.digest = batchSpecDigest(spec, runs);
+    set.runs_total = static_cast<int>(runs.size());
+    set.digest_from = o.spec_file;
+  } else if (!set.shards.empty()) {
+    set.digest = set.shards.front().manifest.spec_sha256;
+    set.runs_total = set.shards.front().manifest.runs_total;
+    set.digest_from = set.shards.front().folder;
+  } else {
+    throw InputError("none of the folders exists (" + o.folders.front() + (o.folders.size() > 1 ? ", …" : "") + ")");
   }
-  for (const Shard& s : shards)
-    if (s.manifest.spec_sha256 != digest)
+  for (const Shard& s : set.shards)
+    if (s.manifest.spec_sha256 != set.digest)
       throw InputError(s.folder + " is a shard of another spec (" + s.manifest.spec_file + ", sha256 " +
-                       s.manifest.spec_sha256.substr(0, 12) + "; " + digest_from + " is " + digest.substr(0, 12) +
-                       "): leave it out of the merge");
-  return shards;
+                       s.manifest.spec_sha256.substr(0, 12) + "; " + set.digest_from + " is " +
+                       set.digest.substr(0, 12) + "): leave it out of the merge");
+  return set;
 }
 
 }  // namespace
@@ -72,10 +80,11 @@ MergeResult mergeBatches(const MergeOptions& o) {
   std::error_code ec;
   fs::create_directories(fs::path(o.output) / "logs", ec);
   if (ec) throw OutputError("cannot create the output folder " + o.output + ": " + ec.message());
+  const ShardSet set = readShards(o);
+  const std::vector<Shard>& shards = set.shards;
+  const std::vector<std::string>& absent = set.absent;
   MergeResult result;
-  std::string digest, digest_from;
-  std::vector<std::string> absent;
-  const std::vector<Shard> shards = readShards(o, digest, result.runs_total, digest_from, absent);
+  result.runs_total = set.runs_total;
 
   // Every row once, each in the shard its folder says it has.
   std::map<int, std::string> holder;  // run index -> the folder whose row it is
