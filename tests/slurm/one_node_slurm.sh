@@ -52,7 +52,7 @@ EOF
   ONE_NODE_SLURMCTLD=$!
   slurmd -D > "$dir/slurmd.out" 2>&1 &
   ONE_NODE_SLURMD=$!
-  for ((i = 0; i < 100; ++i)); do
+  for ((i = 0; i < 200; ++i)); do  # a minute, on a loaded machine
     if sinfo --noheader --format=%t 2> /dev/null | grep -Eq '^(idle|mix|alloc)'; then return 0; fi
     sleep 0.3
   done

@@ -28,7 +28,7 @@ fail() {
   echo "FAIL: $*" >&2
   failures=$((failures + 1))
 }
-# expect_one_line_error STATUS OUTPUT_FILE PATTERN...: a non-zero exit, one line on stderr holding each pattern.
+# expect_refused STATUS STDERR_FILE PATTERN...: a non-zero exit, one line on stderr holding each pattern.
 expect_refused() {
   local status=$1 err=$2
   shift 2
@@ -48,7 +48,7 @@ wait_jobs() {
 }
 # The job ids of a submission, from its output "submitted ID: shards job A ..., merge job M -> ...".
 jobs_of() { sed -n 's/^submitted .*: shards job \([0-9]*\) .*merge job \([0-9]*\) .*/\1,\2/p' "$1"; }
-rows() { [[ -f "$1" ]] && tail -n +2 "$1" | grep -c . || echo 0; }
+rows() { if [[ -f "$1" ]]; then tail -n +2 "$1" | grep -c .; else echo 0; fi; }
 
 one_node_slurm_start "$work/slurm" || { fail "the one-node Slurm did not start"; exit 1; }
 
