@@ -7,7 +7,9 @@ HYPARK_PACKAGES=(cmake make g++ pkg-config sumo libeigen3-dev libfcl-dev libprot
                  libgtest-dev libcli11-dev libpugixml-dev nlohmann-json3-dev zlib1g-dev python3-protobuf
                  python3-dev pybind11-dev python3-numpy python3-pandas  # the Python module (sumo ships traci)
                  librsvg2-bin  # rsvg-convert: hypark render --png
-                 dpkg-dev)     # dpkg-shlibdeps: the .deb's dependencies (cpack -G DEB)
+                 dpkg-dev      # dpkg-shlibdeps: the .deb's dependencies (cpack -G DEB)
+                 libssl-dev    # the SHA-256 of batch specs
+                 slurm-wlm)    # the test of tools/slurm_batch.sh runs a real one-node Slurm
 
 # Not needed by hypark itself: the peer tools/ompl_bench measures against
 # (installed by tools/test.sh, so that CI builds and tests the benchmark).

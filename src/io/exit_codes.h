@@ -15,6 +15,9 @@ enum ExitCode : int {
   /// A part of the installation is missing or cannot be started: the
   /// `hypark` front found no `hypark-sumo` (the SUMO commands) beside it.
   kExitNotInstalled = 5,
+  /// `hypark merge`: runs of the spec are in none of the given shards (the
+  /// message names them); nothing is written unless --allow-partial.
+  kExitIncompleteMerge = 6,
 };
 
 /// Stopped by a signal (SIGINT, SIGTERM): `hypark run` and `hypark batch`
