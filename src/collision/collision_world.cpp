@@ -244,11 +244,10 @@ double CollisionWorld::freeLength_m(const Segment& seg) const {
   int dense_left = 0;
   while (s < seg.length_m) {
     if (dense_left == 0) {
-      // The distance field's bound first; the exact distance (an FCL
-      // query) only where the bound buys less than a step.
-      const Pose2 at = seg.poseAt(s);
-      double safe = (coverBound_m(at) - config_.margin_m) / lipschitz;
-      if (safe < step) safe = freeDistance_m(at) / lipschitz;
+      // The exact distance, not the distance field's bound: the poses
+      // sampled then move continuously with the inputs, and a problem
+      // shifted by a rounding error samples (and plans) the same.
+      const double safe = freeDistance_m(seg.poseAt(s)) / lipschitz;
       if (safe >= step) {
         s = std::min(seg.length_m, s + safe);
         continue;

@@ -40,7 +40,6 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
   const double rmin = world.car().minTurningRadius_m();
   out.path = path;
   out.cost = pathCost(path, w, world_cost);
-  const double input_cost = out.cost;
   if (path.empty()) return out;
   const double per_m = costPerMetreLowerBound(w);
   const CostWorld lanes = withoutClearance(world_cost);
@@ -59,10 +58,6 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
       piece_cost[ku] = motionCost(Path({pieces[ku]}), w, world_cost);
       prefix[ku + 1] = prefix[ku] + piece_cost[ku] + (k > 0 ? jointCost(pieces[ku - 1], pieces[ku], w) : 0.0);
     }
-    // The path's cost as the sum of its pieces: a shortcut changes only its
-    // stretch, so a candidate is priced without sampling the whole path again.
-    const double total =
-        prefix[static_cast<std::size_t>(n)] + endCost(pieces.front().gear, w) + endCost(pieces.back().gear, w);
     auto before = [&](int i, const Segment& first) {  // the joint into a stretch that starts at state i
       return i > 0 ? jointCost(pieces[static_cast<std::size_t>(i) - 1], first, w) : endCost(first.gear, w);
     };
@@ -103,26 +98,18 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
           if (world.probeCollides(c, kProbeSpacing_m)) continue;
           ++out.checks;
           if (world.collides(c)) continue;
-          const double stretch = motionCost(c, w, world_cost) + joints;
-          if (stretch >= current - kMinGain) continue;  // clearance ate the gain
+          // Priced by its stretch first (clearance may eat the gain); the
+          // exact cost of the whole path only for a likely improvement.
+          if (motionCost(c, w, world_cost) + joints >= current - kMinGain) continue;
+          const double cost = pathCost(candidate, w, world_cost);
+          if (cost >= out.cost - kMinGain) continue;
           out.path = std::move(candidate);
-          out.cost = total - current + stretch;
+          out.cost = cost;
           ++out.improvements;
           improved = true;
           break;
         }
       }
-    }
-  }
-  // The pieces' sum samples the world terms where the pieces lie; the
-  // reported cost is the exact pathCost, and the promise "never costlier
-  // than the input" is kept on that.
-  if (out.improvements > 0) {
-    out.cost = pathCost(out.path, w, world_cost);
-    if (out.cost >= input_cost) {
-      out.path = path;
-      out.cost = input_cost;
-      out.improvements = 0;
     }
   }
   return out;
