@@ -193,9 +193,17 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
       } else {
         result.status = PlanStatus::Solved;
         Path local = inputs.front();
-        const ClearanceFn clearance = [&](const Pose2& p) { return world.clearance(p); };
         auto metricsOf = [&](const Path& p, double clearance_spacing_m = 0.05) {
-          PathMetrics m = computeMetrics(p, clearance, clearance_spacing_m);
+          // Only the smallest clearance is reported: a pose the distance
+          // field shows to be no nearer than the smallest so far needs no
+          // exact (FCL) figure. The minimum is the same, to the bit.
+          double smallest = std::numeric_limits<double>::infinity();
+          const ClearanceFn below_smallest = [&](const Pose2& q) {
+            const double c = world.clearanceBelow(q, smallest);
+            smallest = std::min(smallest, c);
+            return c;
+          };
+          PathMetrics m = computeMetrics(p, below_smallest, clearance_spacing_m);
           m.duration_s = maneuverDuration_s(p, config.cprm.weights.limits);
           m.live_lane_intrusion_m = deepestIntrusionAlong_m(local_lanes, problem.car, p);
           return m;
