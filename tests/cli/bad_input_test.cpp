@@ -24,16 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CommandRun;
+using test::fileText;
 using test::runHypark;
 using test::shippedScenario;
 using test::tempPath;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 /// Exit status `status`, exactly one line on stderr, holding every string of `names`.
 void expectOneLineError(const CommandRun& r, int status, const std::vector<std::string>& names) {
@@ -53,7 +47,7 @@ struct Scratch : test::ScratchDir {
 struct Lot : Scratch {
   Lot() : Scratch("lot") { fs::copy(shippedScenario("angled_lot"), dir(), fs::copy_options::recursive); }
   void replace(const std::string& f, const std::string& from, const std::string& to) const {
-    std::string s = slurp(path(f));
+    std::string s = fileText(path(f));
     const auto at = s.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     s.replace(at, from.size(), to);
@@ -64,7 +58,7 @@ struct Lot : Scratch {
     fs::remove(path(f));
     fs::create_directories(path(f));
   }
-  void truncate(const std::string& f) const { write(f, slurp(path(f)).substr(0, 300)); }
+  void truncate(const std::string& f) const { write(f, fileText(path(f)).substr(0, 300)); }
   CommandRun run(const std::string& flags = "") const { return runHypark("run " + dir() + " " + flags); }
 };
 
@@ -373,7 +367,7 @@ TEST(BadInput, ATpcapCaseFarFromTheOriginPlansAsNearIt) {
   // Case 2 moved by 1e10 m in x and y (the planner works in a local frame):
   // same status and cusps, the same length to 1e-6 relative.
   Scratch s("tpcap_far");
-  std::string text = slurp(test::tpcapCase(2));
+  std::string text = fileText(test::tpcapCase(2));
   std::vector<double> v;
   for (std::stringstream in(text); std::getline(in, text, ',');) v.push_back(std::stod(text));
   std::vector<bool> is_coord(v.size(), false);
@@ -522,7 +516,7 @@ TEST(BadOutput, PlanLogUnderARegularFile) {
   const std::string file = s.write("file", "x");
   expectOneLineError(runHypark("plan --example parallel --k 1 --log " + file + "/x.log"), 3,
                      {file + "/x.log", "Not a directory"});
-  EXPECT_EQ(slurp(file), "x");
+  EXPECT_EQ(fileText(file), "x");
 }
 
 TEST(BadOutput, PlanLogInProc) {
@@ -563,12 +557,12 @@ TEST(BadOutput, AnEarlierLogSurvivesARunRefusedAfterTheLogWasOpened) {
   Scratch s("log_kept");
   const std::string log = s.path("run.log");
   ASSERT_EQ(runHypark("plan --example parallel --k 1 --log " + log).status, 0);
-  const std::string before = slurp(log);
+  const std::string before = fileText(log);
   ASSERT_FALSE(before.empty());
   Lot lot;
   fs::remove(lot.path("angled.net.xml"));
   expectOneLineError(lot.run("--log " + log), 1, {lot.path("angled.net.xml")});
-  EXPECT_EQ(slurp(log), before);
+  EXPECT_EQ(fileText(log), before);
   EXPECT_EQ(runHypark("inspect " + log).status, 0);
 }
 
@@ -602,15 +596,15 @@ TEST(BadOutput, AFinishedBatchKeepsItsResultsWhenALaterWriteFails) {
                                 "\"\nseeds: 1\nconfigs { name: \"c\" planner { k: 1 } }\njobs: 1\n");
   const std::string out = s.path("out");
   ASSERT_EQ(runHypark("batch " + spec + " --output " + out).status, 0);
-  const std::string csv = slurp(out + "/results.csv");
+  const std::string csv = fileText(out + "/results.csv");
   ASSERT_NE(csv.find("parked"), std::string::npos) << csv;
-  const std::string summary = slurp(out + "/summary.md");
+  const std::string summary = fileText(out + "/summary.md");
   fs::remove(out + "/results.pb");
   fs::create_directories(out + "/results.pb/blocked");
   const CommandRun r = runHypark("batch " + spec + " --output " + out);
   expectOneLineError(r, 3, {out + "/results.pb"});
-  EXPECT_EQ(slurp(out + "/results.csv"), csv);
-  EXPECT_EQ(slurp(out + "/summary.md"), summary);
+  EXPECT_EQ(fileText(out + "/results.csv"), csv);
+  EXPECT_EQ(fileText(out + "/summary.md"), summary);
   EXPECT_TRUE(fs::is_directory(out + "/results.pb/blocked"));
 }
 

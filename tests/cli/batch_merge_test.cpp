@@ -23,17 +23,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CommandRun;
+using test::fileText;
+using test::isOneLine;
 using test::runHypark;
 using test::shippedScenario;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool oneLine(const std::string& s) { return std::count(s.begin(), s.end(), '\n') == 1 && s.back() == '\n'; }
 
 /// Spec A (4 runs) in two shards, and shard 1/2 of spec B (another seed):
 /// run once for every test of this file.
@@ -74,12 +67,12 @@ TEST_F(Merge, TheCompleteShardsMergeAndTheMergedFolderIsTheWholeBatch) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "merge: 4 runs in " + out + "/results.csv\n");
   EXPECT_EQ(readCsvFile(out + "/results.csv").size(), 4u);
-  EXPECT_EQ(slurp(out + "/summary.md").find("partial"), std::string::npos);
-  const auto whole = nlohmann::json::parse(slurp(out + "/shard.json"));
+  EXPECT_EQ(fileText(out + "/summary.md").find("partial"), std::string::npos);
+  const auto whole = nlohmann::json::parse(fileText(out + "/shard.json"));
   EXPECT_EQ(whole["shard"], "0/1");
   EXPECT_EQ(whole["run_indices"], nlohmann::json({0, 1, 2, 3}));
   // The digest the shards recorded is the spec's, as `batch --check` prints it.
-  const auto s0 = nlohmann::json::parse(slurp(path("s0") + "/shard.json"));
+  const auto s0 = nlohmann::json::parse(fileText(path("s0") + "/shard.json"));
   EXPECT_EQ(s0["shard"], "0/2");
   EXPECT_EQ(s0["runs_total"], 4);
   EXPECT_EQ(s0["run_indices"], nlohmann::json({0, 2}));
@@ -103,13 +96,13 @@ TEST_F(Merge, AShardThatNeverStartedIsNamedWithItsRunsAndNothingIsWritten) {
 TEST_F(Merge, ACancelledShardIsNamedWithTheRunsItDidNotFinish) {
   const std::string cut = copy("s1", "s1_cancelled");
   // The shard was cancelled after its first run: its last row is not there.
-  std::string csv = slurp(cut + "/results.csv");
+  std::string csv = fileText(cut + "/results.csv");
   csv.erase(csv.rfind('\n', csv.size() - 2) + 1);
   std::ofstream(cut + "/results.csv", std::ios::binary) << csv;
   ASSERT_EQ(readCsvFile(cut + "/results.csv").size(), 1u);
   const CommandRun r = runHypark("merge " + path("s0") + " " + cut + " --output " + path("merged_cut"));
   EXPECT_EQ(r.status, kExitIncompleteMerge) << r.err;
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("1 of 4 runs are missing: shard 1/2 (" + cut + "): runs 3 "), std::string::npos) << r.err;
 }
 
@@ -119,14 +112,14 @@ TEST_F(Merge, AllowPartialMergesWhatThereIsAndTheSummarySaysSo) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "merge: 2 runs in " + out + "/results.csv (partial: 2 of 4 runs)\n");
   EXPECT_EQ(readCsvFile(out + "/results.csv").size(), 2u);
-  EXPECT_NE(slurp(out + "/summary.md").find("- partial: 2 of 4 runs"), std::string::npos);
+  EXPECT_NE(fileText(out + "/summary.md").find("- partial: 2 of 4 runs"), std::string::npos);
   EXPECT_FALSE(fs::exists(out + "/shard.json"));  // not a whole batch
 }
 
 TEST_F(Merge, AShardOfAnotherSpecIsRefusedNamingTheFolder) {
   const CommandRun r = runHypark("merge " + path("s0") + " " + path("other") + " --output " + path("merged_mixed"));
   EXPECT_EQ(r.status, kExitBadInput) << r.err;
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_EQ(r.err.rfind("hypark merge: " + path("other") + " is a shard of another spec (" + spec_b_, 0), 0u) << r.err;
   EXPECT_FALSE(fs::exists(path("merged_mixed") + "/results.csv"));
   // With --spec the folders are held to the spec itself, the first one too.
@@ -141,22 +134,22 @@ TEST_F(Merge, ARunInTwoFoldersIsRefused) {
   const CommandRun r =
       runHypark("merge " + path("s0") + " " + path("s1") + " " + again + " --output " + path("merged_twice"));
   EXPECT_EQ(r.status, kExitBadInput) << r.err;
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("run 0 ("), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("is in both " + path("s0") + " and " + again), std::string::npos) << r.err;
 }
 
 TEST_F(Merge, ABatchIntoAFolderOfAnotherSpecOrShardIsRefusedAndTheFolderKept) {
   const std::string folder = copy("s0", "s0_kept");
-  const std::string before = slurp(folder + "/results.csv");
+  const std::string before = fileText(folder + "/results.csv");
   const CommandRun other = runHypark("batch " + spec_b_ + " --shard 0/2 --output " + folder);
   EXPECT_EQ(other.status, kExitBadInput) << other.err;
-  EXPECT_TRUE(oneLine(other.err)) << other.err;
+  EXPECT_TRUE(isOneLine(other.err)) << other.err;
   EXPECT_NE(other.err.find(folder + " holds a batch of another spec (" + spec_a_), std::string::npos) << other.err;
   const CommandRun shard = runHypark("batch " + spec_a_ + " --shard 1/2 --output " + folder);
   EXPECT_EQ(shard.status, kExitBadInput) << shard.err;
   EXPECT_NE(shard.err.find(folder + " holds shard 0/2 of this spec, not 1/2"), std::string::npos) << shard.err;
-  EXPECT_EQ(slurp(folder + "/results.csv"), before);
+  EXPECT_EQ(fileText(folder + "/results.csv"), before);
   // The same spec and shard again resumes: nothing to do, nothing changed.
   const CommandRun same = runHypark("batch " + spec_a_ + " --shard 0/2 --output " + folder);
   EXPECT_EQ(same.status, 0) << same.err;

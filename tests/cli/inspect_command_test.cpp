@@ -22,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CommandRun;
+using test::fileText;
 using test::runHypark;
 using test::tempPath;
 
@@ -50,11 +51,6 @@ std::string lineStarting(const std::string& text, const std::string& prefix) {
     }
   EXPECT_EQ(n, 1) << "lines starting with \"" << prefix << "\" in:\n" << text;
   return found;
-}
-
-std::string slurp(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 void spit(const std::string& file, const std::string& bytes) { std::ofstream(file, std::ios::binary) << bytes; }
@@ -160,7 +156,7 @@ TEST_F(InspectRunLog, JsonPrintsOneLinePerRecord) {
 }
 
 TEST_F(InspectRunLog, CutLogWarnsAndShowsWhatIsThere) {
-  const std::string bytes = slurp(*log_);
+  const std::string bytes = fileText(*log_);
   const std::string cut = tempPath("inspect_cut.log");
   spit(cut, bytes.substr(0, bytes.size() / 2));
   const LogReadResult log = readLog(cut);
@@ -180,7 +176,7 @@ TEST_F(InspectRunLog, CutLogWarnsAndShowsWhatIsThere) {
 
 TEST_F(InspectRunLog, CorruptLogIsAOneLineErrorWithTheOffset) {
   const LogReadResult log = readLog(*log_);
-  std::string bytes = slurp(*log_);
+  std::string bytes = fileText(*log_);
   // The record after the take-over: its first body byte becomes tag 0 (no
   // field). The CRC-32 of the record finds it before protobuf would.
   const std::size_t at = log.record_offsets[2];

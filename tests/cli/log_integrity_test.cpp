@@ -29,21 +29,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CommandRun;
+using test::fileText;
+using test::isOneLine;
 using test::runHypark;
 using test::shippedScenario;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void spit(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
 }
-
-bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 /// parseLog's message for `bytes`, or "" when it reads them.
 std::string errorOf(const std::string& bytes, const std::string& name) {
@@ -88,7 +81,7 @@ class LogIntegrity : public testing::Test {
   std::string runTo(const std::string& log, const std::string& scenario = "garage") {
     const CommandRun r = runHypark("run " + shippedScenario(scenario) + " --log " + log);
     EXPECT_EQ(r.status, 0) << r.err;
-    return slurp(log);
+    return fileText(log);
   }
   test::ScratchDir dir_{"hypark_log_integrity"};
 };
@@ -121,7 +114,7 @@ TEST_F(LogIntegrity, EveryFlippedByteOfARealLogsMiddleRecordIsACorruptRecordAtIt
     for (const std::string& command : {"inspect " + bad, "replay " + bad, "render " + bad + " --svg " + bad + ".svg"}) {
       const CommandRun r = runHypark(command);
       EXPECT_EQ(r.status, kExitBadInput) << command << ": " << r.err;
-      EXPECT_TRUE(oneLine(r.err)) << command << ": " << r.err;
+      EXPECT_TRUE(isOneLine(r.err)) << command << ": " << r.err;
       EXPECT_NE(r.err.find("corrupt record at byte " + std::to_string(from) + " ("), std::string::npos)
           << command << ": " << r.err;
     }
@@ -135,7 +128,7 @@ TEST_F(LogIntegrity, ASecondRunOnALogInUseIsRefusedAndTheFirstFinishesIntact) {
   ASSERT_TRUE(waitForSteps(log, 5)) << "the first run never got to its steps";
   const CommandRun second = runHypark("run " + shippedScenario("garage") + " --log " + log);
   EXPECT_EQ(second.status, kExitOutputError) << second.err;
-  EXPECT_TRUE(oneLine(second.err)) << second.err;
+  EXPECT_TRUE(isOneLine(second.err)) << second.err;
   EXPECT_NE(second.err.find("cannot write log " + log + ": another hypark is writing it"), std::string::npos)
       << second.err;
   EXPECT_EQ(second.out, "") << "the refused run must not start";
@@ -170,11 +163,11 @@ TEST_F(LogIntegrity, ALockHeldByAnotherProcessIsRefusedAndTheEarlierLogKept) {
   ASSERT_EQ(::read(ready[0], &c, 1), 1);
   const CommandRun r = runHypark("run " + shippedScenario("angled_lot") + " --log " + log);
   EXPECT_EQ(r.status, kExitOutputError) << r.err;
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find(log + ".partial is locked"), std::string::npos) << r.err;
   const CommandRun plan = runHypark("plan --example parallel --k 1 --log " + log);
   EXPECT_EQ(plan.status, kExitOutputError) << plan.err;
-  EXPECT_EQ(slurp(log), before);
+  EXPECT_EQ(fileText(log), before);
   // The lock dies with its holder, however it dies.
   ::kill(holder, SIGKILL);
   int status = 0;
@@ -182,7 +175,7 @@ TEST_F(LogIntegrity, ALockHeldByAnotherProcessIsRefusedAndTheEarlierLogKept) {
   ::close(ready[0]);
   ::close(ready[1]);
   EXPECT_EQ(runHypark("plan --example parallel --k 1 --log " + log).status, 0);
-  EXPECT_NE(slurp(log), before);
+  EXPECT_NE(fileText(log), before);
   EXPECT_FALSE(fs::exists(log + ".partial"));
 }
 
@@ -192,14 +185,14 @@ TEST_F(LogIntegrity, ARunRefusedAfterSumoStartedKeepsTheEarlierLog) {
   // An unknown --exit-to lane, found once SUMO has started.
   CommandRun r = runHypark("run " + shippedScenario("garage") + " --exit-to nolane_0:3 --log " + log);
   EXPECT_EQ(r.status, kExitBadInput) << r.err;
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("nolane_0"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(log), before);
+  EXPECT_EQ(fileText(log), before);
   EXPECT_FALSE(fs::exists(log + ".partial"));
   // A parking area without lots as the goal.
   test::ScratchDir lot("hypark_log_integrity_lot");
   fs::copy(shippedScenario("angled_lot"), lot.dir(), fs::copy_options::recursive);
-  std::string add = slurp(lot.path("angled.add.xml"));
+  std::string add = fileText(lot.path("angled.add.xml"));
   const std::string close = "</additional>";
   const auto at = add.rfind(close);
   ASSERT_NE(at, std::string::npos);
@@ -208,9 +201,9 @@ TEST_F(LogIntegrity, ARunRefusedAfterSumoStartedKeepsTheEarlierLog) {
   lot.write("angled.add.xml", add);
   r = runHypark("run " + lot.dir() + " --goal no_lots --log " + log);
   EXPECT_EQ(r.status, kExitBadInput) << r.err << r.out;
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("no_lots"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(log), before);
+  EXPECT_EQ(fileText(log), before);
   EXPECT_FALSE(fs::exists(log + ".partial"));
   EXPECT_EQ(runHypark("inspect " + log).status, 0);
 }
@@ -225,7 +218,7 @@ TEST_F(LogIntegrity, AKilledRunLeavesItsPartialLogAndTheEarlierLog) {
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFSIGNALED(status));
-  EXPECT_EQ(slurp(log), before);
+  EXPECT_EQ(fileText(log), before);
   const RunRecord partial = readRunLog(log + ".partial");
   EXPECT_GE(partial.steps.size(), 5u);
   EXPECT_FALSE(partial.outcome.has_value());

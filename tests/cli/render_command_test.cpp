@@ -23,15 +23,10 @@ namespace hypark {
 namespace {
 
 namespace fs = std::filesystem;
+using test::fileText;
+using test::isOneLine;
 using test::runHypark;
 using test::tempPath;
-
-bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 pugi::xml_document parseFile(const std::string& path) {
   pugi::xml_document doc;
@@ -200,7 +195,7 @@ TEST_F(RenderCommand, PngIsAPng) {
   const std::string png = tempPath("render.png");
   const auto r = runHypark("render " + log_ + " --png " + png);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(readFile(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(fileText(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   fs::remove(png);
 }
 
@@ -214,7 +209,7 @@ TEST_F(RenderCommand, MissingConverterNamesThePackageAndWritesNothing) {
   const int status = runRenderCommand(o);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(status, 1);
-  EXPECT_TRUE(oneLine(err)) << err;
+  EXPECT_TRUE(isOneLine(err)) << err;
   EXPECT_NE(err.find("librsvg2-bin"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(o.svg_file));
   EXPECT_FALSE(fs::exists(o.png_file));
@@ -225,7 +220,7 @@ TEST_F(RenderCommand, AtOutsideTheRunIsAOneLineError) {
   for (const std::string& at : {seconds(endS() + 1.0), seconds(beginS() - 1.0), std::string("-5")}) {
     const auto r = runHypark("render " + log_ + " --svg " + svg + " --at " + at);
     EXPECT_EQ(r.status, 1) << at << ": " << r.err;
-    EXPECT_TRUE(oneLine(r.err)) << r.err;
+    EXPECT_TRUE(isOneLine(r.err)) << r.err;
     EXPECT_NE(r.err.find("--at"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(svg));
   }
@@ -234,14 +229,14 @@ TEST_F(RenderCommand, AtOutsideTheRunIsAOneLineError) {
 TEST_F(RenderCommand, UnwritableOutputsNameTheFile) {
   auto r = runHypark("render " + log_ + " --svg /nonexistent_dir/run.svg");
   EXPECT_EQ(r.status, 3);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("/nonexistent_dir/run.svg"), std::string::npos) << r.err;
 
   const std::string file = tempPath("render_not_a_dir");
   std::ofstream(file) << "x";
   r = runHypark("render " + log_ + " --frames " + file + "/frames");
   EXPECT_EQ(r.status, 3);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find(file + "/frames"), std::string::npos) << r.err;
   fs::remove(file);
 
@@ -254,14 +249,14 @@ TEST(RenderCommandErrors, MissingOrCorruptLogIsTheReadersMessage) {
   const std::string svg = tempPath("render_nolog.svg");
   auto r = runHypark("render /nonexistent/run.log --svg " + svg);
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("cannot read log /nonexistent/run.log"), std::string::npos) << r.err;
 
   const std::string corrupt = tempPath("render_corrupt.log");
   std::ofstream(corrupt) << "this is no hypark log, just some text that goes on for a while";
   r = runHypark("render " + corrupt + " --svg " + svg);
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find(corrupt), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(svg));
   fs::remove(corrupt);
@@ -270,7 +265,7 @@ TEST(RenderCommandErrors, MissingOrCorruptLogIsTheReadersMessage) {
 TEST(RenderCommandErrors, NothingToWrite) {
   const auto r = runHypark("render /nonexistent/run.log");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("--svg"), std::string::npos) << r.err;
 }
 
@@ -287,7 +282,7 @@ TEST(RenderCommandPlanLog, RendersThePlanButDoesNotAnimate) {
   fs::remove(svg);
   r = runHypark("render " + log + " --svg " + svg + " --animate");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_FALSE(fs::exists(svg));
   fs::remove(log);
 }

@@ -22,23 +22,17 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CommandRun;
+using test::fileText;
 using test::runHypark;
 using test::tempPath;
 
 /// Case 5: 53 obstacles, planned in well under a second.
 constexpr int kCase = 5;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// The numbers of a TPCAP file, printed back exactly as they were written.
 std::vector<std::string> tokens(const std::string& path) {
   std::vector<std::string> out;
-  std::stringstream in(slurp(path));
+  std::stringstream in(fileText(path));
   for (std::string t; std::getline(in, t, ',');) {
     t.erase(0, t.find_first_not_of(" \t\r\n"));
     t.erase(t.find_last_not_of(" \t\r\n") + 1);
@@ -194,7 +188,7 @@ TEST(RepeatedVertices, ASumoLotWithRepeatedShapePointsRunsAndSaysSoOncePerFile) 
   fs::remove_all(scratch.dir());
   fs::copy(test::shippedScenario("angled_lot"), scratch.dir(), fs::copy_options::recursive);
   const std::string add = scratch.path("angled.add.xml");
-  std::string text = slurp(add);
+  std::string text = fileText(add);
   for (const auto& [from, to] :
        {std::pair<std::string, std::string>{"shape=\"13,-8.89 52.16,-8.89\"",
                                             "shape=\"13,-8.89 13,-8.89 52.16,-8.89 52.16,-8.89\""},

@@ -17,6 +17,7 @@ namespace hypark {
 namespace {
 
 namespace fs = std::filesystem;
+using test::isOneLine;
 using test::runHypark;
 using test::shippedScenario;
 using test::tempPath;
@@ -37,8 +38,6 @@ struct ScenarioCopy : test::ScratchDir {
     std::ofstream(path(f)) << s;
   }
 };
-
-bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 TEST(RunCommand, ScenarioFolderWithJsonLogSvgAndFcd) {
   const std::string log = tempPath("run.log"), svg = tempPath("run.svg"), fcd = tempPath("run.fcd.xml");
@@ -77,19 +76,19 @@ TEST(RunCommand, FlagsOverrideTheScenarioFile) {
 TEST(RunCommand, MissingOrMalformedFilesAreOneLineErrors) {
   auto r = runHypark("run /nonexistent/scenario_folder");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("/nonexistent/scenario_folder"), std::string::npos) << r.err;
 
   ScenarioCopy sc("angled_lot");
   sc.replace("scenario.pbtxt", "ego: \"ego\"", "ego: \"ego\" speed_of_light: 3");
   r = runHypark("run " + sc.dir());
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("scenario.pbtxt:[0-9]+:[0-9]+:"))) << r.err;
 
   r = runHypark("run --sumocfg /nonexistent/x.sumocfg --ego ego --goal a:0");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("/nonexistent/x.sumocfg"), std::string::npos) << r.err;
 }
 
@@ -98,7 +97,7 @@ TEST(RunCommand, SumosOwnErrorTextIsShown) {
   sc.replace("angled.net.xml", "<edge id=\"aisle\"", "<edge id=\"aisle\" from=\"no_such_node\"");
   const auto r = runHypark("run " + sc.dir());
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_EQ(r.err.find("Process Error"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("Error"), std::string::npos) << r.err;
 }
@@ -111,7 +110,7 @@ TEST(RunCommand, UnknownIdsAndBadGoalsAreOneLineErrors) {
         "--ego ego --exit-to aisle_0:9999", "--ego ego --goal north_row:7 --goal-pose 1,2,3"}) {
     const auto r = runHypark("run --sumocfg " + cfg + " " + std::string(args));
     EXPECT_EQ(r.status, 1) << args << ": " << r.err;
-    EXPECT_TRUE(oneLine(r.err)) << args << ": " << r.err;
+    EXPECT_TRUE(isOneLine(r.err)) << args << ": " << r.err;
   }
 }
 

@@ -28,6 +28,7 @@ namespace hypark {
 namespace {
 
 namespace fs = std::filesystem;
+using test::isOneLine;
 using test::runHypark;
 using test::shippedScenario;
 using test::tempPath;
@@ -53,8 +54,6 @@ struct ScenarioCopy : test::ScratchDir {
   }
   void append(const std::string& f, const std::string& text) const { std::ofstream(path(f), std::ios::app) << text; }
 };
-
-bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 /// The log's last record, read with hypark's own reader: it must be a whole
 /// outcome record (no truncated tail).
@@ -173,7 +172,7 @@ TEST(RunFaults, ASumoErrorMidRunIsAnErrorOutcomeWithSumosMessage) {
   EXPECT_NE(reason.find("The edge 'no_such_edge' within the route for vehicle 'lost' is not known."), std::string::npos)
       << reason;
   EXPECT_EQ(reason.find('\n'), std::string::npos);
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   EXPECT_NE(r.err.find("no_such_edge"), std::string::npos) << r.err;
 
   const RunRecord run = readRunLog(log);
@@ -202,7 +201,7 @@ TEST(RunFaults, TheSimulationEndingBeforeTheManeuverIsAnErrorOutcome) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["status"], "error");
     EXPECT_EQ(j["reason"], "the simulation ends at t = 8.000000 s (SUMO's end time) before the maneuver finished");
-    EXPECT_TRUE(oneLine(r.err)) << r.err;
+    EXPECT_TRUE(isOneLine(r.err)) << r.err;
     const RunRecord run = readRunLog(log);
     ASSERT_TRUE(run.outcome.has_value());
     EXPECT_EQ(run.outcome->reason, j["reason"]);
@@ -250,7 +249,7 @@ TEST(RunFaults, AnEgoDepartingAfterTheEndNeverAppearsAndSumoIsNotSteppedPastItsE
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["status"], "error");
     EXPECT_EQ(j["reason"], reason);
-    EXPECT_TRUE(oneLine(r.err)) << r.err;
+    EXPECT_TRUE(isOneLine(r.err)) << r.err;
     const RunRecord run = readRunLog(log);
     EXPECT_FALSE(run.take_over.has_value());  // never taken over: no step of SUMO past its end
     ASSERT_TRUE(run.outcome.has_value());
@@ -277,7 +276,7 @@ TEST(RunFaults, AnEgoVaporizedAfterTheHandBackIsAnErrorNotAnArrival) {
   const std::string reason = j["reason"];
   EXPECT_EQ(reason.rfind("the ego \"ego\" left the simulation at t = ", 0), 0u) << reason;
   EXPECT_NE(reason.find("on edge \"garage_aisle\", short of the end of its route"), std::string::npos) << reason;
-  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
   const RunRecord run = readRunLog(log);
   ASSERT_TRUE(run.outcome.has_value());
   EXPECT_EQ(run.outcome->reason, reason);

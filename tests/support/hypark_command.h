@@ -1,5 +1,7 @@
 #pragma once
 
+#include <fstream>
+#include <iterator>
 #include <string>
 
 // The tests that run hypark write into scratch folders and run shipped scenarios.
@@ -17,5 +19,14 @@ struct CommandRun {
 
 /// Runs `hypark ARGS` (a shell word list) and waits for it.
 CommandRun runHypark(const std::string& args);
+
+/// The whole file, as bytes ("" when it cannot be read).
+inline std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+/// Exactly one line, ended by its newline: what every error message must be.
+inline bool isOneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 }  // namespace hypark::test
