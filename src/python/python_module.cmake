@@ -3,6 +3,13 @@
 # (not a pyenv or venv interpreter on PATH: the tests and the TraCI example run
 # with Debian's python3-numpy, python3-pandas, python3-protobuf and SUMO's traci).
 # It links the layers `hypark plan` uses below the command line, nothing of SUMO.
+# Not in a sanitizer build (tools/test.sh --sanitize, tools/fuzz.sh): Debian's
+# python3 is not instrumented, so it cannot load a module that is; the normal
+# build (the first step of .ci/run) builds and tests it.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  message(STATUS "hypark: the Python module is not built with sanitizers (python3 is not instrumented)")
+  return()
+endif()
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the hypark module is built for")
 find_package(Python3 COMPONENTS Interpreter Development QUIET)
 hypark_require(Python3_Development_FOUND "Python 3 headers" python3-dev)
