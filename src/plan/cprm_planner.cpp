@@ -155,16 +155,16 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
                                const CostWorld& cost, Deadline deadline) const {
   CprmOutcome out;
   const ControlRoadmap& control = roadmap_->control;
-  const ApproximateRoadmap& approx_ = roadmap_->approx;
+  const ApproximateRoadmap& approx = roadmap_->approx;
   out.stats.control_nodes = static_cast<int>(control.nodes().size());
   out.stats.control_edges = static_cast<int>(control.edges().size());
-  out.stats.nodes = static_cast<int>(approx_.states().size());
-  out.stats.edges = static_cast<int>(approx_.edges().size());
+  out.stats.nodes = static_cast<int>(approx.states().size());
+  out.stats.edges = static_cast<int>(approx.edges().size());
   const CostWeights& w = config_.weights;
   const double rmin = world_.car().minTurningRadius_m();
 
   auto t_connect = Clock::now();
-  QueryGraph qg(approx_, world_, w, cost, SearchNoise{config_.query_cost_noise, config_.query_seed});
+  QueryGraph qg(approx, world_, w, cost, SearchNoise{config_.query_cost_noise, config_.query_seed});
   using Check = QueryGraph::Check;
   const int s = qg.addVertex(start);
   const int g = qg.addVertex(goal);
@@ -180,7 +180,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
     std::vector<std::pair<double, int>> near, far;
     const double r2 = config_.start_goal_radius_m * config_.start_goal_radius_m;
     const double far2 = 2.25 * rmin * rmin;
-    const auto& st = approx_.states();
+    const auto& st = approx.states();
     for (int i = 0; i < static_cast<int>(st.size()); ++i) {
       const double dx = st[static_cast<std::size_t>(i)].x - p.x, dy = st[static_cast<std::size_t>(i)].y - p.y;
       const double d2 = dx * dx + dy * dy;
@@ -200,12 +200,12 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
   };
   auto connectFrom = [&](int v, int limit) {
     for (const auto& [d2, i] : nearStates(qg.graph().vertex(v), limit))
-      for (Path& m : localMotions(qg.graph().vertex(v), approx_.states()[static_cast<std::size_t>(i)], rmin))
+      for (Path& m : localMotions(qg.graph().vertex(v), approx.states()[static_cast<std::size_t>(i)], rmin))
         qg.addMotion(v, i, std::move(m), Check::Lazy);
   };
   auto connectTo = [&](int v, int limit) {
     for (const auto& [d2, i] : nearStates(qg.graph().vertex(v), limit))
-      for (Path& m : localMotions(approx_.states()[static_cast<std::size_t>(i)], qg.graph().vertex(v), rmin))
+      for (Path& m : localMotions(approx.states()[static_cast<std::size_t>(i)], qg.graph().vertex(v), rmin))
         qg.addMotion(i, v, std::move(m), Check::Lazy);
   };
   connectFrom(s, config_.start_goal_candidates);

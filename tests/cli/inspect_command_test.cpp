@@ -25,6 +25,7 @@ using test::CommandRun;
 using test::fileText;
 using test::runHypark;
 using test::tempPath;
+using test::writeFileText;
 
 std::string pose(const pb::Pose2& p) {
   std::string out = "(";  // not `"(" + std::string`: GCC 12's -Wrestrict false positive
@@ -52,8 +53,6 @@ std::string lineStarting(const std::string& text, const std::string& prefix) {
   EXPECT_EQ(n, 1) << "lines starting with \"" << prefix << "\" in:\n" << text;
   return found;
 }
-
-void spit(const std::string& file, const std::string& bytes) { std::ofstream(file, std::ios::binary) << bytes; }
 
 /// One `hypark run` of the garage scenario (the ego backs out of its space
 /// and is handed back to SUMO), shared by the tests of this file.
@@ -158,7 +157,7 @@ TEST_F(InspectRunLog, JsonPrintsOneLinePerRecord) {
 TEST_F(InspectRunLog, CutLogWarnsAndShowsWhatIsThere) {
   const std::string bytes = fileText(*log_);
   const std::string cut = tempPath("inspect_cut.log");
-  spit(cut, bytes.substr(0, bytes.size() / 2));
+  writeFileText(cut, bytes.substr(0, bytes.size() / 2));
   const LogReadResult log = readLog(cut);
   ASSERT_TRUE(log.truncated_tail);
   const CommandRun r = runHypark("inspect " + cut);
@@ -183,7 +182,7 @@ TEST_F(InspectRunLog, CorruptLogIsAOneLineErrorWithTheOffset) {
   const std::size_t size = log.records[2].ByteSizeLong();
   bytes[at + (size < 128 ? 1 : size < 16384 ? 2 : 3) + 4] = '\0';
   const std::string bad = tempPath("inspect_bad.log");
-  spit(bad, bytes);
+  writeFileText(bad, bytes);
   for (const char* flags : {"", "--json "}) {
     const CommandRun r = runHypark(std::string("inspect ") + flags + bad);
     EXPECT_EQ(r.status, 1) << flags;

@@ -33,10 +33,7 @@ using test::fileText;
 using test::isOneLine;
 using test::runHypark;
 using test::shippedScenario;
-
-void spit(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-}
+using test::writeFileText;
 
 /// parseLog's message for `bytes`, or "" when it reads them.
 std::string errorOf(const std::string& bytes, const std::string& name) {
@@ -110,7 +107,7 @@ TEST_F(LogIntegrity, EveryFlippedByteOfARealLogsMiddleRecordIsACorruptRecordAtIt
   for (const std::size_t i : {from, from + 1, from + 5, (from + to) / 2, to - 1}) {
     std::string b = bytes;
     b[i] = static_cast<char>(b[i] ^ 0x01);
-    spit(bad, b);
+    writeFileText(bad, b);
     for (const std::string& command : {"inspect " + bad, "replay " + bad, "render " + bad + " --svg " + bad + ".svg"}) {
       const CommandRun r = runHypark(command);
       EXPECT_EQ(r.status, kExitBadInput) << command << ": " << r.err;

@@ -70,13 +70,17 @@ MotionGraph randomGraph(std::uint64_t seed, int vertices, int edges) {
   return g;
 }
 
+// Start, stop and cusp terms all distinct, so a search that charges one
+// where another belongs shows in the cost; no straight-line heuristic.
+constexpr MotionGraph::GearCosts kGearCosts{.cusp = 3.0,
+                                            .start_forward = 0.5,
+                                            .start_reverse = 0.7,
+                                            .end_forward = 0.4,
+                                            .end_reverse = 0.6,
+                                            .heuristic_per_m = 0.0};
+
 TEST(MotionGraph, CostToGoIsTheCheapestRouteFromEveryVertex) {
-  const MotionGraph::GearCosts costs{.cusp = 3.0,
-                                     .start_forward = 0.5,
-                                     .start_reverse = 0.7,
-                                     .end_forward = 0.4,
-                                     .end_reverse = 0.6,
-                                     .heuristic_per_m = 0.0};
+  const MotionGraph::GearCosts costs = kGearCosts;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const MotionGraph g = randomGraph(seed, 40, 160);
     const int goal = 0;
@@ -98,12 +102,7 @@ TEST(MotionGraph, CostToGoIsTheCheapestRouteFromEveryVertex) {
 }
 
 TEST(MotionGraph, TheCostToGoHeuristicFindsTheSameCostAfterEdgesFailOrRise) {
-  const MotionGraph::GearCosts costs{.cusp = 3.0,
-                                     .start_forward = 0.5,
-                                     .start_reverse = 0.7,
-                                     .end_forward = 0.4,
-                                     .end_reverse = 0.6,
-                                     .heuristic_per_m = 0.0};
+  const MotionGraph::GearCosts costs = kGearCosts;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     MotionGraph g = randomGraph(seed, 60, 300);
     const std::vector<double> h = g.costToGo(0, costs);  // computed once, as the lazy query does

@@ -26,6 +26,11 @@ inline std::string fileText(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+/// Writes `bytes` as the whole file.
+inline void writeFileText(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
 /// Exactly one line, ended by its newline: what every error message must be.
 inline bool isOneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
