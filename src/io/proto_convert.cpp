@@ -535,6 +535,8 @@ ScenarioSpec fromProto(const pb::Scenario& m) {
   s.ignore_polygon_types.assign(m.ignore_polygon_types().begin(), m.ignore_polygon_types().end());
   for (const pb::Point2& q : m.boundary()) s.boundary.push_back({q.x(), q.y()});
   s.sumo_args.assign(m.sumo_args().begin(), m.sumo_args().end());
+  s.managed_parking_areas.assign(m.managed_parking_areas().begin(), m.managed_parking_areas().end());
+  if (m.has_take_over_distance_m()) s.take_over_distance_m = m.take_over_distance_m();
   return s;
 }
 
@@ -599,6 +601,8 @@ pb::Scenario toProto(const ScenarioSpec& s) {
     o->set_y(q.y);
   }
   for (const std::string& a : s.sumo_args) m.add_sumo_args(a);
+  for (const std::string& a : s.managed_parking_areas) m.add_managed_parking_areas(a);
+  if (s.managesLot()) m.set_take_over_distance_m(s.take_over_distance_m);
   return m;
 }
 

@@ -22,7 +22,18 @@ namespace hypark {
 void validateScenario(const ScenarioSpec& s, const std::string& source) {
   auto fail = [&source](const std::string& what) { return InputError(source + ": " + what); };
   if (s.sumocfg.empty()) throw fail("sumocfg is missing (the SUMO configuration file)");
-  if (s.ego.empty()) throw fail("ego is missing (the id of the vehicle hypark drives)");
+  if (s.managesLot()) {
+    // Whole-lot mode drives every vehicle parking there: one ego would be a second meaning.
+    if (!s.ego.empty())
+      throw fail("ego \"" + s.ego +
+                 "\" and managed_parking_areas are given: give one (one ego, or every car of the lot)");
+    if (s.goal.index() != 0)
+      throw fail("a goal and managed_parking_areas are given: whole-lot mode takes each car's goal from its route");
+    for (const std::string& a : s.managed_parking_areas)
+      if (a.empty()) throw fail("managed_parking_areas holds an empty id");
+  } else if (s.ego.empty()) {
+    throw fail("ego is missing (the id of the vehicle hypark drives), or give managed_parking_areas");
+  }
   auto finite = [&](double v, const std::string& field) {
     if (!std::isfinite(v)) throw fail(field + " " + shortestNumber(v) + " is not finite");
   };
@@ -36,6 +47,7 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
   };
   switch (s.goal.index()) {
     case 0:
+      if (s.managesLot()) break;
       throw fail("no goal: give park_in, goal_pose or exit_to");
     case 1: {
       const auto& g = std::get<ParkInGoal>(s.goal);
@@ -60,6 +72,7 @@ void validateScenario(const ScenarioSpec& s, const std::string& source) {
     }
   }
   if (s.take_over_at_s) nonNegative(*s.take_over_at_s, "take_over_at_s");
+  positive(s.take_over_distance_m, "take_over_distance_m");
   forEachPlannerSetting([&](const auto& field) {
     if (const auto& v = s.planner.*field.member)
       if (const std::string d = settingDefect(field.range, *v); !d.empty())

@@ -87,6 +87,13 @@ struct ScenarioSpec {
   std::vector<std::string> ignore_polygon_types;
   std::vector<Point2> boundary;  ///< empty: the network's boundary grown to cover the lots and polygons
   std::vector<std::string> sumo_args;
+  /// Whole-lot mode: every vehicle whose route stops at one of these
+  /// parkingAreas is driven in and out by hypark (`ego` and `goal` unused).
+  std::vector<std::string> managed_parking_areas;
+  /// Whole-lot mode: how far before its parking stop (along its route) a vehicle is taken over.
+  double take_over_distance_m{30.0};
+
+  bool managesLot() const { return !managed_parking_areas.empty(); }
 };
 
 /// The goal's kind as the outcome and the log name it.
