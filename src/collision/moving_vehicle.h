@@ -23,6 +23,12 @@ inline Point2 footprintCentre(const Footprint& f) {
 /// with the other grown by the margin along its own sides).
 bool footprintsOverlap(const Footprint& a, const Footprint& b, double margin_m = 0.0);
 
+/// Where a body will be `t_s` seconds from now.
+struct TimedFootprint {
+  double t_s{0.0};
+  Footprint footprint;
+};
+
 /// Another road user as seen at one instant: its footprint and velocity.
 /// Its future is predicted along its route (or its heading), at its speed or
 /// speeding up to its limit: SUMO's drivers do not see an ego that is off
@@ -42,6 +48,10 @@ struct MovingVehicle {
   double max_speed_mps{0.0};
   /// How far it can go at most (a driver that follows the ego stops behind it).
   double max_travel_m{std::numeric_limits<double>::infinity()};
+  /// Another car hypark drives: where its own timed plan puts it (times from
+  /// now, standing at the last one after). Non-empty, this replaces the
+  /// prediction along `route`: its driver does not follow a lane.
+  std::vector<TimedFootprint> planned{};
 
   /// How far it may have travelled after `t_s` seconds.
   double travel_m(double t_s) const;

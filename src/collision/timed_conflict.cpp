@@ -67,6 +67,39 @@ double circumradius(const Footprint& f) {
   return r;
 }
 
+/// Around a standing hypark car: what the footprints may be off by.
+constexpr double kStandingMargin_m = 0.05;
+
+/// The other car's planned footprints from `from_s` to `to_s` (and the one
+/// it stands at after its plan ends, when that lies in the window).
+template <typename Visit>
+void plannedBetween(const std::vector<TimedFootprint>& planned, double from_s, double to_s, Visit visit) {
+  for (const TimedFootprint& f : planned) {
+    if (f.t_s > to_s) return;
+    if (f.t_s >= from_s || &f == &planned.back()) visit(f.footprint);
+  }
+}
+
+/// A car on its own timed plan meets the ego's footprint at ego time t when
+/// any of its footprints over [t - margin, t + margin] does; its current one
+/// counts for every t (it may be held where it is).
+std::optional<TimedConflict> plannedConflict(const std::vector<TimedFootprint>& ego, const MovingVehicle& v,
+                                             const PredictionMargins& m, double margin) {
+  const double slack = 2 * m.ego_time_s;
+  // A car that stands (one footprint) is where it is: no prediction to
+  // allow for, only the footprints themselves (the ego's plan keeps its own
+  // clearance to it), as a parked car in the static world.
+  if (v.planned.size() == 1) margin = kStandingMargin_m;
+  for (const TimedFootprint& e : ego) {
+    bool hit = footprintsOverlap(e.footprint, v.planned.front().footprint, margin);
+    if (!hit)
+      plannedBetween(v.planned, e.t_s - slack, e.t_s + slack,
+                     [&](const Footprint& f) { hit = hit || footprintsOverlap(e.footprint, f, margin); });
+    if (hit) return TimedConflict{v.id, e.t_s};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::pair<double, double> travelInterval(const MovingVehicle& v, double t, const PredictionMargins& m) {
@@ -83,6 +116,10 @@ std::optional<TimedConflict> firstTimedConflict(const std::vector<TimedFootprint
   std::optional<TimedConflict> first;
   const double margin = m.lateral_m + 0.5 * kAlongSpacing_m;
   for (const MovingVehicle& v : others) {
+    if (!v.planned.empty()) {
+      if (auto c = plannedConflict(ego, v, m, margin); c && (!first || c->t_s < first->t_s)) first = c;
+      continue;
+    }
     const RouteLine route(v);
     const double v_radius = 0.5 * std::hypot(route.length_m(), route.width_m());
     for (const TimedFootprint& e : ego) {

@@ -8,12 +8,6 @@
 
 namespace hypark {
 
-/// Where the ego's body will be `t_s` seconds from now.
-struct TimedFootprint {
-  double t_s{0.0};
-  Footprint footprint;
-};
-
 /// How far off a prediction of another driver may be, growing with how far
 /// ahead it looks: a driver's front is anywhere within
 ///   nominal(t) ± (along_base_m + speed_share · v · t + ½ · accel_mps2 · t²)
@@ -45,7 +39,10 @@ std::pair<double, double> travelInterval(const MovingVehicle& v, double t_s, con
 /// position at the same times (within the margins): the conflict with the
 /// earliest ego time, none when every vehicle passes before or after the ego
 /// is there. Time matters on both sides: a car that will have passed by the
-/// time the ego swings out is no conflict, however close it is now.
+/// time the ego swings out is no conflict, however close it is now. A
+/// vehicle with a `planned` timeline is where that says, give or take the
+/// ego's time margin, and its own (it may start late: held, it stands where
+/// it is now, its first footprint).
 std::optional<TimedConflict> firstTimedConflict(const std::vector<TimedFootprint>& ego,
                                                 const std::vector<MovingVehicle>& others,
                                                 const PredictionMargins& margins);

@@ -127,6 +127,7 @@ void LogWriter::writeTakeOver(const TakeOver& take_over) {
   if (!header_written_) throw std::logic_error("LogWriter::writeTakeOver before the header");
   pb::LogRecord rec;
   *rec.mutable_take_over() = toProto(take_over);
+  if (!vehicle_.empty()) rec.set_vehicle(vehicle_);
   writeRecord(rec.SerializeAsString());
 }
 
@@ -134,6 +135,7 @@ void LogWriter::writeTrajectory(const Trajectory& trajectory, double t_s) {
   if (!header_written_) throw std::logic_error("LogWriter::writeTrajectory before the header");
   pb::LogRecord rec;
   *rec.mutable_trajectory() = toProto(trajectory, t_s);
+  if (!vehicle_.empty()) rec.set_vehicle(vehicle_);
   writeRecord(rec.SerializeAsString());
 }
 
@@ -141,6 +143,7 @@ void LogWriter::writeStep(const RunStep& step) {
   if (!header_written_) throw std::logic_error("LogWriter::writeStep before the header");
   pb::LogRecord rec;
   *rec.mutable_step() = toProto(step);
+  if (!vehicle_.empty()) rec.set_vehicle(vehicle_);
   writeRecord(rec.SerializeAsString());
 }
 
@@ -148,6 +151,7 @@ void LogWriter::writeOutcome(const RunOutcome& outcome) {
   if (!header_written_) throw std::logic_error("LogWriter::writeOutcome before the header");
   pb::LogRecord rec;
   *rec.mutable_outcome() = toProto(outcome);
+  if (!vehicle_.empty()) rec.set_vehicle(vehicle_);
   writeRecord(rec.SerializeAsString());
 }
 
@@ -160,6 +164,7 @@ void LogWriter::writePlan(const PlanProblem& problem, const HybridConfig& config
   *plan->mutable_config() = toProto(config);
   *plan->mutable_result() = toProto(result);
   plan->set_t_s(t_s);
+  if (!vehicle_.empty()) rec.set_vehicle(vehicle_);
   writeRecord(rec.SerializeAsString());
 }
 
@@ -168,6 +173,7 @@ void LogWriter::writeWorld(const WorldSpec& world, double t_s) {
   pb::LogRecord rec;
   *rec.mutable_world() = toProto(world);
   rec.mutable_world()->set_t_s(t_s);
+  if (!vehicle_.empty()) rec.set_vehicle(vehicle_);
   writeRecord(rec.SerializeAsString());
 }
 

@@ -71,6 +71,8 @@ class LogWriter {
   void writePlan(const PlanProblem& problem, const HybridConfig& config, const PlanResult& result, double t_s = 0.0);
   /// A static world (e.g. extracted from SUMO) on its own.
   void writeWorld(const WorldSpec& world, double t_s = 0.0);
+  /// Whole-lot runs: the records written from now on are about this car.
+  void setVehicle(const std::string& vehicle_id) { vehicle_ = vehicle_id; }
   void writeTakeOver(const TakeOver& take_over);
   void writeTrajectory(const Trajectory& trajectory, double t_s);
   void writeStep(const RunStep& step);
@@ -91,6 +93,7 @@ class LogWriter {
   bool started_{false};  // the file has been truncated for this log
   bool header_written_{false};
   bool finished_{false};
+  std::string vehicle_;
 };
 
 }  // namespace hypark

@@ -68,6 +68,9 @@ class RunObserver {
   virtual void onInputNote(const std::string& /*note*/) {}
   /// The exact SUMO options the run started SUMO with.
   virtual void onSumoStart(const std::vector<std::string>& /*sumo_args*/) {}
+  /// Whole-lot runs: the records that follow (take-over to outcome) are of
+  /// this vehicle, until the next onVehicle.
+  virtual void onVehicle(const std::string& /*vehicle_id*/) {}
   virtual void onTakeOver(const TakeOver& /*take_over*/) {}
   virtual void onWorld(double /*t_s*/, const WorldSpec& /*world*/) {}
   virtual void onPlan(double /*t_s*/, const PlanProblem& /*problem*/, const HybridConfig& /*config*/,

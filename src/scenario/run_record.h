@@ -48,8 +48,23 @@ struct LoggedTrajectory {
 /// Everything a run (or a plan) recorded, as its log holds it, in hypark's
 /// own types: what replay, render and inspect work from, so that code outside
 /// io/ never sees generated protobuf types.
+/// Whole-lot logs: what one car's records hold (a car parks in, then out:
+/// two take-overs and two outcomes), in log order.
+struct VehicleRecord {
+  std::string vehicle;
+  std::vector<LoggedWorld> worlds;
+  std::vector<LoggedPlan> plans;
+  std::vector<TakeOver> take_overs;
+  std::vector<LoggedTrajectory> trajectories;
+  std::vector<RunStep> steps;
+  std::vector<RunOutcome> outcomes;
+};
+
 struct RunRecord {
   LogHeader header;
+  /// Whole-lot logs: every car, in the order it first appears (the
+  /// one-ego fields below stay empty then).
+  std::vector<VehicleRecord> vehicles;
   std::vector<LoggedWorld> worlds;
   std::vector<LoggedPlan> plans;
   std::optional<TakeOver> take_over;

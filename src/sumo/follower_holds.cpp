@@ -21,9 +21,10 @@ void FollowerHolds::update(std::vector<MovingVehicle>& around, bool needed, cons
     sumo.setSpeed(id, 0.0);
     step.events.push_back("hold_driver " + id);
   };
+  // A car hypark drives itself (it has a plan) is never held here: it yields on its own.
   if (needed)
     for (const MovingVehicle& v : around)
-      if (!held_.count(v.id) && sumo.leader(v.id, kNearbyRadius_m).first == ego_id_) hold(v.id);
+      if (v.planned.empty() && !held_.count(v.id) && sumo.leader(v.id, kNearbyRadius_m).first == ego_id_) hold(v.id);
   const SumoPose front = sumoFromRearAxle(ego, *car_);
   // Backing out across a lane with its bumper off it, the ego is invisible to
   // SUMO's drivers although its body is in their way: a real driver coming
@@ -31,7 +32,7 @@ void FollowerHolds::update(std::vector<MovingVehicle>& around, bool needed, cons
   const Footprint body = car_->footprint(ego);
   if (!lanes_->contains({front.x, front.y}) && lanes_->covers(body))
     for (const MovingVehicle& v : around) {
-      if (held_.count(v.id) ||
+      if (!v.planned.empty() || held_.count(v.id) ||
           !firstConflict({body}, {v}, execution_->yield_horizon_s, kPredictionSample_s, execution_->yield_margin_m))
         continue;
       hold(v.id);

@@ -70,7 +70,7 @@ ManeuverExecutor::ManeuverExecutor(RunStepper& stepper, const ScenarioSpec& spec
       sumo_length_m_(ego.car.length_m()),
       last_driven_(ego.start) {}
 
-RunEnd ManeuverExecutor::run(const ManeuverPlan& plan) {
+void ManeuverExecutor::start(const ManeuverPlan& plan) {
   // One trajectory point per step: another spacing would drive it faster or slower than planned.
   const auto& pts = plan.trajectory.points;
   for (std::size_t i = 1; i + 1 < pts.size(); ++i)
@@ -79,7 +79,67 @@ RunEnd ManeuverExecutor::run(const ManeuverPlan& plan) {
                       " s differs from the simulation's step length " + std::to_string(dt_) + " s");
   path_ = plan.path;
   timed_ = {plan.trajectory, 0.0, 0};
-  return drive();
+  phase_ = Phase::Driving;
+  mode_ = Mode::Following;
+  start_t_ = outcome_->take_over_s;
+}
+
+RunEnd ManeuverExecutor::run(const ManeuverPlan& plan) {
+  start(plan);
+  for (;;) {
+    if (std::optional<RunEnd> end = beforeStep()) return *end;
+    stepper_->step();
+    if (std::optional<RunEnd> end = afterStep()) return *end;
+  }
+}
+
+std::optional<RunEnd> ManeuverExecutor::beforeStep() {
+  if (phase_ != Phase::Driving) held_by_.clear();
+  switch (phase_) {
+    case Phase::Driving:
+      return driveBeforeStep();
+    case Phase::Holding:
+      return holdBeforeStep();
+    case Phase::HandedBack:
+      return handBackBeforeStep();
+  }
+  return std::nullopt;
+}
+
+std::optional<RunEnd> ManeuverExecutor::afterStep() {
+  switch (phase_) {
+    case Phase::Driving:
+      recordStep(step_, true);
+      return std::nullopt;
+    case Phase::Holding:
+      recordStep(step_, false);
+      hold_last_ = step_.reported;
+      return std::nullopt;
+    case Phase::HandedBack:
+      return handBackAfterStep();
+  }
+  return std::nullopt;
+}
+
+std::vector<TimedFootprint> ManeuverExecutor::timeline(double horizon_s) const {
+  if (phase_ == Phase::Driving && mode_ == Mode::Following)
+    return timelineOf(timed_.trajectory.points, timed_.index, horizon_s, ego_->car);
+  // SUMO's driver has it back: SUMO's view of it is the right one.
+  if (phase_ == Phase::HandedBack) return {};
+  // Held or braking (where it is now, as the least it will be), or parked.
+  const Pose2 at = phase_ == Phase::Driving ? timed_.now().pose : hold_at_.pose;
+  return {{0.0, ego_->car.footprint(at)}};
+}
+
+bool ManeuverExecutor::isOtherEgo(const std::string& id) const { return other_egos_ && other_egos_->count(id) > 0; }
+
+void ManeuverExecutor::useOtherEgos(std::vector<MovingVehicle>& around) const {
+  if (!other_egos_) return;
+  for (MovingVehicle& v : around) {
+    const auto it = other_egos_->find(v.id);
+    if (it == other_egos_->end() || it->second.empty()) continue;
+    v.planned = it->second;
+  }
 }
 
 // SUMO's drivers see every vehicle as an interval of its lane behind the
@@ -125,7 +185,7 @@ std::string ManeuverExecutor::egoLeft(const std::string& when) const {
 
 bool ManeuverExecutor::simulationEndsBefore(double t_s) const { return end_s_ > 0 && t_s > end_s_ + 1e-9; }
 
-void ManeuverExecutor::afterStep(RunStep& step, bool maneuvering) {
+void ManeuverExecutor::recordStep(RunStep& step, bool maneuvering) {
   const CarModel& car = ego_->car;
   RunOutcome& outcome = *outcome_;
   step.t_s = sumo_->time_s();
@@ -200,7 +260,9 @@ bool ManeuverExecutor::forceGap(const std::vector<TimedFootprint>& go, std::vect
   for (std::optional<TimedConflict> c = firstTimedConflict(go, trial, margins); c;
        c = firstTimedConflict(go, trial, margins)) {
     const auto v = std::find_if(trial.begin(), trial.end(), [&](const MovingVehicle& m) { return m.id == c->id; });
-    if (v == trial.end() || std::find(to_hold.begin(), to_hold.end(), c->id) != to_hold.end()) return false;
+    // Another car hypark drives yields on its own: it cannot be made to stop.
+    if (v == trial.end() || !v->planned.empty() || std::find(to_hold.begin(), to_hold.end(), c->id) != to_hold.end())
+      return false;
     FollowerHolds::predictBraking(*v, sumo_->decel(v->id));
     to_hold.push_back(c->id);
   }
@@ -209,27 +271,24 @@ bool ManeuverExecutor::forceGap(const std::vector<TimedFootprint>& go, std::vect
   return true;
 }
 
-RunEnd ManeuverExecutor::drive() {
+std::optional<RunEnd> ManeuverExecutor::driveBeforeStep() {
   const ExecutionSettings& x = spec_->execution;
   const CarModel& car = ego_->car;
   RunOutcome& outcome = *outcome_;
-  enum class Mode { Following, Braking, Holding } mode = Mode::Following;
-  double blocked_s = 0.0;
-  double waiting_s = 0.0;  // held in a row for moving traffic
-  std::string blocker;
-  const double start_t = outcome.take_over_s;
   for (;;) {
     const double t = sumo_->time_s();
-    if (t - start_t > x.max_maneuver_s)
-      return {RunStatus::Blocked, "the maneuver did not finish within " + std::to_string(x.max_maneuver_s) +
-                                      " s of simulation time" +
-                                      (blocker.empty() ? "" : " (held by \"" + blocker + "\")")};
+    if (t - start_t_ > x.max_maneuver_s)
+      return RunEnd{RunStatus::Blocked, "the maneuver did not finish within " + std::to_string(x.max_maneuver_s) +
+                                            " s of simulation time" +
+                                            (blocker_.empty() ? "" : " (held by \"" + blocker_ + "\")")};
     if (simulationEndsBefore(t + dt_))
-      return {RunStatus::Error, "the simulation ends at t = " + std::to_string(end_s_) +
-                                    " s (SUMO's end time) before the maneuver finished"};
-    if (mode == Mode::Following && timed_.finished()) break;
+      return RunEnd{RunStatus::Error, "the simulation ends at t = " + std::to_string(end_s_) +
+                                          " s (SUMO's end time) before the maneuver finished"};
+    if (mode_ == Mode::Following && timed_.finished()) return finishDriving();
 
-    RunStep step;
+    step_ = RunStep{};
+    RunStep& step = step_;
+    held_by_.clear();
     // Look at where the ego is about to go, whatever its timing will be.
     const TrajectoryPoint here = timed_.now();
     std::vector<Footprint> upcoming;
@@ -253,6 +312,7 @@ RunEnd ManeuverExecutor::drive() {
     }
     auto around = vehiclesNear(*sumo_, {here.pose.x, here.pose.y}, predictionRadius_m(x.yield_horizon_s), spec_->ego,
                                world_->static_ids, !leaves_sumo_view, predictionRadius_m(x.yield_horizon_s));
+    useOtherEgos(around);
     const std::vector<MovingVehicle> unheld = around;
     const Path rest = pathFrom(path_, timed_.pathS());
     followers_.update(around, leaves_sumo_view || backing_m > kBackingHold_m, here.pose, rest, step);
@@ -262,13 +322,13 @@ RunEnd ManeuverExecutor::drive() {
     };
     // Going on: what it is driving, or, braking or holding, a fresh start from here.
     std::optional<Trajectory> fresh;
-    if (mode != Mode::Following) try {
+    if (mode_ != Mode::Following) try {
         fresh = timeParameterize(rest, ego_->limits, dt_, here.speed_mps);
       } catch (const std::invalid_argument&) {
         // Too fast to stop where the stretch ends: it keeps braking.
       }
-    const Trajectory* go = mode == Mode::Following ? &timed_.trajectory : fresh ? &*fresh : nullptr;
-    const std::size_t go_from = mode == Mode::Following ? timed_.index : 0;
+    const Trajectory* go = mode_ == Mode::Following ? &timed_.trajectory : fresh ? &*fresh : nullptr;
+    const std::size_t go_from = mode_ == Mode::Following ? timed_.index : 0;
     std::vector<TimedFootprint> go_timeline;
     if (go) go_timeline = egoTimeline(*go, go_from, x.yield_horizon_s);
     const std::vector<TimedFootprint> stop_timeline =
@@ -291,18 +351,24 @@ RunEnd ManeuverExecutor::drive() {
       // The gap does not cover what lies ahead. Drive on while it could
       // still stop clear of everyone a little farther on (up to the edge of
       // the lane it must wait to enter, not into it); else stop here.
-      const std::size_t ahead = std::min(go_from + (mode == Mode::Following ? 1 : kCreepSteps), go->points.size() - 1);
+      const std::size_t ahead = std::min(go_from + (mode_ == Mode::Following ? 1 : kCreepSteps), go->points.size() - 1);
       const bool approach =
           ahead > go_from && !conflictOf(stopTimeline(*go, go_from, ahead, timed_.pathS(), x.yield_horizon_s));
       if (approach) {
         // Goes on: nothing to do.
       } else if (!conflictOf(stop_timeline)) {
-        if (waiting_s >= x.force_gap_after_s && forceGap(go_timeline, around, margins, step)) {
-          waiting_s = 0.0;
+        if (waiting_s_ >= x.force_gap_after_s && forceGap(go_timeline, around, margins, step)) {
+          waiting_s_ = 0.0;
         } else {
           conflict = go_conflict->id;
           conflict_kind = leaves_sumo_view ? "reach, leaving SUMO's view" : "reach";
         }
+      } else if (isOtherEgo(go_conflict->id)) {
+        // Another car hypark drives sees this one's timeline and keeps out of
+        // it; holding it is not this one's to do, so this one waits too and
+        // a deadlock between the two is the lot's to break.
+        conflict = go_conflict->id;
+        conflict_kind = "hypark car";
       } else {
         // Standing here is in someone's way already: a driver that does not
         // see the ego would drive into it. So the ego goes on and clears the
@@ -315,7 +381,7 @@ RunEnd ManeuverExecutor::drive() {
           followers_.holdYielding(c->id, around, step);
       }
     } else if (!go) {
-      conflict = blocker.empty() ? std::string("its own speed") : blocker;
+      conflict = blocker_.empty() ? std::string("its own speed") : blocker_;
       conflict_kind = "braking";
     }
     // In SUMO's view a follower keeps its gap to the ego's rear along the
@@ -334,33 +400,35 @@ RunEnd ManeuverExecutor::drive() {
       }
 
     if (conflict) {
-      if (mode == Mode::Following) {
+      if (mode_ == Mode::Following) {
         step.events.push_back("yield " + *conflict + " (" + conflict_kind + ")");
         if (here.speed_mps > 0) {
           timed_ = {brakeAlong(rest, here.speed_mps, kYieldBrakeFactor * x.limits.accel_mps2, dt_), timed_.pathS(), 0};
           observer_->onTrajectory(t, timed_.trajectory);
-          mode = Mode::Braking;
+          mode_ = Mode::Braking;
         } else {
-          mode = Mode::Holding;
+          mode_ = Mode::Holding;
         }
       }
-      blocker = *conflict;
+      blocker_ = *conflict;
+      held_by_ = blocker_;
       outcome.yield_s += dt_;
       // Waiting for moving traffic is what a driver does; a vehicle that
       // stands in the way will not move off by itself, so only that counts
       // towards planning again.
       const auto blocking =
-          std::find_if(around.begin(), around.end(), [&](const MovingVehicle& v) { return v.id == blocker; });
+          std::find_if(around.begin(), around.end(), [&](const MovingVehicle& v) { return v.id == blocker_; });
       const bool standing_blocker =
           blocking == around.end() || std::hypot(blocking->vx_mps, blocking->vy_mps) < kStandingSpeed_mps;
-      const bool standing = mode == Mode::Holding || (mode == Mode::Braking && timed_.finished());
-      if (standing_blocker && standing) blocked_s += dt_;
-      if (!standing_blocker && standing) waiting_s += dt_;
-      if (blocked_s >= x.replan_after_s) {
-        blocked_s = 0.0;
+      const bool standing = mode_ == Mode::Holding || (mode_ == Mode::Braking && timed_.finished());
+      if (standing_blocker && standing) blocked_s_ += dt_;
+      if (!standing_blocker && standing) waiting_s_ += dt_;
+      if (blocked_s_ >= x.replan_after_s || replan_now_) {
+        blocked_s_ = 0.0;
+        replan_now_ = false;
         if (outcome.replans >= x.max_replans)
-          return {RunStatus::Blocked,
-                  "still held by \"" + blocker + "\" after " + std::to_string(outcome.replans) + " replans"};
+          return RunEnd{RunStatus::Blocked,
+                        "still held by \"" + blocker_ + "\" after " + std::to_string(outcome.replans) + " replans"};
         ++outcome.replans;
         step.events.push_back("replan");
         // From where it stands, with the vehicles standing around it now as
@@ -368,125 +436,144 @@ RunEnd ManeuverExecutor::drive() {
         if (std::optional<ManeuverPlan> again = replan_(here.pose)) {
           path_ = std::move(again->path);
           timed_ = {std::move(again->trajectory), 0.0, 0};
-          mode = Mode::Following;
-          blocker.clear();
+          mode_ = Mode::Following;
+          blocker_.clear();
           // This iteration ends here: the next step carries what it did.
           pending_events_.insert(pending_events_.end(), step.events.begin(), step.events.end());
           continue;
         }
       }
     } else {
-      blocked_s = 0.0;
-      waiting_s = 0.0;
-      if (mode != Mode::Following) {
+      blocked_s_ = 0.0;
+      waiting_s_ = 0.0;
+      if (mode_ != Mode::Following) {
         timed_ = {std::move(*fresh), timed_.pathS(), 0};
-        mode = Mode::Following;
+        mode_ = Mode::Following;
         observer_->onTrajectory(t, timed_.trajectory);
-        if (timed_.finished()) break;
+        if (timed_.finished()) return finishDriving();
       }
     }
 
     TrajectoryPoint next = here;
-    if (mode == Mode::Holding || (mode == Mode::Braking && timed_.finished())) {
+    if (mode_ == Mode::Holding || (mode_ == Mode::Braking && timed_.finished())) {
       next.speed_mps = 0.0;
       step.holding = true;
     } else {
       ++timed_.index;
       next = timed_.now();
-      step.holding = mode == Mode::Braking;
+      step.holding = mode_ == Mode::Braking;
     }
     command(next, step);
-    stepper_->step();
-    afterStep(step, true);
+    return std::nullopt;
   }
-  outcome.maneuver_s = sumo_->time_s() - start_t;
+}
+
+std::optional<RunEnd> ManeuverExecutor::finishDriving() {
+  outcome_->maneuver_s = sumo_->time_s() - start_t_;
   followers_.releaseYielding([](const std::string&) { return true; }, pending_events_);
   followers_.releaseAll(pending_events_);
-  return std::holds_alternative<ExitToLane>(spec_->goal) ? handBack() : holdAtGoal();
+  if (std::holds_alternative<ExitToLane>(spec_->goal)) {
+    startHandBack();
+    return handBackBeforeStep();
+  }
+  startHold();
+  return holdBeforeStep();
 }
 
-RunEnd ManeuverExecutor::holdAtGoal() {
-  const ResolvedGoal& goal = ego_->goal;
+void ManeuverExecutor::startHold() {
+  phase_ = Phase::Holding;
   // Off every lane the ego vanishes unless commanded, so hypark keeps it in
   // its space for the rest of the run.
-  const TrajectoryPoint at{0.0, goal.rear_axle, 0.0, timed_.now().gear, 0.0};
-  Pose2 last = rearAxleFromSumo(sumo_->pose(spec_->ego), ego_->car);
-  const double until = sumo_->time_s() + spec_->execution.settle_s;
-  while (sumo_->time_s() < until - 1e-9 && !simulationEndsBefore(sumo_->time_s() + dt_)) {
-    RunStep step;
-    command(at, step);
-    stepper_->step();
-    afterStep(step, false);
-    last = step.reported;
-  }
-  outcome_->final_pos_err_m = std::hypot(last.x - goal.rear_axle.x, last.y - goal.rear_axle.y);
-  outcome_->final_heading_err_deg = headingErrorDeg(last.theta, goal.rear_axle.theta);
-  return {RunStatus::Parked, ""};
+  hold_at_ = {0.0, ego_->goal.rear_axle, 0.0, timed_.now().gear, 0.0};
+  hold_last_ = rearAxleFromSumo(sumo_->pose(spec_->ego), ego_->car);
+  hold_until_s_ = sumo_->time_s() + spec_->execution.settle_s;
 }
 
-RunEnd ManeuverExecutor::handBack() {
+std::optional<RunEnd> ManeuverExecutor::holdBeforeStep() {
+  if (sumo_->time_s() < hold_until_s_ - 1e-9 && !simulationEndsBefore(sumo_->time_s() + dt_)) {
+    step_ = RunStep{};
+    command(hold_at_, step_);
+    return std::nullopt;
+  }
+  const ResolvedGoal& goal = ego_->goal;
+  outcome_->final_pos_err_m = std::hypot(hold_last_.x - goal.rear_axle.x, hold_last_.y - goal.rear_axle.y);
+  outcome_->final_heading_err_deg = headingErrorDeg(hold_last_.theta, goal.rear_axle.theta);
+  return RunEnd{RunStatus::Parked, ""};
+}
+
+void ManeuverExecutor::startHandBack() {
+  phase_ = Phase::HandedBack;
   SumoBridge& sumo = *sumo_;
   const std::string& ego = spec_->ego;
   const ResolvedGoal& goal = ego_->goal;
-  RunOutcome& outcome = *outcome_;
   const Pose2 last = rearAxleFromSumo(sumo.pose(ego), ego_->car);
-  outcome.final_pos_err_m = std::hypot(last.x - goal.rear_axle.x, last.y - goal.rear_axle.y);
-  outcome.final_heading_err_deg = headingErrorDeg(last.theta, goal.rear_axle.theta);
+  outcome_->final_pos_err_m = std::hypot(last.x - goal.rear_axle.x, last.y - goal.rear_axle.y);
+  outcome_->final_heading_err_deg = headingErrorDeg(last.theta, goal.rear_axle.theta);
   handEgoBack(sumo, ego, ego_->route, ego_->car.length_m());
-  const double until = sumo.time_s() + spec_->execution.max_maneuver_s;
-  bool first = true;
+  hand_back_until_s_ = sumo.time_s() + spec_->execution.max_maneuver_s;
+  hand_back_first_ = true;
   // Where the ego was last seen on its route. SUMO lists a vehicle it
   // vaporized or removed among the arrived ones too; only one that was at
   // (or one step from) the end of its route has really arrived.
-  bool near_route_end = false;
-  std::string last_edge = sumo.roadID(ego);
-  while (sumo.time_s() < until) {
-    // libsumo would step on past its end time; the run must not.
-    if (simulationEndsBefore(sumo.time_s() + dt_))
-      return {RunStatus::Error, "the simulation ends at t = " + std::to_string(end_s_) +
-                                    " s (SUMO's end time) before the ego arrived after the hand-back"};
-    stepper_->step();
-    // SUMO's driver has the ego: steps are recorded, nothing is commanded.
-    RunStep step;
-    step.t_s = sumo.time_s();
-    step.sumo_driven = true;
-    if (first) {
-      step.events = pending_events_;
-      pending_events_.clear();
-      step.events.push_back("hand_back");
-    }
-    first = false;
-    const auto arrived = sumo.arrivedIDs();
-    if (std::find(arrived.begin(), arrived.end(), ego) != arrived.end()) {
-      if (!near_route_end)
-        return {RunStatus::Error, egoLeft("on edge \"" + last_edge +
-                                          "\", short of the end of its route (SUMO removed it after the hand-back)")};
-      step.arrived = true;
-      step.events.push_back("arrived");
-      observer_->onStep(step);
-      return {RunStatus::Exited, ""};
-    }
-    if (!sumo.hasVehicle(ego))
-      return {RunStatus::Error, egoLeft("without arriving (SUMO removed it after the hand-back)")};
-    step.reported_sumo = sumo.pose(ego);
-    step.reported = rearAxleFromSumo(step.reported_sumo, ego_->car);
-    step.commanded = step.reported;
-    step.commanded_sumo = step.reported_sumo;
-    step.speed_mps = sumo.speed(ego);
-    {
-      const std::vector<std::string> route = sumo.route(ego);
-      const int index = sumo.routeIndex(ego);
-      const std::string lane = sumo.laneID(ego);
-      const double left_on_lane = lane.empty() ? 0.0 : sumo.laneLength(lane) - sumo.lanePosition(ego);
-      const int last_index = static_cast<int>(route.size()) - 1;
-      near_route_end = index == last_index || (index == last_index - 1 && left_on_lane <= step.speed_mps * dt_ + 1.0);
-      if (index >= 0 && index <= last_index) last_edge = route[static_cast<std::size_t>(index)];
-    }
-    collisions_.countSumo(sumo.collisions(), ego, outcome, step);
-    observer_->onStep(step);
+  near_route_end_ = false;
+  last_edge_ = sumo.roadID(ego);
+}
+
+std::optional<RunEnd> ManeuverExecutor::handBackBeforeStep() {
+  if (!(sumo_->time_s() < hand_back_until_s_))
+    return RunEnd{RunStatus::Blocked, "the ego did not complete its route within " +
+                                          std::to_string(spec_->execution.max_maneuver_s) + " s after the hand-back"};
+  // libsumo would step on past its end time; the run must not.
+  if (simulationEndsBefore(sumo_->time_s() + dt_))
+    return RunEnd{RunStatus::Error, "the simulation ends at t = " + std::to_string(end_s_) +
+                                        " s (SUMO's end time) before the ego arrived after the hand-back"};
+  return std::nullopt;
+}
+
+std::optional<RunEnd> ManeuverExecutor::handBackAfterStep() {
+  SumoBridge& sumo = *sumo_;
+  const std::string& ego = spec_->ego;
+  RunOutcome& outcome = *outcome_;
+  // SUMO's driver has the ego: steps are recorded, nothing is commanded.
+  RunStep step;
+  step.t_s = sumo.time_s();
+  step.sumo_driven = true;
+  if (hand_back_first_) {
+    step.events = pending_events_;
+    pending_events_.clear();
+    step.events.push_back("hand_back");
   }
-  return {RunStatus::Blocked, "the ego did not complete its route within " +
-                                  std::to_string(spec_->execution.max_maneuver_s) + " s after the hand-back"};
+  hand_back_first_ = false;
+  const auto arrived = sumo.arrivedIDs();
+  if (std::find(arrived.begin(), arrived.end(), ego) != arrived.end()) {
+    if (!near_route_end_)
+      return RunEnd{RunStatus::Error,
+                    egoLeft("on edge \"" + last_edge_ +
+                            "\", short of the end of its route (SUMO removed it after the hand-back)")};
+    step.arrived = true;
+    step.events.push_back("arrived");
+    observer_->onStep(step);
+    return RunEnd{RunStatus::Exited, ""};
+  }
+  if (!sumo.hasVehicle(ego))
+    return RunEnd{RunStatus::Error, egoLeft("without arriving (SUMO removed it after the hand-back)")};
+  step.reported_sumo = sumo.pose(ego);
+  step.reported = rearAxleFromSumo(step.reported_sumo, ego_->car);
+  step.commanded = step.reported;
+  step.commanded_sumo = step.reported_sumo;
+  step.speed_mps = sumo.speed(ego);
+  {
+    const std::vector<std::string> route = sumo.route(ego);
+    const int index = sumo.routeIndex(ego);
+    const std::string lane = sumo.laneID(ego);
+    const double left_on_lane = lane.empty() ? 0.0 : sumo.laneLength(lane) - sumo.lanePosition(ego);
+    const int last_index = static_cast<int>(route.size()) - 1;
+    near_route_end_ = index == last_index || (index == last_index - 1 && left_on_lane <= step.speed_mps * dt_ + 1.0);
+    if (index >= 0 && index <= last_index) last_edge_ = route[static_cast<std::size_t>(index)];
+  }
+  collisions_.countSumo(sumo.collisions(), ego, outcome, step);
+  observer_->onStep(step);
+  return std::nullopt;
 }
 
 }  // namespace hypark

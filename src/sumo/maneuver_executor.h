@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,12 +56,40 @@ class ManeuverExecutor {
   ManeuverExecutor(const ManeuverExecutor&) = delete;
   ManeuverExecutor& operator=(const ManeuverExecutor&) = delete;
 
-  /// Drives `plan` (its first point is where the ego is) and what follows it.
-  /// Throws SumoError when the trajectory's step is not the simulation's.
+  /// Drives `plan` (its first point is where the ego is) and what follows it
+  /// to the end: start, then beforeStep, a simulation step and afterStep
+  /// until one of them ends the run. Throws SumoError when the trajectory's
+  /// step is not the simulation's.
   RunEnd run(const ManeuverPlan& plan);
+
+  /// The same one step at a time, for a run that drives several cars in one
+  /// simulation: start once, then around every simulation step beforeStep
+  /// (decides and sends this step's command; the end, with nothing sent,
+  /// when the run is over) and afterStep (reads the step back and records
+  /// it; the end when that ends the run).
+  void start(const ManeuverPlan& plan);
+  std::optional<RunEnd> beforeStep();
+  std::optional<RunEnd> afterStep();
 
   /// Over the executed poses, to the static world; infinity before the first.
   double minClearance_m() const { return min_clearance_m_; }
+
+  /// Where the ego's body will be over the next `horizon_s` as it drives now
+  /// (standing where it is when held, parked or handed back): what other
+  /// cars hypark drives yield to.
+  std::vector<TimedFootprint> timeline(double horizon_s) const;
+  /// Still driving its maneuver (not parked, not handed back).
+  bool driving() const { return phase_ == Phase::Driving; }
+  /// The step recorded last (after afterStep).
+  const RunStep& lastStep() const { return step_; }
+  /// The vehicle it is held by this step, "" when it is not held.
+  const std::string& heldBy() const { return held_by_; }
+  /// Before the next step: replan now, as if blocked long enough.
+  void requestReplan() { replan_now_ = true; }
+
+  /// Other cars hypark drives, by id: their timelines (see timeline()) replace
+  /// SUMO's view of them in the yield check. Read at every step; may be null.
+  void setOtherEgos(const std::map<std::string, std::vector<TimedFootprint>>* others) { other_egos_ = others; }
 
  private:
   /// One timed stretch of driving: a trajectory over (what is left of) the
@@ -74,7 +103,20 @@ class ManeuverExecutor {
     bool finished() const { return index + 1 >= trajectory.points.size(); }
   };
 
-  RunEnd drive();
+  enum class Phase { Driving, Holding, HandedBack };
+  enum class Mode { Following, Braking, Holding };
+
+  std::optional<RunEnd> driveBeforeStep();
+  /// Done driving: the hold at the goal (park in) or the hand-back (park out).
+  std::optional<RunEnd> finishDriving();
+  void startHold();
+  std::optional<RunEnd> holdBeforeStep();
+  void startHandBack();
+  std::optional<RunEnd> handBackBeforeStep();
+  std::optional<RunEnd> handBackAfterStep();
+  /// Other cars hypark drives in `around` get their own timelines.
+  void useOtherEgos(std::vector<MovingVehicle>& around) const;
+  bool isOtherEgo(const std::string& id) const;
   /// Waited long enough: makes the drivers the `go` timeline would meet
   /// stop for the ego, when every one of them can (braking at its own
   /// deceleration); false, and nobody held, when one cannot.
@@ -86,11 +128,9 @@ class ManeuverExecutor {
   /// (`path_s` is where point `from` is on it) and standing there.
   std::vector<TimedFootprint> stopTimeline(const Trajectory& go, std::size_t from, std::size_t ahead, double path_s,
                                            double horizon_s) const;
-  RunEnd holdAtGoal();
-  RunEnd handBack();
   void command(const TrajectoryPoint& p, RunStep& step);
   double sumoBodyLength(const SumoPose& front, const Pose2& rear_axle);
-  void afterStep(RunStep& step, bool maneuvering);
+  void recordStep(RunStep& step, bool maneuvering);
   std::string egoLeft(const std::string& when) const;
   bool simulationEndsBefore(double t_s) const;
 
@@ -121,6 +161,28 @@ class ManeuverExecutor {
   bool driven_moved_{false};
   std::string committed_to_;                 // the vehicle the ego is clearing the way for
   std::vector<std::string> pending_events_;  // for the next commanded step
+
+  Phase phase_{Phase::Driving};
+  RunStep step_;  // the step between beforeStep and afterStep
+  // Driving:
+  Mode mode_{Mode::Following};
+  double blocked_s_{0.0};
+  double waiting_s_{0.0};  // held in a row for moving traffic
+  std::string blocker_;
+  double start_t_{0.0};
+  std::string held_by_;
+  // Holding at the goal:
+  TrajectoryPoint hold_at_;
+  Pose2 hold_last_;
+  double hold_until_s_{0.0};
+  // Handed back:
+  double hand_back_until_s_{0.0};
+  bool hand_back_first_{true};
+  bool near_route_end_{false};  // last seen at (or one step from) the end of its route
+  std::string last_edge_;
+
+  const std::map<std::string, std::vector<TimedFootprint>>* other_egos_{nullptr};
+  bool replan_now_{false};
 };
 
 }  // namespace hypark

@@ -22,7 +22,15 @@ RunInputs readRunInputs(const ScenarioSpec& spec, RunObserver& observer) {
     in.areas.insert(in.areas.end(), a.begin(), a.end());
   }
   in.vehicles = readRouteVehicles(in.files.route_files);
-  if (std::none_of(in.vehicles.begin(), in.vehicles.end(), [&](const RouteVehicle& v) { return v.id == spec.ego; })) {
+  for (const std::string& id : spec.managed_parking_areas)
+    if (std::none_of(in.areas.begin(), in.areas.end(), [&](const ParkingAreaXml& a) { return a.id == id; })) {
+      std::string known;
+      for (const ParkingAreaXml& a : in.areas) known += (known.empty() ? "" : ", ") + a.id;
+      throw SumoInputError("managed_parking_areas: unknown parking area \"" + id + "\" (the additional files have " +
+                           (known.empty() ? std::string("none") : known) + ")");
+    }
+  if (!spec.managesLot() &&
+      std::none_of(in.vehicles.begin(), in.vehicles.end(), [&](const RouteVehicle& v) { return v.id == spec.ego; })) {
     std::string list;
     for (const std::string& f : in.files.route_files) list += (list.empty() ? "" : ", ") + f;
     throw SumoInputError("unknown ego \"" + spec.ego + "\": no <vehicle> or <trip> with that id in " +

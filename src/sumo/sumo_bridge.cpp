@@ -54,6 +54,9 @@ SumoRoadPosition SumoBridge::convertRoad(const Point2& p) const {
 std::vector<std::string> SumoBridge::vehicleIDs() const {
   return call([] { return libsumo::Vehicle::getIDList(); });
 }
+int SumoBridge::expectedVehicles() const {
+  return call([] { return libsumo::Simulation::getMinExpectedNumber(); });
+}
 bool SumoBridge::hasVehicle(const std::string& id) const {
   const std::vector<std::string> ids = vehicleIDs();
   return std::find(ids.begin(), ids.end(), id) != ids.end();
@@ -142,6 +145,31 @@ void SumoBridge::setSpeed(const std::string& id, double speed_mps) {
 }
 void SumoBridge::setRoute(const std::string& id, const std::vector<std::string>& edges) {
   call([&] { libsumo::Vehicle::setRoute(id, edges); });
+}
+void SumoBridge::removeNextStop(const std::string& id) {
+  call([&] { libsumo::Vehicle::replaceStop(id, 0, ""); });
+}
+std::vector<SumoStop> SumoBridge::stops(const std::string& id) const {
+  return call([&] {
+    std::vector<SumoStop> out;
+    for (const libsumo::TraCINextStopData& d : libsumo::Vehicle::getStops(id)) {
+      SumoStop s;
+      s.lane = d.lane;
+      s.end_pos_m = d.endPos;
+      s.parking = (d.stopFlags & libsumo::STOP_PARKING) != 0;
+      if ((d.stopFlags & libsumo::STOP_PARKING_AREA) != 0) s.parking_area = d.stoppingPlaceID;
+      s.duration_s = d.duration == libsumo::INVALID_DOUBLE_VALUE ? -1.0 : d.duration;
+      s.until_s = d.until == libsumo::INVALID_DOUBLE_VALUE ? -1.0 : d.until;
+      out.push_back(s);
+    }
+    return out;
+  });
+}
+double SumoBridge::drivingDistance(const std::string& id, const std::string& edge_id, double pos_m) const {
+  return call([&] {
+    const double d = libsumo::Vehicle::getDrivingDistance(id, edge_id, pos_m);
+    return d == libsumo::INVALID_DOUBLE_VALUE ? -1.0 : d;
+  });
 }
 
 double SumoBridge::vTypeLength(const std::string& type_id) const {

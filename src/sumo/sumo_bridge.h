@@ -36,6 +36,16 @@ struct SumoLaneLink {
   std::string internal;  ///< the internal lane across the junction on the way, "" for none (approachedInternal)
 };
 
+/// A stop ahead of a vehicle (getStops), as hypark needs it.
+struct SumoStop {
+  std::string lane;
+  double end_pos_m{0.0};
+  std::string parking_area;  ///< its stoppingPlaceID when that is a parkingArea, "" otherwise
+  bool parking{false};       ///< off the lane (stop flag PARKING)
+  double duration_s{-1.0};   ///< < 0: none given
+  double until_s{-1.0};      ///< < 0: none given
+};
+
 /// The bridge to libsumo: the simulation of this process (started by the
 /// constructor, closed by the destructor, see SumoSession) and every query
 /// and command hypark makes of it, with libsumo's names and plain types
@@ -62,6 +72,8 @@ class SumoBridge {
   std::vector<Point2> netBoundary() const;
   std::vector<SumoCollision> collisions() const;
   std::vector<std::string> arrivedIDs() const;
+  /// Vehicles in the simulation plus those still to depart (getMinExpectedNumber).
+  int expectedVehicles() const;
   SumoRoadPosition convertRoad(const Point2& p) const;
 
   // ---- Vehicle: queries ----
@@ -91,6 +103,10 @@ class SumoBridge {
   /// SUMO's route choice sees them (getBestLanes: the continuation of its
   /// current lane, internal junction lanes left out); empty when unknown.
   std::vector<std::string> laneContinuation(const std::string& id) const;
+  /// The stops still ahead of it, the next first.
+  std::vector<SumoStop> stops(const std::string& id) const;
+  /// How far it has to drive along its route to `pos_m` on `edge_id`; < 0 when not on its route ahead.
+  double drivingDistance(const std::string& id, const std::string& edge_id, double pos_m) const;
   /// Time lost so far against driving at its desired speed (getTimeLoss).
   double timeLoss(const std::string& id) const;
   std::string vehicleTypeID(const std::string& id) const;
@@ -106,6 +122,8 @@ class SumoBridge {
   /// |v|, or -1 to give the speed back to SUMO's driver.
   void setSpeed(const std::string& id, double speed_mps);
   void setRoute(const std::string& id, const std::vector<std::string>& edges);
+  /// Deletes its next stop (replaceStop with no edge): it drives past.
+  void removeNextStop(const std::string& id);
 
   // ---- VehicleType ----
   double vTypeLength(const std::string& type_id) const;

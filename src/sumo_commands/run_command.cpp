@@ -15,10 +15,12 @@
 #include "io/exit_codes.h"
 #include "io/input_error.h"
 #include "io/log_writer.h"
+#include "io/lot_outcome_json.h"
 #include "io/outcome_json.h"
 #include "io/output_file.h"
 #include "io/scenario_reader.h"
 #include "render/svg_picture.h"
+#include "sumo/lot_run.h"
 #include "sumo/parking_area_xml.h"
 #include "sumo/scenario_run.h"
 #include "sumo/sumo_session.h"
@@ -36,6 +38,9 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& o) {
   goal->add_option("--goal-pose", o.goal_pose, "X,Y,ANGLE_DEG: front bumper, net coordinates, navigation degrees");
   goal->add_option("--exit-to", o.exit_to, "park out: LANE_ID:POS, where the ego is handed back to SUMO's driver");
   goal->require_option(0, 1);
+  cmd->add_option("--lot", o.lots,
+                  "whole-lot mode (instead of --ego and a goal): hypark drives every car that parks in this "
+                  "parkingArea, in and out (repeatable)");
   cmd->add_option("--take-over-at", o.take_over_at_s, "simulation time to take the ego over (default: when it appears)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", o.seed, "random seed (same seed, same plan)");
@@ -127,6 +132,14 @@ ScenarioSpec specFrom(const RunOptions& o) {
   if (!o.scenario.empty()) spec = readScenarioFile(o.scenario);
   if (!o.sumocfg.empty()) spec.sumocfg = o.sumocfg;
   if (!o.ego.empty()) spec.ego = o.ego;
+  if (!o.lots.empty()) {
+    spec.managed_parking_areas = o.lots;
+    // One ego of the scenario file gives way to the lot.
+    if (o.ego.empty()) {
+      spec.ego.clear();
+      spec.goal = {};
+    }
+  }
   if (spec.name.empty() && !spec.sumocfg.empty()) spec.name = std::filesystem::path(spec.sumocfg).stem().string();
   if (!o.goal.empty()) {
     const bool has_index = o.goal.find(':') != std::string::npos;
@@ -182,6 +195,9 @@ class RunRecorder : public RunObserver {
   void onSumoStart(const std::vector<std::string>& args) override {
     guard([&] { log_->writeRunHeader(command_line_, hyparkVersion(), sumoVersion(), spec_, args); });
   }
+  void onVehicle(const std::string& id) override {
+    if (log_) log_->setVehicle(id);
+  }
   void onTakeOver(const TakeOver& t) override {
     guard([&] { log_->writeTakeOver(t); });
   }
@@ -226,6 +242,54 @@ class RunRecorder : public RunObserver {
   std::string error_;
 };
 
+/// Whole-lot mode: the run and its lot outcome; the exit status is 0 when
+/// every maneuver succeeded, 2 when one did not.
+int runLotCommand(const RunOptions& o, const ScenarioSpec& spec, RunRecorder& recorder, std::optional<LogWriter>& log) {
+  LotOutcome lot;
+  const StopSignals stop_signals;
+  try {
+    lot = runLot(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
+  } catch (const SumoInputError& e) {
+    std::cerr << "hypark run: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const SumoError& e) {
+    std::cerr << "hypark run: " << spec.sumocfg << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "hypark run: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "hypark run: " << spec.name << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (o.json) {
+    std::cout << lotOutcomeJsonLine(lot, spec.name, spec.seed) << std::endl;
+  } else {
+    std::cout << spec.name << ": " << lot.maneuvers_done << " maneuvers done, " << lot.maneuvers_failed << " failed, "
+              << lot.refused << " cars refused (no free lot); median maneuver " << lot.median_maneuver_s
+              << " s, aisle blocked " << lot.aisle_blocked_s << " s, longest queue " << lot.max_queue << ", collisions "
+              << lot.collisions_hypark << " (hypark) " << lot.collisions_sumo << " (SUMO)\n";
+    for (const LotManeuver& m : lot.maneuvers)
+      if (!succeeded(m.outcome.status))
+        std::cout << "  " << m.vehicle << " " << m.kind << ": " << toString(m.outcome.status) << " ("
+                  << m.outcome.reason << ")\n";
+  }
+  if (lot.status == RunStatus::Error || lot.status == RunStatus::Interrupted)
+    std::cerr << "hypark run: " << spec.name << ": " << toString(lot.status) << ": " << lot.reason << "\n";
+  try {
+    if (!recorder.error().empty()) throw std::runtime_error(recorder.error());
+    if (log) log->finish();
+  } catch (const std::exception& e) {
+    std::cerr << "hypark run: " << e.what() << "\n";
+    return kExitOutputError;
+  }
+  if (!o.json && log) std::cout << "log: " << o.log_file << "\n";
+  if (lot.status == RunStatus::Interrupted && stop_signals.signal() != 0)
+    return kExitSignalBase + stop_signals.signal();
+  if (lot.status == RunStatus::Error) return kExitSimulationError;
+  return lot.maneuvers_failed == 0 && lot.collisions_hypark == 0 && lot.collisions_sumo == 0 ? kExitOk : kExitNotSolved;
+}
+
 }  // namespace
 
 int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_line) {
@@ -251,6 +315,7 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     return kExitOutputError;
   }
   RunRecorder recorder(log ? &*log : nullptr, spec, command_line, o.test_step_delay_ms);
+  if (spec.managesLot()) return runLotCommand(o, spec, recorder, log);
   RunOutcome outcome;
   const StopSignals stop_signals;
   try {

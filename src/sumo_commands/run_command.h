@@ -15,9 +15,10 @@ struct RunOptions {
   std::string scenario;  ///< a folder with scenario.pbtxt, or a .pbtxt file
   std::string sumocfg;
   std::string ego;
-  std::string goal;       ///< PARKING_AREA[:SPACE_INDEX]
-  std::string goal_pose;  ///< X,Y,ANGLE_DEG (front bumper, navigation degrees)
-  std::string exit_to;    ///< LANE_ID:POS
+  std::string goal;               ///< PARKING_AREA[:SPACE_INDEX]
+  std::string goal_pose;          ///< X,Y,ANGLE_DEG (front bumper, navigation degrees)
+  std::string exit_to;            ///< LANE_ID:POS
+  std::vector<std::string> lots;  ///< whole-lot mode: the parkingAreas hypark manages
   std::optional<double> take_over_at_s;
   std::optional<std::uint64_t> seed;
   PlannerSettings planner;

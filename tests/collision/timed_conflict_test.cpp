@@ -100,5 +100,26 @@ TEST(FirstTimedConflict, NamesTheEarliestOfSeveral) {
   EXPECT_EQ(c->id, "near");
 }
 
+// Another car hypark drives crosses the ego's way on its own timed plan:
+// where it will be decides, not a prediction along a lane. The ego there at
+// the same time conflicts; there well after it has gone does not; a standing
+// one blocks only by its footprint, whenever.
+TEST(FirstTimedConflict, AHyparkCarIsWhereItsPlanPutsIt) {
+  PredictionMargins m;
+  MovingVehicle other{"other", box(-10, 5, 2.25, 0.9), 0.0, 0.0};
+  for (double t = 0; t <= 8.0 + 1e-9; t += 0.25) other.planned.push_back({t, box(-10 + 2.5 * t, 5, 2.25, 0.9)});
+  // The other passes x = 0 at t = 4 s.
+  const std::vector<TimedFootprint> ego_now{{4.0, box(0, 5, 2.25, 0.9)}};
+  const std::vector<TimedFootprint> ego_later{{7.5, box(0, 5, 2.25, 0.9)}};
+  ASSERT_TRUE(firstTimedConflict(ego_now, {other}, m));
+  EXPECT_EQ(firstTimedConflict(ego_now, {other}, m)->id, "other");
+  EXPECT_FALSE(firstTimedConflict(ego_later, {other}, m));
+  // Standing: beside it with 0.2 m to spare is free, on it is not.
+  MovingVehicle standing{"standing", box(0, 0, 2.25, 0.9), 0.0, 0.0};
+  standing.planned = {{0.0, standing.footprint}};
+  EXPECT_FALSE(firstTimedConflict({{3.0, box(0, 2.0, 2.25, 0.9)}}, {standing}, m));
+  EXPECT_TRUE(firstTimedConflict({{3.0, box(1.0, 0.5, 2.25, 0.9)}}, {standing}, m));
+}
+
 }  // namespace
 }  // namespace hypark

@@ -69,6 +69,14 @@ TEST(ScenarioReader, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" wheels: 4").find("scenario.pbtxt:1:"), std::string::npos);
   EXPECT_NE(message("ego: \"e\" goal_pose { x: 1 }").find("sumocfg is missing"), std::string::npos);
   EXPECT_NE(message("sumocfg: \"a\" ego: \"e\"").find("no goal"), std::string::npos);
+  // Whole-lot mode: no ego, no goal; both given is two meanings.
+  EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" managed_parking_areas: \"lot\"").find("give one"), std::string::npos);
+  EXPECT_NE(message("sumocfg: \"a\" managed_parking_areas: \"lot\" goal_pose {}").find("a goal and managed"),
+            std::string::npos);
+  EXPECT_NE(message("sumocfg: \"a\" managed_parking_areas: \"lot\" take_over_distance_m: 0")
+                .find("take_over_distance_m must be > 0"),
+            std::string::npos);
+  EXPECT_EQ(message("sumocfg: \"a\" managed_parking_areas: \"lot\""), "no error");
   EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" exit_to { lane: \"\" }").find("exit_to.lane"), std::string::npos);
   EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" goal_pose { x: nan }").find("goal_pose.x"), std::string::npos);
   EXPECT_NE(message("sumocfg: \"a\" ego: \"e\" goal_pose {} execution { accel_mps2: -1 }").find("execution.accel_mps2"),

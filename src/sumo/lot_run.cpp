@@ -1,0 +1,540 @@
+#include "sumo/lot_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+
+#include "core/sample_quantile.h"
+#include "sumo/ego_car.h"
+#include "sumo/ego_commands.h"
+#include "sumo/goal_resolution.h"
+#include "sumo/maneuver_executor.h"
+#include "sumo/run_inputs.h"
+#include "sumo/run_planning.h"
+#include "sumo/sumo_bridge.h"
+#include "sumo/sumo_pose.h"
+#include "sumo/take_over.h"
+#include "sumo/traffic_view.h"
+#include "sumo/world_extraction.h"
+
+namespace hypark {
+
+namespace {
+
+/// Below this a vehicle stands.
+constexpr double kStandingSpeed_mps = 0.1;
+/// A car that could not plan its way out tries again this often.
+constexpr double kRetryPlan_s = 2.0;
+/// Out of the lot: the exit point lies this far along the lane past the lot
+/// (or on the next edge of the route when the lane ends sooner).
+constexpr double kExitAhead_m = 10.0;
+/// Seeds of different cars lie this far apart (replans add one each).
+constexpr std::uint64_t kSeedStride = 1000;
+
+enum class Stage { ParkingIn, ParkingOut, WaitingToLeave, Done };
+
+/// A car hypark drives in the lot.
+struct LotCar {
+  std::string id;
+  int order{0};
+  std::string area;
+  int lot{-1};
+  ScenarioSpec spec;  // ego = id; the goal of the maneuver it drives now
+  TakenOverEgo ego;
+  std::vector<std::string> route;  // SUMO's route when hypark first took it over
+  std::unique_ptr<RunPlanner> planner;
+  std::unique_ptr<ManeuverExecutor> executor;
+  RunOutcome outcome;
+  Stage stage{Stage::ParkingIn};
+  std::string kind;
+  double retry_at_s{0.0};
+  Pose2 standing_at;  // WaitingToLeave: where it is held
+  double held_run_s{0.0};
+  double mutual_wait_s{0.0};
+};
+
+/// The lots of `area` in SUMO's order that no standing vehicle covers and no
+/// hypark car has taken: the first one, or -1.
+int firstFreeLot(const SumoBridge& sumo, const ParkingAreaXml& area, const CarModel& car, const std::string& self,
+                 const std::set<int>& taken) {
+  WorldExtractionOptions o;
+  o.ego_id = self;
+  const WorldSpec now = extractWorld(sumo, o);
+  const LaneGeometry lane = laneGeometry(sumo, area.lane);
+  for (int i = 0; i < area.lotCount(); ++i) {
+    if (taken.count(i)) continue;
+    const Footprint lot = car.footprint(rearAxleFromSumo(parkedFrontPose(area, i, lane), car));
+    const bool covered = std::any_of(now.obstacles.begin(), now.obstacles.end(), [&](const Obstacle& ob) {
+      return ob.kind == ObstacleKind::Car && ob.points.size() == 4 &&
+             footprintsOverlap(lot, {ob.points[0], ob.points[1], ob.points[2], ob.points[3]});
+    });
+    if (!covered) return i;
+  }
+  return -1;
+}
+
+class LotRun {
+ public:
+  LotRun(const ScenarioSpec& spec, const RunInputs& inputs, SumoBridge& sumo, RunStepper& stepper,
+         RunObserver& observer, const RunStop& stop)
+      : spec_(spec),
+        inputs_(inputs),
+        sumo_(sumo),
+        stepper_(stepper),
+        observer_(observer),
+        stop_(stop),
+        dt_(sumo.stepLength_s()),
+        managed_(spec.managed_parking_areas.begin(), spec.managed_parking_areas.end()) {
+    for (const ParkingAreaXml& a : inputs.areas)
+      if (managed_.count(a.id)) lot_lanes_.push_back(a.lane);
+    for (const RouteVehicle& v : inputs.vehicles) parked_until_[v.id] = v.parked_until_s;
+  }
+
+  LotOutcome run() {
+    const double end_s = sumo_.endTime_s();
+    try {
+      for (;;) {
+        if (end_s > 0 && sumo_.time_s() + dt_ > end_s + 1e-9) break;
+        if (sumo_.expectedVehicles() == 0) break;
+        takeOvers();
+        beforeStep();
+        breakDeadlocks();
+        stepper_.step();
+        afterStep();
+        tallyLot();
+      }
+      out_.status = RunStatus::Parked;
+    } catch (const StopRequested& e) {
+      out_.status = RunStatus::Interrupted;
+      out_.reason = e.reason;
+    } catch (const SumoCallError& e) {
+      out_.status = RunStatus::Error;
+      out_.reason = std::string("SUMO: ") + e.what();
+    } catch (const SumoError& e) {
+      out_.status = RunStatus::Error;
+      out_.reason = e.what();
+    }
+    // Whatever still runs ends with the run.
+    for (auto& car : cars_)
+      if (car->stage == Stage::ParkingIn || car->stage == Stage::ParkingOut)
+        end(*car,
+            {out_.status == RunStatus::Parked ? RunStatus::Blocked : out_.status,
+             out_.status == RunStatus::Parked ? "the simulation ended before the maneuver finished" : out_.reason});
+    summarize();
+    return out_;
+  }
+
+ private:
+  bool managedStop(const std::string& id, SumoStop* stop) const {
+    const std::vector<SumoStop> stops = sumo_.stops(id);
+    if (stops.empty() || !managed_.count(stops.front().parking_area)) return false;
+    if (stop) *stop = stops.front();
+    return true;
+  }
+
+  const ParkingAreaXml& area(const std::string& id) const {
+    return *std::find_if(inputs_.areas.begin(), inputs_.areas.end(),
+                         [&](const ParkingAreaXml& a) { return a.id == id; });
+  }
+
+  std::set<int> takenLots(const std::string& area_id) const {
+    std::set<int> taken;
+    for (const auto& car : cars_)
+      if (car->area == area_id && car->lot >= 0 && car->stage != Stage::Done && car->kind == "park_in")
+        taken.insert(car->lot);
+    return taken;
+  }
+
+  /// New cars to drive: those coming up to a managed stop, and those whose
+  /// parking there (SUMO's own, from the start) is about to end.
+  void takeOvers() {
+    const double now = sumo_.time_s();
+    for (const std::string& id : sumo_.vehicleIDs()) {
+      if (handled_.count(id) || others_.count(id)) continue;
+      SumoStop stop;
+      if (!managedStop(id, &stop)) {
+        others_.insert(id);
+        continue;
+      }
+      if (sumo_.isParked(id)) {
+        const auto until = parked_until_.find(id);
+        const double leaves = until == parked_until_.end() ? stop.until_s : until->second;
+        if (std::isfinite(leaves) && leaves >= 0 && now + dt_ >= leaves - 1e-9) takeOverParked(id, stop);
+        continue;
+      }
+      const std::string edge = stop.lane.substr(0, stop.lane.rfind('_'));
+      const double d = sumo_.drivingDistance(id, edge, stop.end_pos_m);
+      // A car inserted at its stop (departPos="stop") stands there a step
+      // before SUMO parks it: it is SUMO's to park, not an arrival.
+      if (d < 1.0 && sumo_.speed(id) < kStandingSpeed_mps) continue;
+      if (d >= 0 && d <= spec_.take_over_distance_m) takeOverArriving(id, stop);
+    }
+  }
+
+  LotCar& newCar(const std::string& id, const std::string& area_id) {
+    handled_.insert(id);
+    auto car = std::make_unique<LotCar>();
+    car->id = id;
+    car->order = static_cast<int>(cars_.size());
+    car->area = area_id;
+    car->spec = spec_;
+    car->spec.ego = id;
+    car->spec.managed_parking_areas.clear();
+    car->spec.seed = spec_.seed + kSeedStride * static_cast<std::uint64_t>(car->order);
+    cars_.push_back(std::move(car));
+    return *cars_.back();
+  }
+
+  void takeOverArriving(const std::string& id, const SumoStop& stop) {
+    const ParkingAreaXml& a = area(stop.parking_area);
+    const CarModel car_model = egoCarModel(sumo_, id);
+    const int lot = firstFreeLot(sumo_, a, car_model, id, takenLots(a.id));
+    if (lot < 0) {
+      // No lot for it: SUMO drives it past (without its stop) and out.
+      handled_.insert(id);
+      ++out_.refused;
+      sumo_.removeNextStop(id);
+      return;
+    }
+    LotCar& car = newCar(id, a.id);
+    car.lot = lot;
+    car.kind = "park_in";
+    car.spec.goal = ParkInGoal{a.id, lot};
+    // It stands for its stop's duration (or until its end) once parked.
+    const double now = sumo_.time_s();
+    car.spec.execution.settle_s =
+        stop.duration_s >= 0 ? stop.duration_s : (stop.until_s >= 0 ? std::max(0.0, stop.until_s - now) : 0.0);
+    sumo_.removeNextStop(id);  // hypark parks it: SUMO must not stop it on the lane
+    start(car, false);
+  }
+
+  void takeOverParked(const std::string& id, const SumoStop& stop) {
+    LotCar& car = newCar(id, stop.parking_area);
+    car.kind = "park_out";
+    car.stage = Stage::ParkingOut;
+    car.spec.goal = exitGoal(id, sumo_.pose(id), sumo_.route(id));
+    start(car, true);
+  }
+
+  /// Out of the lot onto the lane it parked from, past its lot; the next
+  /// edge of its route when the lane ends sooner.
+  ExitToLane exitGoal(const std::string& id, const SumoPose& parked_front,
+                      const std::vector<std::string>& route) const {
+    const SumoRoadPosition at = sumo_.convertRoad({parked_front.x, parked_front.y});
+    const std::string lane = at.edge_id + "_0";
+    const double length = sumo_.laneLength(lane);
+    if (at.pos_m + kExitAhead_m <= length - 1.0) return {lane, at.pos_m + kExitAhead_m};
+    const auto here = std::find(route.begin(), route.end(), at.edge_id);
+    if (here != route.end() && here + 1 != route.end()) {
+      const std::string next = *(here + 1) + "_0";
+      return {next, std::min(kExitAhead_m, std::max(0.0, sumo_.laneLength(next) - 1.0))};
+    }
+    (void)id;
+    return {lane, std::max(0.0, length - 1.0)};
+  }
+
+  /// Takes the car over for its maneuver, plans it and starts driving it.
+  /// `sumo_parked`: it stands in SUMO's own parking (taken over as it ends).
+  void start(LotCar& car, bool sumo_parked) {
+    observer_.onVehicle(car.id);
+    car.outcome = RunOutcome{};
+    car.outcome.goal_kind = goalKind(car.spec.goal);
+    car.outcome.take_over_s = sumo_.time_s();
+    try {
+      if (car.route.empty()) {
+        car.ego = takeOverEgo(sumo_, car.spec, inputs_.areas, inputs_.desired_max_speeds);
+      } else {
+        // Out of the space hypark parked it in: the same car (its vType's
+        // length in SUMO now is what hypark set), standing where it stands.
+        TakenOverEgo& ego = car.ego;
+        ego.goal = resolveGoal(sumo_, car.spec.goal, inputs_.areas, ego.car);
+        ego.was_parked = false;
+        ego.lane_id = sumo_.laneID(car.id);
+        ego.start_sumo = sumo_.pose(car.id);
+        ego.start = rearAxleFromSumo(ego.start_sumo, ego.car);
+        ego.speed_mps = 0.0;
+      }
+    } catch (const SumoInputError& e) {
+      end(car, {RunStatus::Error, e.what()});
+      return;
+    }
+    if (car.route.empty()) car.route = car.ego.route;
+    car.ego.route = car.route;
+    (void)sumo_parked;
+    TakenOverEgo& ego = car.ego;
+    observer_.onTakeOver({car.outcome.take_over_s, ego.car, ego.start, ego.start_sumo, ego.speed_mps, ego.was_parked,
+                          ego.goal.rear_axle, ego.goal.front, ego.goal.description});
+    car.planner =
+        std::make_unique<RunPlanner>(sumo_, car.spec, inputs_.areas, car.ego, observer_, stop_.cancel_planning);
+    const std::optional<ManeuverPlan> plan = car.planner->plan(ego.start, ego.speed_mps, car.outcome);
+    if (!plan) {
+      planFailed(car);
+      return;
+    }
+    LotCar* c = &car;
+    car.executor = std::make_unique<ManeuverExecutor>(stepper_, car.spec, car.ego, car.planner->world(), observer_,
+                                                      car.outcome, [this, c](const Pose2& from) {
+                                                        observer_.onVehicle(c->id);
+                                                        return c->planner->plan(from, 0.0, c->outcome);
+                                                      });
+    car.executor->setOtherEgos(&timelines_);
+    car.executor->start(*plan);
+  }
+
+  /// No plan: a car coming in is left to SUMO (it drives on); one leaving
+  /// waits where it stands and tries again.
+  void planFailed(LotCar& car) {
+    if (car.kind == "park_out" && car.lot >= 0) {
+      car.stage = Stage::WaitingToLeave;
+      car.standing_at = car.ego.start;
+      car.retry_at_s = sumo_.time_s() + kRetryPlan_s;
+      ++car.outcome.replans;
+      return;
+    }
+    end(car, {RunStatus::NoPlan, ""});
+  }
+
+  void beforeStep() {
+    for (auto& owned : cars_) {
+      LotCar& car = *owned;
+      if (car.stage == Stage::Done) continue;
+      observer_.onVehicle(car.id);
+      if (car.stage == Stage::WaitingToLeave) {
+        waitToLeave(car);
+        continue;
+      }
+      try {
+        if (std::optional<RunEnd> e = car.executor->beforeStep()) {
+          end(car, *e);
+          // A parked car is held in its space without a gap: its way out is planned and begun in this same step.
+          if (car.stage == Stage::WaitingToLeave) waitToLeave(car);
+          if (car.stage == Stage::ParkingOut && car.executor)
+            if (std::optional<RunEnd> e2 = car.executor->beforeStep()) end(car, *e2);
+        }
+      } catch (const SumoError& e) {
+        end(car, {RunStatus::Error, e.what()});
+      } catch (const SumoCallError& e) {
+        end(car, {RunStatus::Error, std::string("SUMO: ") + e.what()});
+      }
+      if (car.executor && (car.stage == Stage::ParkingIn || car.stage == Stage::ParkingOut))
+        timelines_[car.id] = car.executor->timeline(spec_.execution.yield_horizon_s);
+      else if (car.stage == Stage::WaitingToLeave)
+        timelines_[car.id] = {{0.0, car.ego.car.footprint(car.standing_at)}};
+      else
+        timelines_.erase(car.id);
+    }
+  }
+
+  /// Held in its space, it tries to plan its way out every kRetryPlan_s.
+  void waitToLeave(LotCar& car) {
+    if (sumo_.time_s() + 1e-9 >= car.retry_at_s) {
+      car.retry_at_s = sumo_.time_s() + kRetryPlan_s;
+      const std::optional<ManeuverPlan> plan = car.planner->plan(car.standing_at, 0.0, car.outcome);
+      if (plan) {
+        LotCar* c = &car;
+        car.executor = std::make_unique<ManeuverExecutor>(stepper_, car.spec, car.ego, car.planner->world(), observer_,
+                                                          car.outcome, [this, c](const Pose2& from) {
+                                                            observer_.onVehicle(c->id);
+                                                            return c->planner->plan(from, 0.0, c->outcome);
+                                                          });
+        car.executor->setOtherEgos(&timelines_);
+        car.executor->start(*plan);
+        car.stage = Stage::ParkingOut;
+        if (std::optional<RunEnd> e = car.executor->beforeStep()) end(car, *e);
+        return;
+      }
+      if (car.outcome.replans > spec_.execution.max_replans) {
+        end(car, {RunStatus::NoPlan, car.outcome.reason});
+        return;
+      }
+    }
+    double length = car.ego.car.length_m();
+    sendEgoCommand(sumo_, car.id, {sumoFromRearAxle(car.standing_at, car.ego.car), 0.0, length, false}, length);
+  }
+
+  void afterStep() {
+    for (auto& owned : cars_) {
+      LotCar& car = *owned;
+      if (car.stage != Stage::ParkingIn && car.stage != Stage::ParkingOut) continue;
+      observer_.onVehicle(car.id);
+      try {
+        if (std::optional<RunEnd> e = car.executor->afterStep()) end(car, *e);
+      } catch (const SumoError& e) {
+        end(car, {RunStatus::Error, e.what()});
+      } catch (const SumoCallError& e) {
+        end(car, {RunStatus::Error, std::string("SUMO: ") + e.what()});
+      }
+      if (car.executor && !car.executor->heldBy().empty()) {
+        car.held_run_s += dt_;
+        out_.longest_hold_s = std::max(out_.longest_hold_s, car.held_run_s);
+      } else {
+        car.held_run_s = 0.0;
+      }
+    }
+  }
+
+  /// Two cars held by each other (or a longer ring): the latest arrival of
+  /// the ring plans again, and the one it waits for sees it standing.
+  void breakDeadlocks() {
+    std::map<std::string, LotCar*> by_id;
+    for (auto& car : cars_)
+      if (car->executor && (car->stage == Stage::ParkingIn || car->stage == Stage::ParkingOut))
+        by_id[car->id] = car.get();
+    for (auto& [id, car] : by_id) {
+      // Follow who holds whom from this car; a ring back to it is a deadlock.
+      std::vector<LotCar*> ring{car};
+      for (LotCar* next = car;;) {
+        const auto held = by_id.find(next->executor->heldBy());
+        if (held == by_id.end()) {
+          ring.clear();
+          break;
+        }
+        next = held->second;
+        if (next == car) break;
+        if (std::find(ring.begin(), ring.end(), next) != ring.end() || ring.size() > by_id.size()) {
+          ring.clear();
+          break;
+        }
+        ring.push_back(next);
+      }
+      car->mutual_wait_s = ring.empty() ? 0.0 : car->mutual_wait_s + dt_;
+      if (ring.empty() || car->mutual_wait_s < kDeadlockWait_s) continue;
+      LotCar* latest = *std::max_element(ring.begin(), ring.end(),
+                                         [](const LotCar* a, const LotCar* b) { return a->order < b->order; });
+      if (latest != car) continue;
+      ++out_.deadlocks;
+      for (LotCar* other : ring) other->mutual_wait_s = 0.0;
+      latest->executor->requestReplan();
+    }
+  }
+
+  /// A maneuver ended: its outcome is reported, and a car that parked in
+  /// plans its way out at once (its stand was the executor's hold).
+  void end(LotCar& car, RunEnd e) {
+    RunOutcome& o = car.outcome;
+    o.status = e.status;
+    if (!e.reason.empty()) o.reason = e.reason;
+    if (succeeded(e.status) && (o.collisions_hypark > 0 || o.collisions_sumo > 0)) {
+      o.status = RunStatus::Collision;
+      o.reason = std::to_string(o.collisions_hypark) + " collision(s) by hypark's checker, " +
+                 std::to_string(o.collisions_sumo) + " reported by SUMO";
+    }
+    const double clearance = car.executor ? car.executor->minClearance_m() : 0.0;
+    o.min_clearance_m = std::isfinite(clearance) ? clearance : 0.0;
+    observer_.onVehicle(car.id);
+    observer_.onOutcome(o);
+    out_.maneuvers.push_back({car.id, car.kind, o});
+    const bool parked_in = car.kind == "park_in" && (e.status == RunStatus::Parked);
+    car.executor.reset();
+    timelines_.erase(car.id);
+    if (!parked_in) {
+      if (car.kind == "park_out" || e.status != RunStatus::Parked) giveBack(car);
+      car.stage = Stage::Done;
+      return;
+    }
+    // Parked and stood its time: out it goes.
+    const Pose2 at = car.ego.goal.rear_axle;
+    car.kind = "park_out";
+    car.stage = Stage::ParkingOut;
+    car.spec.goal = exitGoal(car.id, sumoFromRearAxle(at, car.ego.car), car.route);
+    car.spec.seed += 1;
+    start(car, false);
+    if (car.stage == Stage::WaitingToLeave) car.standing_at = at;
+  }
+
+  /// A car hypark stops driving goes back to SUMO's driver (unless it has left).
+  void giveBack(LotCar& car) {
+    if (!sumo_.hasVehicle(car.id) || car.route.empty()) return;
+    try {
+      handEgoBack(sumo_, car.id, car.route, car.ego.car.length_m());
+    } catch (const SumoError&) {
+      // It keeps its last command; SUMO's own rules take it from there.
+    }
+  }
+
+  /// The lot's figures of this step.
+  void tallyLot() {
+    bool blocked = false;
+    for (const auto& car : cars_)
+      if (car->executor && car->executor->driving())
+        blocked = blocked || coversLotLane(car->ego.car.footprint(car->executor->lastStep().reported));
+    if (blocked) out_.aisle_blocked_s += dt_;
+    int queue = 0;
+    for (const std::string& id : sumo_.vehicleIDs()) {
+      if (timelines_.count(id) || sumo_.isParked(id)) continue;
+      if (sumo_.speed(id) < kStandingSpeed_mps && !sumo_.laneID(id).empty()) ++queue;
+      if (others_.count(id) && !handled_.count(id)) through_loss_[id] = sumo_.timeLoss(id);
+    }
+    out_.max_queue = std::max(out_.max_queue, queue);
+  }
+
+  bool coversLotLane(const Footprint& f) {
+    if (!lot_strips_) {
+      std::vector<Point2> pts;
+      for (const std::string& l : lot_lanes_)
+        for (const Point2& p : sumo_.laneShape(l)) pts.push_back(p);
+      Point2 c{0, 0};
+      for (const Point2& p : pts) c = {c.x + p.x / pts.size(), c.y + p.y / pts.size()};
+      double r = 0;
+      for (const Point2& p : pts) r = std::max(r, std::hypot(p.x - c.x, p.y - c.y));
+      lot_strips_.emplace(sumo_, c, r + 5.0);
+    }
+    return lot_strips_->covers(f);
+  }
+
+  void summarize() {
+    std::vector<double> times;
+    for (const LotManeuver& m : out_.maneuvers) {
+      if (succeeded(m.outcome.status)) {
+        ++out_.maneuvers_done;
+        times.push_back(m.outcome.maneuver_s);
+      } else {
+        ++out_.maneuvers_failed;
+      }
+      out_.collisions_hypark += m.outcome.collisions_hypark;
+      out_.collisions_sumo += m.outcome.collisions_sumo;
+      out_.plan_ms += m.outcome.plan_ms;
+    }
+    if (!times.empty()) {
+      out_.median_maneuver_s = sampleQuantile(times, 0.5);
+      out_.max_maneuver_s = *std::max_element(times.begin(), times.end());
+    }
+    for (const auto& [id, loss] : through_loss_) out_.through_delay_s += loss;
+    out_.simulated_s = sumo_.time_s();
+  }
+
+  const ScenarioSpec& spec_;
+  const RunInputs& inputs_;
+  SumoBridge& sumo_;
+  RunStepper& stepper_;
+  RunObserver& observer_;
+  const RunStop& stop_;
+  double dt_;
+  std::set<std::string> managed_;
+  std::vector<std::string> lot_lanes_;
+  std::map<std::string, double> parked_until_;
+  std::vector<std::unique_ptr<LotCar>> cars_;
+  std::set<std::string> handled_;  // taken over (or refused) once: never again
+  std::set<std::string> others_;   // no stop in a managed area
+  std::map<std::string, std::vector<TimedFootprint>> timelines_;
+  std::map<std::string, double> through_loss_;
+  std::optional<LaneStrips> lot_strips_;
+  LotOutcome out_;
+};
+
+}  // namespace
+
+LotOutcome runLot(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer, const RunStop& stop) {
+  const RunInputs inputs = readRunInputs(spec, observer);
+  const std::vector<std::string> args = sumoArgs(spec, inputs, outputs.fcd_file);
+  observer.onSumoStart(args);
+  SumoBridge sumo(args);
+  RunStepper stepper(sumo, stop);
+  LotRun lot(spec, inputs, sumo, stepper, observer, stop);
+  return lot.run();
+}
+
+}  // namespace hypark

@@ -1,0 +1,144 @@
+#include "sumo/lot_run.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "io/log_writer.h"
+#include "io/run_log.h"
+#include "io/scenario_reader.h"
+#include "sumo/parking_area_xml.h"
+#include "support/scratch_dir.h"
+#include "support/shipped_scenario.h"
+
+namespace hypark {
+namespace {
+
+/// The shipped perpendicular lot with its two rows managed: two cars arrive
+/// (one for each row) and leave after their stay, and a car parked from the
+/// start leaves at t = 40 s; two more stand parked all along.
+struct ManagedLot {
+  test::ScratchDir dir{"managed_lot"};
+  std::string scenario;
+
+  ManagedLot() {
+    const std::string s = test::shippedScenario("perpendicular_lot");
+    std::ifstream routes_in(s + "/lot.rou.xml");
+    std::stringstream buf;
+    buf << routes_in.rdbuf();
+    const std::string src = buf.str();
+    const std::string head = src.substr(0, src.find("<route id=\"aisle\""));
+    dir.write("lot.rou.xml", head + R"(<route id="aisle" edges="aisle"/>
+    <vehicle id="parked_n0" type="parked_car_large" route="aisle" depart="0.0" departPos="stop">
+        <stop parkingArea="north_row" parking="true" duration="100000"/>
+    </vehicle>
+    <vehicle id="parked_n1" type="ego_car" route="aisle" depart="0.1" departPos="stop">
+        <stop parkingArea="north_row" parking="true" until="40"/>
+    </vehicle>
+    <vehicle id="parked_s0" type="parked_car" route="aisle" depart="0.2" departPos="stop">
+        <stop parkingArea="south_row" parking="true" duration="100000"/>
+    </vehicle>
+    <vehicle id="arr_0" type="ego_car" route="aisle" depart="2" departSpeed="3">
+        <stop parkingArea="north_row" parking="true" duration="30"/>
+    </vehicle>
+    <vehicle id="arr_1" type="ego_car" route="aisle" depart="12" departSpeed="3">
+        <stop parkingArea="south_row" parking="true" duration="20"/>
+    </vehicle>
+</routes>
+)");
+    dir.write("lot.sumocfg", "<configuration><input><net-file value=\"" + s +
+                                 "/lot.net.xml\"/><route-files value=\"lot.rou.xml\"/><additional-files value=\"" + s +
+                                 "/lot.add.xml\"/></input><time><begin value=\"0\"/><end value=\"240\"/>"
+                                 "<step-length value=\"0.1\"/></time></configuration>\n");
+    scenario = dir.write("scenario.pbtxt",
+                         "name: \"managed_lot\"\nsumocfg: \"lot.sumocfg\"\nmanaged_parking_areas: \"north_row\"\n"
+                         "managed_parking_areas: \"south_row\"\nignore_polygon_types: \"parking_marking\"\n"
+                         "planner { k: 1 }\n");
+  }
+};
+
+struct LogObserver : RunObserver {
+  LogWriter* log;
+  explicit LogObserver(LogWriter* l) : log(l) {}
+  void onSumoStart(const std::vector<std::string>& args) override {
+    log->writeRunHeader({"test"}, "test", "test", ScenarioSpec{}, args);
+  }
+  void onVehicle(const std::string& id) override { log->setVehicle(id); }
+  void onTakeOver(const TakeOver& t) override { log->writeTakeOver(t); }
+  void onStep(const RunStep& s) override { log->writeStep(s); }
+  void onOutcome(const RunOutcome& o) override { log->writeOutcome(o); }
+};
+
+const LotManeuver* find(const LotOutcome& lot, const std::string& vehicle, const std::string& kind) {
+  const auto it = std::find_if(lot.maneuvers.begin(), lot.maneuvers.end(),
+                               [&](const LotManeuver& m) { return m.vehicle == vehicle && m.kind == kind; });
+  return it == lot.maneuvers.end() ? nullptr : &*it;
+}
+
+// Every car with a stop in a managed row is driven by hypark: each arrival
+// in and out, the car parked from the start out; the two that stay parked
+// are left alone. The park-ins end in their lots, hypark's checker sees no
+// car touch another or anything static, and the log holds each car's
+// records apart.
+TEST(LotRun, DrivesEveryCarOfTheManagedRowsInAndOut) {
+  ManagedLot lot;
+  const ScenarioSpec spec = readScenarioFile(lot.scenario);
+  ASSERT_TRUE(spec.managesLot());
+  const std::string log_path = lot.dir.path("lot.log");
+  LotOutcome out;
+  {
+    LogWriter log(log_path);
+    LogObserver observer(&log);
+    out = runLot(spec, RunOutputs{}, observer);
+    log.finish();
+  }
+  EXPECT_EQ(out.status, RunStatus::Parked) << out.reason;
+  for (const auto& [vehicle, kind] : std::vector<std::pair<std::string, std::string>>{{"arr_0", "park_in"},
+                                                                                      {"arr_0", "park_out"},
+                                                                                      {"arr_1", "park_in"},
+                                                                                      {"arr_1", "park_out"},
+                                                                                      {"parked_n1", "park_out"}})
+    EXPECT_NE(find(out, vehicle, kind), nullptr) << vehicle << " " << kind;
+  EXPECT_EQ(find(out, "parked_n0", "park_out"), nullptr);
+  EXPECT_EQ(find(out, "parked_s0", "park_out"), nullptr);
+  for (const std::string v : {"arr_0", "arr_1"}) {
+    const LotManeuver* in = find(out, v, "park_in");
+    ASSERT_NE(in, nullptr);
+    EXPECT_GT(in->outcome.length_m, 5.0) << v;
+    EXPECT_LT(in->outcome.final_pos_err_m, 0.05) << v;
+  }
+  for (const LotManeuver& m : out.maneuvers) EXPECT_EQ(m.outcome.collisions_hypark, 0) << m.vehicle << " " << m.kind;
+  EXPECT_EQ(out.collisions_hypark, 0);
+
+  const RunRecord record = readRunLog(log_path);
+  EXPECT_TRUE(record.steps.empty());
+  ASSERT_EQ(record.vehicles.size(), 3u);
+  for (const VehicleRecord& v : record.vehicles) {
+    const std::size_t maneuvers = std::count_if(out.maneuvers.begin(), out.maneuvers.end(),
+                                                [&](const LotManeuver& m) { return m.vehicle == v.vehicle; });
+    EXPECT_EQ(v.outcomes.size(), maneuvers) << v.vehicle;
+    EXPECT_EQ(v.take_overs.size(), maneuvers) << v.vehicle;
+    EXPECT_FALSE(v.steps.empty()) << v.vehicle;
+  }
+}
+
+// The scenario names a parking area the additional files do not have: one
+// line naming it, before SUMO starts.
+TEST(LotRun, UnknownManagedAreaIsBadInput) {
+  ManagedLot lot;
+  ScenarioSpec spec = readScenarioFile(lot.scenario);
+  spec.managed_parking_areas.push_back("west_row");
+  RunObserver quiet;
+  try {
+    runLot(spec, RunOutputs{}, quiet);
+    FAIL() << "accepted an unknown parking area";
+  } catch (const SumoInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"west_row\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("north_row"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hypark
