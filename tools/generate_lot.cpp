@@ -2,6 +2,7 @@
 //
 //   generate_lot --layout perpendicular --rows 2 --spaces-per-row 10 --occupancy 0.7 --seed 3 /tmp/lot
 //   hypark run /tmp/lot
+//   generate_lot --maneuver whole_lot --spaces-per-row 20 --occupancy 0.5 --arrivals-per-hour 120 /tmp/whole
 //
 // The folder gets lot.{nod,edg,net,add,rou}.xml, lot.netccfg, lot.sumocfg,
 // scenario.pbtxt and family.txt (see src/generate/lot_generator.h). Exit 1 with a
@@ -32,13 +33,21 @@ int main(int argc, char** argv) {
   app.add_option("--goal-space", p.goal_space,
                  "the goal: row * spaces_per_row + k (k from the west); -1: from the seed")
       ->capture_default_str();
-  app.add_option("--maneuver", p.maneuver, "park_in (drive into the goal) or park_out (start parked in it)")
+  app.add_option("--maneuver", p.maneuver,
+                 "park_in (drive into the goal), park_out (start parked in it) or whole_lot (every car of the lot: "
+                 "arrivals, stays, departures; no ego)")
       ->capture_default_str();
   app.add_option("--traffic-per-hour", p.traffic_per_hour, "passing vehicles per hour on the aisle or street")
       ->capture_default_str();
   app.add_option("--traffic-direction", p.traffic_direction,
                  "parallel: opposite (traffic on the other direction's lane) or same (a second lane in the ego's "
                  "direction, traffic on it passing the ego)")
+      ->capture_default_str();
+  app.add_option("--arrivals-per-hour", p.arrivals_per_hour, "whole_lot: cars arriving to park per hour (Poisson)")
+      ->capture_default_str();
+  app.add_option("--simulated", p.simulated_s, "whole_lot: simulated time of arrivals and departures, s")
+      ->capture_default_str();
+  app.add_option("--mean-stay", p.mean_stay_s, "whole_lot: how long an arriving car stands on average, s")
       ->capture_default_str();
   app.add_option("--seed", p.seed, "chooses the taken spaces, the goal, orientations, traffic times")
       ->capture_default_str();

@@ -51,6 +51,9 @@ std::string paramsKey(const LotFamilyParams& p) {
     << "," << p.maneuver << ",traffic=" << p.traffic_per_hour;
   // Only when set, so the run ids of batches from before the field stay the same (resume, merge).
   if (p.traffic_direction != LotFamilyParams{}.traffic_direction) s << "," << p.traffic_direction;
+  // The other maneuvers refuse values of these but the defaults: only whole_lot's key holds them.
+  if (p.maneuver == "whole_lot")
+    s << ",arrivals=" << p.arrivals_per_hour << ",simulated=" << p.simulated_s << ",stay=" << p.mean_stay_s;
   return s.str();
 }
 

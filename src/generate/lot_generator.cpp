@@ -1,6 +1,7 @@
 #include "generate/lot_generator.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -9,10 +10,12 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "collision/moving_vehicle.h"
 #include "core/number_format.h"
+#include "generate/lot_schedule.h"
 #include "io/input_error.h"
 #include "io/input_file.h"
 #include "io/output_file.h"
@@ -50,6 +53,17 @@ constexpr double kAisleSpeed_mps = 5.56;
 constexpr double kStreetSpeed_mps = 13.89;
 constexpr long kSimEnd_s = 1000;  // at least; and 700 s after the take-over
 constexpr double kParkedForever_s = 100000;
+// whole_lot: the entrance road before the aisle (room for a queue of ten
+// cars; with the aisle's 20 m, 80 m of the route lie before the first
+// space), the one parkingArea holding every space, and how long the
+// simulation runs on after simulated_s for a car held up on its way out.
+constexpr double kEntranceLength_m = 60.0;
+constexpr const char* kWholeLotArea = "lot";
+constexpr long kWholeLotEndAfter_s = 60;
+constexpr double kMaxArrivals_per_h = 3600.0;
+constexpr double kMinSimulated_s = 300.0;
+constexpr double kMaxSimulated_s = 86400.0;
+constexpr double kMinMeanStay_s = 10.0;
 
 // ---- text helpers ----
 
@@ -116,6 +130,7 @@ struct Lot {
   // What stands still once the ego is taken over: kerbs and parked cars, by name.
   std::vector<std::pair<std::string, Footprint>> obstacles;
   Footprint ego_start{}, ego_goal{}, ego_exit{};
+  std::string whole_lot_why_unsolvable;  // whole_lot: why no car can stand in the spaces, "" when they can
 };
 
 /// The rectangle of a car (or the ego) whose front bumper centre is `front`,
@@ -211,7 +226,8 @@ TrafficTiming trafficTiming(double per_hour, std::uint64_t draw, long start, boo
   return {start + delay - travel - phase, delay};
 }
 
-/// Roles, orientations and car types of all spaces; returns the goal's index.
+/// Roles, orientations and car types of all spaces; returns the goal's index
+/// (whole_lot: -1, and round(occupancy * spaces) of all spaces are taken).
 int chooseSpaces(const LotFamilyParams& p, Rng& rng, std::vector<Space>& spaces) {
   const int n = p.spaces_per_row, total = p.rows * n;
   for (int row = 0; row < p.rows; ++row)
@@ -222,13 +238,17 @@ int chooseSpaces(const LotFamilyParams& p, Rng& rng, std::vector<Space>& spaces)
       s.index = row * n + k;
       spaces.push_back(s);
     }
-  const int goal = p.goal_space >= 0 ? p.goal_space : static_cast<int>(rng.next() % static_cast<std::uint64_t>(total));
+  const bool whole = p.maneuver == "whole_lot";
+  const int goal = whole               ? -1
+                   : p.goal_space >= 0 ? p.goal_space
+                                       : static_cast<int>(rng.next() % static_cast<std::uint64_t>(total));
   std::vector<int> others;
   for (int i = 0; i < total; ++i)
     if (i != goal) others.push_back(i);
   for (std::size_t i = others.size(); i > 1; --i)  // Fisher-Yates
     std::swap(others[i - 1], others[rng.next() % i]);
-  const auto taken = static_cast<std::size_t>(std::llround(p.occupancy * static_cast<double>(total - 1)));
+  const auto taken =
+      static_cast<std::size_t>(std::llround(p.occupancy * static_cast<double>(whole ? total : total - 1)));
   for (std::size_t i = 0; i < taken; ++i) spaces[static_cast<std::size_t>(others[i])].role = Role::Occupied;
   if (p.maneuver == "park_out") spaces[static_cast<std::size_t>(goal)].role = Role::Ego;
   for (Space& s : spaces) {
@@ -240,8 +260,74 @@ int chooseSpaces(const LotFamilyParams& p, Rng& rng, std::vector<Space>& spaces)
 
 // ---- the aisle layouts (perpendicular, angled) ----
 
-void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
+// ---- whole_lot: every car of the lot ----
+
+/// The one parkingArea of a whole lot, holding every space: first the ones
+/// taken at the start (in space order: the cars parked at the start are
+/// inserted in that order and each takes the first free lot), then the free
+/// ones nearest the entrance first (south before north), the order SUMO
+/// hands them to arriving cars. Its end, where SUMO stops every car on the
+/// aisle, is level with the first space.
+void buildWholeLotArea(Lot& lot, double width_m, double length_m) {
+  std::vector<Space*> order;
+  for (Space& s : lot.spaces)
+    if (s.role == Role::Occupied) order.push_back(&s);
+  std::vector<Space*> free;
+  for (Space& s : lot.spaces)
+    if (s.role == Role::Free) free.push_back(&s);
+  std::stable_sort(free.begin(), free.end(), [](const Space* x, const Space* y) { return x->k < y->k; });
+  order.insert(order.end(), free.begin(), free.end());
+  std::ostringstream add;
+  add << "    <parkingArea id=\"" << kWholeLotArea << "\" lane=\"aisle_0\" startPos=\""
+      << roundedNumber(kFirstSpaceX_m - 2, kFileDecimals) << "\" endPos=\""
+      << roundedNumber(kFirstSpaceX_m, kFileDecimals) << "\" roadsideCapacity=\"0\">\n";
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    Space& s = *order[i];
+    s.lot = static_cast<int>(i);
+    add << "        <space x=\"" << roundedNumber(s.x, kFileDecimals) << "\" y=\"" << roundedNumber(s.y, kFileDecimals)
+        << "\" angle=\"" << roundedNumber(s.angle, kFileDecimals) << "\" width=\""
+        << roundedNumber(width_m, kFileDecimals) << "\" length=\"" << roundedNumber(length_m, kFileDecimals)
+        << "\"/> <!-- lot " << i << ": space " << spaceName(s) << " (" << s.index << "), "
+        << (s.role == Role::Occupied ? "taken at the start" : "free at the start") << " -->\n";
+  }
+  add << "    </parkingArea>";
+  lot.add_lines.push_back(add.str());
+}
+
+/// The rest of a whole lot once its additional file is made: what stands
+/// still (the kerbs), whether a car fits a space beside another, the routes
+/// and the area the cars may use.
+void finishWholeLot(const LotFamilyParams& p, Lot& lot, double kerb_x0, double kerb_x1, double kerb_y, double h,
+                    double x_end) {
+  lot.obstacles.push_back({"kerb_south", kerbBox(kerb_x0, kerb_x1, -kerb_y, kKerbWidth_m)});
+  lot.obstacles.push_back({"kerb_north", p.rows == 2
+                                             ? kerbBox(kerb_x0, kerb_x1, kerb_y, kKerbWidth_m)
+                                             : kerbBox(kerb_x0, kerb_x1, h + 0.5 * kKerbWidth_m, kKerbWidth_m)});
+  // Every car of the lot is an ego_car: one in the first space and one in
+  // the next must not overlap, nor touch a kerb.
+  const double deg = std::numbers::pi / 180.0;
+  auto egoIn = [&](const Space& s) {
+    return carBox({s.x, s.y}, (s.angle - 90.0) * deg, kLotEgoLength_m, kLotEgoWidth_m);
+  };
+  const Footprint first = egoIn(lot.spaces[0]), second = egoIn(lot.spaces[1]);
+  if (footprintsOverlap(first, second))
+    lot.whole_lot_why_unsolvable =
+        "a car in space s0 overlaps a car in space s1 (the spaces are narrower than the car)";
+  for (const auto& [name, kerb] : lot.obstacles)
+    if (lot.whole_lot_why_unsolvable.empty() && footprintsOverlap(first, kerb))
+      lot.whole_lot_why_unsolvable = "a car in space s0 overlaps " + name;
+  lot.route_lines = {"    <route id=\"from_space\" edges=\"aisle exit\"/>",
+                     "    <route id=\"through_lot\" edges=\"entry aisle exit\"/>"};
+  // The lot, and the aisle from a take-over 30 m (take_over_distance_m's
+  // default) before the cars' stop level with the first space.
+  lot.boundary = {kFirstSpaceX_m - 30.0 - kLotEgoLength_m - 3.0, -(kerb_y + 1.6), x_end + 15.0,
+                  p.rows == 2 ? kerb_y + 1.6 : h + 0.5 * kKerbWidth_m + 1.5};
+}
+
+/// `goal` is nullptr for whole_lot (every car of the lot, see buildWholeLotArea).
+void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space* goal_space) {
   const bool angled = p.layout == "angled";
+  const bool whole = goal_space == nullptr;
   const double w = p.space_width_m, L = p.space_length_m, a = p.aisle_width_m;
   const double h = 0.5 * a;
   const double c = std::sqrt(0.5);  // cos 45 = sin 45
@@ -280,6 +366,8 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
 
   // Network: the aisle, then an exit road straight on.
   lot.nod_comment = "A parking lot: a straight one-way aisle from west to east, then an exit road.";
+  if (whole)
+    lot.nod_comment = "A parking lot: an entrance road, a straight one-way aisle from west to east, then an exit road.";
   lot.nod_lines = {"    <node id=\"aisle_w\" x=\"0\" y=\"0\"/>",
                    "    <node id=\"aisle_e\" x=\"" + roundedNumber(aisle_end, kFileDecimals) + "\" y=\"0\"/>",
                    "    <node id=\"exit_e\" x=\"" + roundedNumber(exit_end, kFileDecimals) + "\" y=\"0\"/>"};
@@ -294,10 +382,23 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
   lot.ego_lane = "aisle_0";
   lot.ego_route = "aisle exit";
   lot.traffic_route = "aisle exit";
+  if (whole) {
+    lot.nod_lines.insert(lot.nod_lines.begin(), "    <node id=\"entry_w\" x=\"" +
+                                                    roundedNumber(-kEntranceLength_m, kFileDecimals) + "\" y=\"0\"/>");
+    lot.edg_comment = "The entrance road, then the aisle: one-way eastbound, a single " +
+                      roundedNumber(lot.lane_width, kFileDecimals) +
+                      " m lane centred on y = 0 (spreadType center); the exit road goes on east.";
+    lot.edg_lines.insert(lot.edg_lines.begin(),
+                         "    <edge id=\"entry\" from=\"entry_w\" to=\"aisle_w\" numLanes=\"1\" width=\"" +
+                             roundedNumber(lot.lane_width, kFileDecimals) + "\" speed=\"" +
+                             roundedNumber(kAisleSpeed_mps, kFileDecimals) + "\" spreadType=\"center\"/>");
+    lot.traffic_route = "entry aisle exit";
+  }
 
   // Lot order per row: (park_out) the ego's space, the occupied ones, the free ones.
   std::ostringstream add;
-  for (int row = 0; row < p.rows; ++row) {
+  if (whole) buildWholeLotArea(lot, w, L);
+  for (int row = 0; row < (whole ? 0 : p.rows); ++row) {
     std::vector<Space*> order;
     for (Role r : {Role::Ego, Role::Occupied, Role::Free})
       for (Space& s : lot.spaces)
@@ -312,7 +413,7 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
           << roundedNumber(s.y, kFileDecimals) << "\" angle=\"" << roundedNumber(s.angle, kFileDecimals)
           << "\" width=\"" << roundedNumber(w, kFileDecimals) << "\" length=\"" << roundedNumber(L, kFileDecimals)
           << "\"/> <!-- lot " << i << ": space " << spaceName(s) << " (goal_space " << s.index << "), "
-          << roleText(s.role) << (s.index == goal.index && s.role != Role::Ego ? ", the goal" : "") << " -->\n";
+          << roleText(s.role) << (s.index == goal_space->index && s.role != Role::Ego ? ", the goal" : "") << " -->\n";
     }
     add << "    </parkingArea>";
     lot.add_lines.push_back(add.str());
@@ -370,8 +471,17 @@ void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space& goal) {
               : ": angle 0 = nose south, 180 = nose north.") +
       "\n     SUMO fills the lots in the order they are listed, first free lot first: " +
       (p.maneuver == "park_out" ? "the ego's space (the ego departs first), then " : "") +
-      "the occupied spaces (one parked car each, see lot.rou.xml), then the free ones.\n     Comments give each lot's "
+      (whole ? "the spaces taken at the start (one car each, see lot.rou.xml), then the free ones nearest the "
+               "entrance first.\n     Every car stops on the aisle at the parkingArea's end (SUMO 1.15 without its "
+               "parking maneuver model), level with the first space, and moves into its lot."
+             : "the occupied spaces (one parked car each, see lot.rou.xml), then the free ones.") +
+      "\n     Comments give each lot's "
       "index (hypark's space_index) and its space, s<k>/n<k> = k-th space from the west of the south/north row.";
+  if (whole) {
+    finishWholeLot(p, lot, kerb_x0, kerb_x1, kerb_y, h, x_end);
+    return;
+  }
+  Space& goal = *goal_space;
 
   // Vehicles: (park_out) the ego first, then one parked car per occupied lot, 0.1 s apart.
   long t = 0;
@@ -650,85 +760,16 @@ void dropNetconvertDate(const fs::path& net) {
   writeOutputFile(net.string(), text);
 }
 
-}  // namespace
-
-void validateLotFamilyParams(const LotFamilyParams& p) {
-  if (p.layout != "perpendicular" && p.layout != "angled" && p.layout != "parallel")
-    throw InputError("layout: \"" + p.layout + "\" is not one of perpendicular, angled, parallel");
-  if (p.rows != 1 && p.rows != 2) throw InputError("rows: " + std::to_string(p.rows) + " is not 1 or 2");
-  if (p.spaces_per_row < 2) throw InputError("spaces_per_row: " + std::to_string(p.spaces_per_row) + " is less than 2");
-  if (p.spaces_per_row > kMaxSpacesPerRow)
-    throw InputError("spaces_per_row: " + std::to_string(p.spaces_per_row) + " is more than " +
-                     std::to_string(kMaxSpacesPerRow));
-  requireSize(p.space_width_m, "space_width_m");
-  requireSize(p.space_length_m, "space_length_m");
-  requireSize(p.aisle_width_m, "aisle_width_m");
-  if (!(p.occupancy >= 0.0 && p.occupancy <= 1.0))
-    throw InputError("occupancy: " + shortestNumber(p.occupancy) + " is not in [0, 1]");
-  const int total = p.rows * p.spaces_per_row;
-  if (p.goal_space < -1 || p.goal_space >= total)
-    throw InputError("goal_space: " + std::to_string(p.goal_space) +
-                     " is not -1 (chosen from the seed) or a space 0.." + std::to_string(total - 1));
-  if (p.maneuver != "park_in" && p.maneuver != "park_out")
-    throw InputError("maneuver: \"" + p.maneuver + "\" is not park_in or park_out");
-  if (!std::isfinite(p.traffic_per_hour))
-    throw InputError("traffic_per_hour: " + shortestNumber(p.traffic_per_hour) + " is not a finite number");
-  if (p.traffic_per_hour < 0.0)
-    throw InputError("traffic_per_hour: " + shortestNumber(p.traffic_per_hour) + " is negative");
-  if (p.traffic_per_hour > kMaxTraffic_per_h)
-    throw InputError("traffic_per_hour: " + shortestNumber(p.traffic_per_hour) + " is more than " +
-                     shortestNumber(kMaxTraffic_per_h) + " (one vehicle per 0.1 s step)");
-  if (p.traffic_direction != "opposite" && p.traffic_direction != "same")
-    throw InputError("traffic_direction: \"" + p.traffic_direction + "\" is not opposite or same");
-  if (p.traffic_direction == "same" && p.layout != "parallel")
-    throw InputError("traffic_direction: \"same\" is for layout parallel (the " + p.layout +
-                     " aisle has one lane: its traffic always comes from behind the ego)");
+/// An XML file of `root` with a comment and the lines inside.
+std::string xmlFile(const std::string& root, const std::string& comment, const std::vector<std::string>& lines) {
+  std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- " + comment + " -->\n<" + root + ">\n";
+  for (const std::string& l : lines) s += l + "\n";
+  return s + "</" + root + ">\n";
 }
 
-std::string lotScenarioName(const LotFamilyParams& p) {
-  validateLotFamilyParams(p);
-  const LotFamilyParams d;
-  std::string name = p.layout + "_r" + std::to_string(p.rows) + "_s" + std::to_string(p.spaces_per_row) + "_occ" +
-                     occupancyText(p.occupancy) + "_" + p.maneuver;
-  if (p.goal_space >= 0) name += "_g" + std::to_string(p.goal_space);
-  if (p.traffic_per_hour != 0.0) name += "_t" + shortestNumber(p.traffic_per_hour);
-  if (p.traffic_direction != d.traffic_direction) name += "_" + p.traffic_direction;
-  if (p.space_width_m != d.space_width_m) name += "_w" + shortestNumber(p.space_width_m);
-  if (p.space_length_m != d.space_length_m) name += "_l" + shortestNumber(p.space_length_m);
-  if (p.aisle_width_m != d.aisle_width_m) name += "_a" + shortestNumber(p.aisle_width_m);
-  return name + "_seed" + std::to_string(p.seed);
-}
-
-GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::string& out_dir) {
-  const std::string name = lotScenarioName(p);  // validates
-  const fs::path dir = createOutputFolder(out_dir, "scenario folder");
-
-  Rng rng(p.seed);
-  Lot lot;
-  const int goal_index = chooseSpaces(p, rng, lot.spaces);
-  Space& goal = lot.spaces[static_cast<std::size_t>(goal_index)];
-  const std::uint64_t traffic_draw = rng.next();
-  if (p.layout == "parallel")
-    buildStreetLot(p, lot, goal);
-  else
-    buildAisleLot(p, lot, goal);
-  long& start = goal.role == Role::Ego ? lot.take_over : lot.ego_depart;
-  const TrafficTiming traffic =
-      trafficTiming(p.traffic_per_hour, traffic_draw, start, lot.parallel, lot.traffic_to_goal_m / kStreetSpeed_mps);
-  start += traffic.ego_delay;
-
-  GeneratedScenario out;
-  out.dir = dir.string();
-  out.name = name;
-  out.why_unsolvable = whyUnsolvable(lot, goal.role == Role::Ego);
-  out.expected_solvable = out.why_unsolvable.empty();
-
-  // ---- network ----
-  auto xmlFile = [](const std::string& root, const std::string& comment, const std::vector<std::string>& lines) {
-    std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- " + comment + " -->\n<" + root + ">\n";
-    for (const std::string& l : lines) s += l + "\n";
-    return s + "</" + root + ">\n";
-  };
+/// lot.nod.xml, lot.edg.xml, lot.netccfg and the lot.net.xml netconvert
+/// makes of them (without its date line); returns the network's path.
+fs::path writeNetwork(const Lot& lot, const fs::path& dir) {
   writeOutputFile((dir / "lot.nod.xml").string(), xmlFile("nodes", lot.nod_comment, lot.nod_lines));
   writeOutputFile((dir / "lot.edg.xml").string(), xmlFile("edges", lot.edg_comment, lot.edg_lines));
   writeOutputFile((dir / "lot.netccfg").string(),
@@ -755,9 +796,263 @@ GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::strin
                   "        <no-warnings value=\"true\"/>\n"
                   "    </report>\n"
                   "</configuration>\n");
-  const fs::path net = dir / "lot.net.xml";
+  fs::path net = dir / "lot.net.xml";
   runNetconvert("-c lot.netccfg", (dir / "lot.netccfg").string(), dir.string());
   dropNetconvertDate(net);
+  return net;
+}
+
+/// The whole_lot scenario (every car of the lot, driven by hypark's
+/// whole-lot mode) in `dir`: the lot of buildAisleLot, the schedule of
+/// scheduleWholeLot as vehicles, scenario.pbtxt naming the parkingArea and
+/// family.txt with the schedule's figures.
+GeneratedScenario writeWholeLot(const LotFamilyParams& p, const std::string& name, const fs::path& dir, Lot& lot,
+                                Rng& rng) {
+  const std::uint64_t traffic_draw = rng.next(), schedule_seed = rng.next();
+  buildAisleLot(p, lot, nullptr);
+  writeNetwork(lot, dir);
+  writeOutputFile((dir / "lot.add.xml").string(), xmlFile("additional", lot.add_comment, lot.add_lines));
+
+  std::vector<const Space*> by_lot;
+  for (const Space& s : lot.spaces) by_lot.push_back(&s);
+  std::sort(by_lot.begin(), by_lot.end(), [](const Space* x, const Space* y) { return x->lot < y->lot; });
+  int parked = 0;
+  std::string parked_list;
+  for (const Space* s : by_lot)
+    if (s->role == Role::Occupied) {
+      ++parked;
+      parked_list += (parked_list.empty() ? "" : " ") + std::to_string(s->index);
+    }
+  LotScheduleParams sp;
+  sp.spaces = static_cast<int>(lot.spaces.size());
+  sp.parked_at_start = parked;
+  sp.arrivals_per_hour = p.arrivals_per_hour;
+  sp.simulated_s = p.simulated_s;
+  sp.mean_stay_s = p.mean_stay_s;
+  sp.first_arrival_s = std::max(5.0, (parked + 20) / 10.0);
+  const LotSchedule schedule = scheduleWholeLot(sp, schedule_seed);
+  const long sim_end = std::lround(std::ceil(p.simulated_s)) + kWholeLotEndAfter_s;
+
+  // ---- routes ----
+  std::vector<Vehicle> vehicles;
+  for (std::size_t i = 0; i < schedule.cars.size(); ++i) {
+    const ScheduledCar& c = schedule.cars[i];  // park_<i> is inserted into lot i
+    const std::string stay = c.leaves ? "stays " + shortestNumber(c.stay_s) + " s, then drives to the exit"
+                                      : "stays to the end (drawn " + shortestNumber(c.stay_s) + " s)";
+    std::string xml = "    <vehicle id=\"" + c.id + "\" type=\"ego_car\" route=\"" +
+                      (c.parked_at_start ? "from_space" : "through_lot") + "\" depart=\"" + tenths(c.depart_ds) +
+                      (c.parked_at_start ? "\" departPos=\"stop\">" : "\" departSpeed=\"max\">") + " <!-- " +
+                      (c.parked_at_start ? "in space " + spaceName(*by_lot[i]) + ", " : std::string()) + stay +
+                      " -->\n" + parkedStop(kWholeLotArea, c.leaves ? c.stay_s : kParkedForever_s) + "    </vehicle>\n";
+    vehicles.push_back({c.depart_ds, xml});
+  }
+  const TrafficTiming traffic =
+      trafficTiming(p.traffic_per_hour, traffic_draw, std::lround(sp.first_arrival_s * 10), false, 0.0);
+  if (p.traffic_per_hour > 0.0)
+    vehicles.push_back(
+        {traffic.begin, "    <!-- Traffic through the lot: " + shortestNumber(p.traffic_per_hour) +
+                            " vehicles per hour, one every " + shortestNumber(3600.0 / p.traffic_per_hour) +
+                            " s, from the entrance down the aisle to the exit. -->\n"
+                            "    <flow id=\"traffic\" type=\"traffic_car\" begin=\"" +
+                            tenths(traffic.begin) + "\" end=\"" + std::to_string(sim_end) + "\" vehsPerHour=\"" +
+                            shortestNumber(p.traffic_per_hour) + "\" departSpeed=\"max\">\n        <route edges=\"" +
+                            lot.traffic_route + "\"/>\n    </flow>\n"});
+  std::stable_sort(vehicles.begin(), vehicles.end(),
+                   [](const Vehicle& x, const Vehicle& y) { return x.depart < y.depart; });
+  std::ostringstream rou;
+  rou << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<!-- Generated parking lot " << name << ": every car parks in the parkingArea \"" << kWholeLotArea
+      << "\" (hypark's whole-lot mode drives them in and out).\n"
+      << "     " << parked << " cars stand in their spaces from the start (park_*, inserted one per step, each into "
+      << "the next lot), " << schedule.arrivals << " arrive from the entrance (arr_*, "
+      << shortestNumber(p.arrivals_per_hour) << " per hour, Poisson), " << schedule.departures << " leave during the "
+      << shortestNumber(p.simulated_s) << " s; the others stand to the end.\n"
+      << "     Departures are in time order (libsumo drops vehicles that are not). -->\n"
+      << "<routes>\n"
+      << vTypesXml() << "\n";
+  for (const std::string& r : lot.route_lines) rou << r << "\n";
+  rou << "\n";
+  for (const Vehicle& v : vehicles) rou << v.xml;
+  rou << "</routes>\n";
+  writeOutputFile((dir / "lot.rou.xml").string(), rou.str());
+  writeOutputFile((dir / "lot.sumocfg").string(), sumoConfigXml({.net_file = "lot.net.xml",
+                                                                 .route_files = "lot.rou.xml",
+                                                                 .additional_files = "lot.add.xml",
+                                                                 .end_s = sim_end}));
+
+  GeneratedScenario out;
+  out.dir = dir.string();
+  out.name = name;
+  out.why_unsolvable = lot.whole_lot_why_unsolvable;
+  out.expected_solvable = out.why_unsolvable.empty();
+
+  // ---- scenario.pbtxt ----
+  const Box& b = lot.boundary;
+  std::ostringstream sc;
+  sc << "# Generated by hypark's lot generator (tools/generate_lot); every parameter,\n"
+     << "# the schedule and its figures are in family.txt.\n"
+     << "# " << p.layout << ", " << p.rows << " row(s) of " << p.spaces_per_row << ", the whole lot: " << parked
+     << " cars parked at the start, " << schedule.arrivals << " arrivals, " << schedule.departures << " departures in "
+     << shortestNumber(p.simulated_s) << " s.\n"
+     << "# Every car stopping in the parkingArea below is taken over take_over_distance_m (default 30 m)\n"
+     << "# before its stop, parked, held for its stop's duration, driven out and handed back.\n"
+     << "# expected_solvable: " << (out.expected_solvable ? "true" : "false")
+     << (out.expected_solvable ? "" : " (" + out.why_unsolvable + ")") << "\n"
+     << "name: " << textFormatString(name) << "\n"
+     << "sumocfg: \"lot.sumocfg\"\n"
+     << "managed_parking_areas: " << textFormatString(kWholeLotArea) << "\n"
+     << "seed: " << p.seed << "\n"
+     << "ignore_polygon_types: \"parking_marking\"\n"
+     << "# The area the cars may use: the aisle from a take-over 30 m before the first space, the rows and their "
+        "kerbs.\n"
+     << "boundary { x: " << roundedNumber(b.min_x, kFileDecimals) << " y: " << roundedNumber(b.min_y, kFileDecimals)
+     << " } boundary { x: " << roundedNumber(b.max_x, kFileDecimals) << " y: " << roundedNumber(b.min_y, kFileDecimals)
+     << " } boundary { x: " << roundedNumber(b.max_x, kFileDecimals) << " y: " << roundedNumber(b.max_y, kFileDecimals)
+     << " } boundary { x: " << roundedNumber(b.min_x, kFileDecimals) << " y: " << roundedNumber(b.max_y, kFileDecimals)
+     << " }\n";
+  writeOutputFile((dir / "scenario.pbtxt").string(), sc.str());
+
+  // ---- family.txt ----
+  int parked_leaving = 0;
+  for (const ScheduledCar& c : schedule.cars) parked_leaving += c.parked_at_start && c.leaves ? 1 : 0;
+  std::ostringstream fam;
+  fam << "# Parameters of this generated lot (src/generate/lot_generator.h), what the seed chose, the schedule\n"
+         "# (src/generate/lot_schedule.h) and the expectation.\n"
+      << "name: " << name << "\n"
+      << "layout: " << p.layout << "\n"
+      << "rows: " << p.rows << "\n"
+      << "spaces_per_row: " << p.spaces_per_row << "\n"
+      << "space_width_m: " << shortestNumber(p.space_width_m) << "\n"
+      << "space_length_m: " << shortestNumber(p.space_length_m) << "\n"
+      << "aisle_width_m: " << shortestNumber(p.aisle_width_m) << "\n"
+      << "occupancy: " << shortestNumber(p.occupancy) << "\n"
+      << "maneuver: " << p.maneuver << "\n"
+      << "traffic_per_hour: " << shortestNumber(p.traffic_per_hour) << "\n"
+      << "arrivals_per_hour: " << shortestNumber(p.arrivals_per_hour) << "\n"
+      << "simulated_s: " << shortestNumber(p.simulated_s) << "\n"
+      << "mean_stay_s: " << shortestNumber(p.mean_stay_s) << "\n"
+      << "seed: " << p.seed << "\n"
+      << "parking_area: " << kWholeLotArea << "\n"
+      << "spaces: " << lot.spaces.size() << "\n"
+      << "parked_at_start: " << parked << "\n"
+      << "parked_at_start_spaces: " << parked_list << "\n"
+      << "stay_distribution: arrivals uniform on [0.5, 1.5) x mean_stay_s; parked at the start, the rest of the stay "
+         "uniform on [0.05, 1.5) x mean_stay_s\n"
+      << "arrival_window_s: " << shortestNumber(sp.first_arrival_s) << " "
+      << shortestNumber(p.simulated_s - sp.approach_s) << "\n"
+      << "arrivals: " << schedule.arrivals << "\n"
+      << "arrivals_dropped: " << schedule.arrivals_dropped << "\n"
+      << "departures: " << schedule.departures << "\n"
+      << "departures_parked_at_start: " << parked_leaving << "\n"
+      << "parked_at_end: " << parked + schedule.arrivals - schedule.departures << "\n"
+      << "peak_occupancy: " << schedule.peak_occupancy << "\n"
+      << "peak_occupancy_at_s: " << shortestNumber(schedule.peak_at_s) << "\n"
+      << "sim_end_s: " << sim_end << "\n"
+      << "expected_solvable: " << (out.expected_solvable ? "true" : "false") << "\n"
+      << "why_unsolvable: " << out.why_unsolvable << "\n";
+  writeOutputFile((dir / "family.txt").string(), fam.str());
+  return out;
+}
+
+}  // namespace
+
+void validateLotFamilyParams(const LotFamilyParams& p) {
+  if (p.layout != "perpendicular" && p.layout != "angled" && p.layout != "parallel")
+    throw InputError("layout: \"" + p.layout + "\" is not one of perpendicular, angled, parallel");
+  if (p.rows != 1 && p.rows != 2) throw InputError("rows: " + std::to_string(p.rows) + " is not 1 or 2");
+  if (p.spaces_per_row < 2) throw InputError("spaces_per_row: " + std::to_string(p.spaces_per_row) + " is less than 2");
+  if (p.spaces_per_row > kMaxSpacesPerRow)
+    throw InputError("spaces_per_row: " + std::to_string(p.spaces_per_row) + " is more than " +
+                     std::to_string(kMaxSpacesPerRow));
+  requireSize(p.space_width_m, "space_width_m");
+  requireSize(p.space_length_m, "space_length_m");
+  requireSize(p.aisle_width_m, "aisle_width_m");
+  if (!(p.occupancy >= 0.0 && p.occupancy <= 1.0))
+    throw InputError("occupancy: " + shortestNumber(p.occupancy) + " is not in [0, 1]");
+  const int total = p.rows * p.spaces_per_row;
+  if (p.goal_space < -1 || p.goal_space >= total)
+    throw InputError("goal_space: " + std::to_string(p.goal_space) +
+                     " is not -1 (chosen from the seed) or a space 0.." + std::to_string(total - 1));
+  const bool whole = p.maneuver == "whole_lot";
+  if (p.maneuver != "park_in" && p.maneuver != "park_out" && !whole)
+    throw InputError("maneuver: \"" + p.maneuver + "\" is not park_in, park_out or whole_lot");
+  if (whole && p.layout == "parallel")
+    throw InputError("maneuver: \"whole_lot\" is for layout perpendicular or angled (not parallel)");
+  if (whole && p.goal_space != -1)
+    throw InputError("goal_space: " + std::to_string(p.goal_space) +
+                     " is given, but whole_lot has no goal (every car parks in a free space): give -1");
+  if (!std::isfinite(p.traffic_per_hour))
+    throw InputError("traffic_per_hour: " + shortestNumber(p.traffic_per_hour) + " is not a finite number");
+  if (p.traffic_per_hour < 0.0)
+    throw InputError("traffic_per_hour: " + shortestNumber(p.traffic_per_hour) + " is negative");
+  if (p.traffic_per_hour > kMaxTraffic_per_h)
+    throw InputError("traffic_per_hour: " + shortestNumber(p.traffic_per_hour) + " is more than " +
+                     shortestNumber(kMaxTraffic_per_h) + " (one vehicle per 0.1 s step)");
+  if (p.traffic_direction != "opposite" && p.traffic_direction != "same")
+    throw InputError("traffic_direction: \"" + p.traffic_direction + "\" is not opposite or same");
+  if (p.traffic_direction == "same" && p.layout != "parallel")
+    throw InputError("traffic_direction: \"same\" is for layout parallel (the " + p.layout +
+                     " aisle has one lane: its traffic always comes from behind the ego)");
+  const LotFamilyParams d;
+  const std::array<std::tuple<const char*, double, double, double, double, const char*>, 3> whole_lot_fields{{
+      {"arrivals_per_hour", p.arrivals_per_hour, d.arrivals_per_hour, 0.0, kMaxArrivals_per_h, ""},
+      {"simulated_s", p.simulated_s, d.simulated_s, kMinSimulated_s, kMaxSimulated_s, " s"},
+      {"mean_stay_s", p.mean_stay_s, d.mean_stay_s, kMinMeanStay_s, kMaxSimulated_s, " s"},
+  }};
+  for (const auto& [field, v, fallback, lo, hi, unit] : whole_lot_fields) {
+    const std::string value = std::string(field) + ": " + shortestNumber(v);
+    if (!std::isfinite(v)) throw InputError(value + " is not a finite number");
+    if (v < lo || v > hi)
+      throw InputError(value + unit + " is not in [" + shortestNumber(lo) + ", " + shortestNumber(hi) + "]");
+    // Another maneuver would ignore it: two runs of one lot under two names.
+    if (!whole && v != fallback)
+      throw InputError(value + " is for maneuver whole_lot (" + p.maneuver + " has one ego and no arrivals)");
+  }
+}
+
+std::string lotScenarioName(const LotFamilyParams& p) {
+  validateLotFamilyParams(p);
+  const LotFamilyParams d;
+  std::string name = p.layout + "_r" + std::to_string(p.rows) + "_s" + std::to_string(p.spaces_per_row) + "_occ" +
+                     occupancyText(p.occupancy) + "_" + p.maneuver;
+  if (p.maneuver == "whole_lot")
+    name += "_arr" + shortestNumber(p.arrivals_per_hour) + "_sim" + shortestNumber(p.simulated_s) + "_stay" +
+            shortestNumber(p.mean_stay_s);
+  if (p.goal_space >= 0) name += "_g" + std::to_string(p.goal_space);
+  if (p.traffic_per_hour != 0.0) name += "_t" + shortestNumber(p.traffic_per_hour);
+  if (p.traffic_direction != d.traffic_direction) name += "_" + p.traffic_direction;
+  if (p.space_width_m != d.space_width_m) name += "_w" + shortestNumber(p.space_width_m);
+  if (p.space_length_m != d.space_length_m) name += "_l" + shortestNumber(p.space_length_m);
+  if (p.aisle_width_m != d.aisle_width_m) name += "_a" + shortestNumber(p.aisle_width_m);
+  return name + "_seed" + std::to_string(p.seed);
+}
+
+GeneratedScenario generateLotScenario(const LotFamilyParams& p, const std::string& out_dir) {
+  const std::string name = lotScenarioName(p);  // validates
+  const fs::path dir = createOutputFolder(out_dir, "scenario folder");
+
+  Rng rng(p.seed);
+  Lot lot;
+  const int goal_index = chooseSpaces(p, rng, lot.spaces);
+  if (goal_index < 0) return writeWholeLot(p, name, dir, lot, rng);
+  Space& goal = lot.spaces[static_cast<std::size_t>(goal_index)];
+  const std::uint64_t traffic_draw = rng.next();
+  if (p.layout == "parallel")
+    buildStreetLot(p, lot, goal);
+  else
+    buildAisleLot(p, lot, &goal);
+  long& start = goal.role == Role::Ego ? lot.take_over : lot.ego_depart;
+  const TrafficTiming traffic =
+      trafficTiming(p.traffic_per_hour, traffic_draw, start, lot.parallel, lot.traffic_to_goal_m / kStreetSpeed_mps);
+  start += traffic.ego_delay;
+
+  GeneratedScenario out;
+  out.dir = dir.string();
+  out.name = name;
+  out.why_unsolvable = whyUnsolvable(lot, goal.role == Role::Ego);
+  out.expected_solvable = out.why_unsolvable.empty();
+
+  const fs::path net = writeNetwork(lot, dir);
 
   // Lane positions from the network netconvert made.
   double ego_pos = 0.0, exit_pos = 0.0;

@@ -86,13 +86,19 @@ BatchSpec parseBatchSpec(const std::string& text, const std::string& path) {
     g.maneuver.assign(f.maneuver().begin(), f.maneuver().end());
     g.traffic_per_hour.assign(f.traffic_per_hour().begin(), f.traffic_per_hour().end());
     g.traffic_direction.assign(f.traffic_direction().begin(), f.traffic_direction().end());
+    g.arrivals_per_hour.assign(f.arrivals_per_hour().begin(), f.arrivals_per_hour().end());
+    g.simulated_s.assign(f.simulated_s().begin(), f.simulated_s().end());
+    g.mean_stay_s.assign(f.mean_stay_s().begin(), f.mean_stay_s().end());
     // Out-of-range values make a row that says why (the batch goes on); a
     // value that is no number at all is a broken spec.
     for (const auto& [values, field] : {std::pair{&g.space_width_m, "space_width_m"},
                                         {&g.space_length_m, "space_length_m"},
                                         {&g.aisle_width_m, "aisle_width_m"},
                                         {&g.occupancy, "occupancy"},
-                                        {&g.traffic_per_hour, "traffic_per_hour"}})
+                                        {&g.traffic_per_hour, "traffic_per_hour"},
+                                        {&g.arrivals_per_hour, "arrivals_per_hour"},
+                                        {&g.simulated_s, "simulated_s"},
+                                        {&g.mean_stay_s, "mean_stay_s"}})
       for (std::size_t k = 0; k < values->size(); ++k)
         if (!std::isfinite((*values)[k]))
           throw fail("families[" + std::to_string(i) + "] (\"" + f.name() + "\") " + field + "[" + std::to_string(k) +

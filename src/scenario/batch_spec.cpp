@@ -30,8 +30,14 @@ std::vector<LotFamilyParams> expandFamily(const LotFamilyGrid& g, std::uint64_t 
                   each(g.maneuver, d.maneuver, [&](const std::string& maneuver) {
                     each(g.traffic_per_hour, d.traffic_per_hour, [&](double traffic) {
                       each(g.traffic_direction, d.traffic_direction, [&](const std::string& direction) {
-                        out.push_back({layout, rows, spaces, width, length, aisle, occupancy, goal, maneuver, traffic,
-                                       direction, seed});
+                        each(g.arrivals_per_hour, d.arrivals_per_hour, [&](double arrivals) {
+                          each(g.simulated_s, d.simulated_s, [&](double simulated) {
+                            each(g.mean_stay_s, d.mean_stay_s, [&](double stay) {
+                              out.push_back({layout, rows, spaces, width, length, aisle, occupancy, goal, maneuver,
+                                             traffic, direction, seed, arrivals, simulated, stay});
+                            });
+                          });
+                        });
                       });
                     });
                   });

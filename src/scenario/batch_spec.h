@@ -17,6 +17,7 @@ struct LotFamilyGrid {
   std::vector<int> rows, spaces_per_row, goal_space;
   std::vector<double> space_width_m, space_length_m, aisle_width_m, occupancy, traffic_per_hour;
   std::vector<std::string> maneuver, traffic_direction;
+  std::vector<double> arrivals_per_hour, simulated_s, mean_stay_s;  ///< whole_lot
 };
 
 /// A planner configuration of a batch, by name.
