@@ -16,14 +16,20 @@ inline constexpr double kLotEgoWidth_m = 1.942;
 /// layout not perpendicular / angled / parallel, rows not 1 or 2,
 /// spaces_per_row not in 2..200, a size not a finite number in (0, 100] m,
 /// occupancy not in [0, 1], goal_space not -1 or 0..rows*spaces_per_row-1,
-/// maneuver not park_in / park_out, traffic_per_hour not in [0, 36000],
-/// traffic_direction not opposite / same, or same with an aisle layout.
+/// maneuver not park_in / park_out / whole_lot, traffic_per_hour not in [0, 36000],
+/// traffic_direction not opposite / same, or same with an aisle layout;
+/// whole_lot with layout parallel or a goal_space; arrivals_per_hour not in
+/// [0, 3600], simulated_s not in [300, 86400] s, mean_stay_s not in
+/// [10, 86400] s, or one of these three not its default for another maneuver
+/// (which would ignore it). The message starts with the field and names the value.
 void validateLotFamilyParams(const LotFamilyParams& p);
 
 /// The readable name of the scenario of `p`: layout, rows, spaces, occupancy,
 /// maneuver, then only what differs from LotFamilyParams' defaults (goal,
-/// traffic, traffic direction, sizes), then the seed, e.g.
+/// traffic, traffic direction, sizes), then the seed; whole_lot adds its
+/// arrival rate, simulated time and mean stay after the maneuver, e.g.
 /// "perpendicular_r2_s10_occ0.70_park_in_t120_seed3",
+/// "perpendicular_r2_s20_occ0.50_whole_lot_arr120_sim1200_stay600_t60_seed1",
 /// "parallel_r1_s6_occ0.50_park_in_t500_same_w6.5_l2.4_seed1". Different parameters
 /// give different names. Validates `p` first.
 std::string lotScenarioName(const LotFamilyParams& p);
@@ -88,6 +94,28 @@ std::string lotScenarioName(const LotFamilyParams& p);
 /// aisle over the kerb, an aisle narrower than the car between cars that face
 /// it. Tight but not provably impossible lots (narrow aisles, spaces barely
 /// wider than the car) stay expected_solvable: hypark often solves them.
+///
+/// whole_lot (perpendicular and angled layouts): no ego and no goal; every
+/// car of the lot is an ego_car that hypark's whole-lot mode drives
+/// (scenario.pbtxt: managed_parking_areas "lot", the one parkingArea that
+/// holds every space, seed, boundary). An entrance road of 60 m ("entry",
+/// x = -60..0) leads to the aisle, so 80 m of an arriving car's route lie
+/// before the first space (a 30 m take-over distance and a queue of ten).
+/// SUMO 1.15 stops every car at the parkingArea's end, level with the first
+/// space (x = 20), and moves it into the first free lot in the listed order:
+/// the spaces taken at the start, then the free ones nearest the entrance
+/// first. round(occupancy * spaces) spaces are taken at t = 0 by cars
+/// park_000... (departPos stop, route aisle exit); arr_000... depart from the
+/// entrance's start (route entry aisle exit) with a stop of their stay; the
+/// times, stays and which cars leave are lot_schedule.h's scheduleWholeLot
+/// (seeded from the seed). A car that stays to the end gets a 100000 s stop.
+/// traffic_per_hour: a flow from the entrance down the aisle to the exit,
+/// from 2 s plus a seeded phase after the first arrival time. The .sumocfg
+/// ends 60 s after simulated_s (a car held up on its way out still reaches
+/// the exit). family.txt adds the schedule's figures: parked_at_start,
+/// arrivals, arrivals_dropped, departures, parked_at_end, peak_occupancy and
+/// when, sim_end_s. expected_solvable is false only when two cars cannot
+/// stand side by side in the first two spaces or one overlaps a kerb.
 ///
 /// Throws InputError (validateLotFamilyParams) for bad parameters and
 /// std::runtime_error naming the folder, file or tool when the folder cannot

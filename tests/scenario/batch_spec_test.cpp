@@ -28,7 +28,36 @@ TEST(ExpandFamily, AFamilyWithoutListsIsOneLotWithTheDefaults) {
   EXPECT_EQ(p.maneuver, d.maneuver);
   EXPECT_EQ(p.traffic_per_hour, d.traffic_per_hour);
   EXPECT_EQ(p.traffic_direction, d.traffic_direction);
+  EXPECT_EQ(p.arrivals_per_hour, d.arrivals_per_hour);
+  EXPECT_EQ(p.simulated_s, d.simulated_s);
+  EXPECT_EQ(p.mean_stay_s, d.mean_stay_s);
   EXPECT_EQ(p.seed, 9u);
+}
+
+TEST(ExpandFamily, WholeLotListsAreCrossedAfterTheOthers) {
+  // The whole-lot lists nest inside the others, arrivals slowest, the stay fastest.
+  LotFamilyGrid g;
+  g.layout = {"perpendicular", "angled"};
+  g.maneuver = {"whole_lot"};
+  g.arrivals_per_hour = {60, 120, 180};
+  g.simulated_s = {600, 1200};
+  g.mean_stay_s = {300, 600};
+  const std::vector<LotFamilyParams> lots = expandFamily(g, 2);
+  ASSERT_EQ(lots.size(), 24u);
+  std::size_t i = 0;
+  for (const std::string layout : {"perpendicular", "angled"})
+    for (const double arrivals : {60.0, 120.0, 180.0})
+      for (const double simulated : {600.0, 1200.0})
+        for (const double stay : {300.0, 600.0}) {
+          SCOPED_TRACE("lot " + std::to_string(i));
+          const LotFamilyParams& p = lots[i++];
+          EXPECT_EQ(p.layout, layout);
+          EXPECT_EQ(p.maneuver, "whole_lot");
+          EXPECT_EQ(p.arrivals_per_hour, arrivals);
+          EXPECT_EQ(p.simulated_s, simulated);
+          EXPECT_EQ(p.mean_stay_s, stay);
+          EXPECT_EQ(p.seed, 2u);
+        }
 }
 
 TEST(ExpandFamily, TheFirstListVariesSlowestAndUnsetParametersKeepTheirDefault) {
