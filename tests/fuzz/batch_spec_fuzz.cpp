@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "fuzz/expect_input_error.h"
 #include "io/batch_spec_reader.h"
@@ -30,8 +31,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (c.name.empty()) fuzz::violated("an accepted config has no name");
       if (!names.insert(c.name).second) fuzz::violated("two accepted configs share a name");
     }
-    for (const auto& f : spec.families)
+    for (const auto& f : spec.families) {
       if (f.name.empty()) fuzz::violated("an accepted family has no name");
+      for (const std::vector<double>* values : {&f.arrivals_per_hour, &f.simulated_s, &f.mean_stay_s})
+        for (const double v : *values)
+          if (!std::isfinite(v)) fuzz::violated("an accepted family has a whole-lot value that is not finite");
+    }
   });
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <libsumo/libsumo.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -272,27 +273,58 @@ TEST(WholeLot, FilesAgreeWithFamilyAndTheScenarioIsAWholeLotOne) {
   EXPECT_EQ(spec.boundary.size(), 4u);
 }
 
-TEST(WholeLot, ShippedLotIsWhatItsCommandWrites) {
+/// The command sumo_scenarios/README.md gives for the shipped lot: its
+/// "build/generate_lot --maneuver whole_lot" line and continuations.
+std::string readmeCommand() {
+  const std::string readme = readFile(test::shippedScenario("README.md"));
+  const auto at = readme.find("build/generate_lot --maneuver whole_lot");
+  if (at == std::string::npos) return "";
+  std::string cmd;
+  for (auto i = at; i < readme.size(); ++i) {
+    if (readme[i] == '\\' && i + 1 < readme.size() && readme[i + 1] == '\n') {
+      ++i;
+      continue;
+    }
+    if (readme[i] == '\n') break;
+    cmd += readme[i];
+  }
+  return cmd;
+}
+
+TEST(WholeLot, ShippedLotIsWhatItsReadmeCommandWrites) {
+  std::string cmd = readmeCommand();
+  ASSERT_FALSE(cmd.empty()) << "no generate_lot command for whole_lot in sumo_scenarios/README.md";
+  const std::string target = " sumo_scenarios/whole_lot";
+  ASSERT_EQ(cmd.substr(cmd.size() - target.size()), target) << cmd;
   test::ScratchDir dir("whole_shipped");
-  const GeneratedScenario g = generateLotScenario(shippedParams(), dir.path("lot"));
+  const fs::path tool = fs::path(HYPARK_BINARY).parent_path() / "generate_lot";
+  cmd = tool.string() +
+        cmd.substr(std::string("build/generate_lot").size(),
+                   cmd.size() - target.size() - std::string("build/generate_lot").size()) +
+        " " + dir.path("lot") + " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const fs::path shipped = test::shippedScenario("whole_lot");
   int files = 0;
-  for (const auto& e : fs::directory_iterator(g.dir)) {
+  for (const auto& e : fs::directory_iterator(dir.path("lot"))) {
     ++files;
     ASSERT_TRUE(fs::exists(shipped / e.path().filename())) << e.path().filename();
     EXPECT_EQ(readFile(e.path()), readFile(shipped / e.path().filename())) << e.path().filename();
   }
   EXPECT_EQ(files, 9);
+  // The library writes the same from the parameters this file's tests use.
+  test::ScratchDir lib("whole_shipped_lib");
+  const GeneratedScenario g = generateLotScenario(shippedParams(), lib.path("lot"));
+  EXPECT_EQ(readFile(fs::path(g.dir) / "lot.rou.xml"), readFile(shipped / "lot.rou.xml"));
   const auto fam = family(shipped);
   EXPECT_GE(std::stoi(fam.at("spaces")), 40);
   EXPECT_EQ(fam.at("arrivals_per_hour"), "120");
   EXPECT_EQ(fam.at("simulated_s"), "1200");
 }
 
-TEST(WholeLot, ShippedLotRunsSoundInPlainSumo) {
-  // SUMO's own driver parks every car (no hypark): the scenario itself must
-  // be sound. Collisions are reported (warn), not removed by teleporting.
-  const fs::path dir = test::shippedScenario("whole_lot");
+/// Runs the whole lot in `dir` in plain SUMO (SUMO's own driver parks every
+/// car, no hypark) to its end: the scenario itself must be sound. Collisions
+/// are reported (warn), not removed by teleporting.
+void expectSoundInPlainSumo(const fs::path& dir) {
   const auto fam = family(dir);
   const std::vector<RouteCar> cars = routeCars(dir);
   ASSERT_EQ(std::to_string(cars.size()),
@@ -316,6 +348,7 @@ TEST(WholeLot, ShippedLotRunsSoundInPlainSumo) {
     }
     most_in_spaces = std::max(most_in_spaces, in_spaces);
   }
+  EXPECT_NEAR(sumo.time_s(), end_s, 1e-6);
   for (const std::string& id : arrived) through += id.rfind("traffic", 0) == 0 ? 1 : 0;
   EXPECT_EQ(teleports, 0);
   EXPECT_EQ(collisions, 0);
@@ -330,9 +363,29 @@ TEST(WholeLot, ShippedLotRunsSoundInPlainSumo) {
     }
   }
   EXPECT_EQ(std::to_string(leaving), fam.at("departures"));
+  EXPECT_GT(leaving, 0);
   EXPECT_LE(most_in_spaces, std::stoi(fam.at("spaces")));
   EXPECT_LE(most_in_spaces, std::stoi(fam.at("peak_occupancy")));
-  EXPECT_GT(through, 10);  // 60 per hour for 20 minutes
+  const double traffic_per_hour = std::stod(fam.at("traffic_per_hour"));
+  EXPECT_GE(through, static_cast<int>(traffic_per_hour * std::stod(fam.at("simulated_s")) / 3600.0) - 2);
+}
+
+TEST(WholeLot, ShippedLotRunsSoundInPlainSumo) {
+  SCOPED_TRACE("sumo_scenarios/whole_lot");
+  expectSoundInPlainSumo(test::shippedScenario("whole_lot"));
+}
+
+TEST(WholeLot, BusyAngledLotRunsSoundInPlainSumo) {
+  // The batch example's busiest combination: angled, 180 arrivals per hour.
+  LotFamilyParams p = shippedParams();
+  p.layout = "angled";
+  p.arrivals_per_hour = 180;
+  p.seed = 2;
+  test::ScratchDir dir("whole_busy");
+  const GeneratedScenario g = generateLotScenario(p, dir.path("lot"));
+  SCOPED_TRACE(g.name);
+  EXPECT_GE(std::stoi(family(g.dir).at("arrivals")), 40);
+  expectSoundInPlainSumo(g.dir);
 }
 
 }  // namespace
