@@ -258,8 +258,6 @@ int chooseSpaces(const LotFamilyParams& p, Rng& rng, std::vector<Space>& spaces)
   return goal;
 }
 
-// ---- the aisle layouts (perpendicular, angled) ----
-
 // ---- whole_lot: every car of the lot ----
 
 /// The one parkingArea of a whole lot, holding every space: first the ones
@@ -324,7 +322,9 @@ void finishWholeLot(const LotFamilyParams& p, Lot& lot, double kerb_x0, double k
                   p.rows == 2 ? kerb_y + 1.6 : h + 0.5 * kKerbWidth_m + 1.5};
 }
 
-/// `goal` is nullptr for whole_lot (every car of the lot, see buildWholeLotArea).
+// ---- the aisle layouts (perpendicular, angled) ----
+
+/// `goal_space` is nullptr for whole_lot (every car of the lot, see buildWholeLotArea).
 void buildAisleLot(const LotFamilyParams& p, Lot& lot, Space* goal_space) {
   const bool angled = p.layout == "angled";
   const bool whole = goal_space == nullptr;
