@@ -12,7 +12,8 @@ std::string lotOutcomeJsonLine(const LotOutcome& lot, const std::string& scenari
   j["seed"] = seed;
   j["status"] = toString(lot.status);
   j["reason"] = lot.reason;
-  j["collisions"] = {{"hypark", lot.collisions_hypark}, {"sumo", lot.collisions_sumo}};
+  j["collisions"] = {
+      {"hypark", lot.collisions_hypark}, {"sumo", lot.collisions_sumo}, {"sumo_lane_overlaps", lot.sumo_lane_overlaps}};
   j["lot"] = {{"maneuvers_done", lot.maneuvers_done},
               {"maneuvers_failed", lot.maneuvers_failed},
               {"refused", lot.refused},

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -22,14 +23,19 @@ class CollisionTally {
   /// and the ego's footprint against the vehicles around.
   void checkOwn(bool hits_static, const Footprint& ego, const std::vector<MovingVehicle>& around, RunOutcome& outcome,
                 RunStep& step);
-  /// SUMO's reports of the last step that involve `ego_id`.
+  /// SUMO's reports of the last step that involve `ego_id`. A report with
+  /// another car hypark drives (`hypark_car`) is SUMO's lane model, not a
+  /// contact: SUMO sees both as intervals of one lane however far apart they
+  /// are across it, and hypark's own check decides; it is an event
+  /// ("sumo_lane_overlap ID") and no collision.
   void countSumo(const std::vector<SumoCollision>& reported, const std::string& ego_id, RunOutcome& outcome,
-                 RunStep& step);
+                 RunStep& step, const std::function<bool(const std::string&)>& hypark_car = {});
 
  private:
   bool in_static_collision_{false};
   std::set<std::string> vehicles_hit_;
   std::set<std::string> sumo_hits_;
+  std::set<std::string> lane_overlaps_;
 };
 
 }  // namespace hypark

@@ -34,7 +34,10 @@ constexpr double kExitAhead_m = 10.0;
 /// Seeds of different cars lie this far apart (replans add one each).
 constexpr std::uint64_t kSeedStride = 1000;
 
-enum class Stage { ParkingIn, ParkingOut, WaitingToLeave, Done };
+/// A parked car is watched standing this long, then taken out of SUMO until it leaves.
+constexpr double kParkedSettle_s = 1.0;
+
+enum class Stage { ParkingIn, Standing, Reappearing, ParkingOut, WaitingToLeave, Done };
 
 /// A car hypark drives in the lot.
 struct LotCar {
@@ -45,6 +48,10 @@ struct LotCar {
   ScenarioSpec spec;  // ego = id; the goal of the maneuver it drives now
   TakenOverEgo ego;
   std::vector<std::string> route;  // SUMO's route when hypark first took it over
+  std::string vtype;               // its vType then (hypark's setLength makes SUMO copy it)
+  double stay_s{0.0};              // how long it stands once parked
+  double stand_until_s{0.0};
+  int reappearances{0};
   std::unique_ptr<RunPlanner> planner;
   std::unique_ptr<ManeuverExecutor> executor;
   RunOutcome outcome;
@@ -98,7 +105,7 @@ class LotRun {
     try {
       for (;;) {
         if (end_s > 0 && sumo_.time_s() + dt_ > end_s + 1e-9) break;
-        if (sumo_.expectedVehicles() == 0) break;
+        if (sumo_.expectedVehicles() == 0 && hidden_cars_.empty()) break;
         takeOvers();
         beforeStep();
         breakDeadlocks();
@@ -205,14 +212,17 @@ class LotRun {
     car.spec.goal = ParkInGoal{a.id, lot};
     // It stands for its stop's duration (or until its end) once parked.
     const double now = sumo_.time_s();
-    car.spec.execution.settle_s =
+    car.stay_s =
         stop.duration_s >= 0 ? stop.duration_s : (stop.until_s >= 0 ? std::max(0.0, stop.until_s - now) : 0.0);
+    car.spec.execution.settle_s = std::min(car.stay_s, kParkedSettle_s);
+    car.vtype = sumo_.vehicleTypeID(id);
     sumo_.removeNextStop(id);  // hypark parks it: SUMO must not stop it on the lane
     start(car, false);
   }
 
   void takeOverParked(const std::string& id, const SumoStop& stop) {
     LotCar& car = newCar(id, stop.parking_area);
+    car.vtype = sumo_.vehicleTypeID(id);
     car.kind = "park_out";
     car.stage = Stage::ParkingOut;
     car.spec.goal = exitGoal(id, sumo_.pose(id), sumo_.route(id));
@@ -302,30 +312,83 @@ class LotRun {
       LotCar& car = *owned;
       if (car.stage == Stage::Done) continue;
       observer_.onVehicle(car.id);
+      if (car.stage == Stage::Standing) {
+        if (sumo_.time_s() + dt_ >= car.stand_until_s - 1e-9) reappear(car);
+        continue;
+      }
+      if (car.stage == Stage::Reappearing) {
+        std::erase_if(hidden_cars_, [&](const Obstacle& o) { return o.id == car.id; });
+        car.kind = "park_out";
+        car.stage = Stage::ParkingOut;
+        car.spec.goal = exitGoal(car.id, sumoFromRearAxle(car.ego.goal.rear_axle, car.ego.car), car.route);
+        car.spec.seed += 1;
+        start(car, false);
+        if (car.stage == Stage::WaitingToLeave) {
+          car.standing_at = car.ego.goal.rear_axle;
+          waitToLeave(car);
+        } else if (car.stage == Stage::ParkingOut && car.executor) {
+          if (std::optional<RunEnd> e = car.executor->beforeStep()) end(car, *e);
+        }
+        publish(car);
+        continue;
+      }
       if (car.stage == Stage::WaitingToLeave) {
         waitToLeave(car);
+        publish(car);
         continue;
       }
       try {
         if (std::optional<RunEnd> e = car.executor->beforeStep()) {
           end(car, *e);
-          // A parked car is held in its space without a gap: its way out is planned and begun in this same step.
+          // A car that could not plan its way out stands where it is, commanded.
           if (car.stage == Stage::WaitingToLeave) waitToLeave(car);
-          if (car.stage == Stage::ParkingOut && car.executor)
-            if (std::optional<RunEnd> e2 = car.executor->beforeStep()) end(car, *e2);
         }
       } catch (const SumoError& e) {
         end(car, {RunStatus::Error, e.what()});
       } catch (const SumoCallError& e) {
         end(car, {RunStatus::Error, std::string("SUMO: ") + e.what()});
       }
-      if (car.executor && (car.stage == Stage::ParkingIn || car.stage == Stage::ParkingOut))
-        timelines_[car.id] = car.executor->timeline(spec_.execution.yield_horizon_s);
-      else if (car.stage == Stage::WaitingToLeave)
-        timelines_[car.id] = {{0.0, car.ego.car.footprint(car.standing_at)}};
-      else
-        timelines_.erase(car.id);
+      publish(car);
     }
+  }
+
+  /// What the other cars yield to: its timed plan, or where it stands.
+  void publish(const LotCar& car) {
+    if (car.executor && (car.stage == Stage::ParkingIn || car.stage == Stage::ParkingOut))
+      timelines_[car.id] = car.executor->timeline(spec_.execution.yield_horizon_s);
+    else if (car.stage == Stage::WaitingToLeave)
+      timelines_[car.id] = {{0.0, car.ego.car.footprint(car.standing_at)}};
+    else if (car.stage == Stage::Standing || car.stage == Stage::Reappearing)
+      timelines_[car.id] = {{0.0, car.ego.car.footprint(car.ego.goal.rear_axle)}};
+    else
+      timelines_.erase(car.id);
+  }
+
+  /// Parked: SUMO would see the car on the aisle's lane (its bumper is
+  /// within reach of it) and its drivers queue behind or "collide" with it
+  /// there. So it stands outside SUMO, an obstacle to hypark's plans only.
+  void hide(LotCar& car) {
+    sumo_.removeVehicle(car.id);
+    Obstacle body{.kind = ObstacleKind::Car, .id = car.id, .points = {}, .width_m = 0.0};
+    const Footprint f = car.ego.car.footprint(car.ego.goal.rear_axle);
+    body.points.assign(f.begin(), f.end());
+    hidden_cars_.push_back(std::move(body));
+    car.stage = Stage::Standing;
+    car.stand_until_s = sumo_.time_s() + std::max(0.0, car.stay_s - kParkedSettle_s);
+    publish(car);
+  }
+
+  /// Its stay is over: back into SUMO in its space (inserted at the next
+  /// step, exactly there), on the rest of its route from the lot's edge.
+  void reappear(LotCar& car) {
+    const SumoPose front = sumoFromRearAxle(car.ego.goal.rear_axle, car.ego.car);
+    const SumoRoadPosition at = sumo_.convertRoad({front.x, front.y});
+    auto from = std::find(car.route.begin(), car.route.end(), at.edge_id);
+    if (from == car.route.end()) from = car.route.begin();
+    const std::vector<std::string> rest(from, car.route.end());
+    sumo_.addVehicle(car.id, "hypark_out_" + car.id + "_" + std::to_string(car.reappearances++), rest, car.vtype);
+    sumo_.moveToXY(car.id, front);
+    car.stage = Stage::Reappearing;
   }
 
   /// Held in its space, it tries to plan its way out every kRetryPlan_s.
@@ -428,31 +491,24 @@ class LotRun {
     observer_.onOutcome(o);
     out_.maneuvers.push_back({car.id, car.kind, o});
     const bool parked_in = car.kind == "park_in" && (e.status == RunStatus::Parked);
+    if (!succeeded(e.status)) takeOut(car);
     car.executor.reset();
     timelines_.erase(car.id);
     if (!parked_in) {
-      if (car.kind == "park_out" || e.status != RunStatus::Parked) giveBack(car);
       car.stage = Stage::Done;
       return;
     }
-    // Parked and stood its time: out it goes.
-    const Pose2 at = car.ego.goal.rear_axle;
-    car.kind = "park_out";
-    car.stage = Stage::ParkingOut;
-    car.spec.goal = exitGoal(car.id, sumoFromRearAxle(at, car.ego.car), car.route);
-    car.spec.seed += 1;
-    start(car, false);
-    if (car.stage == Stage::WaitingToLeave) car.standing_at = at;
+    hide(car);
   }
 
-  /// A car hypark stops driving goes back to SUMO's driver (unless it has left).
-  void giveBack(LotCar& car) {
-    if (!sumo_.hasVehicle(car.id) || car.route.empty()) return;
-    try {
-      handEgoBack(sumo_, car.id, car.route, car.ego.car.length_m());
-    } catch (const SumoError&) {
-      // It keeps its last command; SUMO's own rules take it from there.
-    }
+  /// A car hypark stops driving before its maneuver is done, off the lanes
+  /// or across them mid-maneuver: SUMO's driver cannot take it from there
+  /// (SUMO aborts on some), so it is taken out of the simulation, as SUMO
+  /// teleports a car that is stuck. One never commanded (no plan) or
+  /// already handed back stays SUMO's.
+  void takeOut(LotCar& car) {
+    if (!car.executor || !car.executor->driving() || !sumo_.hasVehicle(car.id)) return;
+    sumo_.removeVehicle(car.id);
   }
 
   /// The lot's figures of this step.
@@ -469,6 +525,9 @@ class LotRun {
       if (others_.count(id) && !handled_.count(id)) through_loss_[id] = sumo_.timeLoss(id);
     }
     out_.max_queue = std::max(out_.max_queue, queue);
+    for (const SumoCollision& c : sumo_.collisions())
+      if (timelines_.count(c.collider) && timelines_.count(c.victim))
+        lane_overlaps_.insert(std::min(c.collider, c.victim) + " " + std::max(c.collider, c.victim));
   }
 
   bool coversLotLane(const Footprint& f) {
@@ -504,6 +563,7 @@ class LotRun {
     }
     for (const auto& [id, loss] : through_loss_) out_.through_delay_s += loss;
     out_.simulated_s = sumo_.time_s();
+    out_.sumo_lane_overlaps = static_cast<int>(lane_overlaps_.size());
   }
 
   const ScenarioSpec& spec_;
@@ -522,6 +582,8 @@ class LotRun {
   std::map<std::string, std::vector<TimedFootprint>> timelines_;
   std::map<std::string, double> through_loss_;
   std::optional<LaneStrips> lot_strips_;
+  std::set<std::string> lane_overlaps_;  // "A B" pairs of hypark cars SUMO reported
+  std::vector<Obstacle> hidden_cars_;  // parked cars taken out of SUMO while they stand
   LotOutcome out_;
 };
 

@@ -140,6 +140,16 @@ void ManeuverExecutor::useOtherEgos(std::vector<MovingVehicle>& around) const {
     if (it == other_egos_->end() || it->second.empty()) continue;
     v.planned = it->second;
   }
+  // One SUMO does not have now (parked, taken out while it stands) or does
+  // not show here: where its timeline says.
+  for (const auto& [id, timeline] : *other_egos_) {
+    // In the static world already (it stood when this plan was made): the static checker has it.
+    if (id == spec_->ego || timeline.empty() || world_->static_ids.count(id)) continue;
+    if (std::any_of(around.begin(), around.end(), [&](const MovingVehicle& v) { return v.id == id; })) continue;
+    MovingVehicle v{id, timeline.front().footprint, 0.0, 0.0};
+    v.planned = timeline;
+    around.push_back(std::move(v));
+  }
 }
 
 // SUMO's drivers see every vehicle as an interval of its lane behind the
@@ -202,11 +212,14 @@ void ManeuverExecutor::recordStep(RunStep& step, bool maneuvering) {
   const Footprint ego = car.footprint(step.reported);
   const std::vector<MovingVehicle> around =
       vehiclesNear(*sumo_, {step.reported.x, step.reported.y}, kNearbyRadius_m, spec_->ego, world_->static_ids);
-  collisions_.checkOwn(hit, ego, around, outcome, step);
+  std::vector<MovingVehicle> with_egos = around;  // and the hypark cars SUMO does not have
+  useOtherEgos(with_egos);
+  collisions_.checkOwn(hit, ego, with_egos, outcome, step);
   traffic_cost_.afterStep(*sumo_, footprintCentre(ego), around);
   traffic_cost_.writeTo(outcome);
-  collisions_.countSumo(sumo_->collisions(), spec_->ego, outcome, step);
-  step.nearby = asNearby(around);
+  collisions_.countSumo(sumo_->collisions(), spec_->ego, outcome, step,
+                        [this](const std::string& id) { return isOtherEgo(id); });
+  step.nearby = asNearby(with_egos);
   if (maneuvering) {
     if (last_driven_) {
       const double d = std::hypot(step.commanded.x - last_driven_->x, step.commanded.y - last_driven_->y);
@@ -389,6 +402,7 @@ std::optional<RunEnd> ManeuverExecutor::driveBeforeStep() {
     // footprints stay apart.
     if (!conflict)
       for (const MovingVehicle& v : around) {
+        if (!v.planned.empty()) continue;  // a hypark car: not a SUMO driver keeping its gap
         const std::pair<std::string, double> leader = sumo_->leader(v.id, kNearbyRadius_m);
         // getLeader's gap leaves out the follower's minGap; a collision is
         // the bumpers meeting (--collision.mingap-factor 0).

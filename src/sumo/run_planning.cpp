@@ -62,6 +62,7 @@ WorldSpec RunPlanner::worldNow(const Pose2& start) const {
   o.ego_id = spec_->ego;
   o.ignore_polygon_types = spec_->ignore_polygon_types;
   WorldSpec world = extractWorld(*sumo_, o);
+  if (hidden_cars_) world.obstacles.insert(world.obstacles.end(), hidden_cars_->begin(), hidden_cars_->end());
   world.bounds = {};
   std::vector<Point2> hold;
   for (const Footprint& f : {ego_->car.footprint(start), ego_->car.footprint(ego_->goal.rear_axle)})
@@ -105,8 +106,12 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
   // checker holds only what cannot move.
   world_.static_ids.clear();
   WorldSpec fixed = world_.planned;
+  auto hidden = [&](const Obstacle& o) {
+    return hidden_cars_ && std::any_of(hidden_cars_->begin(), hidden_cars_->end(),
+                                       [&](const Obstacle& h) { return h.id == o.id; });
+  };
   std::erase_if(fixed.obstacles, [&](const Obstacle& o) {
-    return (o.kind == ObstacleKind::Car && !sumo.isParked(o.id)) || o.id.rfind("sumo_gap ", 0) == 0;
+    return (o.kind == ObstacleKind::Car && !hidden(o) && !sumo.isParked(o.id)) || o.id.rfind("sumo_gap ", 0) == 0;
   });
   for (const Obstacle& o : fixed.obstacles)
     if (o.kind == ObstacleKind::Car) world_.static_ids.insert(o.id);

@@ -46,6 +46,11 @@ class RunPlanner {
 
   const RunWorld& world() const { return world_; }
 
+  /// Standing cars SUMO does not have (whole-lot runs take a parked car out
+  /// of the simulation while it stands): obstacles of every plan from now
+  /// on, and of the static checker. Read at each plan; may be null.
+  void setHiddenCars(const std::vector<Obstacle>* cars) { hidden_cars_ = cars; }
+
  private:
   WorldSpec worldNow(const Pose2& start) const;
 
@@ -60,6 +65,7 @@ class RunPlanner {
   /// continuations across junctions: never live lanes.
   std::set<std::string> own_lanes_;
   RunWorld world_;
+  const std::vector<Obstacle>* hidden_cars_{nullptr};
 };
 
 }  // namespace hypark

@@ -146,6 +146,16 @@ void SumoBridge::setSpeed(const std::string& id, double speed_mps) {
 void SumoBridge::setRoute(const std::string& id, const std::vector<std::string>& edges) {
   call([&] { libsumo::Vehicle::setRoute(id, edges); });
 }
+void SumoBridge::removeVehicle(const std::string& id) {
+  call([&] { libsumo::Vehicle::remove(id); });
+}
+void SumoBridge::addVehicle(const std::string& id, const std::string& route_id, const std::vector<std::string>& edges,
+                            const std::string& type_id) {
+  call([&] {
+    libsumo::Route::add(route_id, edges);
+    libsumo::Vehicle::add(id, route_id, type_id, "now");
+  });
+}
 void SumoBridge::removeNextStop(const std::string& id) {
   call([&] { libsumo::Vehicle::replaceStop(id, 0, ""); });
 }

@@ -122,6 +122,13 @@ class SumoBridge {
   /// |v|, or -1 to give the speed back to SUMO's driver.
   void setSpeed(const std::string& id, double speed_mps);
   void setRoute(const std::string& id, const std::vector<std::string>& edges);
+  /// Takes it out of the simulation (Vehicle::remove).
+  void removeVehicle(const std::string& id);
+  /// Puts a vehicle (back) in: a route `route_id` of `edges` (added when new)
+  /// and the vehicle on it, departing now (Vehicle::add); a moveToXY in the
+  /// same step places it where it is to be at the next step.
+  void addVehicle(const std::string& id, const std::string& route_id, const std::vector<std::string>& edges,
+                  const std::string& type_id);
   /// Deletes its next stop (replaceStop with no edge): it drives past.
   void removeNextStop(const std::string& id);
 
