@@ -1,12 +1,14 @@
 // hypark's planner benchmark: plans the public TPCAP cases (and optionally the
 // built-in examples) over several seeds and prints a markdown table per run.
 //
-//   bench_planner [--seeds 10] [--k 1] [--objective fewest-reversals] [--threads 1]
+//   bench_planner [--seeds 10] [--k 1] [--objective fewest-reversals] [--threads 1] [--reuse]
 //
 // With --k 1 (plain C-PRM): per case the success rate, median and p95 plan
 // time, median length, cusps and minimum clearance. With --k > 1 the table
 // adds, as medians over the seeds, the best input path (lowest cost) and the
-// mean input path next to the hybrid, and the hybridization time.
+// mean input path next to the hybrid, and the hybridization time. With
+// --reuse: per case the plan that builds its roadmaps (cold) next to the same
+// query again on them (reused, as a replan or the next car in the lot).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -22,6 +24,7 @@
 #include "core/sample_quantile.h"
 #include "io/tpcap_reader.h"
 #include "plan/maneuver_planner.h"
+#include "plan/roadmap_library.h"
 #include "problems/example_problems.h"
 #include "problems/problem_classes.h"
 
@@ -81,6 +84,8 @@ int main(int argc, char** argv) {
   app.add_option("--state-spacing", base.state_spacing_m, "hybridization state spacing, m");
   app.add_option("--run-noise", base.run_cost_noise, "edge-cost noise of runs 1..k-1 on the shared roadmap");
   app.add_flag("--shared-roadmap", base.shared_roadmap, "the k runs share one roadmap (edge-cost noise for diversity)");
+  bool reuse = false;
+  app.add_flag("--reuse", reuse, "cold plan (builds the roadmaps) vs the same query on the reused roadmaps");
   bool phase_timings = false;
   app.add_flag("--timings", phase_timings,
                "also print each case's median time per planner phase (ms, summed over runs)");
@@ -101,6 +106,40 @@ int main(int argc, char** argv) {
   }
   std::printf("# hypark, k = %d, objective %s, %d seeds, %d thread(s); %s, %u hardware threads\n\n", base.k,
               objective.c_str(), seeds, base.threads, cpuModel().c_str(), std::thread::hardware_concurrency());
+  if (reuse) {
+    std::printf(
+        "| case | solved | cold median ms | cold median CPU ms | reused median ms | reused p95 ms |"
+        " reused median CPU ms | reused p95 CPU ms |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    std::vector<double> all_reused, all_reused_cpu;
+    for (const hypark::PlanProblem& problem : problems) {
+      std::vector<double> cold, cold_cpu, warm, warm_cpu;
+      int solved = 0;
+      for (int s = 1; s <= seeds; ++s) {
+        hypark::HybridConfig cfg = base;
+        cfg.cprm.seed = static_cast<std::uint64_t>(s);
+        hypark::RoadmapLibrary roadmaps;
+        double cpu0 = processCpuMs();
+        const hypark::PlanResult c = hypark::planManeuver(problem, cfg, nullptr, &roadmaps);
+        cold_cpu.push_back(processCpuMs() - cpu0);
+        cold.push_back(c.plan_ms);
+        cpu0 = processCpuMs();
+        const hypark::PlanResult r = hypark::planManeuver(problem, cfg, nullptr, &roadmaps);
+        warm_cpu.push_back(processCpuMs() - cpu0);
+        warm.push_back(r.plan_ms);
+        if (r.solved()) ++solved;
+      }
+      all_reused.push_back(median(warm));
+      all_reused_cpu.push_back(median(warm_cpu));
+      std::printf("| %s | %d/%d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", problem.name.c_str(), solved, seeds,
+                  median(cold), median(cold_cpu), median(warm), hypark::sampleQuantile(warm, 0.95), median(warm_cpu),
+                  hypark::sampleQuantile(warm_cpu, 0.95));
+      std::fflush(stdout);
+    }
+    std::printf("\nmedian over cases of the reused query's median: %.1f ms wall, %.1f ms CPU\n", median(all_reused),
+                median(all_reused_cpu));
+    return 0;
+  }
   if (base.k == 1) {
     std::printf(
         "| case | solved | median ms | p95 ms | median CPU ms | p95 CPU ms | median length m | median cusps |"

@@ -11,6 +11,7 @@
 #include "cli/inspect_command.h"
 #include "cli/plan_command.h"
 #include "cli/render_command.h"
+#include "cli/roadmap_command.h"
 #include "cli/sumo_handover.h"
 #include "io/exit_codes.h"
 
@@ -19,7 +20,7 @@ namespace {
 bool runsWithoutSumo(int argc, char** argv) {
   if (argc < 2) return false;
   const std::string_view command = argv[1];
-  return command == "plan" || command == "inspect" || command == "render";
+  return command == "plan" || command == "inspect" || command == "render" || command == "roadmap";
 }
 
 }  // namespace
@@ -31,12 +32,15 @@ int main(int argc, char** argv) {
   hypark::PlanOptions plan;
   hypark::InspectOptions inspect;
   hypark::RenderOptions render;
+  hypark::RoadmapBuildOptions roadmap;
   CLI::App* plan_cmd = hypark::addPlanCommand(*app, plan);
   CLI::App* inspect_cmd = hypark::addInspectCommand(*app, inspect);
   CLI::App* render_cmd = hypark::addRenderCommand(*app, render);
+  CLI::App* roadmap_cmd = hypark::addRoadmapCommand(*app, roadmap);
   if (const auto status = hypark::parseHyparkCommandLine(*app, argc, argv)) return *status;
   if (plan_cmd->parsed()) return hypark::runPlanCommand(plan, command_line);
   if (render_cmd->parsed()) return hypark::runRenderCommand(render);
   if (inspect_cmd->parsed()) return hypark::runInspectCommand(inspect);
+  if (roadmap_cmd->parsed()) return hypark::runRoadmapBuildCommand(roadmap);
   return hypark::kExitBadInput;
 }

@@ -1,6 +1,8 @@
 #include "plan/approximate_roadmap.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "plan/line_arc_line.h"
 
@@ -82,6 +84,34 @@ Path ApproximateRoadmap::edgePath(int e) const {
   // Built from the same two states and radius as in build(), so it is feasible.
   return *lineArcLine(states_[static_cast<std::size_t>(ed.from)], states_[static_cast<std::size_t>(ed.to)], ed.gear,
                       min_radius_m_);
+}
+
+ApproximateRoadmap ApproximateRoadmap::fromParts(std::vector<Pose2> states, std::vector<Edge> edges,
+                                                 double min_radius_m) {
+  if (!std::isfinite(min_radius_m) || min_radius_m <= 0.0)
+    throw std::invalid_argument("the turning radius " + std::to_string(min_radius_m) + " is not positive");
+  for (const Pose2& p : states)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta))
+      throw std::invalid_argument("a roadmap state is not finite");
+  const int n = static_cast<int>(states.size());
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const Edge& ed = edges[e];
+    if (ed.from < 0 || ed.from >= n || ed.to < 0 || ed.to >= n || !std::isfinite(ed.length_m) || ed.length_m < 0.0)
+      throw std::invalid_argument("roadmap edge " + std::to_string(e) + " (states " + std::to_string(ed.from) + " to " +
+                                  std::to_string(ed.to) + " of " + std::to_string(n) + ") is broken");
+    // edgePath() rebuilds the curve; a stored edge it cannot rebuild is not one build() made.
+  }
+  ApproximateRoadmap rm;
+  rm.states_ = std::move(states);
+  rm.edges_ = std::move(edges);
+  rm.min_radius_m_ = min_radius_m;
+  for (std::size_t e = 0; e < rm.edges_.size(); ++e) {
+    const Edge& ed = rm.edges_[e];
+    if (!lineArcLineLength(rm.states_[static_cast<std::size_t>(ed.from)], rm.states_[static_cast<std::size_t>(ed.to)],
+                           ed.gear, min_radius_m))
+      throw std::invalid_argument("roadmap edge " + std::to_string(e) + " is not a drivable line-arc-line");
+  }
+  return rm;
 }
 
 }  // namespace hypark

@@ -31,11 +31,17 @@ class ApproximateRoadmap {
   /// States whose grown footprint collides are dropped with their edges.
   static ApproximateRoadmap build(const ControlRoadmap& control, const CollisionWorld& world);
 
+  /// A roadmap from its states and edges (as stored in a file) for a car of
+  /// turning radius `min_radius_m`. Throws std::invalid_argument when an edge
+  /// names a state that is not there or a value is not finite.
+  static ApproximateRoadmap fromParts(std::vector<Pose2> states, std::vector<Edge> edges, double min_radius_m);
+
   const std::vector<Pose2>& states() const { return states_; }
   const std::vector<Edge>& edges() const { return edges_; }
   /// The motion of edge `e` (rebuilt on demand: storing every curve would cost
   /// far more memory than the few edges a query ever looks at).
   Path edgePath(int e) const;
+  double minRadius_m() const { return min_radius_m_; }
 
  private:
   std::vector<Pose2> states_;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace hypark {
 
@@ -74,6 +76,26 @@ ControlRoadmap ControlRoadmap::build(const CollisionWorld& world, const CprmConf
       rm.incident_[static_cast<std::size_t>(j)].push_back(e);
     }
   }
+  return rm;
+}
+
+ControlRoadmap ControlRoadmap::fromParts(std::vector<Point2> nodes, std::vector<Edge> edges) {
+  ControlRoadmap rm;
+  const int n = static_cast<int>(nodes.size());
+  for (const Point2& p : nodes)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw std::invalid_argument("a control node is not finite");
+  rm.nodes_ = std::move(nodes);
+  rm.incident_.assign(rm.nodes_.size(), {});
+  // build() appends each edge to both ends' lists as it is made, in index order.
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const Edge& ed = edges[e];
+    if (ed.u < 0 || ed.u >= n || ed.v < 0 || ed.v >= n || ed.u == ed.v)
+      throw std::invalid_argument("control edge " + std::to_string(e) + " joins nodes " + std::to_string(ed.u) +
+                                  " and " + std::to_string(ed.v) + " of " + std::to_string(n));
+    rm.incident_[static_cast<std::size_t>(ed.u)].push_back(static_cast<int>(e));
+    rm.incident_[static_cast<std::size_t>(ed.v)].push_back(static_cast<int>(e));
+  }
+  rm.edges_ = std::move(edges);
   return rm;
 }
 

@@ -26,6 +26,11 @@ class ControlRoadmap {
   /// and joins each to its nearest free neighbours within `connect_radius_m`.
   static ControlRoadmap build(const CollisionWorld& world, const CprmConfig& config, Rng& rng);
 
+  /// A roadmap from its nodes and edges (as stored in a file): the incident
+  /// lists come out as build() makes them. Throws std::invalid_argument when
+  /// an edge names a node that is not there or a node is not finite.
+  static ControlRoadmap fromParts(std::vector<Point2> nodes, std::vector<Edge> edges);
+
   const std::vector<Point2>& nodes() const { return nodes_; }
   const std::vector<Edge>& edges() const { return edges_; }
   /// Edges incident to node `n` (indices into edges()).

@@ -2,6 +2,7 @@
 
 #include "plan/plan_clock.h"
 #include "plan/random.h"
+#include "plan/roadmap_library.h"
 
 namespace hypark {
 
@@ -33,6 +34,10 @@ RoadmapRounds::RoadmapRounds(const CollisionWorld& world, const CprmConfig& base
                              std::shared_ptr<const CprmRoadmap> first)
     : world_(world), base_(base), rounds_{std::move(first)} {}
 
+RoadmapRounds::RoadmapRounds(const CollisionWorld& world, const CprmConfig& base, RoadmapWorldKey world_key,
+                             RoadmapLibrary& library)
+    : world_(world), base_(base), world_key_(std::move(world_key)), library_(&library) {}
+
 std::shared_ptr<const CprmRoadmap> RoadmapRounds::round(int r, bool* built) const {
   // Built under the lock: a second run asking for the same round waits
   // for it rather than building it again.
@@ -40,7 +45,19 @@ std::shared_ptr<const CprmRoadmap> RoadmapRounds::round(int r, bool* built) cons
   if (rounds_.size() <= static_cast<std::size_t>(r)) rounds_.resize(static_cast<std::size_t>(r) + 1);
   auto& slot = rounds_[static_cast<std::size_t>(r)];
   if (built) *built = !slot;
-  if (!slot) slot = std::make_shared<const CprmRoadmap>(CprmRoadmap::build(world_, roadmapRoundConfig(base_, r)));
+  if (slot) return slot;
+  const CprmConfig config = roadmapRoundConfig(base_, r);
+  if (library_) {
+    const RoadmapKey key = roadmapKey(world_key_, config);
+    slot = library_->find(key);
+    if (built) *built = !slot;
+    if (!slot) {
+      slot = std::make_shared<const CprmRoadmap>(CprmRoadmap::build(world_, config));
+      library_->add(key, slot);
+    }
+    return slot;
+  }
+  slot = std::make_shared<const CprmRoadmap>(CprmRoadmap::build(world_, config));
   return slot;
 }
 

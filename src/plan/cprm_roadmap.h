@@ -8,6 +8,7 @@
 #include "plan/approximate_roadmap.h"
 #include "plan/control_roadmap.h"
 #include "plan/planner_config.h"
+#include "plan/roadmap_key.h"
 
 namespace hypark {
 
@@ -31,6 +32,8 @@ struct CprmRoadmap {
 /// narrow passages, from a distinct seed stream.
 CprmConfig roadmapRoundConfig(const CprmConfig& base, int round);
 
+class RoadmapLibrary;
+
 /// The roadmaps of one query's rounds, built on first request and shared by
 /// the runs of the query. Thread-safe; what a round holds does not depend on
 /// which run asks first.
@@ -39,6 +42,10 @@ class RoadmapRounds {
   RoadmapRounds(const CollisionWorld& world, const CprmConfig& base);
   /// A first roadmap built elsewhere (a loaded or reused one) as round 0.
   RoadmapRounds(const CollisionWorld& world, const CprmConfig& base, std::shared_ptr<const CprmRoadmap> first);
+  /// Rounds looked up in `library` by their key (`world_key` plus the round's
+  /// settings) before they are built, and added to it when built here.
+  RoadmapRounds(const CollisionWorld& world, const CprmConfig& base, RoadmapWorldKey world_key,
+                RoadmapLibrary& library);
 
   /// `built` (when given) is set to whether this call built it.
   std::shared_ptr<const CprmRoadmap> round(int r, bool* built = nullptr) const;
@@ -46,6 +53,8 @@ class RoadmapRounds {
  private:
   const CollisionWorld& world_;
   CprmConfig base_;
+  RoadmapWorldKey world_key_;
+  RoadmapLibrary* library_{nullptr};
   mutable std::mutex mutex_;
   mutable std::vector<std::shared_ptr<const CprmRoadmap>> rounds_;
 };

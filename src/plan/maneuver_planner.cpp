@@ -15,6 +15,7 @@
 #include "plan/path_hybridization.h"
 #include "plan/path_shortcut.h"
 #include "plan/random.h"
+#include "plan/roadmap_library.h"
 #include "plan/trajectory.h"
 
 namespace hypark {
@@ -35,6 +36,12 @@ WorldSpec shifted(const WorldSpec& w, double dx, double dy) {
 }
 
 Pose2 shifted(const Pose2& p, double dx, double dy) { return {p.x + dx, p.y + dy, p.theta}; }
+
+std::vector<Obstacle> shifted(std::vector<Obstacle> obstacles, double dx, double dy) {
+  for (Obstacle& o : obstacles)
+    for (Point2& p : o.points) p = {p.x + dx, p.y + dy};
+  return obstacles;
+}
 
 std::vector<LaneStrip> shifted(std::vector<LaneStrip> lanes, double dx, double dy) {
   for (LaneStrip& l : lanes)
@@ -60,10 +67,23 @@ std::uint64_t runSeed(std::uint64_t seed, int i) {
   return rng.next();
 }
 
+/// Where a run's roadmaps come from: built over `world` (the static world,
+/// without the lazy obstacles), looked up in and added to `library` when given.
+struct RoadmapSource {
+  const CollisionWorld& world;
+  const RoadmapWorldKey& key;
+  RoadmapLibrary* library{nullptr};
+
+  RoadmapRounds rounds(const CprmConfig& base) const {
+    return library ? RoadmapRounds(world, base, key, *library) : RoadmapRounds(world, base);
+  }
+};
+
 // The k independent C-PRM runs on a small thread pool. Each run writes only
 // its own slot, so the outcome does not depend on the number of threads.
-std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridConfig& config, const Pose2& start,
-                                     const Pose2& goal, const CostWorld& cost, Deadline deadline) {
+std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const RoadmapSource& source,
+                                     const HybridConfig& config, const Pose2& start, const Pose2& goal,
+                                     const CostWorld& cost, Deadline deadline) {
   const int k = std::max(1, config.k);
   std::vector<CprmOutcome> runs(static_cast<std::size_t>(k));
   EscapeConfig escape_config{.max_moves = config.cprm.escape_depth};
@@ -72,7 +92,7 @@ std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridCo
   // A roadmap per run (Berger et al.); or, shared, one for all k runs
   // (built by whichever asks first, the same whichever it is), each run but
   // the first searching it with its own edge-cost noise.
-  const RoadmapRounds shared(world, config.cprm);
+  const RoadmapRounds shared = source.rounds(config.cprm);
   std::atomic<int> next{0};
   auto work = [&]() {
     for (int i = next++; i < k; i = next++) {
@@ -89,8 +109,9 @@ std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const HybridCo
       // denser rounds cost several times a run, and hybridization needs just
       // one solved input (run 0 is the k = 1 plan), not six.
       if (i > 0) c.roadmap_rounds = 1;
+      const RoadmapRounds own = source.rounds(c);
       runs[static_cast<std::size_t>(i)] =
-          planCprm(world, c, start, goal, escapes, cost, deadline, config.shared_roadmap ? &shared : nullptr);
+          planCprm(world, c, start, goal, escapes, cost, deadline, config.shared_roadmap ? &shared : &own);
     }
   };
   const int threads = std::clamp(config.threads, 1, k);
@@ -108,9 +129,25 @@ std::string describe(const Pose2& p) {
   return o.str();
 }
 
+bool hasArea(const Bounds& b) { return b.width() > 0.0 && b.height() > 0.0; }
+
 }  // namespace
 
-PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, const std::atomic<bool>* cancel) {
+Point2 lotOrigin(const PlanProblem& problem) {
+  const Bounds& b = problem.world.bounds;
+  if (hasArea(b) && std::isfinite(b.min_x) && std::isfinite(b.min_y)) return {b.min_x, b.min_y};
+  return {problem.start.x, problem.start.y};
+}
+
+RoadmapKey firstRoadmapKey(const PlanProblem& problem, const HybridConfig& config) {
+  const Point2 o = lotOrigin(problem);
+  return roadmapKey(roadmapWorldKey(shifted(problem.world, -o.x, -o.y), problem.car,
+                                    CollisionConfig{.margin_m = config.cprm.collision_margin_m}),
+                    config.cprm);
+}
+
+PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, const std::atomic<bool>* cancel,
+                        RoadmapLibrary* roadmaps) {
   const auto t0 = Clock::now();
   problem.car.validate();
   validate(config.cprm.weights);
@@ -129,11 +166,14 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
     trivial.plan_ms = msSince(t0);
     return trivial;  // an empty path: nothing to drive
   }
-  const double ox = problem.start.x, oy = problem.start.y;
-  const Pose2 start{0.0, 0.0, normalizeAngle(problem.start.theta)};
+  const Point2 origin = lotOrigin(problem);
+  const double ox = origin.x, oy = origin.y;
+  const Pose2 start = shifted({problem.start.x, problem.start.y, normalizeAngle(problem.start.theta)}, -ox, -oy);
   const Pose2 goal = shifted({problem.goal.x, problem.goal.y, normalizeAngle(problem.goal.theta)}, -ox, -oy);
   PlanResult result;
-  const WorldSpec local_world = shifted(problem.world, -ox, -oy);
+  const WorldSpec static_world = shifted(problem.world, -ox, -oy);
+  WorldSpec local_world = static_world;
+  for (Obstacle& o : shifted(problem.lazy_obstacles, -ox, -oy)) local_world.obstacles.push_back(std::move(o));
   const std::vector<LaneStrip> local_lanes = shifted(problem.live_lanes, -ox, -oy);
   // One attempt with a given collision margin; returns whether a smaller
   // margin could change the answer.
@@ -141,7 +181,14 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
     result = PlanResult{};
     bool margin_blocked = false;
     const auto t_world = Clock::now();
-    const CollisionWorld world(local_world, problem.car, CollisionConfig{.margin_m = margin_m});
+    const CollisionConfig collision{.margin_m = margin_m};
+    const CollisionWorld world(local_world, problem.car, collision);
+    // The roadmaps' world: the static one, without the lazy obstacles.
+    std::optional<CollisionWorld> roadmap_world;
+    if (!problem.lazy_obstacles.empty()) roadmap_world.emplace(static_world, problem.car, collision);
+    const RoadmapWorldKey roadmap_key =
+        roadmaps ? roadmapWorldKey(static_world, problem.car, collision) : RoadmapWorldKey{};
+    const RoadmapSource source{roadmap_world ? *roadmap_world : world, roadmap_key, roadmaps};
     const CostWorld cost = costWorld(world, config.cprm.weights, local_lanes);
     result.collision_margin_m = margin_m;
     result.timings.push_back({"world", msSince(t_world)});
@@ -177,7 +224,7 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
       result.reason = o.str();
     } else if (ends_free) {
       const auto t_cprm = Clock::now();
-      std::vector<CprmOutcome> runs = runCprmPool(world, config, start, goal, cost, deadline);
+      std::vector<CprmOutcome> runs = runCprmPool(world, source, config, start, goal, cost, deadline);
       const double cprm_wall_ms = msSince(t_cprm);
       // Phase times summed over the k runs (CPU time; the runs overlap on the pool).
       for (const CprmOutcome& r : runs)

@@ -20,6 +20,11 @@ struct PlanProblem {
   /// from the SUMO network). The car may drive over them, at the cost's
   /// live-lane price (CostWeights::live_lane_per_m); none by default.
   std::vector<LaneStrip> live_lanes{};
+  /// Obstacles that are not part of the lot's roadmap (its key): vehicles
+  /// standing for now. The roadmap is built without them and the query
+  /// checks every motion against them too (lazy obstacles, DESIGN.md
+  /// "Roadmap reuse"), so a roadmap of the lot serves while they come and go.
+  std::vector<Obstacle> lazy_obstacles{};
 };
 
 }  // namespace hypark

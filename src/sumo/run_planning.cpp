@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "plan/maneuver_planner.h"
 #include "sumo/live_lanes.h"
@@ -104,10 +105,11 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
   // put: the others are watched (and checked) as traffic, and the static
   // checker holds only what cannot move.
   world_.static_ids.clear();
-  WorldSpec fixed = world_.planned;
-  std::erase_if(fixed.obstacles, [&](const Obstacle& o) {
+  auto standsForNow = [&](const Obstacle& o) {
     return (o.kind == ObstacleKind::Car && !sumo.isParked(o.id)) || o.id.rfind("sumo_gap ", 0) == 0;
-  });
+  };
+  WorldSpec fixed = world_.planned;
+  std::erase_if(fixed.obstacles, standsForNow);
   for (const Obstacle& o : fixed.obstacles)
     if (o.kind == ObstacleKind::Car) world_.static_ids.insert(o.id);
   world_.checker = std::make_unique<CollisionWorld>(fixed, car, CollisionConfig{.margin_m = 0.001});
@@ -125,14 +127,20 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
   world_.live_lanes = liveLanesNear(
       sumo, halfway, kLiveLaneReach_m + 0.5 * std::hypot(goal.rear_axle.x - from.x, goal.rear_axle.y - from.y),
       own_lanes_);
+  // The roadmap is the static world's; what stands for now (the moving
+  // vehicles stopped, the followers' gaps) is checked at query time only.
+  // The log keeps the whole world as the plan's (`problem`).
   const PlanProblem problem{.name = spec.name,
                             .car = car,
                             .start = from,
                             .goal = goal.rear_axle,
                             .world = world_.planned,
                             .live_lanes = world_.live_lanes};
-  const HybridConfig config =
-      hybridConfigFrom(spec.planner, spec.seed + static_cast<std::uint64_t>(outcome.replans), ego_->limits);
+  PlanProblem on_roadmap = problem;
+  on_roadmap.world = fixed;
+  std::copy_if(world_.planned.obstacles.begin(), world_.planned.obstacles.end(),
+               std::back_inserter(on_roadmap.lazy_obstacles), standsForNow);
+  const HybridConfig config = hybridConfigFrom(spec.planner, spec.seed, ego_->limits);
   if (std::holds_alternative<ParkInGoal>(spec.goal)) {
     const Footprint g = car.footprint(goal.rear_axle);
     for (const Obstacle& o : world_.planned.obstacles)
@@ -146,7 +154,7 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
         return std::nullopt;
       }
   }
-  const PlanResult result = planManeuver(problem, config, cancel_planning_);
+  const PlanResult result = planManeuver(on_roadmap, config, cancel_planning_, roadmaps_.get());
   observer_->onPlan(t, problem, config, result);
   outcome.plan_ms += result.plan_ms;
   if (!result.solved()) {

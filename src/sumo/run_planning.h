@@ -1,11 +1,13 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "plan/roadmap_library.h"
 #include "plan/trajectory.h"
 #include "scenario/run_observer.h"
 #include "scenario/run_outcome.h"
@@ -39,7 +41,10 @@ class RunPlanner {
   /// Plans from `start` (rear axle) moving at `speed_mps` (a moving ego first
   /// brakes straight ahead). Replaces world() whether or not a path is found.
   /// Adds the plan time to `outcome` and, for the first plan (no replans
-  /// yet), its duration; the seed is the scenario's plus the replans so far.
+  /// yet), its duration. Every plan of the run uses the scenario's seed, so
+  /// a replan reuses the roadmaps of the plans before it when the static
+  /// world (polygons, parked cars, bounds) is the same: the vehicles
+  /// standing for now are lazy obstacles, checked at query time.
   /// None, with outcome.reason set, when there is no maneuver (the goal
   /// space is occupied, the planner found no path).
   std::optional<ManeuverPlan> plan(const Pose2& start, double speed_mps, RunOutcome& outcome);
@@ -60,6 +65,9 @@ class RunPlanner {
   /// continuations across junctions: never live lanes.
   std::set<std::string> own_lanes_;
   RunWorld world_;
+  /// The roadmaps the run's plans built, by key (behind a pointer: the
+  /// library holds a mutex, and the planner is moved into place).
+  std::unique_ptr<RoadmapLibrary> roadmaps_ = std::make_unique<RoadmapLibrary>();
 };
 
 }  // namespace hypark

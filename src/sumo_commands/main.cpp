@@ -8,6 +8,7 @@
 #include "cli/inspect_command.h"
 #include "cli/plan_command.h"
 #include "cli/render_command.h"
+#include "cli/roadmap_command.h"
 #include "io/exit_codes.h"
 #include "sumo_commands/batch_command.h"
 #include "sumo_commands/replay_command.h"
@@ -21,12 +22,14 @@ int main(int argc, char** argv) {
   hypark::RunOptions run;
   hypark::ReplayOptions replay;
   hypark::RenderOptions render;
+  hypark::RoadmapBuildOptions roadmap;
   hypark::BatchCommandOptions batch;
   CLI::App* plan_cmd = hypark::addPlanCommand(*app, plan);
   CLI::App* inspect_cmd = hypark::addInspectCommand(*app, inspect);
   CLI::App* run_cmd = hypark::addRunCommand(*app, run);
   CLI::App* replay_cmd = hypark::addReplayCommand(*app, replay);
   CLI::App* render_cmd = hypark::addRenderCommand(*app, render);
+  CLI::App* roadmap_cmd = hypark::addRoadmapCommand(*app, roadmap);
   CLI::App* batch_cmd = hypark::addBatchCommand(*app, batch);
   CLI::App* merge_cmd = hypark::addMergeCommand(*app, batch);
   if (const auto status = hypark::parseHyparkCommandLine(*app, argc, argv)) return *status;
@@ -37,5 +40,6 @@ int main(int argc, char** argv) {
   if (batch_cmd->parsed()) return hypark::runBatchCommand(batch);
   if (merge_cmd->parsed()) return hypark::runMergeCommand(batch);
   if (inspect_cmd->parsed()) return hypark::runInspectCommand(inspect);
+  if (roadmap_cmd->parsed()) return hypark::runRoadmapBuildCommand(roadmap);
   return hypark::kExitBadInput;
 }

@@ -127,6 +127,9 @@ PathCheck checkPath(const Path& path, const PlanProblem& problem, double spacing
                   " do not meet: " + str(segs[i - 1].end()) + " vs " + str(segs[i].start));
   }
   const Bounds& bd = problem.world.bounds;
+  // The lazy obstacles (standing vehicles) are obstacles like the others.
+  std::vector<Obstacle> obstacles = problem.world.obstacles;
+  obstacles.insert(obstacles.end(), problem.lazy_obstacles.begin(), problem.lazy_obstacles.end());
   double s0 = 0;
   for (std::size_t i = 0; i < segs.size(); ++i) {
     const int n = std::max(1, static_cast<int>(std::ceil(segs[i].length_m / spacing_m)));
@@ -136,7 +139,7 @@ PathCheck checkPath(const Path& path, const PlanProblem& problem, double spacing
       for (const Point2& c : rect)
         if (c.x < bd.min_x || c.x > bd.max_x || c.y < bd.min_y || c.y > bd.max_y)
           return fail("footprint leaves the bounds at s = " + std::to_string(s0 + segs[i].length_m * j / n));
-      for (const Obstacle& ob : problem.world.obstacles) {
+      for (const Obstacle& ob : obstacles) {
         const bool hit = ob.kind == ObstacleKind::Wall ? wallOverlaps(rect, ob) : polygonsOverlap(rect, ob.points);
         if (hit)
           return fail("footprint at " + str(p) + " (s = " + std::to_string(s0 + segs[i].length_m * j / n) +
