@@ -8,7 +8,7 @@ HYPARK_PACKAGES=(cmake make g++ pkg-config sumo libeigen3-dev libfcl-dev libprot
                  python3-dev pybind11-dev python3-numpy python3-pandas  # the Python module (sumo ships traci)
                  librsvg2-bin  # rsvg-convert: hypark render --png
                  dpkg-dev      # dpkg-shlibdeps: the .deb's dependencies (cpack -G DEB)
-                 libssl-dev    # the SHA-256 of batch specs
+                 libssl-dev    # the SHA-256 of batch specs and roadmap keys
                  slurm-wlm)    # the test of tools/slurm_batch.sh runs a real one-node Slurm
 
 # Not needed by hypark itself: the peer tools/ompl_bench measures against

@@ -133,25 +133,36 @@ TEST(RoadmapReuse, AStandingBoxAcrossTheOnlyWayIsALazyObstacleNeverDrivenThrough
   RoadmapLibrary library;
   const PlanResult open = planManeuver(lot, c, nullptr, &library);
   test::expectValid(lot, open, "the lot without the box");
-  const std::size_t built = library.size();
-  // A car standing in the column between the blocks, where the plan drove.
-  const Obstacle box{
-      .kind = ObstacleKind::Car, .id = "standing", .points = {{-2, -2.5}, {0.6, -2.5}, {0.6, 2.5}, {-2, 2.5}}};
-  PlanProblem blocked = lot;
-  blocked.lazy_obstacles.push_back(box);
-  const test::PathCheck through = test::checkPath(open.path, blocked);
-  ASSERT_FALSE(through.ok) << "the box must stand in the open plan's way";
-  const PlanResult r = planManeuver(blocked, c, nullptr, &library);
-  EXPECT_EQ(library.size(), built) << "the roadmap is not rebuilt for a standing vehicle";
-  if (r.solved()) {
-    test::expectValid(blocked, r, "around the standing box");  // the checker sees the box too
-  } else {
-    EXPECT_TRUE(r.status == PlanStatus::NoPath || r.status == PlanStatus::BudgetExhausted) << toString(r.status);
+  const auto first = library.find(firstRoadmapKey(lot, c));
+  ASSERT_TRUE(first);
+  // A car standing in the 4 m column between the blocks, where the plan
+  // drove: across the whole way (a 1.4 m gap is left), or leaving a way past it.
+  const std::vector<std::pair<double, bool>> boxes{{0.6, false}, {-0.9, true}};
+  for (const auto& [right_x, passable] : boxes) {
+    const Obstacle box{.kind = ObstacleKind::Car,
+                       .id = "standing",
+                       .points = {{-2, -2.5}, {right_x, -2.5}, {right_x, 2.5}, {-2, 2.5}}};
+    PlanProblem blocked = lot;
+    blocked.lazy_obstacles.push_back(box);
+    const std::string label = "box to x = " + std::to_string(right_x);
+    const test::PathCheck through = test::checkPath(open.path, blocked);
+    ASSERT_FALSE(through.ok) << label << ": the box must stand in the open plan's way";
+    const PlanResult r = planManeuver(blocked, c, nullptr, &library);
+    // The lot's roadmap is queried as it is, not rebuilt around the box
+    // (when it holds no way past it, denser rounds are added, as always).
+    EXPECT_EQ(library.find(firstRoadmapKey(blocked, c)), first) << label;
+    EXPECT_EQ(firstRoadmapKey(blocked, c), firstRoadmapKey(lot, c)) << label << ": a lazy obstacle is not in the key";
+    if (passable) {
+      test::expectValid(blocked, r, label);  // around it: the checker sees the box too
+    } else {
+      EXPECT_FALSE(r.solved()) << label;
+      EXPECT_TRUE(r.status == PlanStatus::NoPath || r.status == PlanStatus::BudgetExhausted) << toString(r.status);
+    }
+    // The box in the static world gives the same answer: lazy or not, it is an obstacle.
+    PlanProblem fixed = lot;
+    fixed.world.obstacles.push_back(box);
+    EXPECT_EQ(planManeuver(fixed, c).solved(), r.solved()) << label;
   }
-  // The box in the static world gives the same answer: lazy or not, it is an obstacle.
-  PlanProblem fixed = lot;
-  fixed.world.obstacles.push_back(box);
-  EXPECT_EQ(planManeuver(fixed, c).solved(), r.solved());
 }
 
 }  // namespace

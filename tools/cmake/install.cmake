@@ -63,5 +63,5 @@ string(REGEX MATCH "[0-9]+\\.[0-9]+(\\.[0-9]+)?" hypark_sumo_version "${HYPARK_S
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "sumo (>= ${hypark_sumo_version})")
 # What the C++ package needs to be used (find_dependency in hyparkConfig.cmake),
 # and what `hypark render --png` runs.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libeigen3-dev, libfcl-dev, librsvg2-bin")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libeigen3-dev, libfcl-dev, libssl-dev, librsvg2-bin")
 include(CPack)
