@@ -157,6 +157,9 @@ void validateProblem(const PlanProblem& p, const std::string& source) {
     const Obstacle& o = p.world.obstacles[i];
     if (const std::string d = obstacleDefect(o); !d.empty()) throw fail(obstacleName(o, i) + ": " + d);
   }
+  for (std::size_t i = 0; i < p.lazy_obstacles.size(); ++i)
+    if (const std::string d = obstacleDefect(p.lazy_obstacles[i]); !d.empty())
+      throw fail("lazy_obstacles[" + std::to_string(i) + "]: " + d);
   for (std::size_t i = 0; i < p.live_lanes.size(); ++i) {
     try {
       validate(p.live_lanes[i]);

@@ -257,6 +257,7 @@ pb::PlanRequest toProto(const PlanProblem& p) {
   *m.mutable_goal() = toProto(p.goal);
   *m.mutable_world() = toProto(p.world);
   for (const LaneStrip& l : p.live_lanes) *m.add_live_lanes() = toProto(l);
+  for (const Obstacle& o : p.lazy_obstacles) *m.add_lazy_obstacles() = toProto(o);
   return m;
 }
 
@@ -268,6 +269,7 @@ PlanProblem fromProto(const pb::PlanRequest& m) {
   p.goal = fromProto(m.goal());
   p.world = fromProto(m.world());
   for (const pb::LaneStrip& l : m.live_lanes()) p.live_lanes.push_back(fromProto(l));
+  for (const pb::Obstacle& o : m.lazy_obstacles()) p.lazy_obstacles.push_back(fromProto(o));
   return p;
 }
 

@@ -129,17 +129,14 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
       own_lanes_);
   // The roadmap is the static world's; what stands for now (the moving
   // vehicles stopped, the followers' gaps) is checked at query time only.
-  // The log keeps the whole world as the plan's (`problem`).
-  const PlanProblem problem{.name = spec.name,
-                            .car = car,
-                            .start = from,
-                            .goal = goal.rear_axle,
-                            .world = world_.planned,
-                            .live_lanes = world_.live_lanes};
-  PlanProblem on_roadmap = problem;
-  on_roadmap.world = fixed;
+  PlanProblem problem{.name = spec.name,
+                      .car = car,
+                      .start = from,
+                      .goal = goal.rear_axle,
+                      .world = fixed,
+                      .live_lanes = world_.live_lanes};
   std::copy_if(world_.planned.obstacles.begin(), world_.planned.obstacles.end(),
-               std::back_inserter(on_roadmap.lazy_obstacles), standsForNow);
+               std::back_inserter(problem.lazy_obstacles), standsForNow);
   const HybridConfig config = hybridConfigFrom(spec.planner, spec.seed, ego_->limits);
   if (std::holds_alternative<ParkInGoal>(spec.goal)) {
     const Footprint g = car.footprint(goal.rear_axle);
@@ -154,7 +151,7 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
         return std::nullopt;
       }
   }
-  const PlanResult result = planManeuver(on_roadmap, config, cancel_planning_, roadmaps_.get());
+  const PlanResult result = planManeuver(problem, config, cancel_planning_, roadmaps_.get());
   observer_->onPlan(t, problem, config, result);
   outcome.plan_ms += result.plan_ms;
   if (!result.solved()) {

@@ -146,6 +146,7 @@ TEST(ProtoConvert, PlanProblemRoundTrips) {
   p.world = sampleWorld();
   p.live_lanes = {LaneStrip{"westbound_0", {{kFar, 1.6 + kThird}, {kNegZero, kTiny}}, 1.6 + kThird},
                   LaneStrip{":c_3_0", {{0.0, 0.0}, {1.0, 1.0}, {2.0, 1.5}}, 1.5}};
+  p.lazy_obstacles = {sampleWorld().obstacles[2]};  // a vehicle standing for now (hypark run)
   const PlanProblem back = fromProto(wire(toProto(p)));
   EXPECT_EQ(back.name, p.name);
   EXPECT_SAME(back.car.width_m, p.car.width_m);
@@ -154,6 +155,8 @@ TEST(ProtoConvert, PlanProblemRoundTrips) {
   expectSame(back.world, p.world);
   EXPECT_EQ(back.live_lanes, p.live_lanes);  // exact: doubles are copied bit for bit
   EXPECT_SAME(back.live_lanes[0].centreline[1].x, kNegZero);
+  ASSERT_EQ(back.lazy_obstacles.size(), 1u);
+  expectSame(back.lazy_obstacles[0], p.lazy_obstacles[0]);
 }
 
 TEST(ProtoConvert, AbsentVehicleIsTheTpcapCar) {
