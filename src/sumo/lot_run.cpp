@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/sample_quantile.h"
+#include "plan/roadmap_library.h"
 #include "sumo/ego_car.h"
 #include "sumo/ego_commands.h"
 #include "sumo/goal_resolution.h"
@@ -31,8 +32,6 @@ constexpr double kRetryPlan_s = 2.0;
 /// Out of the lot: the exit point lies this far along the lane past the lot
 /// (or on the next edge of the route when the lane ends sooner).
 constexpr double kExitAhead_m = 10.0;
-/// Seeds of different cars lie this far apart (replans add one each).
-constexpr std::uint64_t kSeedStride = 1000;
 
 /// A parked car is watched standing this long, then taken out of SUMO until it leaves.
 constexpr double kParkedSettle_s = 1.0;
@@ -190,7 +189,6 @@ class LotRun {
     car->spec = spec_;
     car->spec.ego = id;
     car->spec.managed_parking_areas.clear();
-    car->spec.seed = spec_.seed + kSeedStride * static_cast<std::uint64_t>(car->order);
     cars_.push_back(std::move(car));
     return *cars_.back();
   }
@@ -279,6 +277,8 @@ class LotRun {
                           ego.goal.rear_axle, ego.goal.front, ego.goal.description});
     car.planner =
         std::make_unique<RunPlanner>(sumo_, car.spec, inputs_.areas, car.ego, observer_, stop_.cancel_planning);
+    car.planner->setHiddenCars(&hidden_cars_);
+    car.planner->shareRoadmaps(&roadmaps_);
     const std::optional<ManeuverPlan> plan = car.planner->plan(ego.start, ego.speed_mps, car.outcome);
     if (!plan) {
       planFailed(car);
@@ -321,7 +321,6 @@ class LotRun {
         car.kind = "park_out";
         car.stage = Stage::ParkingOut;
         car.spec.goal = exitGoal(car.id, sumoFromRearAxle(car.ego.goal.rear_axle, car.ego.car), car.route);
-        car.spec.seed += 1;
         start(car, false);
         if (car.stage == Stage::WaitingToLeave) {
           car.standing_at = car.ego.goal.rear_axle;
@@ -584,6 +583,7 @@ class LotRun {
   std::optional<LaneStrips> lot_strips_;
   std::set<std::string> lane_overlaps_;  // "A B" pairs of hypark cars SUMO reported
   std::vector<Obstacle> hidden_cars_;  // parked cars taken out of SUMO while they stand
+  RoadmapLibrary roadmaps_;            // the lot's, built once for every car's plans
   LotOutcome out_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "plan/maneuver_planner.h"
 #include "sumo/live_lanes.h"
@@ -105,14 +106,19 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
   // put: the others are watched (and checked) as traffic, and the static
   // checker holds only what cannot move.
   world_.static_ids.clear();
-  WorldSpec fixed = world_.planned;
   auto hidden = [&](const Obstacle& o) {
     return hidden_cars_ && std::any_of(hidden_cars_->begin(), hidden_cars_->end(),
                                        [&](const Obstacle& h) { return h.id == o.id; });
   };
-  std::erase_if(fixed.obstacles, [&](const Obstacle& o) {
+  auto standsForNow = [&](const Obstacle& o) {
     return (o.kind == ObstacleKind::Car && !hidden(o) && !sumo.isParked(o.id)) || o.id.rfind("sumo_gap ", 0) == 0;
-  });
+  };
+  WorldSpec fixed = world_.planned;
+  std::erase_if(fixed.obstacles, standsForNow);
+  // A hidden car stays put while it stands (the static checker has it) but
+  // leaves again: the lot's roadmap is built without it.
+  WorldSpec lot = fixed;
+  std::erase_if(lot.obstacles, hidden);
   for (const Obstacle& o : fixed.obstacles)
     if (o.kind == ObstacleKind::Car) world_.static_ids.insert(o.id);
   world_.checker = std::make_unique<CollisionWorld>(fixed, car, CollisionConfig{.margin_m = 0.001});
@@ -130,14 +136,17 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
   world_.live_lanes = liveLanesNear(
       sumo, halfway, kLiveLaneReach_m + 0.5 * std::hypot(goal.rear_axle.x - from.x, goal.rear_axle.y - from.y),
       own_lanes_);
-  const PlanProblem problem{.name = spec.name,
-                            .car = car,
-                            .start = from,
-                            .goal = goal.rear_axle,
-                            .world = world_.planned,
-                            .live_lanes = world_.live_lanes};
-  const HybridConfig config =
-      hybridConfigFrom(spec.planner, spec.seed + static_cast<std::uint64_t>(outcome.replans), ego_->limits);
+  // The roadmap is the static world's; what stands for now (the moving
+  // vehicles stopped, the followers' gaps) is checked at query time only.
+  PlanProblem problem{.name = spec.name,
+                      .car = car,
+                      .start = from,
+                      .goal = goal.rear_axle,
+                      .world = lot,
+                      .live_lanes = world_.live_lanes};
+  std::copy_if(world_.planned.obstacles.begin(), world_.planned.obstacles.end(),
+               std::back_inserter(problem.lazy_obstacles), [&](const Obstacle& o) { return standsForNow(o) || hidden(o); });
+  const HybridConfig config = hybridConfigFrom(spec.planner, spec.seed, ego_->limits);
   if (std::holds_alternative<ParkInGoal>(spec.goal)) {
     const Footprint g = car.footprint(goal.rear_axle);
     for (const Obstacle& o : world_.planned.obstacles)
@@ -151,7 +160,8 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
         return std::nullopt;
       }
   }
-  const PlanResult result = planManeuver(problem, config, cancel_planning_);
+  const PlanResult result = planManeuver(problem, config, cancel_planning_,
+                                          shared_roadmaps_ ? shared_roadmaps_ : roadmaps_.get());
   observer_->onPlan(t, problem, config, result);
   outcome.plan_ms += result.plan_ms;
   if (!result.solved()) {
