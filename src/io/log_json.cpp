@@ -2,7 +2,9 @@
 
 #include <google/protobuf/util/json_util.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 #include "core/number_format.h"
@@ -57,7 +59,55 @@ constexpr int kMaxEventsListed = 20;
 
 }  // namespace
 
+namespace {
+
+/// A whole-lot log: after the usual counts, one line per car (in the order
+/// it first appears) with each of its maneuvers' outcome, in order.
+std::string lotSummary(const LogReadResult& log) {
+  std::vector<std::string> order;
+  std::map<std::string, std::string> lines;
+  std::map<std::string, int> steps;
+  for (const pb::LogRecord& r : log.records) {
+    if (!r.has_vehicle()) continue;
+    const std::string& v = r.vehicle();
+    if (!lines.count(v)) order.push_back(v);
+    std::string& line = lines[v];
+    if (r.has_take_over())
+      line += std::string(line.empty() ? "" : "; ") + "taken over at t " + fixedNumber(r.take_over().t_s(), 2) +
+              " s for " + orDash(r.take_over().goal_description());
+    if (r.has_step()) ++steps[v];
+    if (r.has_outcome()) {
+      const pb::Outcome& o = r.outcome();
+      line += ": " + orDash(o.status()) + " (" + o.goal_kind() + ", " + fixedNumber(o.maneuver_s(), 2) + " s, " +
+              fixedNumber(o.length_m(), 2) + " m, " + std::to_string(o.cusps()) + " cusps" +
+              (o.reason().empty() ? "" : ", " + o.reason()) + ")";
+    }
+  }
+  std::string out = "cars: " + std::to_string(order.size()) + "\n";
+  for (const std::string& v : order) out += "  " + v + " (" + std::to_string(steps[v]) + " steps): " + lines[v] + "\n";
+  return out;
+}
+
+}  // namespace
+
 std::string summarizeLog(const LogReadResult& log) {
+  if (std::any_of(log.records.begin(), log.records.end(), [](const pb::LogRecord& r) { return r.has_vehicle(); })) {
+    std::string out;
+    for (const pb::LogRecord& r : log.records)
+      if (r.has_header()) {
+        const pb::Header& h = r.header();
+        out += "header: format " + std::to_string(h.format_version()) + ", hypark " + orDash(h.hypark_version()) +
+               ", sumo " + orDash(h.sumo_version()) + ", created " + orDash(h.created_utc()) + "\n";
+        out += "  command line: " + orDash(joined(h.command_line())) + "\n";
+        if (h.has_scenario())
+          out +=
+              "  scenario: " + orDash(h.scenario().name()) + ", seed " + std::to_string(h.seed()) + " (a whole lot)\n";
+      }
+    out += "records: " + std::to_string(log.records.size()) + "\n";
+    out += lotSummary(log);
+    if (log.truncated_tail) out += "warning: " + log.warning + "\n";
+    return out;
+  }
   std::string out;
   // The header lines come first, the per-record lines after the counts, in file order.
   std::string details;

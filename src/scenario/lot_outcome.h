@@ -30,7 +30,7 @@ struct LotOutcome {
   int max_queue{0};             ///< most vehicles standing on a lane at once (not parked, not driven by hypark)
   double through_delay_s{0.0};  ///< time lost by vehicles with no stop in the lot (SUMO's timeLoss)
   int collisions_hypark{0};     ///< over every maneuver (a collision between two hypark cars counts for both)
-  int collisions_sumo{0};  ///< SUMO's reports with a SUMO driver in them
+  int collisions_sumo{0};       ///< SUMO's reports with a SUMO driver in them
   /// SUMO's reports between two hypark cars: its lane model puts both on one
   /// lane interval however far apart across the aisle they are; hypark's
   /// exact check (collisions_hypark) decides whether they touched.

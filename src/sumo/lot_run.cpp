@@ -19,6 +19,7 @@
 #include "sumo/sumo_pose.h"
 #include "sumo/take_over.h"
 #include "sumo/traffic_view.h"
+#include "sumo/wait_rings.h"
 #include "sumo/world_extraction.h"
 
 namespace hypark {
@@ -210,8 +211,7 @@ class LotRun {
     car.spec.goal = ParkInGoal{a.id, lot};
     // It stands for its stop's duration (or until its end) once parked.
     const double now = sumo_.time_s();
-    car.stay_s =
-        stop.duration_s >= 0 ? stop.duration_s : (stop.until_s >= 0 ? std::max(0.0, stop.until_s - now) : 0.0);
+    car.stay_s = stop.duration_s >= 0 ? stop.duration_s : (stop.until_s >= 0 ? std::max(0.0, stop.until_s - now) : 0.0);
     car.spec.execution.settle_s = std::min(car.stay_s, kParkedSettle_s);
     car.vtype = sumo_.vehicleTypeID(id);
     sumo_.removeNextStop(id);  // hypark parks it: SUMO must not stop it on the lane
@@ -438,37 +438,32 @@ class LotRun {
     }
   }
 
-  /// Two cars held by each other (or a longer ring): the latest arrival of
-  /// the ring plans again, and the one it waits for sees it standing.
+  /// Cars held by each other in a ring for kDeadlockWait_s: the latest
+  /// arrival of the ring plans again (with the others standing as obstacles).
   void breakDeadlocks() {
-    std::map<std::string, LotCar*> by_id;
+    std::map<std::string, std::string> held_by;
+    std::map<std::string, LotCar*> driving;
     for (auto& car : cars_)
-      if (car->executor && (car->stage == Stage::ParkingIn || car->stage == Stage::ParkingOut))
-        by_id[car->id] = car.get();
-    for (auto& [id, car] : by_id) {
-      // Follow who holds whom from this car; a ring back to it is a deadlock.
-      std::vector<LotCar*> ring{car};
-      for (LotCar* next = car;;) {
-        const auto held = by_id.find(next->executor->heldBy());
-        if (held == by_id.end()) {
-          ring.clear();
-          break;
-        }
-        next = held->second;
-        if (next == car) break;
-        if (std::find(ring.begin(), ring.end(), next) != ring.end() || ring.size() > by_id.size()) {
-          ring.clear();
-          break;
-        }
-        ring.push_back(next);
+      if (car->executor && (car->stage == Stage::ParkingIn || car->stage == Stage::ParkingOut)) {
+        held_by[car->id] = car->executor->heldBy();
+        driving[car->id] = car.get();
       }
-      car->mutual_wait_s = ring.empty() ? 0.0 : car->mutual_wait_s + dt_;
-      if (ring.empty() || car->mutual_wait_s < kDeadlockWait_s) continue;
-      LotCar* latest = *std::max_element(ring.begin(), ring.end(),
-                                         [](const LotCar* a, const LotCar* b) { return a->order < b->order; });
-      if (latest != car) continue;
+    const std::map<std::string, std::set<std::string>> rings = waitRings(held_by);
+    for (auto& [id, car] : driving) car->mutual_wait_s = rings.count(id) ? car->mutual_wait_s + dt_ : 0.0;
+    std::set<std::string> broken;
+    for (const auto& [id, ring] : rings) {
+      if (broken.count(id)) continue;
+      LotCar* latest = nullptr;
+      double waited = 0.0;
+      for (const std::string& m : ring) {
+        LotCar* c = driving.at(m);
+        waited = std::max(waited, c->mutual_wait_s);
+        if (!latest || c->order > latest->order) latest = c;
+      }
+      broken.insert(ring.begin(), ring.end());
+      if (waited < kDeadlockWait_s) continue;
       ++out_.deadlocks;
-      for (LotCar* other : ring) other->mutual_wait_s = 0.0;
+      for (const std::string& m : ring) driving.at(m)->mutual_wait_s = 0.0;
       latest->executor->requestReplan();
     }
   }
@@ -582,8 +577,8 @@ class LotRun {
   std::map<std::string, double> through_loss_;
   std::optional<LaneStrips> lot_strips_;
   std::set<std::string> lane_overlaps_;  // "A B" pairs of hypark cars SUMO reported
-  std::vector<Obstacle> hidden_cars_;  // parked cars taken out of SUMO while they stand
-  RoadmapLibrary roadmaps_;            // the lot's, built once for every car's plans
+  std::vector<Obstacle> hidden_cars_;    // parked cars taken out of SUMO while they stand
+  RoadmapLibrary roadmaps_;              // the lot's, built once for every car's plans
   LotOutcome out_;
 };
 

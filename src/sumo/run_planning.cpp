@@ -107,18 +107,18 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
   // checker holds only what cannot move.
   world_.static_ids.clear();
   auto hidden = [&](const Obstacle& o) {
-    return hidden_cars_ && std::any_of(hidden_cars_->begin(), hidden_cars_->end(),
-                                       [&](const Obstacle& h) { return h.id == o.id; });
+    return hidden_cars_ &&
+           std::any_of(hidden_cars_->begin(), hidden_cars_->end(), [&](const Obstacle& h) { return h.id == o.id; });
   };
   auto standsForNow = [&](const Obstacle& o) {
     return (o.kind == ObstacleKind::Car && !hidden(o) && !sumo.isParked(o.id)) || o.id.rfind("sumo_gap ", 0) == 0;
   };
   WorldSpec fixed = world_.planned;
   std::erase_if(fixed.obstacles, standsForNow);
-  // A hidden car stays put while it stands (the static checker has it) but
-  // leaves again: the lot's roadmap is built without it.
-  WorldSpec lot = fixed;
-  std::erase_if(lot.obstacles, hidden);
+  // A hidden car stands put for minutes, among others: in the roadmap's
+  // world (as a lazy obstacle every path through the full lot would be
+  // checked and thrown away edge by edge).
+  const WorldSpec& lot = fixed;
   for (const Obstacle& o : fixed.obstacles)
     if (o.kind == ObstacleKind::Car) world_.static_ids.insert(o.id);
   world_.checker = std::make_unique<CollisionWorld>(fixed, car, CollisionConfig{.margin_m = 0.001});
@@ -145,7 +145,7 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
                       .world = lot,
                       .live_lanes = world_.live_lanes};
   std::copy_if(world_.planned.obstacles.begin(), world_.planned.obstacles.end(),
-               std::back_inserter(problem.lazy_obstacles), [&](const Obstacle& o) { return standsForNow(o) || hidden(o); });
+               std::back_inserter(problem.lazy_obstacles), standsForNow);
   const HybridConfig config = hybridConfigFrom(spec.planner, spec.seed, ego_->limits);
   if (std::holds_alternative<ParkInGoal>(spec.goal)) {
     const Footprint g = car.footprint(goal.rear_axle);
@@ -160,8 +160,8 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
         return std::nullopt;
       }
   }
-  const PlanResult result = planManeuver(problem, config, cancel_planning_,
-                                          shared_roadmaps_ ? shared_roadmaps_ : roadmaps_.get());
+  const PlanResult result =
+      planManeuver(problem, config, cancel_planning_, shared_roadmaps_ ? shared_roadmaps_ : roadmaps_.get());
   observer_->onPlan(t, problem, config, result);
   outcome.plan_ms += result.plan_ms;
   if (!result.solved()) {
