@@ -256,7 +256,9 @@ PlanResult planManeuver(const PlanProblem& problem, const HybridConfig& config, 
           return m;
         };
         result.cost = runs.front().cost;
-        if (config.k > 1) {
+        // Cancelled (Ctrl-C): no hybrid graph, whose building over k inputs
+        // takes seconds before it looks at the clock; the best input it is.
+        if (config.k > 1 && !deadline.cancelled()) {
           // Hybridize, then again with the hybrid among the inputs: its states
           // open crossovers the first graph did not have. Stop when a round
           // no longer lowers the cost.

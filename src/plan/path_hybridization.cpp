@@ -14,6 +14,9 @@ namespace hypark {
 
 namespace {
 
+/// The hybrid graph's searches look for a cancel this often (queue pops).
+constexpr long kCancelCheckPops = 4096;
+
 struct HState {
   Pose2 pose;
   int path{-1};     // input path it lies on (-1 for the shared start and goal)
@@ -60,7 +63,8 @@ class HGraph {
   /// heuristic it is exact at first and stays a consistent lower bound while
   /// edges only become invalid or dearer, as the lazy checks make them, so
   /// each search runs almost straight along its route.
-  std::vector<double> costToGo(int goal, const CostWeights& w) const {
+  /// A cancel (Ctrl-C) cuts it short: a big graph takes seconds.
+  std::vector<double> costToGo(int goal, const CostWeights& w, const Deadline& deadline) const {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     std::vector<double> h(edges_.size(), kInf);
     auto ends = [&](const HEdge& ed) { return ed.to == goal ? endCost(ed.motion.segments().back().gear, w) : 0.0; };
@@ -71,7 +75,8 @@ class HGraph {
       h[static_cast<std::size_t>(f)] = 0.0;
       open.emplace(0.0, f);
     }
-    while (!open.empty()) {
+    for (long pops = 0; !open.empty(); ++pops) {
+      if (pops % kCancelCheckPops == 0 && deadline.cancelled()) break;
       const auto [d, f] = open.top();
       open.pop();
       if (d > h[static_cast<std::size_t>(f)]) continue;
@@ -96,7 +101,7 @@ class HGraph {
   /// `cost_to_go` (costToGo() of this graph or of one with fewer or cheaper
   /// edges); nullopt when unreachable.
   std::optional<std::vector<int>> cheapestRoute(int start, int goal, const CostWeights& w,
-                                                const std::vector<double>& cost_to_go) const {
+                                                const std::vector<double>& cost_to_go, const Deadline& deadline) const {
     const std::size_t n = edges_.size();
     constexpr double kInf = std::numeric_limits<double>::infinity();
     std::vector<double> dist(n, kInf);
@@ -115,7 +120,8 @@ class HGraph {
       open.emplace(c + h(e), e);
     }
     int reached = -1;
-    while (!open.empty()) {
+    for (long pops = 0; !open.empty(); ++pops) {
+      if (pops % kCancelCheckPops == 0 && deadline.cancelled()) return std::nullopt;
       const int e = open.top().second;
       open.pop();
       if (closed[static_cast<std::size_t>(e)]) continue;
@@ -221,6 +227,7 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
   // (its own path too, where the path wanders: far along it, near in space).
   const double r2 = config.crossover_radius_m * config.crossover_radius_m;
   for (int a = 0; a < g.stateCount(); ++a) {
+    if (deadline.cancelled()) return out;  // Ctrl-C: the graph of k inputs takes seconds; the best input stands
     const HState& sa = g.state(a);
     if (a == goal) continue;
     // The candidate targets: each path's states, and (as a path of its own)
@@ -277,14 +284,14 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
   // The heuristic, once: the graph gains no edges below, checks only drop
   // edges or raise their costs.
   const auto t_heuristic = Clock::now();
-  const std::vector<double> cost_to_go = g.costToGo(goal, w);
+  const std::vector<double> cost_to_go = g.costToGo(goal, w, deadline);
   out.search_ms += msSince(t_heuristic);
   // Bounded in work (lazy iterations), the deadline only a safety stop; the
   // best input stands when either ends the search.
   while (!deadline.passed() && out.lazy_iterations < config.cprm.max_lazy_iterations) {
     const auto t_search = Clock::now();
     ++out.lazy_iterations;
-    route = g.cheapestRoute(start, goal, w, cost_to_go);
+    route = g.cheapestRoute(start, goal, w, cost_to_go, deadline);
     out.search_ms += msSince(t_search);
     if (!route) break;  // cannot happen while the inputs are in the graph
     const auto t_check = Clock::now();
