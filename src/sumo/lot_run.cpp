@@ -74,11 +74,7 @@ int firstFreeLot(const SumoBridge& sumo, const ParkingAreaXml& area, const CarMo
   for (int i = 0; i < area.lotCount(); ++i) {
     if (taken.count(i)) continue;
     const Footprint lot = car.footprint(rearAxleFromSumo(parkedFrontPose(area, i, lane), car));
-    const bool covered = std::any_of(now.obstacles.begin(), now.obstacles.end(), [&](const Obstacle& ob) {
-      return ob.kind == ObstacleKind::Car && ob.points.size() == 4 &&
-             footprintsOverlap(lot, {ob.points[0], ob.points[1], ob.points[2], ob.points[3]});
-    });
-    if (!covered) return i;
+    if (!carCovering(now.obstacles, lot)) return i;
   }
   return -1;
 }
@@ -215,7 +211,7 @@ class LotRun {
     car.spec.execution.settle_s = std::min(car.stay_s, kParkedSettle_s);
     car.vtype = sumo_.vehicleTypeID(id);
     sumo_.removeNextStop(id);  // hypark parks it: SUMO must not stop it on the lane
-    start(car, false);
+    start(car);
   }
 
   void takeOverParked(const std::string& id, const SumoStop& stop) {
@@ -223,14 +219,13 @@ class LotRun {
     car.vtype = sumo_.vehicleTypeID(id);
     car.kind = "park_out";
     car.stage = Stage::ParkingOut;
-    car.spec.goal = exitGoal(id, sumo_.pose(id), sumo_.route(id));
-    start(car, true);
+    car.spec.goal = exitGoal(sumo_.pose(id), sumo_.route(id));
+    start(car);
   }
 
   /// Out of the lot onto the lane it parked from, past its lot; the next
   /// edge of its route when the lane ends sooner.
-  ExitToLane exitGoal(const std::string& id, const SumoPose& parked_front,
-                      const std::vector<std::string>& route) const {
+  ExitToLane exitGoal(const SumoPose& parked_front, const std::vector<std::string>& route) const {
     const SumoRoadPosition at = sumo_.convertRoad({parked_front.x, parked_front.y});
     const std::string lane = at.edge_id + "_0";
     const double length = sumo_.laneLength(lane);
@@ -240,13 +235,11 @@ class LotRun {
       const std::string next = *(here + 1) + "_0";
       return {next, std::min(kExitAhead_m, std::max(0.0, sumo_.laneLength(next) - 1.0))};
     }
-    (void)id;
     return {lane, std::max(0.0, length - 1.0)};
   }
 
   /// Takes the car over for its maneuver, plans it and starts driving it.
-  /// `sumo_parked`: it stands in SUMO's own parking (taken over as it ends).
-  void start(LotCar& car, bool sumo_parked) {
+  void start(LotCar& car) {
     observer_.onVehicle(car.id);
     car.outcome = RunOutcome{};
     car.outcome.goal_kind = goalKind(car.spec.goal);
@@ -271,7 +264,6 @@ class LotRun {
     }
     if (car.route.empty()) car.route = car.ego.route;
     car.ego.route = car.route;
-    (void)sumo_parked;
     TakenOverEgo& ego = car.ego;
     observer_.onTakeOver({car.outcome.take_over_s, ego.car, ego.start, ego.start_sumo, ego.speed_mps, ego.was_parked,
                           ego.goal.rear_axle, ego.goal.front, ego.goal.description});
@@ -284,6 +276,11 @@ class LotRun {
       planFailed(car);
       return;
     }
+    drive(car, *plan);
+  }
+
+  /// Starts driving `plan`, replanning with the car's planner when blocked.
+  void drive(LotCar& car, const ManeuverPlan& plan) {
     LotCar* c = &car;
     car.executor = std::make_unique<ManeuverExecutor>(stepper_, car.spec, car.ego, car.planner->world(), observer_,
                                                       car.outcome, [this, c](const Pose2& from) {
@@ -291,7 +288,7 @@ class LotRun {
                                                         return c->planner->plan(from, 0.0, c->outcome);
                                                       });
     car.executor->setOtherEgos(&timelines_);
-    car.executor->start(*plan);
+    car.executor->start(plan);
   }
 
   /// No plan: a car coming in is left to SUMO (it drives on); one leaving
@@ -320,8 +317,8 @@ class LotRun {
         std::erase_if(hidden_cars_, [&](const Obstacle& o) { return o.id == car.id; });
         car.kind = "park_out";
         car.stage = Stage::ParkingOut;
-        car.spec.goal = exitGoal(car.id, sumoFromRearAxle(car.ego.goal.rear_axle, car.ego.car), car.route);
-        start(car, false);
+        car.spec.goal = exitGoal(sumoFromRearAxle(car.ego.goal.rear_axle, car.ego.car), car.route);
+        start(car);
         if (car.stage == Stage::WaitingToLeave) {
           car.standing_at = car.ego.goal.rear_axle;
           waitToLeave(car);
@@ -336,17 +333,9 @@ class LotRun {
         publish(car);
         continue;
       }
-      try {
-        if (std::optional<RunEnd> e = car.executor->beforeStep()) {
-          end(car, *e);
-          // A car that could not plan its way out stands where it is, commanded.
-          if (car.stage == Stage::WaitingToLeave) waitToLeave(car);
-        }
-      } catch (const SumoError& e) {
-        end(car, {RunStatus::Error, e.what()});
-      } catch (const SumoCallError& e) {
-        end(car, {RunStatus::Error, std::string("SUMO: ") + e.what()});
-      }
+      endOnSumoFailure(car, [&] {
+        if (std::optional<RunEnd> e = car.executor->beforeStep()) end(car, *e);
+      });
       publish(car);
     }
   }
@@ -390,20 +379,26 @@ class LotRun {
     car.stage = Stage::Reappearing;
   }
 
+  /// Runs `f` for one car: SUMO losing or refusing it ends its maneuver
+  /// (status error), not the run.
+  template <typename F>
+  void endOnSumoFailure(LotCar& car, F&& f) {
+    try {
+      f();
+    } catch (const SumoError& e) {
+      end(car, {RunStatus::Error, e.what()});
+    } catch (const SumoCallError& e) {
+      end(car, {RunStatus::Error, std::string("SUMO: ") + e.what()});
+    }
+  }
+
   /// Held in its space, it tries to plan its way out every kRetryPlan_s.
   void waitToLeave(LotCar& car) {
     if (sumo_.time_s() + 1e-9 >= car.retry_at_s) {
       car.retry_at_s = sumo_.time_s() + kRetryPlan_s;
       const std::optional<ManeuverPlan> plan = car.planner->plan(car.standing_at, 0.0, car.outcome);
       if (plan) {
-        LotCar* c = &car;
-        car.executor = std::make_unique<ManeuverExecutor>(stepper_, car.spec, car.ego, car.planner->world(), observer_,
-                                                          car.outcome, [this, c](const Pose2& from) {
-                                                            observer_.onVehicle(c->id);
-                                                            return c->planner->plan(from, 0.0, c->outcome);
-                                                          });
-        car.executor->setOtherEgos(&timelines_);
-        car.executor->start(*plan);
+        drive(car, *plan);
         car.stage = Stage::ParkingOut;
         if (std::optional<RunEnd> e = car.executor->beforeStep()) end(car, *e);
         return;
@@ -422,13 +417,9 @@ class LotRun {
       LotCar& car = *owned;
       if (car.stage != Stage::ParkingIn && car.stage != Stage::ParkingOut) continue;
       observer_.onVehicle(car.id);
-      try {
+      endOnSumoFailure(car, [&] {
         if (std::optional<RunEnd> e = car.executor->afterStep()) end(car, *e);
-      } catch (const SumoError& e) {
-        end(car, {RunStatus::Error, e.what()});
-      } catch (const SumoCallError& e) {
-        end(car, {RunStatus::Error, std::string("SUMO: ") + e.what()});
-      }
+      });
       if (car.executor && !car.executor->heldBy().empty()) {
         car.held_run_s += dt_;
         out_.longest_hold_s = std::max(out_.longest_hold_s, car.held_run_s);

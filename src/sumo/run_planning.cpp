@@ -148,17 +148,14 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
                std::back_inserter(problem.lazy_obstacles), standsForNow);
   const HybridConfig config = hybridConfigFrom(spec.planner, spec.seed, ego_->limits);
   if (std::holds_alternative<ParkInGoal>(spec.goal)) {
-    const Footprint g = car.footprint(goal.rear_axle);
-    for (const Obstacle& o : world_.planned.obstacles)
-      if (o.kind == ObstacleKind::Car && o.points.size() == 4 &&
-          footprintsOverlap(g, {o.points[0], o.points[1], o.points[2], o.points[3]})) {
-        PlanResult occupied;
-        occupied.status = PlanStatus::GoalInCollision;
-        occupied.reason = "the goal space " + goal.description + " is occupied by \"" + o.id + "\"";
-        observer_->onPlan(t, problem, config, occupied);
-        outcome.reason = occupied.reason;
-        return std::nullopt;
-      }
+    if (const Obstacle* o = carCovering(world_.planned.obstacles, car.footprint(goal.rear_axle))) {
+      PlanResult occupied;
+      occupied.status = PlanStatus::GoalInCollision;
+      occupied.reason = "the goal space " + goal.description + " is occupied by \"" + o->id + "\"";
+      observer_->onPlan(t, problem, config, occupied);
+      outcome.reason = occupied.reason;
+      return std::nullopt;
+    }
   }
   const PlanResult result =
       planManeuver(problem, config, cancel_planning_, shared_roadmaps_ ? shared_roadmaps_ : roadmaps_.get());

@@ -60,6 +60,14 @@ std::optional<std::string> waitForParkedCars(RunStepper& stepper, const Scenario
   }
 }
 
+const Obstacle* carCovering(const std::vector<Obstacle>& obstacles, const Footprint& lot) {
+  const auto taken = std::find_if(obstacles.begin(), obstacles.end(), [&](const Obstacle& ob) {
+    return ob.kind == ObstacleKind::Car && ob.points.size() == 4 &&
+           footprintsOverlap(lot, {ob.points[0], ob.points[1], ob.points[2], ob.points[3]});
+  });
+  return taken == obstacles.end() ? nullptr : &*taken;
+}
+
 ScenarioGoal chooseGoal(const SumoBridge& sumo, const ScenarioSpec& spec, const std::vector<ParkingAreaXml>& areas,
                         const CarModel& car) {
   const auto* g = std::get_if<ParkInGoal>(&spec.goal);
@@ -74,11 +82,8 @@ ScenarioGoal chooseGoal(const SumoBridge& sumo, const ScenarioSpec& spec, const 
   std::string occupants;
   for (int i = 0; i < area.lotCount(); ++i) {
     const Footprint lot = car.footprint(rearAxleFromSumo(parkedFrontPose(area, i, lane), car));
-    const auto taken = std::find_if(now.obstacles.begin(), now.obstacles.end(), [&](const Obstacle& ob) {
-      return ob.kind == ObstacleKind::Car && ob.points.size() == 4 &&
-             footprintsOverlap(lot, {ob.points[0], ob.points[1], ob.points[2], ob.points[3]});
-    });
-    if (taken == now.obstacles.end()) return ParkInGoal{g->parking_area, i};
+    const Obstacle* taken = carCovering(now.obstacles, lot);
+    if (!taken) return ParkInGoal{g->parking_area, i};
     occupants += (occupants.empty() ? "" : ", ") + std::to_string(i) + " by \"" + taken->id + "\"";
   }
   throw GoalOccupied{"parking area \"" + g->parking_area + "\" has no free lot: " +

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/obstacle.h"
 #include "core/car_model.h"
 #include "plan/trajectory.h"
 #include "scenario/scenario_spec.h"
@@ -42,6 +43,10 @@ std::optional<std::string> waitForTakeOver(RunStepper& stepper, const ScenarioSp
 /// go on (they did not within the wait; SUMO removed the ego meanwhile).
 std::optional<std::string> waitForParkedCars(RunStepper& stepper, const ScenarioSpec& spec,
                                              const std::vector<RouteVehicle>& vehicles);
+
+/// The standing car (a four-corner Car obstacle) that covers `lot`, null
+/// for none: whether a lot is free, for choosing one and for planning into it.
+const Obstacle* carCovering(const std::vector<Obstacle>& obstacles, const Footprint& lot);
 
 /// The goal cannot be had: every lot of the park-in area is occupied. Like
 /// an occupied `AREA:INDEX`, the run's outcome is no_plan (exit 2), not bad input.

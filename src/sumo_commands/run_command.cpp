@@ -242,13 +242,13 @@ class RunRecorder : public RunObserver {
   std::string error_;
 };
 
-/// Whole-lot mode: the run and its lot outcome; the exit status is 0 when
-/// every maneuver succeeded, 2 when one did not.
-int runLotCommand(const RunOptions& o, const ScenarioSpec& spec, RunRecorder& recorder, std::optional<LogWriter>& log) {
-  LotOutcome lot;
-  const StopSignals stop_signals;
+/// Runs `run` (a scenario in SUMO): what it refuses before the simulation
+/// runs (a file, id or setting) is one line on stderr and kExitBadInput;
+/// none when it ran.
+template <typename Run>
+std::optional<int> refusedInput(const ScenarioSpec& spec, Run&& run) {
   try {
-    lot = runLot(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
+    run();
   } catch (const SumoInputError& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitBadInput;
@@ -258,10 +258,22 @@ int runLotCommand(const RunOptions& o, const ScenarioSpec& spec, RunRecorder& re
   } catch (const InputError& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument& e) {  // the planner refusing what the scenario gave it
     std::cerr << "hypark run: " << spec.name << ": " << e.what() << "\n";
     return kExitBadInput;
   }
+  return std::nullopt;
+}
+
+/// Whole-lot mode: the run and its lot outcome; the exit status is 0 when
+/// every maneuver succeeded, 2 when one did not.
+int runLotCommand(const RunOptions& o, const ScenarioSpec& spec, RunRecorder& recorder, std::optional<LogWriter>& log) {
+  LotOutcome lot;
+  const StopSignals stop_signals;
+  if (const std::optional<int> refused = refusedInput(spec, [&] {
+        lot = runLot(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
+      }))
+    return *refused;
   if (o.json) {
     std::cout << lotOutcomeJsonLine(lot, spec.name, spec.seed) << std::endl;
   } else {
@@ -318,22 +330,11 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
   if (spec.managesLot()) return runLotCommand(o, spec, recorder, log);
   RunOutcome outcome;
   const StopSignals stop_signals;
-  try {
-    outcome =
-        runScenario(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
-  } catch (const SumoInputError& e) {
-    std::cerr << "hypark run: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const SumoError& e) {
-    std::cerr << "hypark run: " << spec.sumocfg << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const InputError& e) {
-    std::cerr << "hypark run: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {  // the planner refusing what the scenario gave it
-    std::cerr << "hypark run: " << spec.name << ": " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  if (const std::optional<int> refused = refusedInput(spec, [&] {
+        outcome =
+            runScenario(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
+      }))
+    return *refused;
   if (o.json) {
     std::cout << outcomeJsonLine(outcome, spec.name, spec.seed) << std::endl;
   } else {
