@@ -11,18 +11,7 @@
 namespace hypark {
 namespace {
 
-PlanProblem aroundTwoBlocks() {
-  PlanProblem p;
-  p.name = "around two blocks";
-  p.world.bounds = {-20, -12, 20, 12};
-  p.world.obstacles.push_back(
-      {.kind = ObstacleKind::Polygon, .id = "a", .points = {{-6, -4}, {-2, -4}, {-2, 12}, {-6, 12}}});
-  p.world.obstacles.push_back(
-      {.kind = ObstacleKind::Polygon, .id = "b", .points = {{2, -12}, {6, -12}, {6, 4}, {2, 4}}});
-  p.start = {-14, 0, std::numbers::pi / 2};
-  p.goal = {14, 0, -std::numbers::pi / 2};
-  return p;
-}
+using test::aroundTwoBlocks;
 
 TEST(RoadmapRounds, EachRoundIsBuiltOnceAndSharedByEveryCaller) {
   const PlanProblem p = aroundTwoBlocks();

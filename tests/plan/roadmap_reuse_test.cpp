@@ -15,20 +15,7 @@
 namespace hypark {
 namespace {
 
-// Two blocks leave one S-shaped way from the left to the right: below block
-// a, up the 4 m column between them, above block b.
-PlanProblem aroundTwoBlocks() {
-  PlanProblem p;
-  p.name = "around two blocks";
-  p.world.bounds = {-20, -12, 20, 12};
-  p.world.obstacles.push_back(
-      {.kind = ObstacleKind::Polygon, .id = "a", .points = {{-6, -4}, {-2, -4}, {-2, 12}, {-6, 12}}});
-  p.world.obstacles.push_back(
-      {.kind = ObstacleKind::Polygon, .id = "b", .points = {{2, -12}, {6, -12}, {6, 4}, {2, 4}}});
-  p.start = {-14, 0, std::numbers::pi / 2};
-  p.goal = {14, 0, -std::numbers::pi / 2};
-  return p;
-}
+using test::aroundTwoBlocks;
 
 RoadmapKey keyOf(const PlanProblem& p, const HybridConfig& c) { return firstRoadmapKey(p, c); }
 

@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <numbers>
 #include <string>
 
 #include "plan/maneuver_planner.h"
@@ -85,6 +86,21 @@ inline bool builtARoadmap(const PlanResult& r) {
   for (const PhaseTiming& t : r.timings)
     if (t.phase == "control_roadmap") return true;
   return false;
+}
+
+/// Two blocks leave one S-shaped way from the left to the right: below block
+/// a, up the 4 m column between them, above block b.
+inline PlanProblem aroundTwoBlocks() {
+  PlanProblem p;
+  p.name = "around two blocks";
+  p.world.bounds = {-20, -12, 20, 12};
+  p.world.obstacles.push_back(
+      {.kind = ObstacleKind::Polygon, .id = "a", .points = {{-6, -4}, {-2, -4}, {-2, 12}, {-6, 12}}});
+  p.world.obstacles.push_back(
+      {.kind = ObstacleKind::Polygon, .id = "b", .points = {{2, -12}, {6, -12}, {6, 4}, {2, 4}}});
+  p.start = {-14, 0, std::numbers::pi / 2};
+  p.goal = {14, 0, -std::numbers::pi / 2};
+  return p;
 }
 
 }  // namespace hypark::test
