@@ -110,16 +110,24 @@ bool maybeNonPos(Dir z) { return z.im <= 0.0 || (z.re > 0.0 && z.im <= 2.0 * kSi
 
 // L+ S+ L+ (t + v = φ): the straight joins the two left circles along their
 // outer tangent, in direction t.
+//
+// For a goal much nearer than a radius (nearly straight ahead), zt is tiny
+// while its components carry the rounding of `1 − cos φ`, a few ulps of 1:
+// t is then only known to ~ε/|zt|, and a fixed tolerance rejected the word on
+// one side (a goal 1e-6 radii ahead got the 2.4× longer loop, the way back
+// the straight).
 bool lpSpLp(const Goal& g, double bound, double* p) {
   const Dir zt{g.x - g.sin_phi, g.y - 1.0 + g.cos_phi};
-  if (!maybeNonNeg(zt) || !maybeNonNeg(expI(g.cos_phi, g.sin_phi) * conj(zt))) return false;
   const double u = std::sqrt(zt.re * zt.re + zt.im * zt.im);
+  const double sign_tol = kSignTol + 8.0 * std::numeric_limits<double>::epsilon() / u;
+  const auto atLeast = [&](Dir z) { return z.im >= 0.0 || (z.re > 0.0 && -z.im <= 2.0 * sign_tol * z.re); };
+  if (!atLeast(zt) || !atLeast(expI(g.cos_phi, g.sin_phi) * conj(zt))) return false;
   if (u > bound) return false;
   const double t = zt.arg();
   p[0] = t;
   p[1] = u;
   p[2] = mod2pi(g.phi - t);
-  return nonNeg(p[0]) && nonNeg(p[2]);
+  return p[0] >= -sign_tol && p[2] >= -sign_tol;
 }
 
 // L+ S+ R+ (t − v = φ): inner tangent between the start's left and the goal's

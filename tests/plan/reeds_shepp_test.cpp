@@ -97,6 +97,22 @@ TEST_P(ReedsSheppRandom, SymmetricInDirection) {
   }
 }
 
+// A goal micrometres ahead of a 5 m car, nearly straight (the fuzzer's case,
+// scaled down from a 1e9 m radius): one way round got a 2.4x longer loop
+// because rounding put the straight word a hair outside a fixed sign test.
+TEST(ReedsShepp, SymmetricForAGoalMuchNearerThanARadius) {
+  const double r = 5.0;
+  const double scale = r / 992187499.40116739;
+  const Pose2 a{-4.6566128730773926e-08 * scale, -6.5025000000000002e-08 * scale, 1.7180164000000002e-08};
+  const Pose2 b{750.0 * scale, 0.0, 0.0};
+  const double there = reedsSheppLength(a, b, r);
+  const double back = reedsSheppLength(b, a, r);
+  EXPECT_NEAR(there, back, 1e-8);
+  EXPECT_LT(there, 1.01 * distance(a, b));
+  const Path path = reedsSheppShortest(a, b, r);
+  EXPECT_LT(std::hypot(path.end().x - b.x, path.end().y - b.y), 1e-12);
+}
+
 TEST_P(ReedsSheppRandom, TriangleInequality) {
   const double r = GetParam();
   std::mt19937_64 rng(11);
