@@ -317,10 +317,12 @@ class LotRun {
         std::erase_if(hidden_cars_, [&](const Obstacle& o) { return o.id == car.id; });
         car.kind = "park_out";
         car.stage = Stage::ParkingOut;
-        car.spec.goal = exitGoal(sumoFromRearAxle(car.ego.goal.rear_axle, car.ego.car), car.route);
+        // start() makes the exit the goal: where it stands is the lot it parked in.
+        const Pose2 parked_at = car.ego.goal.rear_axle;
+        car.spec.goal = exitGoal(sumoFromRearAxle(parked_at, car.ego.car), car.route);
         start(car);
         if (car.stage == Stage::WaitingToLeave) {
-          car.standing_at = car.ego.goal.rear_axle;
+          car.standing_at = parked_at;
           waitToLeave(car);
         } else if (car.stage == Stage::ParkingOut && car.executor) {
           if (std::optional<RunEnd> e = car.executor->beforeStep()) end(car, *e);

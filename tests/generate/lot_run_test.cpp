@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -16,22 +17,8 @@
 namespace hypark {
 namespace {
 
-/// The shipped perpendicular lot with its two rows managed: two cars arrive
-/// (one for each row) and leave after their stay, and a car parked from the
-/// start leaves at t = 40 s; two more stand parked all along.
-struct ManagedLot {
-  test::ScratchDir dir{"managed_lot"};
-  std::string scenario;
-
-  ManagedLot() {
-    const std::string s = test::shippedScenario("perpendicular_lot");
-    std::ifstream routes_in(s + "/lot.rou.xml");
-    std::stringstream buf;
-    buf << routes_in.rdbuf();
-    const std::string src = buf.str();
-    const std::string head = src.substr(0, src.find("<route id=\"aisle\""));
-    dir.write("lot.rou.xml", head + R"(<route id="aisle" edges="aisle"/>
-    <vehicle id="parked_n0" type="parked_car_large" route="aisle" depart="0.0" departPos="stop">
+const std::string kFiveCars =
+    R"(    <vehicle id="parked_n0" type="parked_car_large" route="aisle" depart="0.0" departPos="stop">
         <stop parkingArea="north_row" parking="true" duration="100000"/>
     </vehicle>
     <vehicle id="parked_n1" type="ego_car" route="aisle" depart="0.1" departPos="stop">
@@ -46,8 +33,24 @@ struct ManagedLot {
     <vehicle id="arr_1" type="ego_car" route="aisle" depart="12" departSpeed="3">
         <stop parkingArea="south_row" parking="true" duration="20"/>
     </vehicle>
-</routes>
-)");
+)";
+
+/// The shipped perpendicular lot with its two rows managed; by default two cars arrive
+/// (one for each row) and leave after their stay, and a car parked from the
+/// start leaves at t = 40 s; two more stand parked all along.
+struct ManagedLot {
+  test::ScratchDir dir{"managed_lot"};
+  std::string scenario;
+
+  /// `vehicles`: the route file's vehicles, on route "aisle".
+  explicit ManagedLot(const std::string& vehicles = kFiveCars) {
+    const std::string s = test::shippedScenario("perpendicular_lot");
+    std::ifstream routes_in(s + "/lot.rou.xml");
+    std::stringstream buf;
+    buf << routes_in.rdbuf();
+    const std::string src = buf.str();
+    const std::string head = src.substr(0, src.find("<route id=\"aisle\""));
+    dir.write("lot.rou.xml", head + "<route id=\"aisle\" edges=\"aisle\"/>\n" + vehicles + "</routes>\n");
     dir.write("lot.sumocfg", "<configuration><input><net-file value=\"" + s +
                                  "/lot.net.xml\"/><route-files value=\"lot.rou.xml\"/><additional-files value=\"" + s +
                                  "/lot.add.xml\"/></input><time><begin value=\"0\"/><end value=\"240\"/>"
@@ -121,6 +124,64 @@ TEST(LotRun, DrivesEveryCarOfTheManagedRowsInAndOut) {
     EXPECT_EQ(v.outcomes.size(), maneuvers) << v.vehicle;
     EXPECT_EQ(v.take_overs.size(), maneuvers) << v.vehicle;
     EXPECT_FALSE(v.steps.empty()) << v.vehicle;
+  }
+}
+
+// arr_0 parks at x = 29.1 and leaves at t = 50.6 for the aisle 6 m further
+// on, where a SUMO car stands from t = 45 to about 60: its first plans out
+// fail (the goal is taken). It waits in its space, where it parked, and
+// drives out once the aisle is free. (It used to be put at its exit goal
+// while waiting, on top of the car standing there.)
+TEST(LotRun, ACarWhoseWayOutIsTakenWaitsInItsSpace) {
+  ManagedLot lot(R"(    <vehicle id="parked_n0" type="parked_car_large" route="aisle" depart="0.0" departPos="stop">
+        <stop parkingArea="north_row" parking="true" duration="100000"/>
+    </vehicle>
+    <vehicle id="parked_n1" type="ego_car" route="aisle" depart="0.1" departPos="stop">
+        <stop parkingArea="north_row" parking="true" duration="100000"/>
+    </vehicle>
+    <vehicle id="arr_0" type="ego_car" route="aisle" depart="2" departSpeed="3">
+        <stop parkingArea="north_row" parking="true" duration="30"/>
+    </vehicle>
+    <vehicle id="blocker" type="traffic_car" route="aisle" depart="45" departPos="40" departSpeed="0">
+        <stop lane="aisle_0" endPos="40.5" duration="14"/>
+    </vehicle>
+)");
+  const ScenarioSpec spec = readScenarioFile(lot.scenario);
+  const std::string log_path = lot.dir.path("lot.log");
+  LotOutcome out;
+  {
+    LogWriter log(log_path);
+    LogObserver observer(&log);
+    out = runLot(spec, RunOutputs{}, observer);
+    log.finish();
+  }
+  const LotManeuver* in = find(out, "arr_0", "park_in");
+  const LotManeuver* leaving = find(out, "arr_0", "park_out");
+  ASSERT_NE(in, nullptr);
+  ASSERT_NE(leaving, nullptr);
+  EXPECT_EQ(leaving->outcome.status, RunStatus::Exited) << leaving->outcome.reason;
+  EXPECT_GE(leaving->outcome.replans, 1) << "the way out was never taken: the test does not test the wait";
+  EXPECT_EQ(out.collisions_hypark, 0);
+
+  const RunRecord record = readRunLog(log_path);
+  const auto car = std::find_if(record.vehicles.begin(), record.vehicles.end(),
+                                [](const VehicleRecord& v) { return v.vehicle == "arr_0"; });
+  ASSERT_NE(car, record.vehicles.end());
+  ASSERT_EQ(car->take_overs.size(), 2u);
+  const Pose2 parked = car->take_overs[1].start;
+  // Every step between the take-over out and the first move: where it parked.
+  for (const RunStep& s : car->steps) {
+    if (s.t_s <= car->take_overs[1].t_s || s.sumo_driven) continue;
+    if (std::hypot(s.reported.x - parked.x, s.reported.y - parked.y) > 0.05) break;  // driving out
+    EXPECT_NEAR(s.commanded.x, parked.x, 0.05) << "t = " << s.t_s;
+    EXPECT_NEAR(s.commanded.y, parked.y, 0.05) << "t = " << s.t_s;
+  }
+  // Driven out continuously: no step jumps further than a car drives in one.
+  for (std::size_t i = 1; i < car->steps.size(); ++i) {
+    const RunStep& a = car->steps[i - 1];
+    const RunStep& b = car->steps[i];
+    if (b.t_s <= car->take_overs[1].t_s || a.sumo_driven || b.sumo_driven || b.arrived) continue;
+    EXPECT_LT(std::hypot(b.reported.x - a.reported.x, b.reported.y - a.reported.y), 1.0) << "t = " << b.t_s;
   }
 }
 
