@@ -36,6 +36,12 @@ constexpr double kExitAhead_m = 10.0;
 
 /// A parked car is watched standing this long, then taken out of SUMO until it leaves.
 constexpr double kParkedSettle_s = 1.0;
+// A car SUMO parked is taken over this long before its stop ends. Resumed by
+// hypark in the step SUMO ends the stop itself, SUMO put it back on its lane
+// twice: it drove at twice its speed and SUMO aborted (an assertion in
+// MSLane::executeMovements) once it passed the end of a lane it was still
+// listed on.
+constexpr double kParkedTakeOverLead_s = 1.0;
 
 enum class Stage { ParkingIn, Standing, Reappearing, ParkingOut, WaitingToLeave, Done };
 
@@ -165,7 +171,8 @@ class LotRun {
       if (sumo_.isParked(id)) {
         const auto until = parked_until_.find(id);
         const double leaves = until == parked_until_.end() ? stop.until_s : until->second;
-        if (std::isfinite(leaves) && leaves >= 0 && now + dt_ >= leaves - 1e-9) takeOverParked(id, stop);
+        if (std::isfinite(leaves) && leaves >= 0 && now + kParkedTakeOverLead_s >= leaves - 1e-9)
+          takeOverParked(id, stop);
         continue;
       }
       const std::string edge = stop.lane.substr(0, stop.lane.rfind('_'));
