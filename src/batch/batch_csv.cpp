@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string_view>
 #include <system_error>
 
@@ -51,41 +52,75 @@ std::string parse(std::string_view s, T& v) {
 
 // ---- the columns ----------------------------------------------------------------
 
-/// One column: its name, how a row writes it and how it reads it back. Family
-/// parameter columns read into a scratch LotFamilyParams that becomes the
-/// row's params unless all of them are empty.
+/// Which part of a row a column belongs to. The columns of a group that is
+/// absent from a row (a listed scenario's family parameters, a one-ego run's
+/// lot figures) are all empty; a group with any column filled is read whole.
+enum class Group { Row, FamilyParams, LotFigures };
+
+/// What the grouped columns read into before they become part of the row.
+struct Scratch {
+  LotFamilyParams params;
+  LotOutcome lot;
+};
+
+/// One column: its name, how a row writes it and how it reads it back.
 struct Column {
   std::string name;
-  bool family_param{false};
+  Group group{Group::Row};
   std::function<std::string(const BatchRow&)> write;
-  std::function<std::string(BatchRow&, LotFamilyParams&, std::string_view)> read;
+  std::function<std::string(BatchRow&, Scratch&, std::string_view)> read;
 };
 
 template <typename T>
 Column rowColumn(std::string name, T BatchRow::*field) {
-  return {std::move(name), false, [field](const BatchRow& r) { return format(r.*field); },
-          [field](BatchRow& r, LotFamilyParams&, std::string_view s) { return parse(s, r.*field); }};
+  return {std::move(name), Group::Row, [field](const BatchRow& r) { return format(r.*field); },
+          [field](BatchRow& r, Scratch&, std::string_view s) { return parse(s, r.*field); }};
 }
 
 template <typename T>
 Column outcomeColumn(std::string name, T RunOutcome::*field) {
-  return {std::move(name), false, [field](const BatchRow& r) { return format(r.outcome.*field); },
-          [field](BatchRow& r, LotFamilyParams&, std::string_view s) { return parse(s, r.outcome.*field); }};
+  return {std::move(name), Group::Row, [field](const BatchRow& r) { return format(r.outcome.*field); },
+          [field](BatchRow& r, Scratch&, std::string_view s) { return parse(s, r.outcome.*field); }};
 }
 
 /// "crashed", "timeout" or the outcome's status.
 Column statusColumn() {
-  return {"status", false, [](const BatchRow& r) { return r.status(); },
-          [](BatchRow& r, LotFamilyParams&, std::string_view s) {
+  return {"status", Group::Row, [](const BatchRow& r) { return r.status(); },
+          [](BatchRow& r, Scratch&, std::string_view s) {
             return r.setStatus(s) ? std::string() : std::string("is not a run status, crashed or timeout");
           }};
 }
 
 template <typename T>
 Column paramColumn(std::string name, T LotFamilyParams::*field) {
-  return {std::move(name), true, [field](const BatchRow& r) { return r.params ? format(*r.params.*field) : ""; },
-          [field](BatchRow&, LotFamilyParams& p, std::string_view s) { return parse(s, p.*field); }};
+  return {std::move(name), Group::FamilyParams,
+          [field](const BatchRow& r) { return r.params ? format(*r.params.*field) : ""; },
+          [field](BatchRow&, Scratch& scratch, std::string_view s) { return parse(s, scratch.params.*field); }};
 }
+
+/// A parameter only the whole_lot maneuver has: empty for the other
+/// maneuvers (they refuse any value but the default), the default when read
+/// back empty.
+Column wholeLotParamColumn(std::string name, double LotFamilyParams::*field) {
+  return {std::move(name), Group::FamilyParams,
+          [field](const BatchRow& r) {
+            return r.params && r.params->maneuver == "whole_lot" ? format(*r.params.*field) : "";
+          },
+          [field](BatchRow&, Scratch& scratch, std::string_view s) {
+            return s.empty() ? std::string() : parse(s, scratch.params.*field);
+          }};
+}
+
+template <typename T>
+Column lotColumn(std::string name, T LotOutcome::*field) {
+  return {std::move(name), Group::LotFigures, [field](const BatchRow& r) { return r.lot ? format(*r.lot.*field) : ""; },
+          [field](BatchRow&, Scratch& scratch, std::string_view s) { return parse(s, scratch.lot.*field); }};
+}
+
+/// The columns of the first results.csv files: a header of just these is
+/// still read (the later columns empty), so a batch folder from before the
+/// whole-lot columns resumes and merges.
+constexpr std::size_t kFirstVersionColumns = 43;
 
 const std::vector<Column>& columns() {
   static const std::vector<Column> cols = [] {
@@ -133,6 +168,22 @@ const std::vector<Column>& columns() {
     c.push_back(rowColumn("wall_s", &BatchRow::wall_s));
     c.push_back(rowColumn("max_rss_kb", &BatchRow::max_rss_kb));
     c.push_back(rowColumn("log_file", &BatchRow::log_file));
+    // Later columns go after these, so that the first ones keep their places.
+    c.push_back(wholeLotParamColumn("arrivals_per_hour", &LotFamilyParams::arrivals_per_hour));
+    c.push_back(wholeLotParamColumn("simulated_s", &LotFamilyParams::simulated_s));
+    c.push_back(wholeLotParamColumn("mean_stay_s", &LotFamilyParams::mean_stay_s));
+    c.push_back(lotColumn("lot_maneuvers_done", &LotOutcome::maneuvers_done));
+    c.push_back(lotColumn("lot_maneuvers_failed", &LotOutcome::maneuvers_failed));
+    c.push_back(lotColumn("lot_refused", &LotOutcome::refused));
+    c.push_back(lotColumn("lot_median_maneuver_s", &LotOutcome::median_maneuver_s));
+    c.push_back(lotColumn("lot_max_maneuver_s", &LotOutcome::max_maneuver_s));
+    c.push_back(lotColumn("lot_aisle_blocked_s", &LotOutcome::aisle_blocked_s));
+    c.push_back(lotColumn("lot_max_queue", &LotOutcome::max_queue));
+    c.push_back(lotColumn("lot_through_delay_s", &LotOutcome::through_delay_s));
+    c.push_back(lotColumn("lot_longest_hold_s", &LotOutcome::longest_hold_s));
+    c.push_back(lotColumn("lot_deadlocks", &LotOutcome::deadlocks));
+    c.push_back(lotColumn("lot_simulated_s", &LotOutcome::simulated_s));
+    c.push_back(lotColumn("lot_sumo_lane_overlaps", &LotOutcome::sumo_lane_overlaps));
     return c;
   }();
   return cols;
@@ -268,7 +319,8 @@ std::vector<BatchRow> parseCsv(const std::string& text, const std::string& sourc
   if (recs.empty()) throw fail(1, "no complete header line (expected index,run_id,...)");
   std::vector<std::string> f;
   if (const std::string bad = fields(recs[0].text, f); !bad.empty()) throw fail(recs[0].line, bad);
-  if (f != csvColumns()) {
+  const std::vector<std::string> first_version(csvColumns().begin(), csvColumns().begin() + kFirstVersionColumns);
+  if (f != csvColumns() && f != first_version) {
     for (std::size_t i = 0; i < cols.size(); ++i)
       if (i >= f.size() || f[i] != cols[i].name)
         throw fail(recs[0].line, "not a results.csv header: column " + std::to_string(i + 1) + " is '" +
@@ -276,23 +328,26 @@ std::vector<BatchRow> parseCsv(const std::string& text, const std::string& sourc
     throw fail(recs[0].line, "not a results.csv header: " + std::to_string(f.size()) + " columns, expected " +
                                  std::to_string(cols.size()));
   }
+  const std::size_t present = f.size();
   std::vector<BatchRow> rows;
   rows.reserve(recs.size() - 1);
   for (std::size_t r = 1; r < recs.size(); ++r) {
     const int line = recs[r].line;
     if (const std::string bad = fields(recs[r].text, f); !bad.empty()) throw fail(line, bad);
-    if (f.size() != cols.size())
-      throw fail(line, std::to_string(f.size()) + " columns, expected " + std::to_string(cols.size()));
-    bool any_param = false;
-    for (std::size_t i = 0; i < cols.size(); ++i) any_param = any_param || (cols[i].family_param && !f[i].empty());
+    if (f.size() != present)
+      throw fail(line, std::to_string(f.size()) + " columns, expected " + std::to_string(present));
+    std::set<Group> filled;
+    for (std::size_t i = 0; i < present; ++i)
+      if (!f[i].empty()) filled.insert(cols[i].group);
     BatchRow row;
-    LotFamilyParams params;
-    for (std::size_t i = 0; i < cols.size(); ++i) {
-      if (cols[i].family_param && !any_param) continue;
-      if (const std::string bad = cols[i].read(row, params, f[i]); !bad.empty())
+    Scratch scratch;
+    for (std::size_t i = 0; i < present; ++i) {
+      if (cols[i].group != Group::Row && !filled.count(cols[i].group)) continue;
+      if (const std::string bad = cols[i].read(row, scratch, f[i]); !bad.empty())
         throw fail(line, "column " + cols[i].name + ": '" + f[i] + "' " + bad);
     }
-    if (any_param) row.params = params;
+    if (filled.count(Group::FamilyParams)) row.params = scratch.params;
+    if (filled.count(Group::LotFigures)) row.setLotFigures(scratch.lot);
     rows.push_back(std::move(row));
   }
   return rows;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "core/number_format.h"
@@ -72,7 +73,7 @@ struct Stats {
       put(intrusion_m, r.outcome.live_lane_intrusion_m);
       put(longest_live_lane_s, r.outcome.longest_live_lane_s);
     }
-    if (!ok) return;
+    if (!ok || r.lot) return;  // a whole lot's run has its own table, not one maneuver's length and cusps
     put(length_m, r.outcome.length_m);
     put(cusps, r.outcome.cusps);
     put(maneuver_s, r.outcome.maneuver_s);
@@ -141,6 +142,7 @@ using ValueSet = std::set<std::pair<double, std::string>>;
 struct ParamField {
   const char* name;
   std::function<std::pair<double, std::string>(const LotFamilyParams&)> value;
+  bool whole_lot_only{false};  ///< the other maneuvers have only its default: not listed for them
 };
 
 const std::vector<ParamField>& paramFields() {
@@ -165,6 +167,9 @@ const std::vector<ParamField>& paramFields() {
       {"maneuver", text(&LotFamilyParams::maneuver)},
       {"traffic_per_hour", num(&LotFamilyParams::traffic_per_hour)},
       {"traffic_direction", text(&LotFamilyParams::traffic_direction)},
+      {"arrivals_per_hour", num(&LotFamilyParams::arrivals_per_hour), true},
+      {"simulated_s", num(&LotFamilyParams::simulated_s), true},
+      {"mean_stay_s", num(&LotFamilyParams::mean_stay_s), true},
       // A seed beyond 2^53 sorts approximately; its label stays exact.
       {"family_seed",
        [](const LotFamilyParams& p) {
@@ -183,6 +188,88 @@ std::string listValues(const ValueSet& values) {
   return out;
 }
 
+/// Where a whole-lot run stands in its family: configuration, layout and
+/// arrival rate (a listed scenario: its name for the layout, no rate).
+struct LotCombination {
+  std::string config, layout;
+  double arrivals_per_hour{NAN};
+
+  static LotCombination of(const BatchRow& r) {
+    if (!r.params) return {r.config, r.scenario, NAN};
+    return {r.config, r.params->layout, r.params->arrivals_per_hour};
+  }
+  bool operator<(const LotCombination& o) const {
+    // NaN (no rate) sorts first, without breaking the strict weak order.
+    const auto rank = [](double v) { return std::isnan(v) ? std::pair{0, 0.0} : std::pair{1, v}; };
+    return std::tie(config, layout) < std::tie(o.config, o.layout) ||
+           (std::tie(config, layout) == std::tie(o.config, o.layout) &&
+            rank(arrivals_per_hour) < rank(o.arrivals_per_hour));
+  }
+};
+
+/// The medians over the seeds of one LotCombination's runs.
+struct LotStats {
+  int runs{0}, without_figures{0};
+  long collisions_hypark{0}, collisions_sumo{0};
+  std::vector<double> done, failed, completion_pct, aisle_blocked_s, max_queue, through_delay_s, longest_hold_s,
+      real_time_factor;
+
+  void add(const BatchRow& r) {
+    ++runs;
+    collisions_hypark += r.outcome.collisions_hypark;
+    collisions_sumo += r.outcome.collisions_sumo;
+    if (!r.lot || !hasOutcome(r)) {
+      ++without_figures;
+      return;
+    }
+    const LotOutcome& lot = *r.lot;
+    auto put = [](std::vector<double>& v, double x) {
+      if (std::isfinite(x)) v.push_back(x);
+    };
+    put(done, lot.maneuvers_done);
+    put(failed, lot.maneuvers_failed);
+    if (const int n = lot.maneuvers_done + lot.maneuvers_failed; n > 0)
+      put(completion_pct, 100.0 * lot.maneuvers_done / n);
+    put(aisle_blocked_s, lot.aisle_blocked_s);
+    put(max_queue, lot.max_queue);
+    put(through_delay_s, lot.through_delay_s);
+    put(longest_hold_s, lot.longest_hold_s);
+    if (r.wall_s > 0) put(real_time_factor, lot.simulated_s / r.wall_s);
+  }
+};
+
+/// The whole-lot runs (generated or listed), by configuration, layout and
+/// arrival rate.
+std::map<LotCombination, LotStats> lotStats(const std::vector<const BatchRow*>& rows) {
+  std::map<LotCombination, LotStats> out;
+  for (const BatchRow* r : rows)
+    if (r->lot || (r->params && r->params->maneuver == "whole_lot")) out[LotCombination::of(*r)].add(*r);
+  return out;
+}
+
+void lotTable(std::ostringstream& md, const std::vector<const BatchRow*>& rows) {
+  const std::map<LotCombination, LotStats> stats = lotStats(rows);
+  if (stats.empty()) return;
+  md << "\nWhole lot (medians over the seeds):\n\n"
+        "| config | layout | arrivals/h | runs | no figures | maneuvers done | maneuvers failed | completed % "
+        "| aisle blocked s | longest queue | through delay s | longest hold s | collisions hypark | collisions SUMO "
+        "| sim s / wall s |\n"
+        "|:--|:--|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  for (const auto& [k, s] : stats)
+    md << "| " << cell(k.config) << " | " << cell(k.layout) << " | "
+       << (std::isnan(k.arrivals_per_hour) ? "-" : shortestNumber(k.arrivals_per_hour)) << " | " << s.runs << " | "
+       << s.without_figures << " | " << fixedOrDash(median(s.done), 1) << " | " << fixedOrDash(median(s.failed), 1)
+       << " | " << fixedOrDash(median(s.completion_pct), 1) << " | " << fixedOrDash(median(s.aisle_blocked_s), 1)
+       << " | " << fixedOrDash(median(s.max_queue), 1) << " | " << fixedOrDash(median(s.through_delay_s), 1) << " | "
+       << fixedOrDash(median(s.longest_hold_s), 1) << " | " << s.collisions_hypark << " | " << s.collisions_sumo
+       << " | " << fixedOrDash(median(s.real_time_factor), 1) << " |\n";
+}
+
+bool anyLotRun(const std::vector<BatchRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(),
+                     [](const BatchRow& r) { return r.lot || (r.params && r.params->maneuver == "whole_lot"); });
+}
+
 void familySection(std::ostringstream& md, const std::string& family, const std::vector<const BatchRow*>& rows) {
   md << "## Family " << cell(family) << "\n\n";
   ValueSet scenarios, seeds;
@@ -195,13 +282,16 @@ void familySection(std::ostringstream& md, const std::string& family, const std:
     by_config[r->config].add(*r);
     if (!r->params) continue;
     any_params = true;
-    for (std::size_t i = 0; i < params.size(); ++i) params[i].insert(paramFields()[i].value(*r->params));
+    for (std::size_t i = 0; i < params.size(); ++i)
+      if (!paramFields()[i].whole_lot_only || r->params->maneuver == "whole_lot")
+        params[i].insert(paramFields()[i].value(*r->params));
   }
   md << "- runs: " << rows.size() << " over " << scenarios.size() << " scenario" << (scenarios.size() == 1 ? "" : "s")
      << " and " << seeds.size() << " seed" << (seeds.size() == 1 ? "" : "s") << "\n";
   if (any_params) {
     std::string varying, fixed_values;
     for (std::size_t i = 0; i < params.size(); ++i) {
+      if (params[i].empty()) continue;  // a whole-lot parameter in a family of other maneuvers
       const std::string item = std::string(paramFields()[i].name) + " " + listValues(params[i]);
       std::string& into = params[i].size() > 1 ? varying : fixed_values;
       into += (into.empty() ? "" : "; ") + item;
@@ -214,6 +304,7 @@ void familySection(std::ostringstream& md, const std::string& family, const std:
   md << "\n";
   configTable(md, by_config);
   trafficTable(md, by_config);
+  lotTable(md, rows);
   md << "\n";
 }
 
@@ -285,8 +376,10 @@ std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string
   md << "## Plots\n\n"
         "![Plan time per configuration](plot_plan_time.svg)\n\n"
         "![Cusps per configuration](plot_cusps.svg)\n\n"
-        "![Success rate against occupancy](plot_success_vs_occupancy.svg)\n\n"
-        "## Definitions\n\n"
+        "![Success rate against occupancy](plot_success_vs_occupancy.svg)\n\n";
+  const bool lots = anyLotRun(rows);
+  if (lots) md << "![Aisle blocked time against arrival rate](plot_aisle_blocked_vs_arrivals.svg)\n\n";
+  md << "## Definitions\n\n"
         "- success: status parked or exited; \"success (solvable)\" counts only runs whose scenario is expected "
         "to be solvable.\n"
         "- plan ms: over runs with an outcome (not crashed, not timeout); length, cusps, maneuver and yield: over "
@@ -295,6 +388,16 @@ std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string
         "ceil(0.95 n)-th smallest of n values.\n"
         "- collisions: summed over the runs, hypark's checker and SUMO's reports separately.\n"
         "- listed scenarios form the family \"scenarios\"; \"-\": no run to take the value over.\n";
+  if (lots)
+    md << "- whole lot: a run is parked when it reached its end and every maneuver succeeded with no collision; "
+          "else collision, or the status of the first maneuver that failed; cars refused for want of a free space "
+          "are no failure. Its plan ms and collisions are the whole lot's; it has no length, cusps or maneuver "
+          "time of its own.\n"
+          "- whole-lot table: per configuration, layout and arrival rate, the median over the runs with lot figures "
+          "(\"no figures\": crashed, timed out or unreadable) of maneuvers done and failed, completed % (done over "
+          "done + failed), aisle blocked time (at least one maneuvering car on a lane of the lot), the longest "
+          "queue, the time through traffic lost, the longest hold of a car and simulated seconds per wall second "
+          "(the run's process, start-up included); collisions summed.\n";
   return md.str();
 }
 
@@ -492,6 +595,81 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
   return o.str();
 }
 
+std::string aisleBlockedVsArrivalsSvg(const std::vector<BatchRow>& rows) {
+  // (family, config, layout) -> arrival rate -> the runs' aisle blocked times
+  using SeriesKey = std::tuple<std::string, std::string, std::string>;
+  std::map<SeriesKey, std::map<double, std::vector<double>>> series;
+  std::set<std::string> families, configs, layouts;
+  for (const BatchRow& r : rows) {
+    if (!r.lot || !r.params || !hasOutcome(r) || !std::isfinite(r.params->arrivals_per_hour) ||
+        !std::isfinite(r.lot->aisle_blocked_s))
+      continue;
+    series[{familyOf(r), r.config, r.params->layout}][r.params->arrivals_per_hour].push_back(r.lot->aisle_blocked_s);
+    families.insert(familyOf(r));
+    configs.insert(r.config);
+    layouts.insert(r.params->layout);
+  }
+  const std::string title = "Aisle blocked time against arrival rate";
+  if (series.empty()) {
+    std::ostringstream o = svg::openChart(640, 200, title);
+    o << "<rect x='40' y='50' width='560' height='120' fill='#f6f6f6' stroke='#bbb'/>\n"
+         "<text class='empty' x='320' y='115' text-anchor='middle' font-size='14'>no whole-lot runs with lot figures "
+         "in this batch</text>\n</svg>\n";
+    return o.str();
+  }
+  double lo = INFINITY, hi = -INFINITY, top = 0;
+  for (const auto& [key, pts] : series)
+    for (const auto& [rate, v] : pts) lo = std::min(lo, rate), hi = std::max(hi, rate), top = std::max(top, *median(v));
+  ValueAxis x = svg::linearAxis(std::min(lo, 0.0), hi);
+  const double plot_w = 460;
+  x.p0 = kLeft, x.p1 = kLeft + plot_w;
+  ValueAxis y = svg::linearAxis(0, std::max(top, 1.0));
+  y.p0 = kTop + kPlotH, y.p1 = kTop;
+
+  auto indexIn = [](const std::set<std::string>& set, const std::string& k) {
+    return static_cast<std::size_t>(std::distance(set.begin(), set.find(k)));
+  };
+  std::vector<LegendEntry> legend;
+  for (const auto& [key, pts] : series) {
+    const auto& [family, config, layout] = key;
+    std::string label = layout;
+    if (configs.size() > 1) label += " / " + config;
+    if (families.size() > 1) label = family + " / " + label;
+    legend.push_back({label, seriesColour(indexIn(layouts, layout)),
+                      kDashes[(indexIn(configs, config) + indexIn(families, family)) % kDashes.size()]});
+  }
+  const std::string note = "median over the seeds; colour: layout";
+  const double legend_x = kLeft + plot_w + 30;
+  const double width = legend_x + svg::legendWidth(legend, note), height = kTop + kPlotH + 80;
+  std::ostringstream o = svg::openChart(width, height, title);
+  svg::drawYAxis(o, y, kLeft, kLeft + plot_w, "aisle blocked [s]");
+  svg::drawXTicks(o, x, y.p0);
+  svg::drawXAxisLine(o, kLeft, kLeft + plot_w, y.p0, "arrivals per hour");
+  std::size_t i = 0;
+  for (const auto& [key, pts] : series) {
+    const auto& [family, config, layout] = key;
+    const LegendEntry& e = legend[i++];
+    o << "<g class='series' data-family='" << svg::escape(family) << "' data-config='" << svg::escape(config)
+      << "' data-layout='" << svg::escape(layout) << "'>\n<title>" << svg::escape(e.label) << "</title>\n";
+    std::ostringstream line;
+    line.imbue(std::locale::classic());
+    line.precision(2);
+    line << std::fixed;
+    for (const auto& [rate, v] : pts) line << x.map(rate) << ',' << y.map(*median(v)) << ' ';
+    o << "<polyline fill='none' stroke='" << e.colour << "' stroke-width='2'";
+    if (*e.dash) o << " stroke-dasharray='" << e.dash << "'";
+    o << " points='" << line.str() << "'/>\n";
+    for (const auto& [rate, v] : pts)
+      o << "<circle cx='" << x.map(rate) << "' cy='" << y.map(*median(v)) << "' r='3.5' fill='" << e.colour
+        << "'><title>" << shortestNumber(rate) << " arrivals/h: " << fixedNumber(*median(v), 1) << " s over "
+        << v.size() << " run" << (v.size() == 1 ? "" : "s") << "</title></circle>\n";
+    o << "</g>\n";
+  }
+  svg::drawLegend(o, legend_x, kTop, legend, note);
+  o << "</svg>\n";
+  return o.str();
+}
+
 void writeBatchReport(const std::vector<BatchRow>& rows, const std::string& out_dir, const std::string& title,
                       int runs_planned) {
   std::error_code ec;
@@ -501,6 +679,7 @@ void writeBatchReport(const std::vector<BatchRow>& rows, const std::string& out_
   writeOutputFile(dir + "/plot_plan_time.svg", planTimePlotSvg(rows));
   writeOutputFile(dir + "/plot_cusps.svg", cuspsPlotSvg(rows));
   writeOutputFile(dir + "/plot_success_vs_occupancy.svg", successVsOccupancySvg(rows));
+  writeOutputFile(dir + "/plot_aisle_blocked_vs_arrivals.svg", aisleBlockedVsArrivalsSvg(rows));
 }
 
 }  // namespace hypark

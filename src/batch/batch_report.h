@@ -25,7 +25,10 @@ namespace hypark {
 /// values that vary and a table by configuration (runs, success rate over all
 /// and over expected-solvable runs, plan_ms median and p95, medians of
 /// length_m, cusps, maneuver_s and yield_s, collisions of both checkers,
-/// crashed, timeout), and links to the plots. With `runs_planned` above the
+/// crashed, timeout), for a family of whole-lot runs a table by
+/// configuration, layout and arrival rate (medians over the seeds of the lot
+/// figures, collisions, simulated seconds per wall second), and links to the
+/// plots. With `runs_planned` above the
 /// number of rows, the totals begin with "partial: N of M runs".
 std::string summaryMarkdown(const std::vector<BatchRow>& rows, const std::string& title, int runs_planned = 0);
 
@@ -44,8 +47,15 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows);
 /// "no generated scenarios" when there are none.
 std::string successVsOccupancySvg(const std::vector<BatchRow>& rows);
 
-/// Writes summary.md, plot_plan_time.svg, plot_cusps.svg and
-/// plot_success_vs_occupancy.svg into `out_dir` (created if missing), each
+/// Aisle blocked time of whole-lot runs (rows with lot figures and family
+/// parameters) against the arrival rate: one line per family x
+/// configuration x layout (`<g class='series' data-family=...
+/// data-config=... data-layout=...>`), a point per rate at the median over
+/// the seeds; a picture saying "no whole-lot runs" when there are none.
+std::string aisleBlockedVsArrivalsSvg(const std::vector<BatchRow>& rows);
+
+/// Writes summary.md, plot_plan_time.svg, plot_cusps.svg,
+/// plot_success_vs_occupancy.svg and plot_aisle_blocked_vs_arrivals.svg into `out_dir` (created if missing), each
 /// atomically (writeOutputFile). Throws std::runtime_error naming the file.
 void writeBatchReport(const std::vector<BatchRow>& rows, const std::string& out_dir, const std::string& title,
                       int runs_planned = 0);

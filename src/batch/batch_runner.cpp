@@ -29,6 +29,7 @@
 #include "io/batch_spec_reader.h"
 #include "io/exit_codes.h"
 #include "io/input_error.h"
+#include "io/lot_outcome_json.h"
 #include "io/outcome_json.h"
 #include "io/output_file.h"
 #include "scenario/planner_setting_fields.h"
@@ -215,6 +216,15 @@ void finishRow(Child& c, int status, const struct rusage& usage, double limit_s,
   }
   const std::string json_line = lastNonEmptyLine(readFile(c.out_file));
   if ((code == kExitOk || code == kExitNotSolved || code == kExitSimulationError) && !json_line.empty()) {
+    if (isLotOutcomeJson(json_line)) {
+      try {
+        c.row.setLotOutcome(parseLotOutcomeJson(json_line));
+      } catch (const InputError& e) {  // an error row naming the field: the run's figures are not to be trusted
+        c.row.outcome = RunOutcome{};
+        c.row.outcome.reason = "exit " + std::to_string(code) + ": " + e.what();
+      }
+      return;
+    }
     try {
       c.row.outcome = parseOutcomeJson(json_line);
       return;

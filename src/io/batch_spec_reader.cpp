@@ -150,6 +150,27 @@ pb::BatchResultRow toProto(const BatchRow& r) {
     m.set_maneuver(p.maneuver);
     m.set_traffic_per_hour(p.traffic_per_hour);
     m.set_traffic_direction(p.traffic_direction);
+    if (p.maneuver == "whole_lot") {  // the other maneuvers have only the defaults
+      m.set_arrivals_per_hour(p.arrivals_per_hour);
+      m.set_simulated_s(p.simulated_s);
+      m.set_mean_stay_s(p.mean_stay_s);
+    }
+  }
+  if (r.lot) {
+    const LotOutcome& lot = *r.lot;
+    pb::BatchLotFigures& f = *m.mutable_lot();
+    f.set_maneuvers_done(lot.maneuvers_done);
+    f.set_maneuvers_failed(lot.maneuvers_failed);
+    f.set_refused(lot.refused);
+    f.set_median_maneuver_s(lot.median_maneuver_s);
+    f.set_max_maneuver_s(lot.max_maneuver_s);
+    f.set_aisle_blocked_s(lot.aisle_blocked_s);
+    f.set_max_queue(lot.max_queue);
+    f.set_through_delay_s(lot.through_delay_s);
+    f.set_longest_hold_s(lot.longest_hold_s);
+    f.set_deadlocks(lot.deadlocks);
+    f.set_simulated_s(lot.simulated_s);
+    f.set_sumo_lane_overlaps(lot.sumo_lane_overlaps);
   }
   m.set_expected_solvable(r.expected_solvable);
   m.set_seed(r.seed);
@@ -188,20 +209,24 @@ BatchRow fromProto(const pb::BatchResultRow& m) {
   r.scenario = m.scenario();
   r.family = m.family();
   if (m.generated())
-    r.params = LotFamilyParams{.layout = m.layout(),
-                               .rows = m.rows(),
-                               .spaces_per_row = m.spaces_per_row(),
-                               .space_width_m = m.space_width_m(),
-                               .space_length_m = m.space_length_m(),
-                               .aisle_width_m = m.aisle_width_m(),
-                               .occupancy = m.occupancy(),
-                               .goal_space = m.goal_space(),
-                               .maneuver = m.maneuver(),
-                               .traffic_per_hour = m.traffic_per_hour(),
-                               // A row written before the field existed: the street of then.
-                               .traffic_direction = m.traffic_direction().empty() ? LotFamilyParams{}.traffic_direction
-                                                                                  : m.traffic_direction(),
-                               .seed = m.seed()};
+    r.params = LotFamilyParams{
+        .layout = m.layout(),
+        .rows = m.rows(),
+        .spaces_per_row = m.spaces_per_row(),
+        .space_width_m = m.space_width_m(),
+        .space_length_m = m.space_length_m(),
+        .aisle_width_m = m.aisle_width_m(),
+        .occupancy = m.occupancy(),
+        .goal_space = m.goal_space(),
+        .maneuver = m.maneuver(),
+        .traffic_per_hour = m.traffic_per_hour(),
+        // A row written before the field existed: the street of then.
+        .traffic_direction =
+            m.traffic_direction().empty() ? LotFamilyParams{}.traffic_direction : m.traffic_direction(),
+        .seed = m.seed(),
+        .arrivals_per_hour = m.has_arrivals_per_hour() ? m.arrivals_per_hour() : LotFamilyParams{}.arrivals_per_hour,
+        .simulated_s = m.has_simulated_s() ? m.simulated_s() : LotFamilyParams{}.simulated_s,
+        .mean_stay_s = m.has_mean_stay_s() ? m.mean_stay_s() : LotFamilyParams{}.mean_stay_s};
   r.expected_solvable = m.expected_solvable();
   r.seed = m.seed();
   r.config = m.config();
@@ -230,6 +255,23 @@ BatchRow fromProto(const pb::BatchResultRow& m) {
   r.wall_s = m.wall_s();
   r.max_rss_kb = m.max_rss_kb();
   r.log_file = m.log_file();
+  if (m.has_lot()) {
+    const pb::BatchLotFigures& f = m.lot();
+    LotOutcome lot;
+    lot.maneuvers_done = f.maneuvers_done();
+    lot.maneuvers_failed = f.maneuvers_failed();
+    lot.refused = f.refused();
+    lot.median_maneuver_s = f.median_maneuver_s();
+    lot.max_maneuver_s = f.max_maneuver_s();
+    lot.aisle_blocked_s = f.aisle_blocked_s();
+    lot.max_queue = f.max_queue();
+    lot.through_delay_s = f.through_delay_s();
+    lot.longest_hold_s = f.longest_hold_s();
+    lot.deadlocks = f.deadlocks();
+    lot.simulated_s = f.simulated_s();
+    lot.sumo_lane_overlaps = f.sumo_lane_overlaps();
+    r.setLotFigures(lot);
+  }
   return r;
 }
 

@@ -16,4 +16,16 @@ namespace hypark {
 /// {"vehicle", "kind", "outcome"} with the outcome as outcomeJsonLine has it.
 std::string lotOutcomeJsonLine(const LotOutcome& lot, const std::string& scenario, std::uint64_t seed);
 
+/// Whether `line` is a JSON object with a "lot" member: a whole-lot run's
+/// line rather than a one-ego outcome (false for text that is no JSON).
+bool isLotOutcomeJson(const std::string& line);
+
+/// The lot outcome of a line written by lotOutcomeJsonLine (the scenario and
+/// seed are not part of it). Unlike a one-ego line, every field is required:
+/// a missing one, a value of the wrong type (null for a number too) or an
+/// unknown status throws InputError naming the field, e.g.
+/// "lot outcome JSON: lot.aisle_blocked_s is missing". Each maneuver's
+/// outcome is read as parseOutcomeJson reads a one-ego line.
+LotOutcome parseLotOutcomeJson(const std::string& line);
+
 }  // namespace hypark

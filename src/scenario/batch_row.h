@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "scenario/lot_family.h"
+#include "scenario/lot_outcome.h"
 #include "scenario/run_outcome.h"
 
 namespace hypark {
@@ -34,6 +35,11 @@ struct BatchRow {
   /// The run's outcome. A run that exited without a readable one is status
   /// error, the reason saying why; an aborted run has only the reason set.
   RunOutcome outcome;
+  /// A whole-lot run's lot figures, nothing for a one-ego run. Without the
+  /// maneuvers (those are in its log); its status, reason, plan time and
+  /// collisions are `outcome`'s (setLotFigures), so that a row read back from
+  /// results.csv or results.pb is the row that was written.
+  std::optional<LotOutcome> lot;
   double wall_s{0.0};          ///< wall time of the child process
   std::int64_t max_rss_kb{0};  ///< the child's peak resident memory in KiB (getrusage's ru_maxrss), 0 when unknown
   std::string log_file;        ///< relative to the output folder
@@ -44,6 +50,18 @@ struct BatchRow {
   /// Sets `abort` and the outcome's status from a status column's text;
   /// false (and the row unchanged) for a text that is neither.
   bool setStatus(std::string_view text);
+  /// Takes a whole-lot run's outcome: `lot` gets its figures, `outcome` its
+  /// plan time, collisions and a status a user reads like a one-ego run's:
+  /// "parked" when the run reached its end and every maneuver succeeded with
+  /// no collision; else the run's own status when it stopped early (error,
+  /// interrupted); "collision" when a checker saw one; else the status of
+  /// the first maneuver that failed (no_plan, blocked, ...), the reason
+  /// counting the failures. Cars refused for want of a free space are no
+  /// failure (SUMO drove them on): they are counted in the lot figures.
+  void setLotOutcome(const LotOutcome& lot);
+  /// Sets `lot` to `figures` without maneuvers, its status, reason, plan
+  /// time and collisions copied from `outcome`.
+  void setLotFigures(LotOutcome figures);
 };
 
 }  // namespace hypark

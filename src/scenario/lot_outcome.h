@@ -12,6 +12,8 @@ struct LotManeuver {
   std::string vehicle;
   std::string kind;  ///< "park_in" or "park_out"
   RunOutcome outcome;
+
+  friend bool operator==(const LotManeuver&, const LotManeuver&) = default;
 };
 
 /// What a whole-lot run reports: every maneuver, and what they cost the lot.
@@ -39,6 +41,8 @@ struct LotOutcome {
   int deadlocks{0};            ///< two cars waiting for each other, broken by a replan
   double simulated_s{0.0};     ///< simulation time the run covered
   double plan_ms{0.0};         ///< wall time of every plan
+
+  friend bool operator==(const LotOutcome&, const LotOutcome&) = default;
 };
 
 }  // namespace hypark
