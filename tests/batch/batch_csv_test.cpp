@@ -41,7 +41,11 @@ void expectSame(const BatchRow& a, const BatchRow& b) {
     EXPECT_TRUE(sameBits(p.traffic_per_hour, q.traffic_per_hour));
     EXPECT_EQ(p.traffic_direction, q.traffic_direction);
     EXPECT_EQ(p.seed, q.seed);
+    EXPECT_TRUE(sameBits(p.arrivals_per_hour, q.arrivals_per_hour));
+    EXPECT_TRUE(sameBits(p.simulated_s, q.simulated_s));
+    EXPECT_TRUE(sameBits(p.mean_stay_s, q.mean_stay_s));
   }
+  EXPECT_EQ(a.lot, b.lot);
   EXPECT_EQ(a.expected_solvable, b.expected_solvable);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.config, b.config);
@@ -109,6 +113,46 @@ BatchRow awkwardRow() {
   return r;
 }
 
+/// A whole-lot run's row: whole_lot parameters and lot figures that need
+/// all their digits.
+BatchRow lotRow() {
+  BatchRow r;
+  r.index = 3;
+  r.run_id = "lots|perpendicular,whole_lot,arrivals=60|default|seed=2";
+  r.scenario = "perpendicular_r1_s6_occ0.30_whole_lot_arr60_sim300_stay60_seed2";
+  r.family = "lots";
+  r.params = LotFamilyParams{.rows = 1,
+                             .spaces_per_row = 6,
+                             .occupancy = 0.3,
+                             .maneuver = "whole_lot",
+                             .seed = 2,
+                             .arrivals_per_hour = 1.0 / 3.0,
+                             .simulated_s = 300.1,
+                             .mean_stay_s = 5e-324};
+  r.seed = 2;
+  r.config = "default";
+  LotOutcome lot;
+  lot.status = RunStatus::Parked;
+  lot.maneuvers = {{"arr_000", "park_in", RunOutcome{.status = RunStatus::NoPlan, .reason = "no way in"}}};
+  lot.maneuvers_done = 6;
+  lot.maneuvers_failed = 1;
+  lot.refused = 2;
+  lot.median_maneuver_s = 23.249999999999986;
+  lot.max_maneuver_s = 50.80000000000001;
+  lot.aisle_blocked_s = 100.69999999999855;
+  lot.max_queue = 3;
+  lot.through_delay_s = 1e-300;
+  lot.longest_hold_s = 11.099999999999977;
+  lot.deadlocks = 4;
+  lot.simulated_s = 360;
+  lot.sumo_lane_overlaps = 9;
+  lot.plan_ms = 3895.932053;
+  r.setLotOutcome(lot);
+  r.wall_s = 4.262928486;
+  r.log_file = "logs/3.log";
+  return r;
+}
+
 /// A listed-scenario row: no family parameters.
 BatchRow listedRow() {
   BatchRow r;
@@ -123,6 +167,15 @@ BatchRow listedRow() {
   return r;
 }
 
+std::string errorOf(const std::string& text, const std::string& source = "out/results.csv") {
+  try {
+    parseCsv(text, source);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 TEST(BatchCsvTest, HeaderListsEveryColumnInOrder) {
   EXPECT_EQ(csvHeader(),
             "index,run_id,scenario,family,layout,rows,spaces_per_row,space_width_m,space_length_m,aisle_width_m,"
@@ -130,14 +183,59 @@ TEST(BatchCsvTest, HeaderListsEveryColumnInOrder) {
             "config,status,reason,"
             "plan_ms,length_m,cusps,maneuver_s,duration_s,final_pos_err_m,final_heading_err_deg,min_clearance_m,"
             "collisions_hypark,collisions_sumo,yield_s,replans,lane_blocked_s,traffic_delay_s,vehicles_delayed,"
-            "max_queue,live_lane_intrusion_m,live_lane_s,longest_live_lane_s,wall_s,max_rss_kb,log_file\n");
-  EXPECT_EQ(csvColumns().size(), 43u);
+            "max_queue,live_lane_intrusion_m,live_lane_s,longest_live_lane_s,wall_s,max_rss_kb,log_file,"
+            "arrivals_per_hour,simulated_s,mean_stay_s,lot_maneuvers_done,lot_maneuvers_failed,lot_refused,"
+            "lot_median_maneuver_s,lot_max_maneuver_s,lot_aisle_blocked_s,lot_max_queue,lot_through_delay_s,"
+            "lot_longest_hold_s,lot_deadlocks,lot_simulated_s,lot_sumo_lane_overlaps\n");
+  EXPECT_EQ(csvColumns().size(), 58u);
 }
 
 TEST(BatchCsvTest, ListedRowHasEmptyParameterColumns) {
   EXPECT_EQ(csvRow(listedRow()),
             "7,perp/s1/default,scenarios/perp,,,,,,,,,,,,,,true,1,default,parked,,12.25,0,2,0,0,0,0,0,0,0,0,0,0,0,0,"
-            "0,0,0,0,0,0,logs/7.pb\n");
+            "0,0,0,0,0,0,logs/7.pb,,,,,,,,,,,,,,,\n");
+}
+
+TEST(BatchCsvTest, ALotRowHasTheLotColumnsAndTheLotsCollisions) {
+  const std::string line = csvRow(lotRow());
+  // status, reason, plan time and collisions in the columns every row has ...
+  EXPECT_NE(line.find(",default,no_plan,1 of 7 maneuvers failed; first arr_000 park_in: no_plan (no way in),"
+                      "3895.932053,0,0,0,0,0,0,0,0,0,"),
+            std::string::npos)
+      << line;
+  // ... the whole-lot parameters and the lot figures after them.
+  EXPECT_NE(line.find(",logs/3.log,0.3333333333333333,300.1,5e-324,6,1,2,23.249999999999986,50.80000000000001,"
+                      "100.69999999999855,3,1e-300,11.099999999999977,4,360,9\n"),
+            std::string::npos)
+      << line;
+}
+
+TEST(BatchCsvTest, OneEgoRowsAreTheFirstVersionsRowsWithEmptyLotColumns) {
+  // A one-ego row is the 43 columns it always had, then nothing in the
+  // whole-lot ones; a results.csv of the first version (43 columns) reads
+  // back as the same rows, so an old batch folder resumes and merges.
+  const std::string empty_lot_columns(58 - 43, ',');
+  std::string first_version = csvHeader().substr(0, csvHeader().find(",arrivals_per_hour")) + "\n";
+  for (const BatchRow& r : {awkwardRow(), listedRow(), BatchRow{}}) {
+    const std::string line = csvRow(r);
+    ASSERT_EQ(line.substr(line.size() - empty_lot_columns.size() - 1), empty_lot_columns + "\n");
+    first_version += line.substr(0, line.size() - empty_lot_columns.size() - 1) + "\n";
+  }
+  const std::vector<BatchRow> back = parseCsv(first_version, "old/results.csv");
+  ASSERT_EQ(back.size(), 3u);
+  expectSame(back[0], awkwardRow());
+  expectSame(back[1], listedRow());
+  expectSame(back[2], BatchRow{});
+  // A first-version header takes first-version rows only.
+  EXPECT_EQ(errorOf(first_version + csvRow(listedRow()), "old/results.csv"),
+            "old/results.csv:8: 58 columns, expected 43");
+}
+
+TEST(BatchCsvTest, LotColumnsAreAllOrNothing) {
+  std::string line = csvRow(lotRow());
+  const std::string figure = ",100.69999999999855,";
+  line.replace(line.find(figure), figure.size(), ",,");
+  EXPECT_EQ(errorOf(csvHeader() + line), "out/results.csv:2: column lot_aisle_blocked_s: '' is not a number");
 }
 
 TEST(BatchCsvTest, QuotesFieldsWithCommasQuotesAndNewlines) {
@@ -154,7 +252,7 @@ TEST(BatchCsvTest, QuotesFieldsWithCommasQuotesAndNewlines) {
 }
 
 TEST(BatchCsvTest, RoundTripIsExact) {
-  const std::vector<BatchRow> rows{awkwardRow(), listedRow(), BatchRow{}};
+  const std::vector<BatchRow> rows{awkwardRow(), listedRow(), BatchRow{}, lotRow()};
   std::string text = csvHeader();
   for (const BatchRow& r : rows) text += csvRow(r);
   const std::vector<BatchRow> back = parseCsv(text, "results.csv");
@@ -209,15 +307,6 @@ TEST(BatchCsvTest, ReadsCrlfLineEnds) {
   EXPECT_EQ(rows[0].log_file, "logs/7.pb");
 }
 
-std::string errorOf(const std::string& text) {
-  try {
-    parseCsv(text, "out/results.csv");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   const std::string h = csvHeader(), ok = csvRow(listedRow());
   // Lines 2 to 5 are one record (three newlines in quoted fields), so the bad one starts on line 6.
@@ -229,7 +318,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   std::string short_row = ok;
   short_row.erase(short_row.rfind(','), std::string::npos);
   short_row += '\n';
-  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 42 columns, expected 43");
+  EXPECT_EQ(errorOf(h + ok + short_row), "out/results.csv:3: 57 columns, expected 58");
 
   std::string bad_bool = ok;
   bad_bool.replace(bad_bool.find("true"), 4, "yes");
@@ -252,7 +341,7 @@ TEST(BatchCsvTest, ErrorsNameTheSourceAndLine) {
   overflow.replace(0, 1, "99999999999");
   EXPECT_EQ(errorOf(h + overflow), "out/results.csv:2: column index: '99999999999' is out of range");
 
-  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 43");
+  EXPECT_EQ(errorOf(h + "\n"), "out/results.csv:2: 1 columns, expected 58");
 }
 
 TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
@@ -262,7 +351,7 @@ TEST(BatchCsvTest, RejectsAWrongOrMissingHeader) {
   h.replace(h.find("seed,config"), 4, "sead");
   EXPECT_EQ(errorOf(h), "out/results.csv:1: not a results.csv header: column 18 is 'sead', expected 'seed'");
   EXPECT_EQ(errorOf(csvHeader().substr(0, csvHeader().size() - 1) + ",extra\n"),
-            "out/results.csv:1: not a results.csv header: 44 columns, expected 43");
+            "out/results.csv:1: not a results.csv header: 59 columns, expected 58");
 }
 
 TEST(BatchCsvTest, ReadsAFileAndNamesAMissingOne) {

@@ -374,10 +374,12 @@ TEST(BatchReportTest, WritesTheReportFiles) {
   EXPECT_EQ(readFile(dir + "/plot_plan_time.svg"), planTimePlotSvg(rows));
   EXPECT_EQ(readFile(dir + "/plot_cusps.svg"), cuspsPlotSvg(rows));
   EXPECT_EQ(readFile(dir + "/plot_success_vs_occupancy.svg"), successVsOccupancySvg(rows));
+  EXPECT_EQ(readFile(dir + "/plot_aisle_blocked_vs_arrivals.svg"), aisleBlockedVsArrivalsSvg(rows));
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"plot_cusps.svg", "plot_plan_time.svg", "plot_success_vs_occupancy.svg",
+  EXPECT_EQ(names, (std::vector<std::string>{"plot_aisle_blocked_vs_arrivals.svg", "plot_cusps.svg",
+                                             "plot_plan_time.svg", "plot_success_vs_occupancy.svg",
                                              "summary.md"}));  // no temporary files left behind
   std::filesystem::remove_all(test::tempPath("batch_report_out"));
 }
@@ -408,6 +410,131 @@ TEST(BatchReportTest, TrafficTableOnlyForRunsThatDrove) {
   const std::string md = summaryMarkdown(rows, "t");
   EXPECT_NE(md.find("| k6 | 4.00 | 9.00 | 2.0 | 3 | 0.20 | 4.0 |\n"), std::string::npos) << md;
   EXPECT_EQ(summaryMarkdown(sampleRows(), "t").find("cost the traffic"), std::string::npos);
+}
+
+/// A whole-lot run of family "lots": its layout, arrival rate and seed, and
+/// the lot figures that vary; the others fixed.
+struct LotSpec {
+  std::string layout;
+  double arrivals_per_hour{60};
+  std::uint64_t seed{1};
+  int done{10}, failed{0};
+  double aisle_blocked_s{0}, through_delay_s{0}, longest_hold_s{0};
+  int max_queue{0}, collisions{0};
+  double simulated_s{1200}, wall_s{12};
+};
+
+BatchRow lotRow(const LotSpec& s) {
+  BatchRow r;
+  r.family = "lots";
+  r.config = "default";
+  r.seed = s.seed;
+  r.params = LotFamilyParams{
+      .layout = s.layout, .maneuver = "whole_lot", .seed = s.seed, .arrivals_per_hour = s.arrivals_per_hour};
+  r.scenario = s.layout + "_arr" + std::to_string(s.arrivals_per_hour) + "_seed" + std::to_string(s.seed);
+  LotOutcome lot;
+  lot.status = RunStatus::Parked;
+  lot.maneuvers_done = s.done;
+  lot.maneuvers_failed = s.failed;
+  lot.aisle_blocked_s = s.aisle_blocked_s;
+  lot.through_delay_s = s.through_delay_s;
+  lot.longest_hold_s = s.longest_hold_s;
+  lot.max_queue = s.max_queue;
+  lot.collisions_hypark = s.collisions;
+  lot.simulated_s = s.simulated_s;
+  lot.plan_ms = 100;
+  r.setLotOutcome(lot);
+  r.wall_s = s.wall_s;
+  return r;
+}
+
+/// Two layouts at two rates, three seeds each; at angled / 120 one run
+/// crashed (no figures) and one failed a maneuver and touched a car.
+std::vector<BatchRow> lotRows() {
+  std::vector<BatchRow> rows;
+  for (const char* layout : {"perpendicular", "angled"})
+    for (const double rate : {60.0, 120.0})
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const double k = (rate / 60.0) * (std::string(layout) == "angled" ? 2.0 : 1.0);
+        LotSpec s{.layout = layout,
+                  .arrivals_per_hour = rate,
+                  .seed = seed,
+                  .done = static_cast<int>(10 * k) + static_cast<int>(seed),
+                  .aisle_blocked_s = 100.0 * k + 10.0 * static_cast<double>(seed),
+                  .through_delay_s = 5.0 * static_cast<double>(seed),
+                  .longest_hold_s = 2.0 * static_cast<double>(seed),
+                  .max_queue = static_cast<int>(seed),
+                  .wall_s = 10.0 * static_cast<double>(seed)};
+        if (k == 4.0 && seed == 2) s.failed = 2, s.collisions = 1;
+        rows.push_back(lotRow(s));
+        if (k == 4.0 && seed == 3) {
+          rows.back().abort = RunAbort::Crashed;
+          rows.back().lot.reset();
+          rows.back().outcome = RunOutcome{.reason = "killed by SIGSEGV"};
+        }
+      }
+  return rows;
+}
+
+TEST(BatchReportTest, WholeLotTableHasTheMediansOverTheSeedsPerLayoutAndRate) {
+  const std::string md = summaryMarkdown(lotRows(), "t");
+  EXPECT_NE(md.find("| config | layout | arrivals/h | runs | no figures | maneuvers done | maneuvers failed | "
+                    "completed % | aisle blocked s | longest queue | through delay s | longest hold s | "
+                    "collisions hypark | collisions SUMO | sim s / wall s |\n"),
+            std::string::npos)
+      << md;
+  // perpendicular / 60: done 11, 12, 13; blocked 110, 120, 130 s; delay 5, 10, 15 s; hold 2, 4, 6 s; queue 1-3;
+  // 1200 s simulated in 10, 20, 30 s.
+  EXPECT_NE(md.find("| default | perpendicular | 60 | 3 | 0 | 12.0 | 0.0 | 100.0 | 120.0 | 2.0 | 10.0 | 4.0 | 0 | 0 | "
+                    "60.0 |\n"),
+            std::string::npos)
+      << md;
+  // angled / 120: seed 3 crashed (no figures); seed 1 done 41, seed 2 done 42 and failed 2 (95.5 %).
+  EXPECT_NE(
+      md.find("| default | angled | 120 | 3 | 1 | 41.5 | 1.0 | 97.7 | 415.0 | 1.5 | 7.5 | 3.0 | 1 | 0 | 90.0 |\n"),
+      std::string::npos)
+      << md;
+  // Rows by layout (angled first), then rate by value.
+  EXPECT_LT(md.find("| default | angled | 60 |"), md.find("| default | angled | 120 |"));
+  EXPECT_LT(md.find("| default | angled | 120 |"), md.find("| default | perpendicular | 60 |"));
+  EXPECT_NE(md.find("- varying: layout angled, perpendicular; arrivals_per_hour 60, 120; family_seed 1, 2, 3\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("![Aisle blocked time against arrival rate](plot_aisle_blocked_vs_arrivals.svg)"),
+            std::string::npos);
+  // A lot run has no length or cusps of its own: none in the medians.
+  EXPECT_NE(md.find("| default | 12 | 10/12 (83.3%) | 10/12 (83.3%) | 100.00 | 100.00 | - | - | - | - |"),
+            std::string::npos)
+      << md;
+}
+
+TEST(BatchReportTest, OneEgoSummaryHasNoWholeLotPart) {
+  const std::string md = summaryMarkdown(sampleRows(), "t");
+  for (const char* lot : {"Whole lot", "whole lot", "arrivals_per_hour", "plot_aisle_blocked"})
+    EXPECT_EQ(md.find(lot), std::string::npos) << lot;
+}
+
+TEST(BatchReportTest, AisleBlockedPlotHasOneLinePerLayoutAndAPointPerRate) {
+  const pugi::xml_document doc = parse(aisleBlockedVsArrivalsSvg(lotRows()));
+  EXPECT_EQ(texts(doc, "/svg/title"), std::vector<std::string>{"Aisle blocked time against arrival rate"});
+  EXPECT_EQ(texts(doc, "//*[@class='axis-label']"),
+            (std::vector<std::string>{"aisle blocked [s]", "arrivals per hour"}));
+  std::vector<std::string> layouts;
+  for (const pugi::xpath_node& n : doc.select_nodes("//*[@class='series']"))
+    layouts.push_back(n.node().attribute("data-layout").value());
+  EXPECT_EQ(layouts, (std::vector<std::string>{"angled", "perpendicular"}));
+  EXPECT_EQ(texts(doc, "//*[@data-layout='perpendicular']/circle/title"),
+            (std::vector<std::string>{"60 arrivals/h: 120.0 s over 3 runs", "120 arrivals/h: 220.0 s over 3 runs"}));
+  // The crashed run has no point of its own.
+  EXPECT_EQ(texts(doc, "//*[@data-layout='angled']/circle/title"),
+            (std::vector<std::string>{"60 arrivals/h: 220.0 s over 3 runs", "120 arrivals/h: 415.0 s over 2 runs"}));
+  EXPECT_EQ(texts(doc, "//*[@class='legend-entry']/text"), (std::vector<std::string>{"angled", "perpendicular"}));
+}
+
+TEST(BatchReportTest, AisleBlockedPlotSaysWhenThereAreNoLotRuns) {
+  const pugi::xml_document doc = parse(aisleBlockedVsArrivalsSvg(sampleRows()));
+  EXPECT_EQ(texts(doc, "//*[@class='empty']"),
+            std::vector<std::string>{"no whole-lot runs with lot figures in this batch"});
 }
 
 }  // namespace
