@@ -5,14 +5,14 @@
 # of memory or broke a property, and prints the path of each failing input.
 #   tools/fuzz.sh [--seconds N] [--targets a,b,...]
 #     --seconds N   run time per target (default 30)
-#     --targets     a subset of: log tpcap scenario batch_spec local_planner escape_maneuver
+#     --targets     a subset of: log tpcap scenario batch_spec lot_outcome_json local_planner escape_maneuver
 # Failing inputs are kept in build-fuzz/fuzz-out/<target>/; to keep one as a
 # regression test, fix the bug and copy it to tests/fuzz/regressions/<target>/.
 set -euo pipefail
 source "$(dirname "$0")/setup.sh"
 
 seconds=30
-targets=(log tpcap scenario batch_spec local_planner escape_maneuver)
+targets=(log tpcap scenario batch_spec lot_outcome_json local_planner escape_maneuver)
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds=$2; shift 2 ;;

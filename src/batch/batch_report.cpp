@@ -188,6 +188,10 @@ std::string listValues(const ValueSet& values) {
   return out;
 }
 
+/// A whole-lot run: its row has lot figures, or its family's maneuver is
+/// whole_lot (a run of it that crashed or timed out has none).
+bool isLotRun(const BatchRow& r) { return r.lot || (r.params && r.params->maneuver == "whole_lot"); }
+
 /// Where a whole-lot run stands in its family: configuration, layout and
 /// arrival rate (a listed scenario: its name for the layout, no rate).
 struct LotCombination {
@@ -207,7 +211,7 @@ struct LotCombination {
   }
 };
 
-/// The medians over the seeds of one LotCombination's runs.
+/// What the whole-lot table takes the medians of, over one LotCombination's runs.
 struct LotStats {
   int runs{0}, without_figures{0};
   long collisions_hypark{0}, collisions_sumo{0};
@@ -243,7 +247,7 @@ struct LotStats {
 std::map<LotCombination, LotStats> lotStats(const std::vector<const BatchRow*>& rows) {
   std::map<LotCombination, LotStats> out;
   for (const BatchRow* r : rows)
-    if (r->lot || (r->params && r->params->maneuver == "whole_lot")) out[LotCombination::of(*r)].add(*r);
+    if (isLotRun(*r)) out[LotCombination::of(*r)].add(*r);
   return out;
 }
 
@@ -265,10 +269,7 @@ void lotTable(std::ostringstream& md, const std::vector<const BatchRow*>& rows) 
        << " | " << fixedOrDash(median(s.real_time_factor), 1) << " |\n";
 }
 
-bool anyLotRun(const std::vector<BatchRow>& rows) {
-  return std::any_of(rows.begin(), rows.end(),
-                     [](const BatchRow& r) { return r.lot || (r.params && r.params->maneuver == "whole_lot"); });
-}
+bool anyLotRun(const std::vector<BatchRow>& rows) { return std::any_of(rows.begin(), rows.end(), isLotRun); }
 
 void familySection(std::ostringstream& md, const std::string& family, const std::vector<const BatchRow*>& rows) {
   md << "## Family " << cell(family) << "\n\n";

@@ -69,9 +69,12 @@ class RequiredFields {
   }
   int count(const char* key) const {
     const nlohmann::json& v = member(key);
-    if (!v.is_number_integer() || v.get<std::int64_t>() < std::numeric_limits<int>::min() ||
-        v.get<std::int64_t>() > std::numeric_limits<int>::max())
-      throw refusal(key, "is not an integer: " + v.dump());
+    // Unsigned first: 2^64 - 1 read as a signed number would be -1.
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                          : v.is_number_integer() && v.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                v.get<std::int64_t>() <= std::numeric_limits<int>::max();
+    if (!fits) throw refusal(key, "is not an integer: " + v.dump());
     return v.get<int>();
   }
   double number(const char* key) const {

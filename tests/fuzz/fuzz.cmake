@@ -20,6 +20,7 @@ set(HYPARK_FUZZ_TARGETS
     tpcap hypark_io
     scenario hypark_io
     batch_spec hypark_io
+    lot_outcome_json hypark_io
     local_planner hypark_plan
     escape_maneuver hypark_plan)
 

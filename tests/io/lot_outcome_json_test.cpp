@@ -110,6 +110,12 @@ TEST(LotOutcomeJson, AWrongTypeIsNamedWithItsValue) {
   j["lot"]["deadlocks"] = 1e12;
   EXPECT_EQ(refusalOf(j.dump()), "lot outcome JSON: lot.deadlocks is not an integer: 1000000000000.0");
   j = full;
+  j["collisions"]["hypark"] = 18446744073709551615u;  // not -1
+  EXPECT_EQ(refusalOf(j.dump()), "lot outcome JSON: collisions.hypark is not an integer: 18446744073709551615");
+  j = full;
+  j["collisions"]["hypark"] = 2147483648u;
+  EXPECT_EQ(refusalOf(j.dump()), "lot outcome JSON: collisions.hypark is not an integer: 2147483648");
+  j = full;
   j["collisions"] = 0;
   EXPECT_EQ(refusalOf(j.dump()), "lot outcome JSON: collisions is not an object: 0");
   j = full;
