@@ -36,11 +36,8 @@ constexpr double kExitAhead_m = 10.0;
 
 /// A parked car is watched standing this long, then taken out of SUMO until it leaves.
 constexpr double kParkedSettle_s = 1.0;
-// A car SUMO parked is taken over this long before its stop ends. Resumed by
-// hypark in the step SUMO ends the stop itself, SUMO put it back on its lane
-// twice: it drove at twice its speed and SUMO aborted (an assertion in
-// MSLane::executeMovements) once it passed the end of a lane it was still
-// listed on.
+// A car SUMO parked is taken over this long before its stop ends: SUMO must
+// not end the stop itself (see takeOverParked).
 constexpr double kParkedTakeOverLead_s = 1.0;
 
 enum class Stage { ParkingIn, Standing, Reappearing, ParkingOut, WaitingToLeave, Done };
@@ -221,13 +218,29 @@ class LotRun {
     start(car);
   }
 
+  /// A car SUMO parked leaves its parking the way one hypark parked does:
+  /// out of SUMO and back in its space at the next step (reappear), then
+  /// planned out. Resumed and moved by hypark in its parking instead, SUMO
+  /// at times also put it back on its lane itself: it was then listed on two
+  /// lanes, drove at twice its speed and SUMO aborted (an assertion in
+  /// MSLane::executeMovements) when it passed the end of one of them.
   void takeOverParked(const std::string& id, const SumoStop& stop) {
     LotCar& car = newCar(id, stop.parking_area);
     car.vtype = sumo_.vehicleTypeID(id);
     car.kind = "park_out";
-    car.stage = Stage::ParkingOut;
     car.spec.goal = exitGoal(sumo_.pose(id), sumo_.route(id));
-    start(car);
+    try {
+      car.ego = takeOverEgo(sumo_, car.spec, inputs_.areas, inputs_.desired_max_speeds);
+    } catch (const SumoInputError& e) {
+      car.stage = Stage::ParkingOut;
+      end(car, {RunStatus::Error, e.what()});
+      return;
+    }
+    car.route = car.ego.route;
+    car.ego.goal.rear_axle = car.ego.start;  // where it parked: what reappear() puts it back at
+    hide(car);
+    // Back at the next step: SUMO frees the id in the step that removes it.
+    car.stand_until_s = sumo_.time_s() + 2 * dt_;
   }
 
   /// Out of the lot onto the lane it parked from, past its lot; the next
@@ -294,14 +307,17 @@ class LotRun {
                                                         observer_.onVehicle(c->id);
                                                         return c->planner->plan(from, 0.0, c->outcome);
                                                       });
-    car.executor->setOtherEgos(&timelines_);
+    // The way goes by arrival: a car keeps out of the plans of those taken
+    // over before it, and of where the later ones could still stop.
+    car.executor->setOtherEgos(&timelines_, &stop_envelopes_,
+                               [this, c](const std::string& id) { return hasWayOver(*c, id); });
     car.executor->start(plan);
   }
 
   /// No plan: a car coming in is left to SUMO (it drives on); one leaving
   /// waits where it stands and tries again.
   void planFailed(LotCar& car) {
-    if (car.kind == "park_out" && car.lot >= 0) {
+    if (car.kind == "park_out") {
       car.stage = Stage::WaitingToLeave;
       car.standing_at = car.ego.start;
       car.retry_at_s = sumo_.time_s() + kRetryPlan_s;
@@ -349,11 +365,27 @@ class LotRun {
     }
   }
 
-  /// What the other cars yield to: its timed plan, or where it stands.
+  /// Whether `car` has the way over the hypark car `other`: its maneuver
+  /// was taken over first.
+  bool hasWayOver(const LotCar& car, const std::string& other) const {
+    const auto it = std::find_if(cars_.begin(), cars_.end(), [&](const auto& o) { return o->id == other; });
+    if (it == cars_.end()) return false;
+    const LotCar& o = **it;
+    if (car.outcome.take_over_s != o.outcome.take_over_s) return car.outcome.take_over_s < o.outcome.take_over_s;
+    return car.order < o.order;
+  }
+
+  /// What the other cars yield to: its timed plan, or where it stands; and
+  /// where it could still stop, for those it gives way to.
   void publish(const LotCar& car) {
-    if (car.executor && (car.stage == Stage::ParkingIn || car.stage == Stage::ParkingOut))
-      timelines_[car.id] = car.executor->timeline(spec_.execution.yield_horizon_s);
-    else if (car.stage == Stage::WaitingToLeave)
+    const double horizon_s = spec_.execution.yield_horizon_s;
+    if (car.executor && (car.stage == Stage::ParkingIn || car.stage == Stage::ParkingOut)) {
+      timelines_[car.id] = car.executor->timeline(horizon_s);
+      stop_envelopes_[car.id] = car.executor->stopEnvelope(horizon_s);
+      return;
+    }
+    stop_envelopes_.erase(car.id);
+    if (car.stage == Stage::WaitingToLeave)
       timelines_[car.id] = {{0.0, car.ego.car.footprint(car.standing_at)}};
     else if (car.stage == Stage::Standing || car.stage == Stage::Reappearing)
       timelines_[car.id] = {{0.0, car.ego.car.footprint(car.ego.goal.rear_axle)}};
@@ -485,9 +517,15 @@ class LotRun {
     observer_.onOutcome(o);
     out_.maneuvers.push_back({car.id, car.kind, o});
     const bool parked_in = car.kind == "park_in" && (e.status == RunStatus::Parked);
+    if (car.executor) try {
+        car.executor->releaseDrivers();
+      } catch (const SumoCallError&) {
+        // Refused for one SUMO lost meanwhile: nobody left to let go.
+      }
     if (!succeeded(e.status)) takeOut(car);
     car.executor.reset();
     timelines_.erase(car.id);
+    stop_envelopes_.erase(car.id);
     if (!parked_in) {
       car.stage = Stage::Done;
       return;
@@ -574,6 +612,7 @@ class LotRun {
   std::set<std::string> handled_;  // taken over (or refused) once: never again
   std::set<std::string> others_;   // no stop in a managed area
   std::map<std::string, std::vector<TimedFootprint>> timelines_;
+  std::map<std::string, std::vector<TimedFootprint>> stop_envelopes_;  // of the cars driving a maneuver
   std::map<std::string, double> through_loss_;
   std::optional<LaneStrips> lot_strips_;
   std::set<std::string> lane_overlaps_;  // "A B" pairs of hypark cars SUMO reported

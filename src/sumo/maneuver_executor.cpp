@@ -25,6 +25,9 @@ constexpr double kStandingSpeed_mps = 0.1;
 constexpr double kYieldBrakeFactor = 2.0;
 /// Backing up farther than this along the lane holds the drivers behind.
 constexpr double kBackingHold_m = 0.05;
+/// A car of the static world stands where that world has it while its centre
+/// is this close to its obstacle's (the two footprints are built alike).
+constexpr double kStandsAsPlanned_m = 0.1;
 
 /// The ego's footprints every kPredictionSample_s along `traj` from point
 /// `from` on (times from then), standing at its last pose after it ends, up
@@ -122,32 +125,62 @@ std::optional<RunEnd> ManeuverExecutor::afterStep() {
 }
 
 std::vector<TimedFootprint> ManeuverExecutor::timeline(double horizon_s) const {
-  if (phase_ == Phase::Driving && mode_ == Mode::Following)
+  // Braking, it still moves on to where it stops: the others must not take
+  // where it stands now for all it will cover.
+  if (phase_ == Phase::Driving && (mode_ == Mode::Following || (mode_ == Mode::Braking && !timed_.finished())))
     return timelineOf(timed_.trajectory.points, timed_.index, horizon_s, ego_->car);
   // SUMO's driver has it back: SUMO's view of it is the right one.
   if (phase_ == Phase::HandedBack) return {};
-  // Held or braking (where it is now, as the least it will be), or parked.
+  // Held, or parked.
   const Pose2 at = phase_ == Phase::Driving ? timed_.now().pose : hold_at_.pose;
   return {{0.0, ego_->car.footprint(at)}};
+}
+
+std::vector<TimedFootprint> ManeuverExecutor::stopEnvelope(double horizon_s) const {
+  if (phase_ == Phase::Driving && mode_ == Mode::Following && !stop_envelope_.empty()) return stop_envelope_;
+  return timeline(horizon_s);
 }
 
 bool ManeuverExecutor::isOtherEgo(const std::string& id) const { return other_egos_ && other_egos_->count(id) > 0; }
 
 void ManeuverExecutor::useOtherEgos(std::vector<MovingVehicle>& around) const {
   if (!other_egos_) return;
+  // A car that gives way to this one: where it could still stop.
+  auto timelineFor = [&](const std::string& id, const std::vector<TimedFootprint>& plan) {
+    if (!other_stops_ || !yields_to_this_ || !yields_to_this_(id)) return plan;
+    const auto stop = other_stops_->find(id);
+    return stop == other_stops_->end() || stop->second.empty() ? plan : stop->second;
+  };
+  // In the static world already (it stood there when this plan was made) and
+  // standing there still: the static checker has it. One that has moved
+  // since is watched like any other.
+  auto standsAsPlanned = [&](const std::string& id, const std::vector<TimedFootprint>& timeline) {
+    if (timeline.size() != 1 || !world_->static_ids.count(id)) return false;
+    const Point2 now = footprintCentre(timeline.front().footprint);
+    for (const Obstacle& o : world_->planned.obstacles) {
+      if (o.id != id || o.points.empty()) continue;
+      Point2 c{0.0, 0.0};
+      for (const Point2& q : o.points) c = {c.x + q.x / o.points.size(), c.y + q.y / o.points.size()};
+      return std::hypot(c.x - now.x, c.y - now.y) < kStandsAsPlanned_m;
+    }
+    return false;
+  };
+  std::erase_if(around, [&](const MovingVehicle& v) {
+    const auto it = other_egos_->find(v.id);
+    return it != other_egos_->end() && standsAsPlanned(v.id, it->second);
+  });
   for (MovingVehicle& v : around) {
     const auto it = other_egos_->find(v.id);
     if (it == other_egos_->end() || it->second.empty()) continue;
-    v.planned = it->second;
+    v.planned = timelineFor(v.id, it->second);
   }
   // One SUMO does not have now (parked, taken out while it stands) or does
   // not show here: where its timeline says.
   for (const auto& [id, timeline] : *other_egos_) {
-    // In the static world already (it stood when this plan was made): the static checker has it.
-    if (id == spec_->ego || timeline.empty() || world_->static_ids.count(id)) continue;
+    if (id == spec_->ego || timeline.empty() || standsAsPlanned(id, timeline)) continue;
     if (std::any_of(around.begin(), around.end(), [&](const MovingVehicle& v) { return v.id == id; })) continue;
     MovingVehicle v{id, timeline.front().footprint, 0.0, 0.0};
-    v.planned = timeline;
+    v.planned = timelineFor(id, timeline);
     around.push_back(std::move(v));
   }
 }
@@ -347,6 +380,7 @@ std::optional<RunEnd> ManeuverExecutor::driveBeforeStep() {
     const std::vector<TimedFootprint> stop_timeline =
         go ? stopTimeline(*go, go_from, go_from, timed_.pathS(), x.yield_horizon_s)
            : timelineOf(timed_.trajectory.points, timed_.index, x.yield_horizon_s, car);
+    stop_envelope_ = stop_timeline;
     // A driver made to stop for the ego goes on once it could not meet it any more.
     followers_.releaseYielding(
         [&](const std::string& id) {
@@ -480,6 +514,13 @@ std::optional<RunEnd> ManeuverExecutor::driveBeforeStep() {
     command(next, step);
     return std::nullopt;
   }
+}
+
+void ManeuverExecutor::releaseDrivers() {
+  // The maneuver is over: no step of it records these.
+  std::vector<std::string> events;
+  followers_.releaseYielding([](const std::string&) { return true; }, events);
+  followers_.releaseAll(events);
 }
 
 std::optional<RunEnd> ManeuverExecutor::finishDriving() {

@@ -84,12 +84,28 @@ class ManeuverExecutor {
   const RunStep& lastStep() const { return step_; }
   /// The vehicle it is held by this step, "" when it is not held.
   const std::string& heldBy() const { return held_by_; }
+  /// Lets every driver it holds go. A maneuver that ends otherwise than by
+  /// finishing (blocked, failed) must, or those drivers stand for good.
+  void releaseDrivers();
   /// Before the next step: replan now, as if blocked long enough.
   void requestReplan() { replan_now_ = true; }
 
+  /// Where it would stand if it braked now, over `horizon_s`: what a car
+  /// that has the way over this one keeps clear of (this one yields to it).
+  std::vector<TimedFootprint> stopEnvelope(double horizon_s) const;
+
   /// Other cars hypark drives, by id: their timelines (see timeline()) replace
   /// SUMO's view of them in the yield check. Read at every step; may be null.
-  void setOtherEgos(const std::map<std::string, std::vector<TimedFootprint>>* others) { other_egos_ = others; }
+  /// `stops` (may be null): their stop envelopes (see stopEnvelope()), used
+  /// instead for the cars `yields_to_this` names: those give way to this
+  /// one, so it keeps out of where they could stop, not of all they plan.
+  void setOtherEgos(const std::map<std::string, std::vector<TimedFootprint>>* others,
+                    const std::map<std::string, std::vector<TimedFootprint>>* stops = nullptr,
+                    std::function<bool(const std::string&)> yields_to_this = {}) {
+    other_egos_ = others;
+    other_stops_ = stops;
+    yields_to_this_ = std::move(yields_to_this);
+  }
 
  private:
   /// One timed stretch of driving: a trajectory over (what is left of) the
@@ -182,6 +198,9 @@ class ManeuverExecutor {
   std::string last_edge_;
 
   const std::map<std::string, std::vector<TimedFootprint>>* other_egos_{nullptr};
+  const std::map<std::string, std::vector<TimedFootprint>>* other_stops_{nullptr};
+  std::function<bool(const std::string&)> yields_to_this_;
+  std::vector<TimedFootprint> stop_envelope_;  // from the last driving step's yield check
   bool replan_now_{false};
 };
 

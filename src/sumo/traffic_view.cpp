@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/polygon.h"
 #include "sumo/parking_area_xml.h"
@@ -74,6 +75,26 @@ std::vector<Point2> routeAhead(const SumoBridge& sumo, const std::string& id, co
   return out;
 }
 
+/// Queued behind the ego: leaders in a row up to it.
+constexpr int kMaxQueueBehind = 8;
+
+/// How far `id` can drive when the ego is ahead of it along its lanes, a few
+/// drivers in between or none: its gap to its leader plus how far that one
+/// can drive. None of them drives past the ego's rear, so a driver at the back
+/// of a queue the ego holds up cannot meet it (infinite: not behind the ego).
+double travelBehind(const SumoBridge& sumo, const std::string& id, const std::string& ego_id, double radius_m) {
+  double travel = 0.0;
+  std::string at = id;
+  for (int i = 0; i < kMaxQueueBehind; ++i) {
+    const std::pair<std::string, double> leader = sumo.leader(at, radius_m);
+    if (leader.first.empty()) break;
+    travel += std::max(0.0, leader.second);
+    if (leader.first == ego_id) return travel;
+    at = leader.first;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
 
 std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m,
@@ -81,7 +102,8 @@ std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& ce
                                         bool trust_following, double route_ahead_m) {
   std::vector<MovingVehicle> out;
   for (const std::string& id : sumo.vehicleIDs()) {
-    if (id == ego_id || static_ids.count(id)) continue;
+    // The static checker has those parked when the plan was made, while they stay parked.
+    if (id == ego_id || (static_ids.count(id) && sumo.isParked(id))) continue;
     const SumoPose p = sumo.pose(id);
     if (std::hypot(p.x - centre.x, p.y - centre.y) > radius_m) continue;
     const double theta = mathHeadingFromNavigation(p.angle_deg);
@@ -90,10 +112,7 @@ std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& ce
     m.route = routeAhead(sumo, id, {p.x, p.y}, route_ahead_m);
     m.accel_mps2 = sumo.accel(id);
     m.max_speed_mps = sumo.allowedSpeed(id);
-    if (trust_following) {
-      const std::pair<std::string, double> leader = sumo.leader(id, radius_m);
-      if (leader.first == ego_id) m.max_travel_m = std::max(0.0, leader.second);
-    }
+    if (trust_following) m.max_travel_m = travelBehind(sumo, id, ego_id, radius_m);
     out.push_back(std::move(m));
   }
   return out;

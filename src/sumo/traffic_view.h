@@ -23,12 +23,13 @@ inline constexpr double kFastestNearby_mps = 16.7;
 inline double predictionRadius_m(double horizon_s) { return kNearbyRadius_m + kFastestNearby_mps * horizon_s; }
 
 /// The other vehicles within `radius_m` of `centre` (front-bumper distance),
-/// except the ego and those already in the static world (`static_ids`):
+/// except the ego and those of the static world (`static_ids`) still parked:
 /// their footprints and velocities as SUMO reports them now, and how they
 /// may move: along their lane and the lanes their route continues on, at
 /// least `route_ahead_m` of it, speeding up to their allowed speed, or, for a
-/// driver whose leader is the ego when `trust_following` holds, no farther
-/// than its gap.
+/// driver queued behind the ego when `trust_following` holds, no farther
+/// than its gap to its leader plus how far that one can go (the ego's rear
+/// bounds the queue).
 std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& centre, double radius_m,
                                         const std::string& ego_id, const std::set<std::string>& static_ids,
                                         bool trust_following = true, double route_ahead_m = 0.0);

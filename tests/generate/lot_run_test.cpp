@@ -107,7 +107,7 @@ TEST(LotRun, DrivesEveryCarOfTheManagedRowsInAndOut) {
   // SUMO ends parked_n1's stop at t = 40: hypark has it before that.
   const LotManeuver* n1 = find(out, "parked_n1", "park_out");
   ASSERT_NE(n1, nullptr);
-  EXPECT_LE(n1->outcome.take_over_s, 39.0 + 1e-6);
+  EXPECT_LT(n1->outcome.take_over_s, 40.0 - 1e-6);
   EXPECT_EQ(find(out, "parked_n0", "park_out"), nullptr);
   EXPECT_EQ(find(out, "parked_s0", "park_out"), nullptr);
   for (const std::string v : {"arr_0", "arr_1"}) {
