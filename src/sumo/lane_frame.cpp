@@ -47,7 +47,7 @@ std::optional<LaneFrame> LaneFrames::at(const SumoBridge& sumo, const SumoPose& 
   auto it = lanes_.find(lane);
   if (it == lanes_.end()) it = lanes_.emplace(lane, laneGeometry(sumo, lane)).first;
   const LanePoint at = it->second.at(road.pos_m);
-  return LaneFrame{at.point, at.theta, 0.5 * it->second.width_m};
+  return LaneFrame{at.point, at.theta, 0.5 * it->second.width_m, road.pos_m};
 }
 
 }  // namespace hypark

@@ -18,6 +18,8 @@ struct LaneFrame {
   Point2 origin;
   double theta{0.0};
   double half_width_m{1.6};
+  /// How far along its lane the origin is, from the lane's start.
+  double origin_pos_m{0.0};
 
   /// Distance along the lane from the origin.
   double along(const Point2& p) const;

@@ -25,6 +25,8 @@ constexpr double kStandingSpeed_mps = 0.1;
 constexpr double kYieldBrakeFactor = 2.0;
 /// Backing up farther than this along the lane holds the drivers behind.
 constexpr double kBackingHold_m = 0.05;
+/// SUMO is told a body that ends this far after the start of its lane.
+constexpr double kBackOffLaneStart_m = 0.05;
 /// A car of the static world stands where that world has it while its centre
 /// is this close to its obstacle's (the two footprints are built alike).
 constexpr double kStandsAsPlanned_m = 0.1;
@@ -197,7 +199,12 @@ double ManeuverExecutor::sumoBodyLength(const SumoPose& front, const Pose2& rear
   if (!lane) return car.length_m();
   const double rear = lane->rearMost(car.footprint(rear_axle));
   if (!std::isfinite(rear)) return 0.1;
-  return std::clamp(lane->along({front.x, front.y}) - rear, 0.1, car.length_m());
+  // Nor farther back than its lane's start: SUMO keeps the lanes a vehicle's
+  // back reaches into, and for one moved there and shortened at once it
+  // lost track of them (an internal lane of a junction) and aborted.
+  const double along = lane->along({front.x, front.y});
+  const double to_lane_start = lane->origin_pos_m + along - kBackOffLaneStart_m;
+  return std::clamp(std::min(along - rear, to_lane_start), 0.1, car.length_m());
 }
 
 void ManeuverExecutor::command(const TrajectoryPoint& p, RunStep& step) {

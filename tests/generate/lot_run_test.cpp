@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "generate/lot_generator.h"
 #include "io/log_writer.h"
 #include "io/run_log.h"
 #include "io/scenario_reader.h"
@@ -187,6 +188,34 @@ TEST(LotRun, ACarWhoseWayOutIsTakenWaitsInItsSpace) {
     if (b.t_s <= car->take_overs[1].t_s || a.sumo_driven || b.sumo_driven || b.arrived) continue;
     EXPECT_LT(std::hypot(b.reported.x - a.reported.x, b.reported.y - a.reported.y), 1.0) << "t = " << b.t_s;
   }
+}
+
+// A generated angled lot at 120 arrivals per hour (400 s, seed 1): a car
+// pulling in at the entrance had its body told to SUMO reaching back over
+// the 0.1 m junction lane before the aisle, shortened as it turned, and SUMO
+// aborted at t = 137.8 s (MSVehicle::getBackPositionOnLane, "invalid lane").
+// Before that, cars SUMO parked aborted it as they left (see
+// takeOverParked). The whole run now reaches its end.
+TEST(LotRun, ABusyGeneratedAngledLotRunsToItsEnd) {
+  test::ScratchDir dir("busy_angled_lot");
+  LotFamilyParams p;
+  p.layout = "angled";
+  p.rows = 2;
+  p.spaces_per_row = 20;
+  p.occupancy = 0.5;
+  p.maneuver = "whole_lot";
+  p.traffic_per_hour = 60;
+  p.arrivals_per_hour = 120;
+  p.simulated_s = 400;
+  p.mean_stay_s = 600;
+  p.seed = 1;
+  const GeneratedScenario lot = generateLotScenario(p, dir.path("lot"));
+  const ScenarioSpec spec = readScenarioFile(lot.dir + "/scenario.pbtxt");
+  RunObserver quiet;
+  const LotOutcome out = runLot(spec, RunOutputs{}, quiet);
+  EXPECT_EQ(out.status, RunStatus::Parked) << out.reason;
+  EXPECT_GE(out.simulated_s, 400.0);
+  EXPECT_GE(out.maneuvers.size(), 10u);
 }
 
 // The scenario names a parking area the additional files do not have: one
