@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "io/input_error.h"
+#include "support/lot_figures.h"
 #include "support/scratch_dir.h"
 
 namespace hypark {
@@ -131,22 +132,8 @@ BatchRow lotRow() {
                              .mean_stay_s = 5e-324};
   r.seed = 2;
   r.config = "default";
-  LotOutcome lot;
-  lot.status = RunStatus::Parked;
+  LotOutcome lot = test::lotFiguresNeedingAllDigits();
   lot.maneuvers = {{"arr_000", "park_in", RunOutcome{.status = RunStatus::NoPlan, .reason = "no way in"}}};
-  lot.maneuvers_done = 6;
-  lot.maneuvers_failed = 1;
-  lot.refused = 2;
-  lot.median_maneuver_s = 23.249999999999986;
-  lot.max_maneuver_s = 50.80000000000001;
-  lot.aisle_blocked_s = 100.69999999999855;
-  lot.max_queue = 3;
-  lot.through_delay_s = 1e-300;
-  lot.longest_hold_s = 11.099999999999977;
-  lot.deadlocks = 4;
-  lot.simulated_s = 360;
-  lot.sumo_lane_overlaps = 9;
-  lot.plan_ms = 3895.932053;
   r.setLotOutcome(lot);
   r.wall_s = 4.262928486;
   r.log_file = "logs/3.log";

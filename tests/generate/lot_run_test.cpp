@@ -75,6 +75,15 @@ struct LogObserver : RunObserver {
   void onOutcome(const RunOutcome& o) override { log->writeOutcome(o); }
 };
 
+/// Runs the lot with its log written to `log_path`.
+LotOutcome runLogged(const ScenarioSpec& spec, const std::string& log_path) {
+  LogWriter log(log_path);
+  LogObserver observer(&log);
+  const LotOutcome out = runLot(spec, RunOutputs{}, observer);
+  log.finish();
+  return out;
+}
+
 const LotManeuver* find(const LotOutcome& lot, const std::string& vehicle, const std::string& kind) {
   const auto it = std::find_if(lot.maneuvers.begin(), lot.maneuvers.end(),
                                [&](const LotManeuver& m) { return m.vehicle == vehicle && m.kind == kind; });
@@ -91,13 +100,7 @@ TEST(LotRun, DrivesEveryCarOfTheManagedRowsInAndOut) {
   const ScenarioSpec spec = readScenarioFile(lot.scenario);
   ASSERT_TRUE(spec.managesLot());
   const std::string log_path = lot.dir.path("lot.log");
-  LotOutcome out;
-  {
-    LogWriter log(log_path);
-    LogObserver observer(&log);
-    out = runLot(spec, RunOutputs{}, observer);
-    log.finish();
-  }
+  const LotOutcome out = runLogged(spec, log_path);
   EXPECT_EQ(out.status, RunStatus::Parked) << out.reason;
   for (const auto& [vehicle, kind] : std::vector<std::pair<std::string, std::string>>{{"arr_0", "park_in"},
                                                                                       {"arr_0", "park_out"},
@@ -153,13 +156,7 @@ TEST(LotRun, ACarWhoseWayOutIsTakenWaitsInItsSpace) {
 )");
   const ScenarioSpec spec = readScenarioFile(lot.scenario);
   const std::string log_path = lot.dir.path("lot.log");
-  LotOutcome out;
-  {
-    LogWriter log(log_path);
-    LogObserver observer(&log);
-    out = runLot(spec, RunOutputs{}, observer);
-    log.finish();
-  }
+  const LotOutcome out = runLogged(spec, log_path);
   const LotManeuver* in = find(out, "arr_0", "park_in");
   const LotManeuver* leaving = find(out, "arr_0", "park_out");
   ASSERT_NE(in, nullptr);
