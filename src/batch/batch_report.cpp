@@ -530,6 +530,15 @@ std::string cuspsPlotSvg(const std::vector<BatchRow>& rows) {
   return frame.finish();
 }
 
+namespace {
+
+/// Where `k` stands in `set`: a series' colour or dash by its name's rank.
+std::size_t indexIn(const std::set<std::string>& set, const std::string& k) {
+  return static_cast<std::size_t>(std::distance(set.begin(), set.find(k)));
+}
+
+}  // namespace
+
 std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
   // (family, config) -> occupancy -> (successes, runs)
   std::map<std::pair<std::string, std::string>, std::map<double, std::pair<int, int>>> series;
@@ -543,13 +552,7 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
     configs.insert(r.config);
   }
   const std::string title = "Success rate against occupancy";
-  if (series.empty()) {
-    std::ostringstream o = svg::openChart(640, 200, title);
-    o << "<rect x='40' y='50' width='560' height='120' fill='#f6f6f6' stroke='#bbb'/>\n"
-         "<text class='empty' x='320' y='115' text-anchor='middle' font-size='14'>no generated scenarios in this "
-         "batch</text>\n</svg>\n";
-    return o.str();
-  }
+  if (series.empty()) return svg::emptyChart(title, "no generated scenarios in this batch");
   double lo = 0, hi = 1;
   for (const auto& [key, pts] : series) lo = std::min(lo, pts.begin()->first), hi = std::max(hi, pts.rbegin()->first);
   ValueAxis x = svg::linearAxis(lo, hi);
@@ -558,9 +561,6 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
   ValueAxis y = svg::linearAxis(0, 100);
   y.p0 = kTop + kPlotH, y.p1 = kTop;
 
-  auto indexIn = [](const std::set<std::string>& s, const std::string& k) {
-    return static_cast<std::size_t>(std::distance(s.begin(), s.find(k)));
-  };
   std::vector<LegendEntry> legend;
   for (const auto& [key, pts] : series)
     legend.push_back({key.first + " / " + key.second, seriesColour(indexIn(configs, key.second)),
@@ -577,18 +577,12 @@ std::string successVsOccupancySvg(const std::vector<BatchRow>& rows) {
     const LegendEntry& e = legend[i++];
     o << "<g class='series' data-family='" << svg::escape(key.first) << "' data-config='" << svg::escape(key.second)
       << "'>\n<title>" << svg::escape(e.label) << "</title>\n";
-    std::ostringstream line;
-    line.imbue(std::locale::classic());
-    line.precision(2);
-    line << std::fixed;
-    for (const auto& [occ, sr] : pts) line << x.map(occ) << ',' << y.map(100.0 * sr.first / sr.second) << ' ';
-    o << "<polyline fill='none' stroke='" << e.colour << "' stroke-width='2'";
-    if (*e.dash) o << " stroke-dasharray='" << e.dash << "'";
-    o << " points='" << line.str() << "'/>\n";
+    std::vector<svg::SeriesPoint> points;
     for (const auto& [occ, sr] : pts)
-      o << "<circle cx='" << x.map(occ) << "' cy='" << y.map(100.0 * sr.first / sr.second) << "' r='3.5' fill='"
-        << e.colour << "'><title>occupancy " << shortestNumber(occ) << ": " << sr.first << "/" << sr.second
-        << " succeeded</title></circle>\n";
+      points.push_back({x.map(occ), y.map(100.0 * sr.first / sr.second),
+                        "occupancy " + shortestNumber(occ) + ": " + std::to_string(sr.first) + "/" +
+                            std::to_string(sr.second) + " succeeded"});
+    svg::drawPointSeries(o, e, points);
     o << "</g>\n";
   }
   svg::drawLegend(o, legend_x, kTop, legend, note);
@@ -611,13 +605,7 @@ std::string aisleBlockedVsArrivalsSvg(const std::vector<BatchRow>& rows) {
     layouts.insert(r.params->layout);
   }
   const std::string title = "Aisle blocked time against arrival rate";
-  if (series.empty()) {
-    std::ostringstream o = svg::openChart(640, 200, title);
-    o << "<rect x='40' y='50' width='560' height='120' fill='#f6f6f6' stroke='#bbb'/>\n"
-         "<text class='empty' x='320' y='115' text-anchor='middle' font-size='14'>no whole-lot runs with lot figures "
-         "in this batch</text>\n</svg>\n";
-    return o.str();
-  }
+  if (series.empty()) return svg::emptyChart(title, "no whole-lot runs with lot figures in this batch");
   double lo = INFINITY, hi = -INFINITY, top = 0;
   for (const auto& [key, pts] : series)
     for (const auto& [rate, v] : pts) lo = std::min(lo, rate), hi = std::max(hi, rate), top = std::max(top, *median(v));
@@ -627,9 +615,6 @@ std::string aisleBlockedVsArrivalsSvg(const std::vector<BatchRow>& rows) {
   ValueAxis y = svg::linearAxis(0, std::max(top, 1.0));
   y.p0 = kTop + kPlotH, y.p1 = kTop;
 
-  auto indexIn = [](const std::set<std::string>& set, const std::string& k) {
-    return static_cast<std::size_t>(std::distance(set.begin(), set.find(k)));
-  };
   std::vector<LegendEntry> legend;
   for (const auto& [key, pts] : series) {
     const auto& [family, config, layout] = key;
@@ -652,18 +637,12 @@ std::string aisleBlockedVsArrivalsSvg(const std::vector<BatchRow>& rows) {
     const LegendEntry& e = legend[i++];
     o << "<g class='series' data-family='" << svg::escape(family) << "' data-config='" << svg::escape(config)
       << "' data-layout='" << svg::escape(layout) << "'>\n<title>" << svg::escape(e.label) << "</title>\n";
-    std::ostringstream line;
-    line.imbue(std::locale::classic());
-    line.precision(2);
-    line << std::fixed;
-    for (const auto& [rate, v] : pts) line << x.map(rate) << ',' << y.map(*median(v)) << ' ';
-    o << "<polyline fill='none' stroke='" << e.colour << "' stroke-width='2'";
-    if (*e.dash) o << " stroke-dasharray='" << e.dash << "'";
-    o << " points='" << line.str() << "'/>\n";
+    std::vector<svg::SeriesPoint> points;
     for (const auto& [rate, v] : pts)
-      o << "<circle cx='" << x.map(rate) << "' cy='" << y.map(*median(v)) << "' r='3.5' fill='" << e.colour
-        << "'><title>" << shortestNumber(rate) << " arrivals/h: " << fixedNumber(*median(v), 1) << " s over "
-        << v.size() << " run" << (v.size() == 1 ? "" : "s") << "</title></circle>\n";
+      points.push_back({x.map(rate), y.map(*median(v)),
+                        shortestNumber(rate) + " arrivals/h: " + fixedNumber(*median(v), 1) + " s over " +
+                            std::to_string(v.size()) + " run" + (v.size() == 1 ? "" : "s")});
+    svg::drawPointSeries(o, e, points);
     o << "</g>\n";
   }
   svg::drawLegend(o, legend_x, kTop, legend, note);

@@ -155,4 +155,26 @@ double legendWidth(const std::vector<LegendEntry>& entries, const std::string& n
   return 24 + 6.5 * static_cast<double>(chars);
 }
 
+void drawPointSeries(std::ostringstream& o, const LegendEntry& e, const std::vector<SeriesPoint>& points) {
+  std::ostringstream line;
+  line.imbue(std::locale::classic());
+  line.precision(2);
+  line << std::fixed;
+  for (const SeriesPoint& p : points) line << p.x_px << ',' << p.y_px << ' ';
+  o << "<polyline fill='none' stroke='" << e.colour << "' stroke-width='2'";
+  if (*e.dash) o << " stroke-dasharray='" << e.dash << "'";
+  o << " points='" << line.str() << "'/>\n";
+  for (const SeriesPoint& p : points)
+    o << "<circle cx='" << p.x_px << "' cy='" << p.y_px << "' r='3.5' fill='" << e.colour << "'><title>" << p.tooltip
+      << "</title></circle>\n";
+}
+
+std::string emptyChart(const std::string& title, const std::string& message) {
+  std::ostringstream o = openChart(640, 200, title);
+  o << "<rect x='40' y='50' width='560' height='120' fill='#f6f6f6' stroke='#bbb'/>\n"
+       "<text class='empty' x='320' y='115' text-anchor='middle' font-size='14'>"
+    << message << "</text>\n</svg>\n";
+  return o.str();
+}
+
 }  // namespace hypark::svg

@@ -76,4 +76,17 @@ void drawLegend(std::ostringstream& o, double x, double top, const std::vector<L
 /// About how wide drawLegend's text runs, in pixels.
 double legendWidth(const std::vector<LegendEntry>& entries, const std::string& note);
 
+struct SeriesPoint {
+  double x_px;
+  double y_px;
+  std::string tooltip;
+};
+
+/// One series of a line chart: a line through its points and a dot with its
+/// tooltip at each, in the legend entry's colour and dashes.
+void drawPointSeries(std::ostringstream& o, const LegendEntry& e, const std::vector<SeriesPoint>& points);
+
+/// A chart with nothing to show: `message` in a grey box.
+std::string emptyChart(const std::string& title, const std::string& message);
+
 }  // namespace hypark::svg
