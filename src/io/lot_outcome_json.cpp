@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "io/input_error.h"
-#include "io/outcome_json.h"
+#include "io/outcome_json_object.h"
 
 namespace hypark {
 
@@ -35,10 +35,7 @@ std::string lotOutcomeJsonLine(const LotOutcome& lot, const std::string& scenari
               {"plan_ms", lot.plan_ms}};
   nlohmann::json maneuvers = nlohmann::json::array();
   for (const LotManeuver& m : lot.maneuvers) {
-    nlohmann::json o = nlohmann::json::parse(outcomeJsonLine(m.outcome, scenario, seed));
-    o.erase("scenario");
-    o.erase("seed");
-    maneuvers.push_back({{"vehicle", m.vehicle}, {"kind", m.kind}, {"outcome", o}});
+    maneuvers.push_back({{"vehicle", m.vehicle}, {"kind", m.kind}, {"outcome", outcomeJsonObject(m.outcome)}});
   }
   j["maneuvers"] = maneuvers;
   return j.dump();
@@ -143,7 +140,7 @@ LotOutcome parseLotOutcomeJson(const std::string& line) {
     maneuver.vehicle = m.text("vehicle");
     maneuver.kind = m.text("kind");
     try {
-      maneuver.outcome = parseOutcomeJson(m.object("outcome").dump());
+      maneuver.outcome = outcomeFromJsonObject(m.object("outcome"));
     } catch (const InputError& e) {
       throw m.refusal("outcome", std::string("is unreadable: ") + e.what());
     }

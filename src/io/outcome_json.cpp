@@ -3,16 +3,15 @@
 #include <nlohmann/json.hpp>
 
 #include "io/input_error.h"
+#include "io/outcome_json_object.h"
 
 namespace hypark {
 
 // Encode and decode stand side by side so that a field added to one is seen
 // missing from the other (and the round-trip test fails).
 
-std::string outcomeJsonLine(const RunOutcome& r, const std::string& scenario, std::uint64_t seed) {
+nlohmann::json outcomeJsonObject(const RunOutcome& r) {
   nlohmann::json j;
-  j["scenario"] = scenario;
-  j["seed"] = seed;
   j["status"] = toString(r.status);
   j["reason"] = r.reason;
   j["goal"] = r.goal_kind;
@@ -34,14 +33,20 @@ std::string outcomeJsonLine(const RunOutcome& r, const std::string& scenario, st
   j["traffic"] = {{"delay_s", r.traffic_delay_s}, {"vehicles_delayed", r.vehicles_delayed},
                   {"max_queue", r.max_queue},     {"live_lane_intrusion_m", r.live_lane_intrusion_m},
                   {"live_lane_s", r.live_lane_s}, {"longest_live_lane_s", r.longest_live_lane_s}};
+  return j;
+}
+
+std::string outcomeJsonLine(const RunOutcome& r, const std::string& scenario, std::uint64_t seed) {
+  nlohmann::json j = outcomeJsonObject(r);
+  j["scenario"] = scenario;
+  j["seed"] = seed;
   return j.dump();
 }
 
-RunOutcome parseOutcomeJson(const std::string& line) {
+RunOutcome outcomeFromJsonObject(const nlohmann::json& j) {
   RunOutcome r;
   try {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    if (!j.is_object()) throw InputError("outcome JSON is not an object: " + line);
+    if (!j.is_object()) throw InputError("outcome JSON is not an object: " + j.dump());
     const std::string status = j.value("status", std::string(toString(RunStatus::Error)));
     const std::optional<RunStatus> known = runStatusFromString(status);
     if (!known) throw InputError("outcome status \"" + status + "\" is unknown");
@@ -79,6 +84,17 @@ RunOutcome parseOutcomeJson(const std::string& line) {
     throw InputError(std::string("unreadable outcome JSON: ") + e.what());
   }
   return r;
+}
+
+RunOutcome parseOutcomeJson(const std::string& line) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(line);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(std::string("unreadable outcome JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw InputError("outcome JSON is not an object: " + line);
+  return outcomeFromJsonObject(j);
 }
 
 }  // namespace hypark
