@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "core/polygon.h"
 #include "sumo/parking_area_xml.h"
@@ -82,11 +83,16 @@ constexpr int kMaxQueueBehind = 8;
 /// drivers in between or none: its gap to its leader plus how far that one
 /// can drive. None of them drives past the ego's rear, so a driver at the back
 /// of a queue the ego holds up cannot meet it (infinite: not behind the ego).
-double travelBehind(const SumoBridge& sumo, const std::string& id, const std::string& ego_id, double radius_m) {
+/// `leaders` keeps the leaders asked for already: the drivers of one queue
+/// share the rest of it.
+double travelBehind(const SumoBridge& sumo, const std::string& id, const std::string& ego_id, double radius_m,
+                    std::map<std::string, std::pair<std::string, double>>& leaders) {
   double travel = 0.0;
   std::string at = id;
   for (int i = 0; i < kMaxQueueBehind; ++i) {
-    const std::pair<std::string, double> leader = sumo.leader(at, radius_m);
+    auto known = leaders.find(at);
+    if (known == leaders.end()) known = leaders.emplace(at, sumo.leader(at, radius_m)).first;
+    const std::pair<std::string, double> leader = known->second;
     if (leader.first.empty()) break;
     travel += std::max(0.0, leader.second);
     if (leader.first == ego_id) return travel;
@@ -101,6 +107,7 @@ std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& ce
                                         const std::string& ego_id, const std::set<std::string>& static_ids,
                                         bool trust_following, double route_ahead_m) {
   std::vector<MovingVehicle> out;
+  std::map<std::string, std::pair<std::string, double>> leaders;
   for (const std::string& id : sumo.vehicleIDs()) {
     // The static checker has those parked when the plan was made, while they stay parked.
     if (id == ego_id || (static_ids.count(id) && sumo.isParked(id))) continue;
@@ -112,7 +119,7 @@ std::vector<MovingVehicle> vehiclesNear(const SumoBridge& sumo, const Point2& ce
     m.route = routeAhead(sumo, id, {p.x, p.y}, route_ahead_m);
     m.accel_mps2 = sumo.accel(id);
     m.max_speed_mps = sumo.allowedSpeed(id);
-    if (trust_following) m.max_travel_m = travelBehind(sumo, id, ego_id, radius_m);
+    if (trust_following) m.max_travel_m = travelBehind(sumo, id, ego_id, radius_m, leaders);
     out.push_back(std::move(m));
   }
   return out;
