@@ -40,9 +40,16 @@ std::vector<std::string> expandGlob(const std::string& pattern) {
 
 }  // namespace
 
+ScenarioFileLookup fileSystemLookup() {
+  return {expandGlob, [](const std::string& p) {
+            std::error_code ec;
+            return fs::exists(p, ec);
+          }};
+}
+
 BatchSpec readBatchSpec(const std::string& path) { return parseBatchSpec(readInputFile(path, "batch spec"), path); }
 
-BatchSpec parseBatchSpec(const std::string& text, const std::string& path) {
+BatchSpec parseBatchSpec(const std::string& text, const std::string& path, const ScenarioFileLookup& files) {
   pb::BatchSpec m;
   FirstErrorCollector errors;
   google::protobuf::TextFormat::Parser parser;
@@ -58,12 +65,11 @@ BatchSpec parseBatchSpec(const std::string& text, const std::string& path) {
   for (int i = 0; i < m.scenarios_size(); ++i) {
     const std::string entry = resolve(m.scenarios(i));
     if (isGlob(entry)) {
-      const auto found = expandGlob(entry);
+      const auto found = files.glob(entry);
       if (found.empty()) throw fail("scenarios[" + std::to_string(i) + "] \"" + m.scenarios(i) + "\" matches nothing");
       s.scenarios.insert(s.scenarios.end(), found.begin(), found.end());
     } else {
-      std::error_code ec;
-      if (!fs::exists(entry, ec))
+      if (!files.exists(entry))
         throw fail("scenarios[" + std::to_string(i) + "] \"" + m.scenarios(i) + "\" does not exist");
       s.scenarios.push_back(entry);
     }
