@@ -287,17 +287,20 @@ double CollisionWorld::clearance(const Pose2& pose) const {
 }
 
 double CollisionWorld::coverBound_m(const Pose2& pose) const {
-  // Three discs along the axis cover the footprint, each a third of its
-  // length: the footprint is at least as far from everything (bounds
-  // included, the field holds them) as the nearest disc's centre less its
-  // radius. Settles most poses away from obstacles without an FCL query.
-  const double third = car_.length_m() / 3.0;
-  const double radius = std::hypot(0.5 * third, 0.5 * car_.width_m);
+  // kCoverDiscs discs along the axis cover the footprint, each an equal
+  // slice of its length: the footprint is at least as far from everything
+  // (bounds included, the field holds them) as the nearest disc's centre
+  // less its radius. Eight discs overshoot the car's sides by ~5 cm (three
+  // did by 30), so a pose half a metre from a thin divider is settled here
+  // instead of by an FCL distance query; a lookup costs far less than one.
+  constexpr int kCoverDiscs = 8;
+  const double slice = car_.length_m() / kCoverDiscs;
+  const double radius = std::hypot(0.5 * slice, 0.5 * car_.width_m);
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const double off = car_.centerOffset_m();
+  const double back = car_.centerOffset_m() - 0.5 * car_.length_m() + 0.5 * slice;
   double bound = std::numeric_limits<double>::infinity();
-  for (const double k : {-1.0, 0.0, 1.0}) {
-    const double along = off + k * third;
+  for (int k = 0; k < kCoverDiscs; ++k) {
+    const double along = back + k * slice;
     bound = std::min(bound, grid_.lowerBoundDistance({pose.x + along * c, pose.y + along * s}) - radius);
   }
   return bound;

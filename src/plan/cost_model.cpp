@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <vector>
 
 namespace hypark {
 
@@ -115,8 +118,13 @@ double jointCost(const Segment& before, const Segment& after, const CostWeights&
   return cuspCost(before.gear, after.gear, w) + w.smooth_per_inv_m * std::abs(after.curvature - before.curvature);
 }
 
-double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m,
-                        double body_radius_m) {
+namespace {
+
+// clearancePenalty's sum, abandoned (nullopt) as soon as `exceeds` holds for
+// the penalty so far: the sum only grows, so the caller's total would too.
+template <class Exceeds>
+std::optional<double> clearancePenaltyUntil(const Segment& s, const CostWeights& w, const ClearanceFn& clearance,
+                                            double spacing_m, double body_radius_m, const Exceeds& exceeds) {
   if (w.clearance_per_m == 0.0 || !clearance || s.length_m == 0.0) return 0.0;
   const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / spacing_m)));
   const double ds = s.length_m / n;
@@ -125,7 +133,9 @@ double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceF
   double sum = 0.0;
   for (int i = 0; i < n;) {
     const double d = clearance(s.poseAt((i + 0.5) * ds));
-    sum += std::max(0.0, 1.0 - d / w.safe_distance_m);
+    const double term = std::max(0.0, 1.0 - d / w.safe_distance_m);
+    sum += term;
+    if (term > 0.0 && exceeds(w.clearance_per_m * sum * ds)) return std::nullopt;
     int skip = 1;
     if (body_radius_m >= 0.0 && d > w.safe_distance_m) {
       // Samples up to (d − safe)/lipschitz further on still have d ≥ safe.
@@ -134,6 +144,57 @@ double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceF
     i += skip;
   }
   return w.clearance_per_m * sum * ds;
+}
+
+// The `exceeds` of an unbounded cost: never abandoned, and nothing is spent
+// on estimates.
+struct Never {
+  constexpr bool operator()(double) const { return false; }
+};
+
+// motionCost, abandoned (nullopt) as soon as `exceeds` holds for an estimate
+// of the finished sum: the sum so far, the penalty of the segment being
+// sampled so far, and the driving terms (segments and joints) still to come.
+// Every term is non-negative, so the finished sum is at least the estimate
+// up to rounding (the estimate adds in another order); `exceeds` allows for
+// that. When nothing is abandoned the sum is motionCost's, bit for bit.
+template <class Exceeds>
+std::optional<double> motionCostUntil(const Path& p, const CostWeights& w, const CostWorld& world,
+                                      const Exceeds& exceeds) {
+  constexpr bool kBounded = !std::is_same_v<Exceeds, Never>;
+  const auto& segs = p.segments();
+  // still[i]: the driving terms of the segments after i and their joints.
+  std::vector<double> still(kBounded ? segs.size() + 1 : 0, 0.0);
+  if constexpr (kBounded)
+    for (std::size_t i = segs.size(); i-- > 1;)
+      still[i - 1] = still[i] + segmentCost(segs[i], w) + jointCost(segs[i - 1], segs[i], w);
+  double c = 0.0;
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const double seg = segmentCost(segs[i], w);
+    const auto clear =
+        clearancePenaltyUntil(segs[i], w, world.clearance, 0.1, world.body_radius_m, [&](double partial) {
+          if constexpr (kBounded) return exceeds(c + seg + partial + still[i]);
+          return false;
+        });
+    if (!clear) return std::nullopt;
+    c += seg + (*clear + liveLanePenalty(segs[i], w, world.live_lanes, kLiveLaneSpacing_m, world.body_radius_m));
+    if (i > 0) c += jointCost(segs[i - 1], segs[i], w);
+    if constexpr (kBounded)
+      if (exceeds(c + still[i])) return std::nullopt;
+  }
+  return c;
+}
+
+// Whether an estimate of a cost shows it at `cap` or above, allowing for the
+// rounding by which the estimate may exceed the cost (a relative 1e-9 is
+// about 10^6 times what a sum of 10^4 terms can lose).
+bool surelyReaches(double estimate, double cap) { return estimate >= cap + 1e-9 * (1.0 + std::abs(cap)); }
+
+}  // namespace
+
+double clearancePenalty(const Segment& s, const CostWeights& w, const ClearanceFn& clearance, double spacing_m,
+                        double body_radius_m) {
+  return *clearancePenaltyUntil(s, w, clearance, spacing_m, body_radius_m, Never{});
 }
 
 double liveLanePenalty(const Segment& s, const CostWeights& w, const LaneReachFn& reach, double spacing_m,
@@ -163,18 +224,30 @@ double worldPenalty(const Segment& s, const CostWeights& w, const CostWorld& wor
 }
 
 double motionCost(const Path& p, const CostWeights& w, const CostWorld& world) {
-  double c = 0.0;
-  const auto& segs = p.segments();
-  for (std::size_t i = 0; i < segs.size(); ++i) {
-    c += segmentCost(segs[i], w) + worldPenalty(segs[i], w, world);
-    if (i > 0) c += jointCost(segs[i - 1], segs[i], w);
-  }
-  return c;
+  return *motionCostUntil(p, w, world, Never{});
 }
 
 double pathCost(const Path& p, const CostWeights& w, const CostWorld& world) {
   if (p.empty()) return 0.0;
   return endCost(p.segments().front().gear, w) + motionCost(p, w, world) + endCost(p.segments().back().gear, w);
+}
+
+std::optional<double> motionCostBelow(const Path& p, const CostWeights& w, const CostWorld& world, double cap,
+                                      double added) {
+  const auto motion =
+      motionCostUntil(p, w, world, [&](double estimate) { return surelyReaches(estimate + added, cap); });
+  if (!motion || *motion + added >= cap) return std::nullopt;
+  return motion;
+}
+
+std::optional<double> pathCostBelow(const Path& p, const CostWeights& w, const CostWorld& world, double cap) {
+  if (p.empty()) return 0.0 < cap ? std::optional<double>(0.0) : std::nullopt;
+  const double first = endCost(p.segments().front().gear, w), last = endCost(p.segments().back().gear, w);
+  auto total = [&](double motion) { return first + motion + last; };
+  const auto motion =
+      motionCostUntil(p, w, world, [&](double estimate) { return surelyReaches(total(estimate), cap); });
+  if (!motion || total(*motion) >= cap) return std::nullopt;
+  return total(*motion);
 }
 
 }  // namespace hypark

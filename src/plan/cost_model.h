@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -138,5 +139,16 @@ double motionCost(const Path& p, const CostWeights& w, const CostWorld& world = 
 
 /// Full cost of a path as a maneuver: motionCost plus starting and stopping.
 double pathCost(const Path& p, const CostWeights& w, const CostWorld& world = {});
+
+/// motionCost(p, w, world) when it plus `added` is below `cap`, nullopt when
+/// it is not: the same value and the same decision as computing it and then
+/// comparing, but the clearance sampling stops as soon as the sum so far
+/// shows the cap reached. A search that only wants to know whether a
+/// candidate is cheaper saves most queries of a costlier one.
+std::optional<double> motionCostBelow(const Path& p, const CostWeights& w, const CostWorld& world, double cap,
+                                      double added = 0.0);
+
+/// pathCost when it is below `cap`, nullopt when it is not (as motionCostBelow).
+std::optional<double> pathCostBelow(const Path& p, const CostWeights& w, const CostWorld& world, double cap);
 
 }  // namespace hypark

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "plan/line_arc_line.h"
@@ -97,14 +98,15 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
           // checks drop them before the full check (which is counted).
           if (world.probeCollides(c, kProbeSpacing_m)) continue;
           ++out.checks;
+          // Priced by its stretch (clearance may eat the gain; the sampling
+          // stops once it has), then the exact cost of the whole path only
+          // for a likely improvement.
           if (world.collides(c)) continue;
-          // Priced by its stretch first (clearance may eat the gain); the
-          // exact cost of the whole path only for a likely improvement.
-          if (motionCost(c, w, world_cost) + joints >= current - kMinGain) continue;
-          const double cost = pathCost(candidate, w, world_cost);
-          if (cost >= out.cost - kMinGain) continue;
+          if (!motionCostBelow(c, w, world_cost, current - kMinGain, joints)) continue;
+          const std::optional<double> cost = pathCostBelow(candidate, w, world_cost, out.cost - kMinGain);
+          if (!cost) continue;
           out.path = std::move(candidate);
-          out.cost = cost;
+          out.cost = *cost;
           ++out.improvements;
           improved = true;
           break;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -104,6 +105,52 @@ TEST(CostModel, PathCostIsTheSumOfItsPiecesJointsAndEnds) {
       l.forward_speed_mps / (2 * l.accel_mps2) + l.cusp_dwell_s + l.reverse_speed_mps / (2 * l.accel_mps2);
   EXPECT_NEAR(cuspCost(Gear::Forward, Gear::Reverse, w), w.cusp + w.time_per_s * standstill_s, 1e-12);
   EXPECT_EQ(cuspCost(Gear::Reverse, Gear::Reverse, w), 0.0);
+}
+
+// A world whose clearance falls off along x (the car nears a wall), and
+// counts how often it is asked.
+struct CountedClearance {
+  int queries{0};
+  CostWorld world() {
+    return CostWorld{.clearance =
+                         [this](const Pose2& p) {
+                           ++queries;
+                           return std::max(0.0, 0.4 - 0.03 * p.x);
+                         },
+                     .body_radius_m = 3.0};
+  }
+};
+
+TEST(CostModel, ABoundedCostIsTheCostBelowItsCapAndNothingFromTheCapOn) {
+  const CostWeights w;
+  const Path p = strokes({6.0, -4.0, 8.0});
+  CountedClearance full;
+  const double motion = motionCost(p, w, full.world());
+  const double path = pathCost(p, w, full.world());
+  ASSERT_GT(full.queries, 50);
+  const double up = std::numeric_limits<double>::infinity();
+  for (const double added : {0.0, 1.5}) {
+    CountedClearance c;
+    // Just above the cap it answers with the exact value, bit for bit ...
+    EXPECT_EQ(motionCostBelow(p, w, c.world(), std::nextafter(motion + added, up), added), motion);
+    // ... at the cap and below it nothing: the comparison a caller would make.
+    EXPECT_FALSE(motionCostBelow(p, w, c.world(), motion + added, added).has_value());
+  }
+  EXPECT_EQ(pathCostBelow(p, w, full.world(), std::nextafter(path, up)), path);
+  EXPECT_FALSE(pathCostBelow(p, w, full.world(), path).has_value());
+  EXPECT_EQ(pathCostBelow(Path{}, w, full.world(), 1.0), 0.0);
+}
+
+TEST(CostModel, ABoundedCostStopsAskingForClearanceOnceTheCapIsReached) {
+  const CostWeights w;
+  const Path p = strokes({6.0, -4.0, 8.0});
+  CountedClearance full, bounded;
+  const double motion = motionCost(p, w, full.world());
+  // A cap the driving terms alone nearly reach: a few close samples exceed it.
+  const double driving = motionCost(p, w);
+  ASSERT_LT(driving + 0.05, motion);
+  EXPECT_FALSE(motionCostBelow(p, w, bounded.world(), driving + 0.05).has_value());
+  EXPECT_LT(bounded.queries, full.queries / 2);
 }
 
 TEST(CostModel, TheHeuristicSlopeNeverExceedsTheCostOfAMetre) {
