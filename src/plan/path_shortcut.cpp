@@ -29,9 +29,36 @@ std::vector<Segment> cutIntoPieces(const Path& p, double spacing) {
 
 // A shortcut must gain at least this much (the cost's unit is the second): a
 // near-tie between two shortcuts would otherwise be decided by rounding, and
-// the same problem moved to 1e10 m would shortcut differently.
-constexpr double kMinGain = 1e-3;
+// the same problem moved to 1e10 m would shortcut differently. Two samplings
+// of one stretch's clearance differ by up to ~2e-3 s on 50 m, so a smaller
+// margin lets sampling noise pass for a gain (and a moved problem's rounding
+// decide it); 10 ms of a maneuver is nothing a driver would notice.
+constexpr double kMinGain = 1e-2;
 constexpr double kProbeSpacing_m = 0.5;
+
+// Whether two motions are one curve: the same gears, curvatures and lengths,
+// segment by segment once continuations are merged. Between two states on a
+// straight or a turn the shortest curves are often the stretch itself, and
+// line-arc-line and Reeds-Shepp often find the same one. Such a candidate
+// can only "gain" the difference between two samplings of its clearance
+// (~1e-3 s on a 45 m stretch, just over kMinGain) and would spend a full
+// check and a whole-path cost to learn that, again and again.
+//
+// "The same" is to 0.1 mm and 1e-6 /m: far above the rounding of computing
+// one curve two ways, and far above the ~2e-6 m by which a problem moved to
+// 1e10 m is rounded, so such a move does not flip the verdict.
+bool sameMotion(const Path& a, const Path& b) {
+  constexpr double kLengthTol_m = 1e-4, kCurvatureTol = 1e-6;
+  const Path ma = mergeContinuations(a), mb = mergeContinuations(b);
+  if (ma.size() != mb.size()) return false;
+  for (std::size_t k = 0; k < ma.size(); ++k) {
+    const Segment &x = ma.segments()[k], &y = mb.segments()[k];
+    if (x.gear != y.gear || std::abs(x.curvature - y.curvature) > kCurvatureTol ||
+        std::abs(x.length_m - y.length_m) > kLengthTol_m)
+      return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -80,7 +107,8 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
         for (const Gear g : {Gear::Forward, Gear::Reverse})
           if (auto m = lineArcLine(pa, pb, g, rmin)) candidates.push_back(std::move(*m));
         if (Path rs = reedsSheppShortest(pa, pb, rmin); !rs.empty()) candidates.push_back(std::move(rs));
-        for (const Path& c : candidates) {
+        for (std::size_t ci = 0; ci < candidates.size(); ++ci) {
+          const Path& c = candidates[ci];
           ++out.candidates;
           const Segment& first = c.segments().front();
           const Segment& last = c.segments().back();
@@ -89,6 +117,10 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
           // (no check needed), before clearance (which needs one)?
           if (motionCost(c, w) + joints >= current - kMinGain) continue;
           if (lanes.live_lanes && motionCost(c, w, lanes) + joints >= current - kMinGain) continue;
+          if (sameMotion(c, Path(std::vector<Segment>(pieces.begin() + i, pieces.begin() + j)))) continue;
+          if (std::any_of(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(ci),
+                          [&](const Path& earlier) { return sameMotion(c, earlier); }))
+            continue;
           std::vector<Segment> segs(pieces.begin(), pieces.begin() + i);
           segs.insert(segs.end(), c.segments().begin(), c.segments().end());
           segs.insert(segs.end(), pieces.begin() + j, pieces.end());
