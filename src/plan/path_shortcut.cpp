@@ -34,7 +34,11 @@ std::vector<Segment> cutIntoPieces(const Path& p, double spacing) {
 // margin lets sampling noise pass for a gain (and a moved problem's rounding
 // decide it); 10 ms of a maneuver is nothing a driver would notice.
 constexpr double kMinGain = 1e-2;
-constexpr double kProbeSpacing_m = 0.5;
+// Pose probes before the full check: a coarse pass drops most candidates that
+// cut through something, a finer one most that graze a thin divider between
+// the coarse poses (each such graze cost a full check of ~1 ms, and on an
+// angled lot they took the whole check budget).
+constexpr double kCoarseProbe_m = 0.5, kFineProbe_m = 0.2;
 
 // Whether two motions are one curve: the same gears, curvatures and lengths,
 // segment by segment once continuations are merged. Between two states on a
@@ -73,7 +77,7 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
   const CostWorld lanes = withoutClearance(world_cost);
 
   bool improved = true;
-  while (improved && out.candidates < config.max_candidates && out.checks < config.max_checks && !deadline.passed()) {
+  while (improved && out.candidates < config.max_candidates && out.probed < config.max_probed && !deadline.passed()) {
     improved = false;
     const std::vector<Segment> pieces = cutIntoPieces(out.path, config.state_spacing_m);
     const int n = static_cast<int>(pieces.size());
@@ -95,7 +99,7 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
     for (int i = 0; i + 2 <= n && !improved; ++i) {
       const Pose2 pa = pieces[static_cast<std::size_t>(i)].start;
       for (int j = n; j >= i + 2 && !improved; --j) {
-        if (out.candidates >= config.max_candidates || out.checks >= config.max_checks) break;
+        if (out.candidates >= config.max_candidates || out.probed >= config.max_probed) break;
         const Pose2 pb = j < n ? pieces[static_cast<std::size_t>(j)].start : out.path.end();
         // The stretch as driven now, with its joints at both ends.
         const double current = prefix[static_cast<std::size_t>(j)] - prefix[static_cast<std::size_t>(i) + 1] +
@@ -127,8 +131,9 @@ ShortcutOutcome shortcutPath(const Path& path, const CollisionWorld& world, cons
           Path candidate = mergeContinuations(Path(std::move(segs)));
           if (!strokesAtLeast(candidate, config.min_stroke_m)) continue;
           // Most cheaper connections cut through something: a few pose
-          // checks drop them before the full check (which is counted).
-          if (world.probeCollides(c, kProbeSpacing_m)) continue;
+          // checks drop them before the full check.
+          ++out.probed;
+          if (world.probeCollides(c, kCoarseProbe_m) || world.probeCollides(c, kFineProbe_m)) continue;
           ++out.checks;
           // Priced by its stretch (clearance may eat the gain; the sampling
           // stops once it has), then the exact cost of the whole path only

@@ -14,9 +14,11 @@ struct ShortcutConfig {
   /// Work limit: local connections whose cost is compared (each is a
   /// line–arc–line or Reeds–Shepp curve, no collision check).
   int max_candidates{20000};
-  /// Work limit: connections checked against the world (only those that
-  /// would lower the cost and pass a quick probe).
-  int max_checks{200};
+  /// Work limit: connections probed against the world (those that would
+  /// lower the cost; pose probes first, the full check if they pass).
+  /// Counted before the probes' verdict, so a pose that touches an obstacle
+  /// to within a rounding error cannot move where the budget ends.
+  int max_probed{4000};
   /// Strokes shorter than this are never created (CprmConfig::min_stroke_m).
   double min_stroke_m{0.0};
 };
@@ -27,7 +29,8 @@ struct ShortcutOutcome {
   double cost{0.0};
   int improvements{0};  ///< shortcuts taken (0: the input was kept)
   int candidates{0};    ///< connections costed
-  int checks{0};        ///< connections collision-checked
+  int probed{0};        ///< connections probed (pose probes)
+  int checks{0};        ///< connections that passed the probes and were checked in full
 };
 
 /// Local improvement of a finished path under the one cost: replace the

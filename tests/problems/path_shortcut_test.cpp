@@ -103,5 +103,54 @@ TEST(PathShortcut, WorkIsCountedNotTimed) {
   EXPECT_EQ(a.candidates, b.candidates);
 }
 
+// A straight drive along a wall within the safe distance: every shortcut
+// between two of its states is the stretch itself (line-arc-line and
+// Reeds-Shepp both find it), and two samplings of its clearance differ by
+// a little. Such redrawn stretches must cost neither a check nor a "gain".
+TEST(PathShortcut, ARedrawnStretchIsNeitherCheckedNorTaken) {
+  PlanProblem problem;
+  problem.world.bounds = {-10, -10, 60, 10};
+  problem.world.obstacles.push_back(
+      Obstacle{.kind = ObstacleKind::Polygon, .id = "wall", .points = {{-5, 1.15}, {55, 1.15}, {55, 1.5}, {-5, 1.5}}});
+  Path p;
+  p.append(Segment{.start = {0, 0, 0}, .length_m = 45.0, .curvature = 0.0, .gear = Gear::Forward});
+  const CollisionWorld world(problem.world, problem.car);
+  ASSERT_FALSE(world.collides(p));
+  const CostWeights w;
+  const CostWorld clearance{.clearance = [&](const Pose2& q) { return world.clearance(q); }};
+  ASSERT_GT(pathCost(p, w, clearance), pathCost(p, w) + 1.0) << "the wall must be within the safe distance";
+  const ShortcutOutcome r = shortcutPath(p, world, w, clearance, ShortcutConfig{}, kNoDeadline);
+  EXPECT_EQ(r.improvements, 0);
+  EXPECT_EQ(r.checks, 0);
+  EXPECT_EQ(r.path.segments(), p.segments());
+}
+
+// The probe budget ends the pass after that many probed connections,
+// whatever the probes found: with one, the pass probes the straight line
+// through the post (the farthest jump comes first), finds it blocked, and
+// stops where a larger budget goes round.
+TEST(PathShortcut, TheProbeBudgetCountsProbedConnections) {
+  PlanProblem problem;
+  problem.world.bounds = {-30, -30, 30, 30};
+  problem.start = {0, 0, 0};
+  problem.goal = {15, 0, 0};
+  problem.world.obstacles.push_back(Obstacle{
+      .kind = ObstacleKind::Polygon, .id = "post", .points = {{7.3, -0.3}, {7.9, -0.3}, {7.9, 0.3}, {7.3, 0.3}}});
+  const double rmin = problem.car.minTurningRadius_m();
+  const Pose2 aside{7.5, 4.5, 0.0};
+  Path p = reedsSheppShortest(problem.start, aside, rmin);
+  p.append(reedsSheppShortest(aside, problem.goal, rmin));
+  const CollisionWorld world(problem.world, problem.car);
+  const CostWeights w;
+  const ShortcutOutcome one = shortcutPath(p, world, w, {}, ShortcutConfig{.max_probed = 1}, kNoDeadline);
+  EXPECT_EQ(one.probed, 1);
+  EXPECT_EQ(one.checks, 0);
+  EXPECT_EQ(one.improvements, 0);
+  const ShortcutOutcome all = shortcutPath(p, world, w, {}, ShortcutConfig{}, kNoDeadline);
+  EXPECT_GT(all.probed, 1);
+  EXPECT_LE(all.checks, all.probed);
+  EXPECT_GE(all.improvements, 1);
+}
+
 }  // namespace
 }  // namespace hypark
