@@ -216,7 +216,15 @@ int runRenderCommand(const RenderOptions& o) {
     checkOutputs(o);
     run = readRunLog(o.log_file);
     if (run.truncated_tail) std::cerr << "hypark render: warning: " << run.warning << "\n";
-    pictures = makePictures(o, run, pictureTime(o, run));
+    if (!run.vehicles.empty()) {
+      if (!o.animate || !o.png_file.empty() || !o.frames_dir.empty() || o.at_s)
+        throw UsageError(o.log_file +
+                         " is a whole-lot log: it renders as one animation of every car (--svg FILE "
+                         "--animate); stills, PNG and frames are for one-ego logs");
+      pictures.svg = renderLotAnimation(run);
+    } else {
+      pictures = makePictures(o, run, pictureTime(o, run));
+    }
   } catch (const InputError& e) {
     std::cerr << "hypark render: " << e.what() << "\n";
     return kExitBadInput;

@@ -56,6 +56,7 @@ std::string planJsonLine(const PlanResult& r, const HybridConfig& cfg) {
                   {"states", r.roadmap.nodes},
                   {"edges", r.roadmap.edges},
                   {"lazy_iterations", r.roadmap.lazy_iterations},
+                  {"search_expansions", r.roadmap.search_expansions},
                   {"edges_checked", r.roadmap.edges_checked},
                   {"edges_rejected", r.roadmap.edges_rejected}};
   return j.dump();

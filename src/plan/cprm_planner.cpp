@@ -293,6 +293,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
                                           .heuristic_per_m = costPerMetreLowerBound(w)};
   std::vector<double> cost_to_go;  // MotionGraph::costToGo of the graph with cost_to_go_edges edges
   int cost_to_go_edges = -1;
+  SearchWork work;
   while (true) {
     if (deadline.passed()) {
       out.status = PlanStatus::BudgetExhausted;
@@ -307,14 +308,20 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
       out.reason = "work budget spent: " + std::to_string(config_.max_lazy_iterations) + " lazy iterations";
       break;
     }
+    if (work.expansions >= config_.max_search_expansions) {
+      out.status = PlanStatus::BudgetExhausted;
+      out.reason = "work budget spent: " + std::to_string(work.expansions) + " search expansions in " +
+                   std::to_string(out.stats.lazy_iterations) + " lazy iterations";
+      break;
+    }
     ++out.stats.lazy_iterations;
     // The heuristic again only when escapes or fans added edges (which can
     // make the old one too high); checks only raise costs or drop edges.
     if (qg.graph().edgeCount() != cost_to_go_edges) {
-      cost_to_go = qg.graph().costToGo(g, gear_costs);
+      cost_to_go = qg.graph().costToGo(g, gear_costs, &work);
       cost_to_go_edges = qg.graph().edgeCount();
     }
-    auto route = qg.graph().shortestRoute(s, g, gear_costs, &cost_to_go);
+    auto route = qg.graph().shortestRoute(s, g, gear_costs, &cost_to_go, &work);
     if (!route) {
       if (!start_escapes || !goal_escapes) {
         const auto t_esc = Clock::now();
@@ -365,6 +372,7 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
     out.status = PlanStatus::Solved;
     break;
   }
+  out.stats.search_expansions = work.expansions;
   const double search_ms = msSince(t_search) - check_ms;
   out.timings.push_back({"connect", connect_ms});
   out.timings.push_back({"search", search_ms});
@@ -406,6 +414,7 @@ CprmOutcome planCprm(const CollisionWorld& world, const CprmConfig& config, cons
     const RoadmapStats before = total.stats;
     total.stats = out.stats;  // sizes are the last roadmap's, work counts add up
     total.stats.lazy_iterations += before.lazy_iterations;
+    total.stats.search_expansions += before.search_expansions;
     total.stats.edges_checked += before.edges_checked;
     total.stats.edges_rejected += before.edges_rejected;
     total.stats.roadmaps = round + 1;

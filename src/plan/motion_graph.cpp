@@ -28,7 +28,7 @@ void MotionGraph::markValid(int e, double exact_cost) {
   ed.cost = exact_cost;
 }
 
-std::vector<double> MotionGraph::costToGo(int goal, const GearCosts& costs) const {
+std::vector<double> MotionGraph::costToGo(int goal, const GearCosts& costs, SearchWork* work) const {
   // Backward search state 2·v + g: at v, having arrived in gear g (0 forward,
   // 1 reverse). The forward search charges an edge e out of (u, gin) its cost,
   // a cusp when gin differs from e's first gear, and the stop in its last
@@ -45,6 +45,7 @@ std::vector<double> MotionGraph::costToGo(int goal, const GearCosts& costs) cons
   while (!open.empty()) {
     const auto [d, sv] = open.top();
     open.pop();
+    if (work) ++work->expansions;
     if (d > h[sv]) continue;
     const int v = static_cast<int>(sv / 2);
     const int g = static_cast<int>(sv % 2);
@@ -68,7 +69,8 @@ std::vector<double> MotionGraph::costToGo(int goal, const GearCosts& costs) cons
 }
 
 std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal, const GearCosts& costs,
-                                                             const std::vector<double>* cost_to_go) const {
+                                                             const std::vector<double>* cost_to_go,
+                                                             SearchWork* work) const {
   // Search vertex = 3·v + g with g = 0 (no motion yet), 1 forward, 2 reverse.
   auto slot = [](Gear g) { return g == Gear::Forward ? 1 : 2; };
   const std::size_t n = 3 * vertices_.size();
@@ -100,6 +102,7 @@ std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal
   while (!open.empty()) {
     const auto [f, sv] = open.top();
     open.pop();
+    if (work) ++work->expansions;
     if (closed[sv]) continue;
     closed[sv] = 1;
     const int v = static_cast<int>(sv / 3);

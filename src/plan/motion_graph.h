@@ -7,6 +7,12 @@
 
 namespace hypark {
 
+/// What searches of a MotionGraph did, in work rather than time: a query's
+/// budget counts it, so where a plan stops does not depend on the machine.
+struct SearchWork {
+  long expansions{0};  ///< search vertices taken from the open list (A* and the cost-to-go Dijkstra)
+};
+
 /// A directed graph of car motions searched in gear-expanded form: a search
 /// vertex is (pose vertex, gear of the last motion), so a gear change between
 /// two edges is charged the cusp weight, while cusps inside an edge (a
@@ -63,7 +69,7 @@ class MotionGraph {
   /// cost), so every later search runs almost straight along its route
   /// instead of expanding half the graph. Adding edges can make it too high:
   /// compute it again then.
-  std::vector<double> costToGo(int goal, const GearCosts& costs) const;
+  std::vector<double> costToGo(int goal, const GearCosts& costs, SearchWork* work = nullptr) const;
 
   /// A* from `start` (no previous gear) to `goal` (any gear) over non-invalid
   /// edges. Returns edge indices in driving order and the total cost, or
@@ -75,7 +81,7 @@ class MotionGraph {
     double cost{0.0};
   };
   std::optional<Route> shortestRoute(int start, int goal, const GearCosts& costs,
-                                     const std::vector<double>* cost_to_go = nullptr) const;
+                                     const std::vector<double>* cost_to_go = nullptr, SearchWork* work = nullptr) const;
 
  private:
   std::vector<Pose2> vertices_;

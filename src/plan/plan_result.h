@@ -27,6 +27,7 @@ struct RoadmapStats {
   int nodes{0};  ///< approximate-roadmap states
   int edges{0};  ///< directed line–arc–line edges (both gears)
   int lazy_iterations{0};
+  long search_expansions{0};  ///< MotionGraph::SearchWork of the query's searches
   int edges_checked{0};
   int edges_rejected{0};
   /// Roadmaps built (of run 0 when hybridizing): more than one when the first

@@ -34,6 +34,14 @@ struct CprmConfig {
   int roadmap_motion_budget{800000};
   /// Work budget of one roadmap's query: lazy search rounds.
   int max_lazy_iterations{2000};
+  /// Work budget of one roadmap's query: search vertices expanded by its
+  /// searches and cost-to-go passes together (about 2 million a second
+  /// here). In a big lot among standing cars each search can expand a large
+  /// part of a dense roadmap, and 2,000 of them outlast the wall-clock safety
+  /// stop, which would then decide the plan (a whole-lot run did not replay
+  /// for that): this ends such a query by its work, the same on any machine.
+  /// The benchmarks' queries need at most ~120,000.
+  long max_search_expansions{4'000'000};
   /// Control edges join positions closer than this; line–arc–line needs long
   /// edges (R = min(r1, r2)/tan(|Δ|/2) ≥ R_min), so this is several turning radii.
   double connect_radius_m{9.0};

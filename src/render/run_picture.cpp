@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -188,9 +191,11 @@ void drawTrail(std::ostringstream& o, const Canvas& cv, const CarModel& car, con
 }
 
 // Opens the ego's polygon; the caller puts its title (and animations) inside and closes it.
-void openEgo(std::ostringstream& o, const Canvas& cv, const CarModel& car, const Pose2& pose) {
-  o << "<polygon id='ego' fill='" << kExecuted << "' fill-opacity='0.55' stroke='#063d3a' stroke-width='2' points='"
-    << cv.points(svg::outline(car, pose)) << "'>";
+// Opens the ego's polygon, its start tag left open for attributes to come.
+void openEgo(std::ostringstream& o, const Canvas& cv, const CarModel& car, const Pose2& pose,
+             const std::string& id = "ego") {
+  o << "<polygon id='" << id << "' fill='" << kExecuted
+    << "' fill-opacity='0.55' stroke='#063d3a' stroke-width='2' points='" << cv.points(svg::outline(car, pose)) << "'";
 }
 
 void drawVehicle(std::ostringstream& o, const Canvas& cv, const NearbyVehicle& v) {
@@ -411,23 +416,31 @@ void addShown(std::vector<Interval>& shown, const Interval& i) {
     shown.push_back(i);
 }
 
-void animateEgo(std::ostringstream& o, const Canvas& cv, const RunRecord& run, const RunSpan& span) {
+// The ego's outline from step to step. `stands_from_start`: it is shown at
+// its start until its first step (a one-ego run's ego, a car parked in the
+// lot from the beginning); otherwise from its first step on.
+void animateCar(std::ostringstream& o, const Canvas& cv, const RunRecord& run, const RunSpan& span,
+                const std::string& id, const std::string& title, bool stands_from_start) {
   const CarModel car = egoCar(run);
   const Pose2 start = startGoal(run).first;
   std::vector<Keyframe> frames{{0.0, cv.points(svg::outline(car, start))}};
   std::vector<Interval> shown;
-  // Until the first step the ego stands at the start.
   const double first_step_s = run.steps.front().t_s - span.begin_s;
-  if (first_step_s > 0) shown.push_back({0.0, first_step_s});
+  if (stands_from_start && first_step_s > 0) shown.push_back({0.0, first_step_s});
   for (std::size_t k = 0; k < run.steps.size(); ++k) {
     const std::optional<Pose2> p = egoPose(run.steps[k]);
     if (!p) continue;
     frames.push_back({run.steps[k].t_s - span.begin_s, cv.points(svg::outline(car, *p))});
     addShown(shown, stepInterval(run, k, span));
   }
-  openEgo(o, cv, car, start);
-  o << "<title>ego</title>" << stepAnimation("points", frames, span.duration_s())
-    << visibilityAnimation(shown, span.duration_s()) << "</polygon>\n";
+  openEgo(o, cv, car, start, id);
+  o << initialVisibility(shown) << "><title>" << svg::escape(title) << "</title>"
+    << stepAnimation("points", frames, span.duration_s()) << visibilityAnimation(shown, span.duration_s())
+    << "</polygon>\n";
+}
+
+void animateEgo(std::ostringstream& o, const Canvas& cv, const RunRecord& run, const RunSpan& span) {
+  animateCar(o, cv, run, span, "ego", "ego", true);
 }
 
 // Every other vehicle's keyframes and presence, in order of first appearance.
@@ -541,7 +554,7 @@ std::string renderRunSvg(const RunRecord& run, double t_s, const RunPictureOptio
   o << "</g>\n";
   if (const std::optional<Pose2> ego = egoAt(run, t_s)) {
     openEgo(o, cv, car, *ego);
-    o << "<title>ego at t = " << fixedNumber(t_s, 2) << " s</title></polygon>\n";
+    o << "><title>ego at t = " << fixedNumber(t_s, 2) << " s</title></polygon>\n";
   }
   o << "<g id='legend'>\n";
   Legend legend(view);
@@ -575,6 +588,116 @@ std::string renderRunAnimation(const RunRecord& run, const RunPictureOptions& op
   if (run.outcome) legend.line(o, metricsText(*run.outcome), "metrics");
   animateClock(o, legend, span);
   drawGearKeyLine(o, legend, run.plans.empty() ? nullptr : &run.plans.back());
+  drawRunKeyLine(o, legend);
+  o << "</g>\n</svg>\n";
+  return o.str();
+}
+
+// ---- whole-lot logs --------------------------------------------------------------
+
+namespace {
+
+// One car of a lot log as a one-ego record: its take-overs (the first one's
+// start and goal), plans and steps.
+RunRecord carRecord(const VehicleRecord& v) {
+  RunRecord r;
+  r.worlds = v.worlds;
+  r.plans = v.plans;
+  if (!v.take_overs.empty()) r.take_over = v.take_overs.front();
+  r.trajectories = v.trajectories;
+  r.steps = v.steps;
+  if (!v.outcomes.empty()) r.outcome = v.outcomes.back();
+  return r;
+}
+
+// The SUMO drivers the cars saw, one step per simulation time with every
+// driver seen then (each car logs only those near it), the lot's own cars
+// left out: they are drawn as what they are.
+RunRecord trafficRecord(const RunRecord& lot, const std::set<std::string>& cars) {
+  std::map<double, RunStep> by_time;
+  for (const VehicleRecord& v : lot.vehicles)
+    for (const RunStep& s : v.steps) {
+      RunStep& merged = by_time[s.t_s];
+      merged.t_s = s.t_s;
+      for (const NearbyVehicle& n : s.nearby) {
+        if (cars.count(n.id)) continue;
+        if (std::none_of(merged.nearby.begin(), merged.nearby.end(),
+                         [&](const NearbyVehicle& m) { return m.id == n.id; }))
+          merged.nearby.push_back(n);
+      }
+    }
+  RunRecord r;
+  for (auto& [t, step] : by_time) r.steps.push_back(std::move(step));
+  return r;
+}
+
+}  // namespace
+
+std::string renderLotAnimation(const RunRecord& run, const RunPictureOptions& options) {
+  std::vector<RunRecord> cars;
+  std::vector<std::string> car_ids;
+  for (const VehicleRecord& v : run.vehicles)
+    if (!v.steps.empty() && !v.take_overs.empty()) {
+      cars.push_back(carRecord(v));
+      car_ids.push_back(v.vehicle);
+    }
+  const std::set<std::string> ids(car_ids.begin(), car_ids.end());
+  if (cars.empty()) throw std::invalid_argument("the lot log holds no car that was driven (no steps to animate)");
+  RunSpan span{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  Bounds b;
+  std::vector<Pose2> ends;
+  const WorldSpec* first_world = nullptr;
+  for (const RunRecord& c : cars) {
+    const RunSpan cs = runSpan(c);
+    span.begin_s = std::min(span.begin_s, cs.begin_s);
+    span.end_s = std::max(span.end_s, cs.end_s);
+    for (const LoggedWorld& w : c.worlds) b = unite(b, w.world.bounds);
+    ends.push_back(c.take_over->start);
+    ends.push_back(c.take_over->goal);
+  }
+  double first_world_s = std::numeric_limits<double>::infinity();
+  for (const RunRecord& c : cars)
+    if (!c.worlds.empty() && c.worlds.front().t_s < first_world_s) {
+      first_world = &c.worlds.front().world;
+      first_world_s = c.worlds.front().t_s;
+    }
+  if (!(span.duration_s() > 0)) throw std::invalid_argument("the lot log's steps span no time to animate");
+  const Bounds scene = svg::fitFootprints(b, cars.front().take_over->car, ends);
+  Bounds frame = scene;
+  frame.min_y -= kLegendPx / options.pixels_per_m;
+  const View view{scene, Canvas(frame, options.pixels_per_m)};
+  const Canvas& cv = view.canvas;
+  // The world as the first plan saw it, without the lot's own cars: those
+  // parked from the start are drawn standing where it had them until they
+  // leave.
+  std::set<std::string> standing_at_start;
+  std::ostringstream o = svgStream();
+  svg::openSvg(o, cv);
+  if (first_world) {
+    WorldSpec world = *first_world;
+    std::vector<Obstacle> kept;
+    for (const Obstacle& ob : world.obstacles)
+      if (ob.kind == ObstacleKind::Car && ids.count(ob.id))
+        standing_at_start.insert(ob.id);
+      else
+        kept.push_back(ob);
+    world.obstacles = std::move(kept);
+    o << "<g id='world'>\n";
+    svg::drawWorld(o, cv, world);
+    o << "</g>\n";
+  }
+  animateVehicles(o, cv, trafficRecord(run, ids), span);
+  o << "<g id='cars'>\n";
+  for (std::size_t i = 0; i < cars.size(); ++i) {
+    const std::string& id = car_ids[i];
+    animateCar(o, cv, cars[i], span, idFrom("car-", id), id, standing_at_start.count(id) > 0);
+  }
+  o << "</g>\n<g id='legend'>\n";
+  Legend legend(view);
+  const std::string title = titleOf(run, options);
+  legend.line(o, svg::escape(title + " — whole lot, " + std::to_string(cars.size()) + " cars driven by hypark"),
+              "outcome");
+  animateClock(o, legend, span);
   drawRunKeyLine(o, legend);
   o << "</g>\n</svg>\n";
   return o.str();

@@ -62,4 +62,12 @@ std::vector<double> frameTimes(const RunSpan& span, double interval_s = 0.5);
 /// Throws std::invalid_argument for a record without steps.
 std::string renderRunAnimation(const RunRecord& run, const RunPictureOptions& options = {});
 
+/// A whole-lot log (RunRecord::vehicles) as one animated SVG, as
+/// renderRunAnimation draws one ego: every car hypark drove (`car-ID`,
+/// shown from its first step, or from the start where the first world had it
+/// parked), the SUMO drivers any of them saw (`vehicles`), the world as the
+/// first plan saw it without the lot's own cars, and the clock. Throws
+/// std::invalid_argument for a log without a driven car.
+std::string renderLotAnimation(const RunRecord& run, const RunPictureOptions& options = {});
+
 }  // namespace hypark

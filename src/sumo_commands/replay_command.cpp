@@ -1,14 +1,21 @@
 #include "sumo_commands/replay_command.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "io/exit_codes.h"
 #include "io/input_error.h"
+#include "io/log_compare.h"
+#include "io/log_writer.h"
 #include "io/run_log.h"
+#include "sumo/lot_run.h"
 #include "sumo/parking_area_xml.h"
 #include "sumo/run_replay.h"
 #include "sumo/sumo_session.h"
+#include "sumo_commands/run_recorder.h"
 
 namespace hypark {
 
@@ -20,6 +27,80 @@ CLI::App* addReplayCommand(CLI::App& app, ReplayOptions& o) {
   return cmd;
 }
 
+namespace {
+
+/// A folder of its own for the replay's log, removed when done.
+class ScratchFolder {
+ public:
+  ScratchFolder() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "hypark-replay-XXXXXX").string();
+    if (!::mkdtemp(pattern.data()))
+      throw OutputError("cannot make a temporary folder for the replay's log in " +
+                        std::filesystem::temp_directory_path().string());
+    path_ = pattern;
+  }
+  ~ScratchFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// A whole-lot log is replayed by running the lot again from the logged
+/// scenario and seed (every car plans and drives as it did) and comparing
+/// the two logs record by record, bit for bit but for wall-clock times: the
+/// lot's cars react to each other, so their logged commands alone could not
+/// be sent back without the planning that chose them.
+int replayLot(const ReplayOptions& o, const RunRecord& log) {
+  if (o.gui) {
+    std::cerr << "hypark replay: " << o.log_file
+              << ": --gui replays one-ego logs only (a whole-lot log is run again)\n";
+    return kExitBadInput;
+  }
+  ScenarioSpec spec = *log.header.scenario;
+  spec.seed = log.header.seed;
+  try {
+    const ScratchFolder scratch;
+    const std::string replayed = scratch.path() + "/replay.log";
+    const std::vector<std::string> command_line{"hypark", "replay", o.log_file};
+    LotOutcome lot;
+    {
+      LogWriter writer(replayed);
+      RunRecorder recorder(&writer, spec, command_line);
+      lot = runLot(spec, RunOutputs{}, recorder);
+      if (!recorder.error().empty()) {
+        std::cerr << "hypark replay: cannot write the replay's log: " << recorder.error() << "\n";
+        return kExitOutputError;
+      }
+      writer.finish();
+    }
+    if (lot.status == RunStatus::Error) {
+      std::cerr << "hypark replay: " << o.log_file << ": the lot did not run again: " << lot.reason << "\n";
+      return kExitSimulationError;
+    }
+    const std::string diff = firstRecordDifference(o.log_file, replayed);
+    if (!diff.empty()) {
+      std::cout << "replay: diverged: " << diff << "\n";
+      return kExitNotSolved;
+    }
+    std::cout << "replay: reproduced " << recordsAfterHeader(o.log_file) << " records of " << log.vehicles.size()
+              << " cars (the lot run again, every plan and step the same)\n";
+    if (o.replan) std::cout << "replan: every plan was made again in the replay, and each is identical\n";
+    return kExitOk;
+  } catch (const InputError& e) {
+    std::cerr << "hypark replay: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "hypark replay: " << e.what() << "\n";
+    return kExitOutputError;
+  }
+}
+
+}  // namespace
+
 int runReplayCommand(const ReplayOptions& o) {
   RunRecord log;
   try {
@@ -29,7 +110,8 @@ int runReplayCommand(const ReplayOptions& o) {
     return kExitBadInput;
   }
   if (log.truncated_tail) std::cerr << "hypark replay: warning: " << log.warning << "\n";
-  if (o.gui) {
+  const bool lot_log = !log.vehicles.empty() && log.header.scenario;
+  if (o.gui && !lot_log) {
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((!display || !*display) && (!wayland || !*wayland)) {
@@ -40,6 +122,7 @@ int runReplayCommand(const ReplayOptions& o) {
   }
   bool ok = true;
   try {
+    if (lot_log) return replayLot(o, log);
     const ReplayReport r = replayRun(log, o.gui);
     if (r.reproduced) {
       std::cout << "replay: reproduced " << r.steps_compared << " steps (largest difference " << r.max_position_err_m
