@@ -46,8 +46,11 @@ void FollowerHolds::update(std::vector<MovingVehicle>& around, bool needed, cons
     releaseAll(step.events);
     return;
   }
+  // A held driver that hypark has since taken over (a lot's next car) moves
+  // by its own plan, and may have left SUMO: its plan is its prediction.
   for (MovingVehicle& v : around)
-    if (held_.count(v.id) || yielding_.count(v.id)) predictBraking(v, sumo.decel(v.id));
+    if ((held_.count(v.id) || yielding_.count(v.id)) && v.planned.empty() && sumo.hasVehicle(v.id))
+      predictBraking(v, sumo.decel(v.id));
 }
 
 void FollowerHolds::predictBraking(MovingVehicle& v, double decel_mps2) {
@@ -58,12 +61,13 @@ void FollowerHolds::predictBraking(MovingVehicle& v, double decel_mps2) {
 
 void FollowerHolds::holdYielding(const std::string& id, std::vector<MovingVehicle>& around, RunStep& step) {
   if (!yielding_.insert(id).second) return;
+  if (!sumo_->hasVehicle(id)) return;  // a car hypark drives that stands out of SUMO: nothing to hold
   if (!held_.count(id)) {
     sumo_->setSpeed(id, 0.0);
     step.events.push_back("hold_driver " + id);
   }
   for (MovingVehicle& v : around)
-    if (v.id == id) predictBraking(v, sumo_->decel(id));
+    if (v.id == id && v.planned.empty()) predictBraking(v, sumo_->decel(id));
 }
 
 void FollowerHolds::releaseYielding(const std::function<bool(const std::string&)>& clear,
