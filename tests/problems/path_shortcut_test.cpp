@@ -44,18 +44,28 @@ TEST(PathShortcut, StraightensADetourInTheOpen) {
   EXPECT_TRUE(check.ok) << check.failure;
 }
 
-TEST(PathShortcut, GoesAroundWhatIsInTheWay) {
+// A post on the straight line from (0, 0) to (15, 0), and the way round it
+// through a pose 4.5 m aside.
+struct PostInTheWay {
   PlanProblem problem;
-  problem.world.bounds = {-30, -30, 30, 30};
-  problem.start = {0, 0, 0};
-  problem.goal = {15, 0, 0};
-  // A post on the straight line: the way round it, through a pose 4.5 m aside.
-  problem.world.obstacles.push_back(Obstacle{
-      .kind = ObstacleKind::Polygon, .id = "post", .points = {{7.3, -0.3}, {7.9, -0.3}, {7.9, 0.3}, {7.3, 0.3}}});
-  const double rmin = problem.car.minTurningRadius_m();
-  const Pose2 aside{7.5, 4.5, 0.0};
-  Path p = reedsSheppShortest(problem.start, aside, rmin);
-  p.append(reedsSheppShortest(aside, problem.goal, rmin));
+  Path path;
+  PostInTheWay() {
+    problem.world.bounds = {-30, -30, 30, 30};
+    problem.start = {0, 0, 0};
+    problem.goal = {15, 0, 0};
+    problem.world.obstacles.push_back(Obstacle{
+        .kind = ObstacleKind::Polygon, .id = "post", .points = {{7.3, -0.3}, {7.9, -0.3}, {7.9, 0.3}, {7.3, 0.3}}});
+    const double rmin = problem.car.minTurningRadius_m();
+    const Pose2 aside{7.5, 4.5, 0.0};
+    path = reedsSheppShortest(problem.start, aside, rmin);
+    path.append(reedsSheppShortest(aside, problem.goal, rmin));
+  }
+};
+
+TEST(PathShortcut, GoesAroundWhatIsInTheWay) {
+  const PostInTheWay post;
+  const PlanProblem& problem = post.problem;
+  const Path& p = post.path;
   const CollisionWorld world(problem.world, problem.car);
   ASSERT_FALSE(world.collides(p));
   const CostWeights w;
@@ -130,16 +140,9 @@ TEST(PathShortcut, ARedrawnStretchIsNeitherCheckedNorTaken) {
 // through the post (the farthest jump comes first), finds it blocked, and
 // stops where a larger budget goes round.
 TEST(PathShortcut, TheProbeBudgetCountsProbedConnections) {
-  PlanProblem problem;
-  problem.world.bounds = {-30, -30, 30, 30};
-  problem.start = {0, 0, 0};
-  problem.goal = {15, 0, 0};
-  problem.world.obstacles.push_back(Obstacle{
-      .kind = ObstacleKind::Polygon, .id = "post", .points = {{7.3, -0.3}, {7.9, -0.3}, {7.9, 0.3}, {7.3, 0.3}}});
-  const double rmin = problem.car.minTurningRadius_m();
-  const Pose2 aside{7.5, 4.5, 0.0};
-  Path p = reedsSheppShortest(problem.start, aside, rmin);
-  p.append(reedsSheppShortest(aside, problem.goal, rmin));
+  const PostInTheWay post;
+  const PlanProblem& problem = post.problem;
+  const Path& p = post.path;
   const CollisionWorld world(problem.world, problem.car);
   const CostWeights w;
   const ShortcutOutcome one = shortcutPath(p, world, w, {}, ShortcutConfig{.max_probed = 1}, kNoDeadline);
