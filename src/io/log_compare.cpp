@@ -56,25 +56,26 @@ std::string firstFieldDifference(const pb::LogRecord& logged, const pb::LogRecor
 
 }  // namespace
 
-std::string firstRecordDifference(const std::string& logged_path, const std::string& replayed_path) {
+LogComparison compareRunLogs(const std::string& logged_path, const std::string& replayed_path) {
   LogReadResult logged = readLog(logged_path);
   LogReadResult replayed = readLog(replayed_path);
+  LogComparison out;
   const std::size_t n = std::min(logged.records.size(), replayed.records.size());
-  for (std::size_t i = 1; i < n; ++i) {
+  for (std::size_t i = 1; i < n; ++i, ++out.records_compared) {
     pb::LogRecord& a = logged.records[i];
     pb::LogRecord& b = replayed.records[i];
     clearWallClock(a);
     clearWallClock(b);
     if (google::protobuf::util::MessageDifferencer::Equals(a, b)) continue;
-    return where(a, i) + ": " + firstFieldDifference(a, b);
+    out.first_difference = where(a, i) + ": " + firstFieldDifference(a, b);
+    return out;
   }
-  if (logged.records.size() == replayed.records.size()) return "";
+  if (logged.records.size() == replayed.records.size()) return out;
   const bool log_longer = logged.records.size() > replayed.records.size();
   const pb::LogRecord& extra = log_longer ? logged.records[n] : replayed.records[n];
-  return std::string(log_longer ? "the replay" : "the log") + " ends after " + std::to_string(n - 1) +
-         " records; the " + (log_longer ? "log" : "replay") + " goes on with " + where(extra, n);
+  out.first_difference = std::string(log_longer ? "the replay" : "the log") + " ends after " + std::to_string(n - 1) +
+                         " records; the " + (log_longer ? "log" : "replay") + " goes on with " + where(extra, n);
+  return out;
 }
-
-int recordsAfterHeader(const std::string& path) { return static_cast<int>(readLog(path).records.size()) - 1; }
 
 }  // namespace hypark

@@ -101,15 +101,20 @@ struct View {
   Canvas canvas;
 };
 
+// `b` grown to show `car` at `poses`, with the legend's room below.
+View viewAround(const Bounds& b, const CarModel& car, const std::vector<Pose2>& poses, double pixels_per_m) {
+  const Bounds scene = svg::fitFootprints(b, car, poses);
+  Bounds frame = scene;
+  frame.min_y -= kLegendPx / pixels_per_m;
+  return {scene, Canvas(frame, pixels_per_m)};
+}
+
 View viewOf(const RunRecord& run, double pixels_per_m) {
   Bounds b;
   for (const LoggedWorld& w : run.worlds) b = unite(b, w.world.bounds);
   for (const LoggedPlan& p : run.plans) b = unite(b, p.problem.world.bounds);
   const auto [start, goal] = startGoal(run);
-  const Bounds scene = svg::fitFootprints(b, egoCar(run), {start, goal});
-  Bounds frame = scene;
-  frame.min_y -= kLegendPx / pixels_per_m;
-  return {scene, Canvas(frame, pixels_per_m)};
+  return viewAround(b, egoCar(run), {start, goal}, pixels_per_m);
 }
 
 // ---- the executed path -------------------------------------------------------------
@@ -190,8 +195,8 @@ void drawTrail(std::ostringstream& o, const Canvas& cv, const CarModel& car, con
   o << "</g>\n";
 }
 
-// Opens the ego's polygon; the caller puts its title (and animations) inside and closes it.
-// Opens the ego's polygon, its start tag left open for attributes to come.
+// Opens the ego's polygon with its start tag left open: the caller adds any
+// attributes, ends the tag, puts its title (and animations) inside and closes it.
 void openEgo(std::ostringstream& o, const Canvas& cv, const CarModel& car, const Pose2& pose,
              const std::string& id = "ego") {
   o << "<polygon id='" << id << "' fill='" << kExecuted
@@ -646,26 +651,18 @@ std::string renderLotAnimation(const RunRecord& run, const RunPictureOptions& op
   RunSpan span{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   Bounds b;
   std::vector<Pose2> ends;
-  const WorldSpec* first_world = nullptr;
+  const LoggedWorld* first_world = nullptr;  // the earliest any car logged
   for (const RunRecord& c : cars) {
     const RunSpan cs = runSpan(c);
     span.begin_s = std::min(span.begin_s, cs.begin_s);
     span.end_s = std::max(span.end_s, cs.end_s);
     for (const LoggedWorld& w : c.worlds) b = unite(b, w.world.bounds);
+    if (!c.worlds.empty() && (!first_world || c.worlds.front().t_s < first_world->t_s)) first_world = &c.worlds.front();
     ends.push_back(c.take_over->start);
     ends.push_back(c.take_over->goal);
   }
-  double first_world_s = std::numeric_limits<double>::infinity();
-  for (const RunRecord& c : cars)
-    if (!c.worlds.empty() && c.worlds.front().t_s < first_world_s) {
-      first_world = &c.worlds.front().world;
-      first_world_s = c.worlds.front().t_s;
-    }
   if (!(span.duration_s() > 0)) throw std::invalid_argument("the lot log's steps span no time to animate");
-  const Bounds scene = svg::fitFootprints(b, cars.front().take_over->car, ends);
-  Bounds frame = scene;
-  frame.min_y -= kLegendPx / options.pixels_per_m;
-  const View view{scene, Canvas(frame, options.pixels_per_m)};
+  const View view = viewAround(b, cars.front().take_over->car, ends, options.pixels_per_m);
   const Canvas& cv = view.canvas;
   // The world as the first plan saw it, without the lot's own cars: those
   // parked from the start are drawn standing where it had them until they
@@ -674,7 +671,7 @@ std::string renderLotAnimation(const RunRecord& run, const RunPictureOptions& op
   std::ostringstream o = svgStream();
   svg::openSvg(o, cv);
   if (first_world) {
-    WorldSpec world = *first_world;
+    WorldSpec world = first_world->world;
     std::vector<Obstacle> kept;
     for (const Obstacle& ob : world.obstacles)
       if (ob.kind == ObstacleKind::Car && ids.count(ob.id))

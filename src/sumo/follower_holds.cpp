@@ -48,9 +48,9 @@ void FollowerHolds::update(std::vector<MovingVehicle>& around, bool needed, cons
   }
   // A held driver that hypark has since taken over (a lot's next car) moves
   // by its own plan, and may have left SUMO: its plan is its prediction.
+  // Those without a plan came from SUMO's vehicle list this step.
   for (MovingVehicle& v : around)
-    if ((held_.count(v.id) || yielding_.count(v.id)) && v.planned.empty() && sumo.hasVehicle(v.id))
-      predictBraking(v, sumo.decel(v.id));
+    if ((held_.count(v.id) || yielding_.count(v.id)) && v.planned.empty()) predictBraking(v, sumo.decel(v.id));
 }
 
 void FollowerHolds::predictBraking(MovingVehicle& v, double decel_mps2) {

@@ -81,12 +81,12 @@ int replayLot(const ReplayOptions& o, const RunRecord& log) {
       std::cerr << "hypark replay: " << o.log_file << ": the lot did not run again: " << lot.reason << "\n";
       return kExitSimulationError;
     }
-    const std::string diff = firstRecordDifference(o.log_file, replayed);
-    if (!diff.empty()) {
-      std::cout << "replay: diverged: " << diff << "\n";
+    const LogComparison compared = compareRunLogs(o.log_file, replayed);
+    if (!compared.first_difference.empty()) {
+      std::cout << "replay: diverged: " << compared.first_difference << "\n";
       return kExitNotSolved;
     }
-    std::cout << "replay: reproduced " << recordsAfterHeader(o.log_file) << " records of " << log.vehicles.size()
+    std::cout << "replay: reproduced " << compared.records_compared << " records of " << log.vehicles.size()
               << " cars (the lot run again, every plan and step the same)\n";
     if (o.replan) std::cout << "replan: every plan was made again in the replay, and each is identical\n";
     return kExitOk;
