@@ -84,7 +84,8 @@ ClearanceGrid::ClearanceGrid(const WorldSpec& world, double cell_m) : cell_(cell
   // A cell is blocked when an obstacle comes within half a diagonal of its
   // centre: polygon interiors by the centre test, boundaries (and walls) by
   // walking them at half-cell steps and testing the cells around each step.
-  auto blockNear = [&](const Point2& a, const Point2& b, double reach) {
+  // `within(c)`: the obstacle piece near a → b comes within half a diagonal of cell centre c.
+  auto blockAlong = [&](const Point2& a, const Point2& b, double reach, const auto& within) {
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * cell_))));
     const int span = static_cast<int>(std::ceil(reach / cell_)) + 1;
@@ -94,14 +95,32 @@ ClearanceGrid::ClearanceGrid(const WorldSpec& world, double cell_m) : cell_(cell
       const int cy = static_cast<int>(std::lround((a.y + t * (b.y - a.y) - y0_) / cell_));
       for (int iy = std::max(0, cy - span); iy <= std::min(ny_ - 1, cy + span); ++iy)
         for (int ix = std::max(0, cx - span); ix <= std::min(nx_ - 1, cx + span); ++ix)
-          if (!at(ix, iy) && pointSegmentDistance({x0_ + ix * cell_, y0_ + iy * cell_}, a, b) <= reach) at(ix, iy) = 1;
+          if (!at(ix, iy) && within(Point2{x0_ + ix * cell_, y0_ + iy * cell_})) at(ix, iy) = 1;
     }
+  };
+  auto blockNear = [&](const Point2& a, const Point2& b, double reach) {
+    blockAlong(a, b, reach, [&](const Point2& c) { return pointSegmentDistance(c, a, b) <= reach; });
+  };
+  // A wall stretch is a box with square ends (as CollisionWorld gives it to
+  // FCL), not a capsule: rounded ends would narrow a gap between two walls
+  // by their width, and a gap the car fits through could be proven closed.
+  auto blockWallStretch = [&](const Point2& a, const Point2& b, double half_width) {
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (len == 0.0) return;
+    const double ux = (b.x - a.x) / len, uy = (b.y - a.y) / len;
+    blockAlong(a, b, half_width + half_diag, [&](const Point2& c) {
+      const double t = (c.x - a.x) * ux + (c.y - a.y) * uy, n = -(c.x - a.x) * uy + (c.y - a.y) * ux;
+      const double out_along = std::max({0.0, -t, t - len}), out_across = std::max(0.0, std::abs(n) - half_width);
+      return std::hypot(out_along, out_across) <= half_diag;
+    });
   };
   for (const Obstacle& ob : world.obstacles) {
     const auto& pts = ob.points;
     if (pts.empty()) continue;
     if (ob.kind == ObstacleKind::Wall) {
-      for (std::size_t i = 0; i + 1 < pts.size(); ++i) blockNear(pts[i], pts[i + 1], 0.5 * ob.width_m + half_diag);
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) blockWallStretch(pts[i], pts[i + 1], 0.5 * ob.width_m);
+      // The cylinders at inner vertices fill the bends (CollisionWorld).
+      for (std::size_t i = 1; i + 1 < pts.size(); ++i) blockNear(pts[i], pts[i], 0.5 * ob.width_m + half_diag);
       if (pts.size() == 1) blockNear(pts[0], pts[0], 0.5 * ob.width_m + half_diag);
       continue;
     }

@@ -88,6 +88,9 @@ class CollisionWorld {
   /// (ClearanceGrid), conservatively: a disc within about 1.2 cells of an
   /// obstacle may be called colliding; a colliding one is never called free.
   bool discCollides(const Point2& c, double r) const { return grid_.discCollides(c, r); }
+  /// A lower bound of the distance from point p to the nearest obstacle or
+  /// bound (the distance field the disc queries use; ≤ 0 inside one).
+  double fieldDistance_m(const Point2& p) const { return grid_.lowerBoundDistance(p); }
   /// How much earlier than exact the disc queries may report a collision.
   double reducedBodySlack_m() const { return grid_.slack_m(); }
   /// The disc swept along the straight segment a → b collides (same field).

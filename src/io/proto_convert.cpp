@@ -409,6 +409,8 @@ pb::PlannerConfig toProto(const HybridConfig& c) {
   m.set_roadmap_motion_budget(p.roadmap_motion_budget);
   m.set_max_lazy_iterations(p.max_lazy_iterations);
   m.set_max_search_expansions(p.max_search_expansions);
+  m.set_component_bridge_rounds(p.component_bridge_rounds);
+  m.set_component_bridge_poses(p.component_bridge_poses);
   m.set_w_live_lane(p.weights.live_lane_per_m);
   return m;
 }
@@ -458,6 +460,8 @@ HybridConfig fromProto(const pb::PlannerConfig& m) {
   if (m.roadmap_motion_budget() > 0) p.roadmap_motion_budget = m.roadmap_motion_budget();
   if (m.max_lazy_iterations() > 0) p.max_lazy_iterations = m.max_lazy_iterations();
   if (m.max_search_expansions() > 0) p.max_search_expansions = m.max_search_expansions();
+  p.component_bridge_rounds = m.component_bridge_rounds();
+  p.component_bridge_poses = m.component_bridge_poses();
   return c;
 }
 

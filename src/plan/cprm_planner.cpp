@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "plan/component_bridges.h"
 #include "plan/cost_model.h"
 #include "plan/line_arc_line.h"
 #include "plan/motion_graph.h"
@@ -277,6 +278,46 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
           }
         }
   };
+  // Bridges between the two sides (componentBridgePoses): every bridge pose,
+  // and the ends of straight strokes through it in both gears, connected
+  // to the roadmap both ways and to the start and goal. A stroke is how a
+  // car passes a gap barely wider than itself, which curves between
+  // roadmap states only hit by luck.
+  Rng bridge_rng(config_.seed ^ 0x6C8E9CF570932BD5ull);
+  int bridge_rounds = 0;
+  auto addBridges = [&]() {
+    ++bridge_rounds;
+    using Direction = MotionGraph::Direction;
+    const std::vector<char> from = qg.graph().reachable(s, Direction::Forward);
+    const std::vector<char> to = qg.graph().reachable(g, Direction::Backward);
+    std::vector<Pose2> from_side, to_side;
+    for (int v = 0; v < qg.graph().vertexCount(); ++v) {
+      const auto vs = static_cast<std::size_t>(v);
+      if (from[vs] && !to[vs]) from_side.push_back(qg.graph().vertex(v));
+      if (to[vs] && !from[vs]) to_side.push_back(qg.graph().vertex(v));
+    }
+    const ComponentBridgeConfig bridge_config{.max_poses = config_.component_bridge_poses};
+    const int limit = std::max(1, config_.start_goal_candidates / 4);
+    for (const Pose2& q : componentBridgePoses(from_side, to_side, world_, bridge_config, bridge_rng)) {
+      std::vector<int> ends{qg.addVertex(q)};
+      for (const double length : {2.5, 5.0})
+        for (const Gear gear : {Gear::Forward, Gear::Reverse}) {
+          const Segment stroke{.start = q, .length_m = length, .curvature = 0.0, .gear = gear};
+          if (world_.collides(stroke)) continue;
+          const int e = qg.addVertex(stroke.end());
+          qg.addMotion(ends.front(), e, Path({stroke}), Check::Known);
+          qg.addMotion(e, ends.front(), Path({reversed(stroke)}), Check::Known);
+          ends.push_back(e);
+        }
+      for (const int v : ends) {
+        connectFrom(v, limit);
+        connectTo(v, limit);
+        const Pose2 at = qg.graph().vertex(v);
+        for (Path& m : localMotions(start, at, rmin)) qg.addMotion(s, v, std::move(m), Check::Lazy);
+        for (Path& m : localMotions(at, goal, rmin)) qg.addMotion(v, g, std::move(m), Check::Lazy);
+      }
+    }
+  };
   // A tight end gets its escapes at once: searching the roadmap first would
   // only spend lazy iterations on connections that cannot fit.
   if (world_.clearance(start) < config_.tight_clearance_m) addStartEscapes();
@@ -334,6 +375,12 @@ CprmOutcome CprmPlanner::query(const Pose2& start, const Pose2& goal, const Quer
         const auto t_fan = Clock::now();
         addFans();
         connect_ms += msSince(t_fan);
+        continue;
+      }
+      if (bridge_rounds < config_.component_bridge_rounds) {
+        const auto t_bridge = Clock::now();
+        addBridges();
+        connect_ms += msSince(t_bridge);
         continue;
       }
       out.status = PlanStatus::NoPath;

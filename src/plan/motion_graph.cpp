@@ -142,4 +142,24 @@ std::optional<MotionGraph::Route> MotionGraph::shortestRoute(int start, int goal
   return route;
 }
 
+std::vector<char> MotionGraph::reachable(int v, Direction direction) const {
+  std::vector<char> seen(vertices_.size(), 0);
+  const bool forward = direction == Direction::Forward;
+  std::vector<int> todo{v};
+  seen[static_cast<std::size_t>(v)] = 1;
+  while (!todo.empty()) {
+    const int u = todo.back();
+    todo.pop_back();
+    for (const int e : (forward ? out_ : in_)[static_cast<std::size_t>(u)]) {
+      const Edge& ed = edges_[static_cast<std::size_t>(e)];
+      if (ed.status == EdgeStatus::Invalid) continue;
+      const int w = forward ? ed.to : ed.from;
+      if (seen[static_cast<std::size_t>(w)]) continue;
+      seen[static_cast<std::size_t>(w)] = 1;
+      todo.push_back(w);
+    }
+  }
+  return seen;
+}
+
 }  // namespace hypark

@@ -42,6 +42,14 @@ struct CprmConfig {
   /// for that): this ends such a query by its work, the same on any machine.
   /// The benchmarks' queries need at most ~120,000.
   long max_search_expansions{4'000'000};
+  /// When a roadmap's query finds no route (after the escapes and fans),
+  /// this many rounds of bridge poses between the part of the roadmap the
+  /// start reaches and the part that reaches the goal (componentBridgePoses:
+  /// a passage the curves miss), each of up to component_bridge_poses
+  /// poses with straight strokes through them, before a denser roadmap is
+  /// built. 0 in logs from before them: none.
+  int component_bridge_rounds{3};
+  int component_bridge_poses{16};
   /// Control edges join positions closer than this; line–arc–line needs long
   /// edges (R = min(r1, r2)/tan(|Δ|/2) ≥ R_min), so this is several turning radii.
   double connect_radius_m{9.0};

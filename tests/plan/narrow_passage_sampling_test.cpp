@@ -44,7 +44,7 @@ Counts sampleCounts(const CollisionWorld& world, double share, std::uint64_t see
 }
 
 TEST(NarrowPassageSampling, SamplesAimedAtNarrowPassagesFillAGapUniformSamplesMiss) {
-  const double gap = 2.3;  // the car is 1.94 m wide
+  const double gap = 2.1;  // the car is 1.94 m wide
   const CollisionWorld world(wallWithGap(gap), CarModel{});
   Counts uniform, bridge;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {

@@ -16,6 +16,15 @@ double toSegment(const Point2& p, const Point2& a, const Point2& b) {
   return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
 }
 
+// To the box of half width `h` around the stretch a → b (0 inside).
+double toBox(const Point2& p, const Point2& a, const Point2& b, double h) {
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  if (len == 0.0) return std::numeric_limits<double>::infinity();
+  const double ux = (b.x - a.x) / len, uy = (b.y - a.y) / len;
+  const double t = (p.x - a.x) * ux + (p.y - a.y) * uy, n = -(p.x - a.x) * uy + (p.y - a.y) * ux;
+  return std::hypot(std::max({0.0, -t, t - len}), std::max(0.0, std::abs(n) - h));
+}
+
 // Winding by crossings: the polygons of these tests are simple.
 bool inside(const Point2& p, const std::vector<Point2>& ring) {
   bool in = false;
@@ -36,8 +45,11 @@ double distanceToWorld(const Point2& p, const WorldSpec& world) {
   for (const Obstacle& o : world.obstacles) {
     const std::vector<Point2>& pts = o.points;
     if (o.kind == ObstacleKind::Wall) {
-      for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-        d = std::min(d, std::max(0.0, toSegment(p, pts[i], pts[i + 1]) - 0.5 * o.width_m));
+      // As the collision world has it: a box with square ends per stretch,
+      // a cylinder at every inner vertex.
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) d = std::min(d, toBox(p, pts[i], pts[i + 1], 0.5 * o.width_m));
+      for (std::size_t i = 1; i + 1 < pts.size(); ++i)
+        d = std::min(d, std::max(0.0, std::hypot(p.x - pts[i].x, p.y - pts[i].y) - 0.5 * o.width_m));
       continue;
     }
     if (inside(p, pts)) return 0.0;
