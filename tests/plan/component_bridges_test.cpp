@@ -116,5 +116,13 @@ TEST(ComponentBridges, WithoutThemTheFirstRoadmapHasNoWayThrough) {
   }
 }
 
+TEST(ComponentBridges, AHybridThroughTheGapIsTheSameWithOneThreadAndTwo) {
+  const PlanProblem p = acrossTheWall(2.2);
+  const PlanResult one = planManeuver(p, test::hybridRuns(3, 3, 1));
+  const PlanResult two = planManeuver(p, test::hybridRuns(3, 3, 2));
+  expectValid(p, one, "one thread");
+  test::expectSamePlanBits(one, two, "one thread against two");
+}
+
 }  // namespace
 }  // namespace hypark
