@@ -16,6 +16,8 @@ namespace {
 
 /// The hybrid graph's searches look for a cancel this often (queue pops).
 constexpr long kCancelCheckPops = 4096;
+/// Pose spacing of the probes of a rejected crossover's siblings.
+constexpr double kProbeSpacing_m = 0.5;
 
 struct HState {
   Pose2 pose;
@@ -304,6 +306,17 @@ HybridizationOutcome hybridize(const std::vector<Path>& inputs, const CollisionW
         ed.status = EdgeStatus::Invalid;
         ++out.crossovers_rejected;
         changed = true;
+        // Where one crossover out of a state collides, its siblings often
+        // do too (an obstacle right beside the state): probe them at a few
+        // poses now rather than find them one search at a time. A pose that
+        // collides fails the full check too, so the route found is the same.
+        for (const int f : g.out(ed.from)) {
+          HEdge& fd = g.edge(f);
+          if (fd.status != EdgeStatus::Unknown || !world.probeCollides(fd.motion, kProbeSpacing_m)) continue;
+          fd.status = EdgeStatus::Invalid;
+          ++out.crossovers_checked;
+          ++out.crossovers_rejected;
+        }
         continue;
       }
       ed.status = EdgeStatus::Valid;
