@@ -46,7 +46,8 @@ std::vector<Path> moveEscapes(const CollisionWorld& world, const Pose2& pose, co
     return nd;
   };
   auto isOpen = [&](const Node& nd, const Pose2& at) {
-    return nd.room_m >= config.max_move_m && world.clearance(at) >= config.open_clearance_m;
+    return nd.room_m >= config.max_move_m &&
+           world.clearanceBelow(at, config.open_clearance_m) >= config.open_clearance_m;
   };
   auto priority = [&](const Node& nd, const Pose2& at) {
     return nd.room_m + config.turn_priority_per_rad * std::abs(normalizeAngle(at.theta - pose.theta));
@@ -230,7 +231,7 @@ class StrokeSearch {
     return s;
   }
   bool isOpen(const Pose2& p) const {
-    if (world_->clearance(p) < config_.open_clearance_m) return false;
+    if (world_->clearanceBelow(p, config_.open_clearance_m) < config_.open_clearance_m) return false;
     for (const Gear g : {Gear::Forward, Gear::Reverse})
       for (const double steer : kSteers)
         if (toContact(p, steer, g).length_m >= config_.max_move_m) return true;
