@@ -14,7 +14,7 @@ namespace hypark {
 /// The version of how roadmaps are built: raised when a change to the
 /// roadmap code makes an older roadmap of the same key differ, so that a
 /// roadmap file written before is refused rather than reused.
-inline constexpr int kRoadmapFormatVersion = 1;
+inline constexpr int kRoadmapFormatVersion = 2;  // 2: walls have square ends in the distance field
 
 /// What a C-PRM roadmap depends on, as SHA-256 digests of its parts, each
 /// over a canonical serialization (exact doubles, in order): the static

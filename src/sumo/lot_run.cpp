@@ -85,7 +85,7 @@ int firstFreeLot(const SumoBridge& sumo, const ParkingAreaXml& area, const CarMo
 class LotRun {
  public:
   LotRun(const ScenarioSpec& spec, const RunInputs& inputs, SumoBridge& sumo, RunStepper& stepper,
-         RunObserver& observer, const RunStop& stop)
+         RunObserver& observer, const RunStop& stop, const RunRoadmaps& roadmaps)
       : spec_(spec),
         inputs_(inputs),
         sumo_(sumo),
@@ -93,7 +93,8 @@ class LotRun {
         observer_(observer),
         stop_(stop),
         dt_(sumo.stepLength_s()),
-        managed_(spec.managed_parking_areas.begin(), spec.managed_parking_areas.end()) {
+        managed_(spec.managed_parking_areas.begin(), spec.managed_parking_areas.end()),
+        roadmaps_{roadmaps.library ? roadmaps.library : &own_roadmaps_, roadmaps.required_file} {
     for (const ParkingAreaXml& a : inputs.areas)
       if (managed_.count(a.id)) lot_lanes_.push_back(a.lane);
     for (const RouteVehicle& v : inputs.vehicles) parked_until_[v.id] = v.parked_until_s;
@@ -290,7 +291,8 @@ class LotRun {
     car.planner =
         std::make_unique<RunPlanner>(sumo_, car.spec, inputs_.areas, car.ego, observer_, stop_.cancel_planning);
     car.planner->setHiddenCars(&hidden_cars_);
-    car.planner->shareRoadmaps(&roadmaps_);
+    car.planner->useRoadmaps(roadmaps_);
+    roadmaps_.required_file.clear();  // the first plan checks the file; later cars' worlds differ
     const std::optional<ManeuverPlan> plan = car.planner->plan(ego.start, ego.speed_mps, car.outcome);
     if (!plan) {
       planFailed(car);
@@ -617,19 +619,21 @@ class LotRun {
   std::optional<LaneStrips> lot_strips_;
   std::set<std::string> lane_overlaps_;  // "A B" pairs of hypark cars SUMO reported
   std::vector<Obstacle> hidden_cars_;    // parked cars taken out of SUMO while they stand
-  RoadmapLibrary roadmaps_;              // the lot's, built once for every car's plans
+  RoadmapLibrary own_roadmaps_;          // the lot's, built once for every car's plans,
+  RunRoadmaps roadmaps_;                 // unless the run was given a library
   LotOutcome out_;
 };
 
 }  // namespace
 
-LotOutcome runLot(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer, const RunStop& stop) {
+LotOutcome runLot(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer, const RunStop& stop,
+                  const RunRoadmaps& roadmaps) {
   const RunInputs inputs = readRunInputs(spec, observer);
   const std::vector<std::string> args = sumoArgs(spec, inputs, outputs.fcd_file);
   observer.onSumoStart(args);
   SumoBridge sumo(args);
   RunStepper stepper(sumo, stop);
-  LotRun lot(spec, inputs, sumo, stepper, observer, stop);
+  LotRun lot(spec, inputs, sumo, stepper, observer, stop, roadmaps);
   return lot.run();
 }
 

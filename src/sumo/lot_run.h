@@ -27,7 +27,8 @@ namespace hypark {
 /// Everything goes to `observer`, each car's records after onVehicle(id).
 /// Throws SumoInputError / SumoError before the simulation runs, as
 /// runScenario does.
-LotOutcome runLot(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer, const RunStop& stop = {});
+LotOutcome runLot(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer, const RunStop& stop = {},
+                  const RunRoadmaps& roadmaps = {});
 
 /// Two hypark cars held by each other this long (simulation time) are a deadlock.
 inline constexpr double kDeadlockWait_s = 2.0;

@@ -157,8 +157,15 @@ std::optional<ManeuverPlan> RunPlanner::plan(const Pose2& start, double speed_mp
       return std::nullopt;
     }
   }
-  const PlanResult result =
-      planManeuver(problem, config, cancel_planning_, shared_roadmaps_ ? shared_roadmaps_ : roadmaps_.get());
+  RoadmapLibrary* library = shared_roadmaps_ ? shared_roadmaps_ : roadmaps_.get();
+  if (!required_roadmap_file_.empty()) {
+    const RoadmapKey key = firstRoadmapKey(problem, config);
+    if (!library->find(key))
+      throw SumoInputError(required_roadmap_file_ + ": the roadmap file does not match this run: " +
+                           library->mismatch(key) + " (write one for it with hypark run --write-roadmap)");
+    required_roadmap_file_.clear();
+  }
+  const PlanResult result = planManeuver(problem, config, cancel_planning_, library);
   observer_->onPlan(t, problem, config, result);
   outcome.plan_ms += result.plan_ms;
   if (!result.solved()) {

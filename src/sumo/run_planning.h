@@ -15,6 +15,7 @@
 #include "sumo/lane_frame.h"
 #include "sumo/parking_area_xml.h"
 #include "sumo/run_world.h"
+#include "sumo/scenario_run.h"
 #include "sumo/take_over.h"
 
 namespace hypark {
@@ -57,7 +58,12 @@ class RunPlanner {
   void setHiddenCars(const std::vector<Obstacle>* cars) { hidden_cars_ = cars; }
   /// Plans with these roadmaps instead of the planner's own (a whole lot's
   /// cars share one library: the lot's roadmap is built once).
-  void shareRoadmaps(RoadmapLibrary* roadmaps) { shared_roadmaps_ = roadmaps; }
+  /// A null library keeps the planner's own; a required file is checked
+  /// by the next plan (see RunRoadmaps).
+  void useRoadmaps(const RunRoadmaps& roadmaps) {
+    if (roadmaps.library) shared_roadmaps_ = roadmaps.library;
+    required_roadmap_file_ = roadmaps.required_file;
+  }
 
  private:
   WorldSpec worldNow(const Pose2& start) const;
@@ -75,6 +81,7 @@ class RunPlanner {
   RunWorld world_;
   const std::vector<Obstacle>* hidden_cars_{nullptr};
   RoadmapLibrary* shared_roadmaps_{nullptr};
+  std::string required_roadmap_file_;  // checked by the next plan, then cleared
   /// The roadmaps the run's plans built, by key (behind a pointer: the
   /// library holds a mutex, and the planner is moved into place).
   std::unique_ptr<RoadmapLibrary> roadmaps_ = std::make_unique<RoadmapLibrary>();

@@ -31,8 +31,8 @@ RunOutcome finish(RunOutcome outcome, const RunEnd& end, double min_clearance_m,
 
 }  // namespace
 
-RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer,
-                       const RunStop& stop) {
+RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer, const RunStop& stop,
+                       const RunRoadmaps& roadmaps) {
   const RunInputs inputs = readRunInputs(spec, observer);
   const std::vector<std::string> args = sumoArgs(spec, inputs, outputs.fcd_file);
   observer.onSumoStart(args);
@@ -57,6 +57,7 @@ RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunO
     observer.onTakeOver({outcome.take_over_s, ego->car, ego->start, ego->start_sumo, ego->speed_mps, ego->was_parked,
                          ego->goal.rear_axle, ego->goal.front, ego->goal.description});
     planner.emplace(sumo, spec, inputs.areas, *ego, observer, stop.cancel_planning);
+    planner->useRoadmaps(roadmaps);
     const std::optional<ManeuverPlan> plan = planner->plan(ego->start, ego->speed_mps, outcome);
     if (!plan) {
       stepper.checkStop();  // a plan cut short by the stop is not a missing maneuver

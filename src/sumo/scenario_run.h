@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "plan/roadmap_library.h"
 #include "scenario/run_observer.h"
 #include "scenario/run_outcome.h"
 #include "scenario/scenario_spec.h"
@@ -12,6 +13,18 @@ namespace hypark {
 /// Outputs of a run that SUMO itself writes.
 struct RunOutputs {
   std::string fcd_file;  ///< SUMO's FCD output (--fcd-output), "" for none
+};
+
+/// The roadmaps a run plans on (hypark run --roadmap, --write-roadmap).
+struct RunRoadmaps {
+  /// Plans find their roadmaps here and add those they build; null: the
+  /// run keeps its own.
+  RoadmapLibrary* library{nullptr};
+  /// Set when `library` was loaded from this file to serve the run: the
+  /// first plan must find its first roadmap there, or the run is refused
+  /// (SumoInputError naming the file and the first key part that differs),
+  /// so a file of another lot, car, setting or seed is not silently ignored.
+  std::string required_file;
 };
 
 /// Runs one scenario in SUMO: starts the simulation (with collision reports
@@ -34,6 +47,6 @@ struct RunOutputs {
 /// the run ends with status interrupted and SUMO is closed; the outcome is
 /// reported as always.
 RunOutcome runScenario(const ScenarioSpec& spec, const RunOutputs& outputs, RunObserver& observer,
-                       const RunStop& stop = {});
+                       const RunStop& stop = {}, const RunRoadmaps& roadmaps = {});
 
 }  // namespace hypark

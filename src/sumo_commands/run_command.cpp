@@ -18,6 +18,7 @@
 #include "io/lot_outcome_json.h"
 #include "io/outcome_json.h"
 #include "io/output_file.h"
+#include "io/roadmap_file.h"
 #include "io/scenario_reader.h"
 #include "render/svg_picture.h"
 #include "sumo/lot_run.h"
@@ -49,6 +50,11 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& o) {
   cmd->add_option("--log", o.log_file, "write a protobuf log of the run here");
   cmd->add_option("--svg", o.svg_file, "write an SVG picture of the planned maneuver here");
   cmd->add_option("--fcd", o.fcd_file, "write SUMO's FCD output (every vehicle, every step) here");
+  cmd->add_option("--roadmap", o.roadmap_file,
+                  "plan on the roadmaps of this file (written by --write-roadmap for the same scenario, car, "
+                  "roadmap settings and seed; another is refused) instead of building them");
+  cmd->add_option("--write-roadmap", o.write_roadmap_file,
+                  "after the run, write the roadmaps its plans used to this file (for --roadmap)");
   cmd->add_flag("--json", o.json, "print one JSON line with the outcome on stdout");
   // Hidden: how the batch tests make a run crash or overrun its time limit.
   cmd->add_flag("--test-crash", o.test_crash)->group("");
@@ -209,11 +215,13 @@ std::optional<int> refusedInput(const ScenarioSpec& spec, Run&& run) {
 
 /// Whole-lot mode: the run and its lot outcome; the exit status is 0 when
 /// every maneuver succeeded, 2 when one did not.
-int runLotCommand(const RunOptions& o, const ScenarioSpec& spec, RunRecorder& recorder, std::optional<LogWriter>& log) {
+int runLotCommand(const RunOptions& o, const ScenarioSpec& spec, RunRecorder& recorder, std::optional<LogWriter>& log,
+                  const RunRoadmaps& roadmaps) {
   LotOutcome lot;
   const StopSignals stop_signals;
   if (const std::optional<int> refused = refusedInput(spec, [&] {
-        lot = runLot(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
+        lot = runLot(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning},
+                     roadmaps);
       }))
     return *refused;
   if (o.json) {
@@ -233,6 +241,7 @@ int runLotCommand(const RunOptions& o, const ScenarioSpec& spec, RunRecorder& re
   try {
     if (!recorder.error().empty()) throw std::runtime_error(recorder.error());
     if (log) log->finish();
+    if (!o.write_roadmap_file.empty()) writeRoadmapFile(o.write_roadmap_file, *roadmaps.library, spec.name);
   } catch (const std::exception& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitOutputError;
@@ -262,19 +271,29 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     if (!o.log_file.empty()) log.emplace(o.log_file);  // opened now: an unwritable log fails before SUMO starts
     // SUMO would refuse an unwritable FCD file with only "Process Error"; a
     // picture that cannot be written should not wait for the run's end.
-    for (const std::string* f : {&o.fcd_file, &o.svg_file})
+    for (const std::string* f : {&o.fcd_file, &o.svg_file, &o.write_roadmap_file})
       if (!f->empty()) checkOutputWritable(*f);
   } catch (const std::exception& e) {
     std::cerr << "hypark run: " << e.what() << "\n";
     return kExitOutputError;
   }
+  // A roadmap file is read before SUMO starts: one that is missing or broken
+  // fails at once; whether it fits the run, the run's first plan tells.
+  RoadmapLibrary library;
+  const RunRoadmaps roadmaps{&library, o.roadmap_file};
+  try {
+    if (!o.roadmap_file.empty()) readRoadmapFile(o.roadmap_file, library);
+  } catch (const std::exception& e) {
+    std::cerr << "hypark run: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   RunRecorder recorder(log ? &*log : nullptr, spec, command_line, o.test_step_delay_ms);
-  if (spec.managesLot()) return runLotCommand(o, spec, recorder, log);
+  if (spec.managesLot()) return runLotCommand(o, spec, recorder, log, roadmaps);
   RunOutcome outcome;
   const StopSignals stop_signals;
   if (const std::optional<int> refused = refusedInput(spec, [&] {
-        outcome =
-            runScenario(spec, RunOutputs{o.fcd_file}, recorder, RunStop{&StopSignals::stopReason, &g_cancel_planning});
+        outcome = runScenario(spec, RunOutputs{o.fcd_file}, recorder,
+                              RunStop{&StopSignals::stopReason, &g_cancel_planning}, roadmaps);
       }))
     return *refused;
   if (o.json) {
@@ -294,6 +313,7 @@ int runRunCommand(const RunOptions& o, const std::vector<std::string>& command_l
     if (!recorder.error().empty()) throw std::runtime_error(recorder.error());
     // The run has its outcome, whatever it is: its log replaces an earlier one.
     if (log) log->finish();
+    if (!o.write_roadmap_file.empty()) writeRoadmapFile(o.write_roadmap_file, library, spec.name);
     if (!o.svg_file.empty() && recorder.lastProblem())
       writeOutputFile(o.svg_file, renderManeuverSvg(*recorder.lastProblem(), recorder.lastResult()));
   } catch (const std::exception& e) {

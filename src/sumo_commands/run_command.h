@@ -25,6 +25,8 @@ struct RunOptions {
   std::string log_file;
   std::string svg_file;
   std::string fcd_file;
+  std::string roadmap_file;        ///< plan on the roadmaps of this file (hypark run --write-roadmap)
+  std::string write_roadmap_file;  ///< write the run's roadmaps here after it
   bool json{false};
   /// Test hooks of the batch (hidden flags): die of SIGSEGV, or sleep, before running.
   bool test_crash{false};
