@@ -633,7 +633,11 @@ std::optional<RunEnd> ManeuverExecutor::handBackAfterStep() {
     near_route_end_ = index == last_index || (index == last_index - 1 && left_on_lane <= step.speed_mps * dt_ + 1.0);
     if (index >= 0 && index <= last_index) last_edge_ = route[static_cast<std::size_t>(index)];
   }
-  collisions_.countSumo(sumo.collisions(), ego, outcome, step);
+  // SUMO's driver has this car now, but another car hypark still drives is
+  // as before an interval of SUMO's lane however far across it stands: its
+  // own check (which sees this car among its traffic) decides on contact.
+  collisions_.countSumo(sumo.collisions(), ego, outcome, step,
+                        [this](const std::string& id) { return isOtherEgo(id); });
   observer_->onStep(step);
   return std::nullopt;
 }
