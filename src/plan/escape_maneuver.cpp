@@ -6,6 +6,7 @@
 #include <numbers>
 #include <queue>
 #include <set>
+#include <thread>
 #include <tuple>
 
 namespace hypark {
@@ -130,6 +131,9 @@ constexpr std::array<double, 3> kSteers{1.0, 0.0, -1.0};
 constexpr std::array<double, 2> kSplits{0.5, 1.0};
 // A piece shorter than this would only make a near copy of a one-piece stroke.
 constexpr double kMinPiece_m = 0.01;
+/// A stroke count's poses are split among threads only in shares of at least
+/// this many (an expansion costs ~0.3-2 ms; a thread's start far less).
+constexpr std::size_t kMinNodesPerShare = 4;
 // Bisections of the step after freeLength_m's last free sample: 1/8 of a step
 // (2 mm on a full-lock arc at the 2 cm margin) is left short of contact.
 constexpr int kContactBisections = 3;
@@ -171,15 +175,15 @@ class StrokeSearch {
     }
     bool stopped = false;
     for (int strokes = 1; strokes <= config_.max_strokes && !level.empty() && !stopped; ++strokes) {
-      std::vector<Node> children;
-      for (const int n : level) {
-        if (expansions >= config_.max_stroke_expansions || deadline.passed()) {
-          stopped = true;
-          break;
-        }
-        ++expansions;
-        expand(n, children);
-      }
+      // As many of this level's poses as the budget leaves, the rest not:
+      // counted in work, so where it stops does not depend on the threads.
+      const std::size_t budget = static_cast<std::size_t>(std::max(0, config_.max_stroke_expansions - expansions));
+      const std::size_t count = std::min(level.size(), budget);
+      stopped = count < level.size();
+      if (deadline.passed()) break;
+      expansions += static_cast<int>(count);
+      std::vector<Node> children = expandLevel(level, count, deadline);
+      if (deadline.passed()) stopped = true;
       // Poses turned furthest from the start heading claim their cell first
       // and fill the beam: in a slot that is the progress towards getting out.
       std::vector<double> turn(children.size());
@@ -236,6 +240,28 @@ class StrokeSearch {
       for (const double steer : kSteers)
         if (toContact(p, steer, g).length_m >= config_.max_move_m) return true;
     return false;
+  }
+
+  // The children of the first `count` nodes of `level`, in the order one
+  // thread expanding them one after the other gives: expanding a node reads
+  // only the nodes and cells kept so far, so the shares run side by side.
+  std::vector<Node> expandLevel(const std::vector<int>& level, std::size_t count, const Deadline& deadline) const {
+    const std::size_t shares = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, config_.threads)), 1,
+                                                       std::max<std::size_t>(1, count / kMinNodesPerShare));
+    std::vector<std::vector<Node>> parts(shares);
+    auto run = [&](std::size_t share) {
+      for (std::size_t i = count * share / shares; i < count * (share + 1) / shares; ++i) {
+        if (deadline.passed()) return;  // the safety stop; the search ends after this level
+        expand(level[i], parts[share]);
+      }
+    };
+    std::vector<std::thread> helpers;
+    for (std::size_t share = 1; share < shares; ++share) helpers.emplace_back(run, share);
+    run(0);
+    for (std::thread& t : helpers) t.join();
+    std::vector<Node> children;
+    for (std::vector<Node>& part : parts) children.insert(children.end(), part.begin(), part.end());
+    return children;
   }
 
   // Appends the strokes out of node n that are at least min_move_m long and

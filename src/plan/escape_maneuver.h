@@ -39,6 +39,9 @@ struct EscapeConfig {
   /// 18 strokes in 2600 expansions, 2 cm / 0.86° 18 in 1350, 4 cm / 1.15° none).
   double stroke_grid_m{0.02};
   double stroke_grid_rad{0.015};
+  /// Threads that expand one stroke count's poses together (each its own
+  /// share, the children joined in order: the result does not depend on it).
+  int threads{1};
 };
 
 /// What an escape search spent (for tests and diagnostics).

@@ -88,6 +88,9 @@ std::vector<CprmOutcome> runCprmPool(const CollisionWorld& world, const RoadmapS
   std::vector<CprmOutcome> runs(static_cast<std::size_t>(k));
   EscapeConfig escape_config{.max_moves = config.cprm.escape_depth};
   escape_config.min_move_m = std::max(escape_config.min_move_m, config.cprm.min_stroke_m);
+  // The escapes are searched once, by the first run that asks, while the
+  // other runs wait for them: the search gets the threads.
+  escape_config.threads = std::max(1, config.threads);
   const QueryEscapes escapes(world, start, goal, escape_config, deadline);
   // A roadmap per run (Berger et al.); or, shared, one for all k runs
   // (built by whichever asks first, the same whichever it is), each run but

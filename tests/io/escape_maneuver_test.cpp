@@ -189,5 +189,34 @@ TEST(EscapeManeuver, LeavesTpcapCase7InFewerThan20Strokes) {
   }
 }
 
+TEST(EscapeManeuver, ThreadsSharingAStrokeCountFindTheSameWayOut) {
+  // Case 7's stroke search expands ~1,500 poses over 18 stroke counts; split
+  // among threads, each count's children are joined in order.
+  PlanProblem p = readTpcapFile(test::tpcapCase(7));
+  const CollisionWorld world(p.world, p.car);
+  EscapeStats one_stats, three_stats;
+  EscapeConfig one, three;
+  three.threads = 3;
+  const std::vector<Path> a = escapeManeuvers(world, p.goal, one, Clock::time_point::max(), &one_stats);
+  const std::vector<Path> b = escapeManeuvers(world, p.goal, three, Clock::time_point::max(), &three_stats);
+  ASSERT_FALSE(a.empty());
+  EXPECT_GT(one_stats.stroke_expansions, 100);
+  EXPECT_EQ(one_stats.stroke_expansions, three_stats.stroke_expansions);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size()) << "escape " << i;
+    for (std::size_t k = 0; k < a[i].size(); ++k) {
+      const Segment& s = a[i].segments()[k];
+      const Segment& t = b[i].segments()[k];
+      EXPECT_EQ(s.start.x, t.start.x);
+      EXPECT_EQ(s.start.y, t.start.y);
+      EXPECT_EQ(s.start.theta, t.start.theta);
+      EXPECT_EQ(s.length_m, t.length_m);
+      EXPECT_EQ(s.curvature, t.curvature);
+      EXPECT_EQ(s.gear, t.gear);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hypark
