@@ -498,7 +498,9 @@ class LotRun {
       if (waited < kDeadlockWait_s) continue;
       ++out_.deadlocks;
       for (const std::string& m : ring) driving.at(m)->mutual_wait_s = 0.0;
-      latest->executor->requestReplan();
+      std::string why = "deadlock";  // the ring's members, this car among them
+      for (const std::string& m : ring) why += " " + m;
+      latest->executor->requestReplan(why);
     }
   }
 

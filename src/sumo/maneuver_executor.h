@@ -87,8 +87,12 @@ class ManeuverExecutor {
   /// Lets every driver it holds go. A maneuver that ends otherwise than by
   /// finishing (blocked, failed) must, or those drivers stand for good.
   void releaseDrivers();
-  /// Before the next step: replan now, as if blocked long enough.
-  void requestReplan() { replan_now_ = true; }
+  /// Before the next step: replan now, as if blocked long enough; `why`
+  /// ("deadlock arr_1 arr_2") is an event of the next step recorded.
+  void requestReplan(const std::string& why) {
+    replan_now_ = true;
+    pending_events_.push_back(why);
+  }
 
   /// Where it would stand if it braked now, over `horizon_s`: what a car
   /// that has the way over this one keeps clear of (this one yields to it).

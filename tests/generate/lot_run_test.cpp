@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "generate/lot_generator.h"
@@ -172,6 +173,56 @@ TEST(LotRun, ABusyGeneratedAngledLotRunsToItsEnd) {
   EXPECT_EQ(out.status, RunStatus::Parked) << out.reason;
   EXPECT_GE(out.simulated_s, 400.0);
   EXPECT_GE(out.maneuvers.size(), 10u);
+}
+
+// A short row crowded at 120 arrivals an hour (seed 5 of the generator)
+// brings two cars to wait for each other: a deadlock. The lot counts it,
+// and the ring's latest arrival plans again, its next step saying so
+// ("deadlock" and the ring, then "replan"). That the new plan gets both
+// out is not promised: in this seed it does not (both end blocked).
+TEST(LotRun, TwoCarsWaitingForEachOtherAreADeadlockTheLaterArrivalPlansAgain) {
+  test::ScratchDir dir("deadlock_lot");
+  LotFamilyParams p;
+  p.layout = "perpendicular";
+  p.rows = 1;
+  p.spaces_per_row = 6;
+  p.occupancy = 0.5;
+  p.maneuver = "whole_lot";
+  p.arrivals_per_hour = 120;
+  p.simulated_s = 300;
+  p.mean_stay_s = 60;
+  p.seed = 5;
+  const GeneratedScenario lot = generateLotScenario(p, dir.path("lot"));
+  const ScenarioSpec spec = readScenarioFile(lot.dir + "/scenario.pbtxt");
+  const std::string log = dir.path("lot.hlog");
+  const LotOutcome out = runLogged(spec, log);
+  ASSERT_GE(out.deadlocks, 1);
+  const RunRecord rec = readRunLog(log);
+  std::map<std::string, double> first_take_over;
+  for (const VehicleRecord& car : rec.vehicles)
+    if (!car.take_overs.empty()) first_take_over[car.vehicle] = car.take_overs.front().t_s;
+  int breaks = 0;
+  for (const VehicleRecord& car : rec.vehicles)
+    for (const RunStep& step : car.steps)
+      for (std::size_t i = 0; i < step.events.size(); ++i) {
+        if (step.events[i].rfind("deadlock ", 0) != 0) continue;
+        ++breaks;
+        std::istringstream names(step.events[i].substr(9));
+        std::vector<std::string> ring;
+        for (std::string id; names >> id;) ring.push_back(id);
+        ASSERT_GE(ring.size(), 2u) << step.events[i];
+        EXPECT_NE(std::find(ring.begin(), ring.end(), car.vehicle), ring.end()) << step.events[i];
+        for (const std::string& id : ring) {
+          ASSERT_TRUE(first_take_over.count(id)) << id << " is no car of the lot";
+          EXPECT_LE(first_take_over[id], first_take_over[car.vehicle]) << car.vehicle << " is not the latest arrival";
+        }
+        EXPECT_NE(std::find(step.events.begin() + static_cast<std::ptrdiff_t>(i), step.events.end(), "replan"),
+                  step.events.end())
+            << car.vehicle << " at t " << step.t_s;
+      }
+  // A car whose maneuver ends at that very replan records no more steps.
+  EXPECT_GE(breaks, 1);
+  EXPECT_LE(breaks, out.deadlocks);
 }
 
 // The scenario names a parking area the additional files do not have: one
