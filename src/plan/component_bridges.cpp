@@ -9,6 +9,11 @@ namespace hypark {
 
 namespace {
 
+/// An index in [0, n), n > 0 (clamped: a uniform draw times n may round up to n).
+std::size_t drawIndex(std::size_t n, Rng& rng) {
+  return std::min(n - 1, static_cast<std::size_t>(rng.uniform(0.0, static_cast<double>(n))));
+}
+
 /// The poses of one side, bucketed in square cells of the pair span, so that
 /// the partners of a pose are looked up in the 3 × 3 cells around it.
 class SideGrid {
@@ -35,19 +40,22 @@ class SideGrid {
       total += static_cast<std::size_t>(ranges[k].second - ranges[k].first);
     }
     if (total == 0) return -1;
-    auto pick = static_cast<std::size_t>(rng.uniform(0.0, static_cast<double>(total)));
+    std::size_t pick = drawIndex(total, rng);
     for (const Range& r : ranges) {
       const auto n = static_cast<std::size_t>(r.second - r.first);
       if (pick < n) return (r.first + static_cast<std::ptrdiff_t>(pick))->second;
       pick -= n;
     }
-    return ranges[8].second[-1].second;  // rounding at the top end
+    return -1;  // not reached: pick < total
   }
 
  private:
   using Item = std::pair<std::int64_t, int>;
   long cellOf(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static std::int64_t key(long cx, long cy) { return (static_cast<std::int64_t>(cx) << 32) ^ (cy & 0xffffffffll); }
+  static std::int64_t key(long cx, long cy) {
+    const std::uint64_t hi = static_cast<std::uint64_t>(cx) << 32, lo = static_cast<std::uint64_t>(cy) & 0xffffffffull;
+    return static_cast<std::int64_t>(hi ^ lo);
+  }
 
   const std::vector<Pose2>& poses_;
   double cell_;
@@ -111,7 +119,7 @@ std::vector<Pose2> componentBridgePoses(const std::vector<Pose2>& from_side, con
     });
   };
   for (int draw = 0; draw < config.pair_draws && static_cast<int>(out.size()) < config.max_poses; ++draw) {
-    const Pose2& a = from_side[static_cast<std::size_t>(rng.uniform(0.0, static_cast<double>(from_side.size())))];
+    const Pose2& a = from_side[drawIndex(from_side.size(), rng)];
     const int bi = partners.drawNear({a.x, a.y}, rng);
     if (bi < 0) continue;
     const Pose2& b = to_side[static_cast<std::size_t>(bi)];
