@@ -218,7 +218,7 @@ set(test_support_render pugixml::pugixml)
 set(test_support_generate hypark_test_command hypark_path_checker hypark_test_tpcap_dir hypark_test_shipped_scenarios
     nlohmann_json::nlohmann_json)
 set(test_support_batch hypark_test_scratch_dir hypark_test_shipped_scenarios)
-set(test_support_cli hypark_test_command hypark_test_batch_rows hypark_test_tpcap_dir)
+set(test_support_cli hypark_test_command hypark_test_batch_rows hypark_test_tpcap_dir hypark_test_planner_runs)
 foreach(layer core collision plan problems scenario io render sumo generate batch cli)
   file(GLOB tsrcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${layer}/*_test.cpp)
   if(tsrcs)

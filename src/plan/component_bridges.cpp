@@ -18,7 +18,7 @@ std::size_t drawIndex(std::size_t n, Rng& rng) {
 /// the partners of a pose are looked up in the 3 × 3 cells around it.
 class SideGrid {
  public:
-  SideGrid(const std::vector<Pose2>& poses, double cell_m) : poses_(poses), cell_(cell_m) {
+  SideGrid(const std::vector<Pose2>& poses, double cell_m) : cell_(cell_m) {
     cells_.reserve(poses.size());
     for (int i = 0; i < static_cast<int>(poses.size()); ++i)
       cells_.emplace_back(
@@ -57,7 +57,6 @@ class SideGrid {
     return static_cast<std::int64_t>(hi ^ lo);
   }
 
-  const std::vector<Pose2>& poses_;
   double cell_;
   std::vector<Item> cells_;
 };

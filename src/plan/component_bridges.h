@@ -24,11 +24,13 @@ struct ComponentBridgeConfig {
 /// motion joins the two sides yet (Song & Amato's C-PRM grows such sampling
 /// "between components"; here for a car).
 ///
-/// A pair of poses, one of each side, whose straight line the reduced body
-/// (the disc of half the car's width) can travel, marks a way between the
-/// sides that the roadmap's curves miss. The way is narrowest where the disc
-/// has least room; the car standing there, heading along the line, is the
-/// pose a passage is driven through. Wide open ways give poses too: the car
+/// A pair of poses, one of each side, whose straight line a disc a little
+/// under half the car's width can travel, marks a way between the sides that
+/// the roadmap's curves miss. The way is narrowest where the disc has least
+/// room; the car standing there, moved to the middle of the passage and
+/// lined up with its axis (where the free space opens ahead and behind;
+/// else with the line), is the pose a passage is driven through. Wide open
+/// ways give poses too: the car
 /// then lacks turning room rather than width, and a pose between the sides
 /// gives the search new curves there as well.
 ///

@@ -76,18 +76,18 @@ class MotionGraph {
   /// nullopt when the goal is unreachable. `cost_to_go`, when given, is
   /// costToGo() of this goal on this graph or on one with fewer or cheaper
   /// edges (its vertices first); vertices beyond it use the straight line.
-  /// Marks (1) the vertices reachable from `v` over non-invalid edges, or,
-  /// with `Direction::Backward`, those from which `v` is reachable. Gears
-  /// do not matter: a cusp is charged, never forbidden.
-  enum class Direction { Forward, Backward };
-  std::vector<char> reachable(int v, Direction direction) const;
-
   struct Route {
     std::vector<int> edges;
     double cost{0.0};
   };
   std::optional<Route> shortestRoute(int start, int goal, const GearCosts& costs,
                                      const std::vector<double>* cost_to_go = nullptr, SearchWork* work = nullptr) const;
+
+  /// Marks (1) the vertices reachable from `v` over non-invalid edges, or,
+  /// with `Direction::Backward`, those from which `v` is reachable. Gears
+  /// do not matter: a cusp is charged, never forbidden.
+  enum class Direction { Forward, Backward };
+  std::vector<char> reachable(int v, Direction direction) const;
 
  private:
   std::vector<Pose2> vertices_;

@@ -11,17 +11,13 @@
 #include "io/run_log.h"
 #include "support/hypark_command.h"
 #include "support/managed_lot.h"
+#include "support/planner_runs.h"
 
 namespace hypark {
 namespace {
 
+using test::builtARoadmap;
 using test::CommandRun;
-
-bool builtARoadmap(const PlanResult& r) {
-  for (const PhaseTiming& t : r.timings)
-    if (t.phase == "control_roadmap") return true;
-  return false;
-}
 
 TEST(RunRoadmap, TheNextRunPlansOnTheWrittenRoadmapsAndDrivesTheSame) {
   const test::ScratchDir dir("run_roadmap");

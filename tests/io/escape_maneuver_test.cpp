@@ -10,6 +10,7 @@
 #include "collision/collision_world.h"
 #include "io/tpcap_reader.h"
 #include "support/path_checker.h"
+#include "support/planner_runs.h"
 #include "support/tpcap_dir.h"
 
 namespace hypark {
@@ -203,19 +204,7 @@ TEST(EscapeManeuver, ThreadsSharingAStrokeCountFindTheSameWayOut) {
   EXPECT_GT(one_stats.stroke_expansions, 100);
   EXPECT_EQ(one_stats.stroke_expansions, three_stats.stroke_expansions);
   ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].size(), b[i].size()) << "escape " << i;
-    for (std::size_t k = 0; k < a[i].size(); ++k) {
-      const Segment& s = a[i].segments()[k];
-      const Segment& t = b[i].segments()[k];
-      EXPECT_EQ(s.start.x, t.start.x);
-      EXPECT_EQ(s.start.y, t.start.y);
-      EXPECT_EQ(s.start.theta, t.start.theta);
-      EXPECT_EQ(s.length_m, t.length_m);
-      EXPECT_EQ(s.curvature, t.curvature);
-      EXPECT_EQ(s.gear, t.gear);
-    }
-  }
+  for (std::size_t i = 0; i < a.size(); ++i) test::expectSamePathBits(a[i], b[i], "escape " + std::to_string(i));
 }
 
 }  // namespace

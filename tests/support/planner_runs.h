@@ -39,24 +39,30 @@ inline void expectValid(const PlanProblem& problem, const PlanResult& r, const s
   EXPECT_GT(r.metrics.min_clearance_m, 0.0) << label;
 }
 
-/// Two plans equal bit for bit: status, every segment's pose, length,
-/// curvature and gear, the cost, the metrics and the inputs' paths and costs
-/// (doubles compared by their bits, so -0.0 and 0.0 differ).
+/// Two paths equal bit for bit: every segment's pose, length, curvature and
+/// gear (doubles compared by their bits, so -0.0 and 0.0 differ).
+inline void expectSamePathBits(const Path& p, const Path& q, const std::string& label) {
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  ASSERT_EQ(p.size(), q.size()) << label;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Segment& s = p.segments()[i];
+    const Segment& t = q.segments()[i];
+    for (const auto& [x, y] : {std::pair{s.start.x, t.start.x},
+                               {s.start.y, t.start.y},
+                               {s.start.theta, t.start.theta},
+                               {s.length_m, t.length_m},
+                               {s.curvature, t.curvature}})
+      ASSERT_EQ(bits(x), bits(y)) << label << " segment " << i;
+    ASSERT_EQ(s.gear, t.gear) << label << " segment " << i;
+  }
+}
+
+/// Two plans equal bit for bit: status, the path (expectSamePathBits), the
+/// cost, the metrics and the inputs' paths and costs.
 inline void expectSamePlanBits(const PlanResult& a, const PlanResult& b, const std::string& label) {
   auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   auto samePath = [&](const Path& p, const Path& q, const std::string& what) {
-    ASSERT_EQ(p.size(), q.size()) << label << ": " << what;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Segment& s = p.segments()[i];
-      const Segment& t = q.segments()[i];
-      for (const auto& [x, y] : {std::pair{s.start.x, t.start.x},
-                                 {s.start.y, t.start.y},
-                                 {s.start.theta, t.start.theta},
-                                 {s.length_m, t.length_m},
-                                 {s.curvature, t.curvature}})
-        ASSERT_EQ(bits(x), bits(y)) << label << ": " << what << " segment " << i;
-      ASSERT_EQ(s.gear, t.gear) << label << ": " << what << " segment " << i;
-    }
+    expectSamePathBits(p, q, label + ": " + what);
   };
   EXPECT_EQ(a.status, b.status) << label;
   EXPECT_EQ(a.reason, b.reason) << label;
