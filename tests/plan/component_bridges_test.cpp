@@ -101,6 +101,28 @@ TEST(ComponentBridges, ThePlannerDrivesThroughGapsAFewCentimetresWiderThanTheCar
   }
 }
 
+TEST(ComponentBridges, GapsOfOtherWidthsPlacesAndWallAnglesAreDrivenToo) {
+  // The class, not one example: per seed a wall tilted from upright by
+  // another angle, its gap elsewhere along it and of another width.
+  const struct {
+    double tilt_deg, gap_at_m, gap_m;
+  } variants[] = {{15, 4, 2.3}, {-30, -6, 2.15}, {40, 2, 2.2}, {-10, 7, 2.1}};
+  std::uint64_t seed = 0;
+  for (const auto& v : variants) {
+    ++seed;
+    const double t = v.tilt_deg * std::numbers::pi / 180.0;
+    const Point2 d{std::sin(t), std::cos(t)};  // along the wall
+    const double reach = 20.0 / std::cos(t), h = 0.5 * v.gap_m;
+    auto at = [&](double s) { return Point2{s * d.x, s * d.y}; };
+    PlanProblem p = acrossTheWall(0.0);
+    p.world.obstacles = {
+        {.kind = ObstacleKind::Wall, .id = "low", .points = {at(-reach), at(v.gap_at_m - h)}, .width_m = 0.3},
+        {.kind = ObstacleKind::Wall, .id = "high", .points = {at(v.gap_at_m + h), at(reach)}, .width_m = 0.3}};
+    const PlanResult r = planManeuver(p, cprmOnly(seed));
+    expectValid(p, r, "tilt " + std::to_string(v.tilt_deg) + ", gap " + std::to_string(v.gap_m));
+  }
+}
+
 TEST(ComponentBridges, WithoutThemTheFirstRoadmapHasNoWayThrough) {
   // What the bridges add: the same roadmap without them holds no route.
   const PlanProblem p = acrossTheWall(2.2);
